@@ -1,0 +1,1 @@
+# idlc-generated wire types (see idl/*.idl)

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Builds flexvlm twice (optimised, and with AddressSanitizer/UBSan) and runs
+# the whole test suite in both. Every DDS process uses the loopback-only
+# configuration in deploy/dds/loopback.xml.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+export CYCLONEDDS_URI="file://$root/deploy/dds/loopback.xml"
+bash "$root/scripts/build.sh" "$root/build"
+(cd "$root/build" && ctest --output-on-failure -j2)
+bash "$root/scripts/build.sh" "$root/build-asan" -DFLEXVLM_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+(cd "$root/build-asan" && ctest --output-on-failure -j2 -LE slow)

@@ -1,0 +1,1 @@
+# flexvlm-server

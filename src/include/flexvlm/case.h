@@ -1,0 +1,99 @@
+/* The case description: wing geometry, reference values, flow, solver options
+ * and, for coupled runs, the structure and the coupling scheme. It is plain
+ * data filled by the JSON reader (io) or by hand (tests); docs/CASE_FORMAT.md
+ * documents every JSON key that maps onto these fields. */
+#ifndef FLEXVLM_CASE_H
+#define FLEXVLM_CASE_H
+
+#include "error.h"
+
+typedef struct {
+    double root_le[3], root_te[3], tip_le[3], tip_te[3];
+    int n_span;                 /* spanwise panels of this region */
+    int has_elastic_axis;       /* elastic_axis given: a node row runs on it */
+    double ea_root[3], ea_tip[3];
+} fv_region;
+
+typedef enum { FV_ROOT_GAP_NONE = 0, FV_ROOT_GAP_DUMMY, FV_ROOT_GAP_OFFSET } fv_root_gap;
+typedef enum { FV_LOADS_TND6142 = 0, FV_LOADS_KJ } fv_loads_method;
+typedef enum { FV_SPACING_UNIFORM = 0, FV_SPACING_COSINE } fv_spacing;
+
+typedef struct {
+    double speed;      /* m/s, > 0 */
+    double density;    /* kg/m^3, > 0 */
+    double alpha_deg;  /* angle of attack */
+    double beta_deg;   /* sideslip (carried into force axes only) */
+    double cd0;        /* parasite drag coefficient of the sections */
+} fv_flow;
+
+typedef struct {
+    fv_loads_method loads;
+    int tip_correction;          /* KGR tip/root correction (corraitip) */
+    double geometry_tolerance;   /* max |dx| [m] treated as unchanged; 0 = bitwise */
+    fv_spacing span_spacing;
+} fv_solver_options;
+
+typedef enum { FV_STRUCT_NONE = 0, FV_STRUCT_BEAM, FV_STRUCT_CALCULIX } fv_struct_model;
+
+/* Section properties of one wing region (beam or shell). */
+typedef struct {
+    double EA, GJ, EI_flap, EI_chord;  /* N, N m^2 */
+    double mass_per_length;            /* kg/m */
+    double mass_offset;                /* m, chordwise (aft +) from the elastic axis */
+    double thickness, E, nu, density;  /* CalculiX shell: m, Pa, -, kg/m^3 */
+} fv_section;
+
+typedef struct {
+    fv_struct_model model;
+    int elements;                 /* beam: elements along the span (total) */
+    double axis_chord_fraction;   /* beam axis, 0 = LE, 1 = TE, when no elastic axis */
+    double gravity;               /* m/s^2 along -z, 0 = off */
+    fv_section *sections;         /* one per region (n_regions), owned */
+} fv_structure;
+
+typedef enum { FV_ACCEL_CONSTANT = 0, FV_ACCEL_AITKEN, FV_ACCEL_IQN_ILS } fv_accel;
+
+typedef struct {
+    int increments;        /* dynamic-pressure ramp steps, >= 1 */
+    int min_iterations;
+    int max_iterations;
+    double tolerance;      /* relative displacement residual */
+    double abs_tolerance;  /* absolute displacement residual [m] */
+    double relaxation;     /* constant factor / Aitken start value */
+    fv_accel acceleration;
+    int iqn_reuse;         /* IQN-ILS: increments whose columns are kept */
+    double divergence_factor; /* residual growth that counts as divergence */
+} fv_coupling;
+
+typedef struct {
+    char name[128];
+    int n_regions;
+    fv_region *regions;          /* owned */
+    int n_chord;
+    fv_root_gap root_gap;
+    double y_offset;             /* FV_ROOT_GAP_OFFSET: symmetry plane at y = y_offset */
+    double s_ref, c_ref, b_ref;  /* full-span reference area, chord, span */
+    fv_flow flow;
+    double weight;               /* N; 0 = not given (nz reported as 0) */
+    fv_solver_options solver;
+    int has_structure;
+    fv_structure structure;
+    int has_coupling;
+    fv_coupling coupling;
+} fv_case;
+
+/* Defaults for every optional field; regions NULL. */
+void fv_case_init(fv_case *c);
+/* Deep copy (regions and sections duplicated). */
+int fv_case_copy(fv_case *dst, const fv_case *src, fv_error *err);
+void fv_case_free(fv_case *c);
+
+/* Geometric and range checks shared by every producer of a case (JSON or
+ * code): names the offending field, e.g. "wing.regions[1].n_span". */
+int fv_case_validate(const fv_case *c, fv_error *err);
+
+/* JSON reader (src/io). Rejects unknown keys and wrong types, naming the key. */
+int fv_case_parse_json(const char *text, fv_case *out, fv_error *err);
+int fv_case_load_file(const char *path, fv_case *out, fv_error *err);
+
+#endif

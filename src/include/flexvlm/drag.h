@@ -1,0 +1,31 @@
+/* Induced drag from the span loading by the method of Kalman, Giesing and
+ * Rodden (1970), dissertation Eq. 3.31-3.45: parabolic fit of cl c/(CL c_ref)
+ * over each strip, induced angle from the integrated Multhopp integral, and
+ * CDi = (4/AR) CL^2 sum_i e_i [ (y_i^2 + e_i^2/3) a_i + y_i b_i + c_i ]. */
+#ifndef FLEXVLM_DRAG_H
+#define FLEXVLM_DRAG_H
+
+#include "error.h"
+
+typedef struct {
+    int n;                 /* strips, root to tip */
+    const double *eta;     /* strip centre measured from the wing root (Eq. 3.39) */
+    const double *e;       /* strip semi-width */
+    const double *load;    /* cl c / (CL c_ref) per strip */
+    double CL;
+    double aspect_ratio;   /* b^2 / S */
+    double c_ref;
+    int tip_correction;    /* corraitip: cubic extrapolation of the last two points */
+} fv_drag_input;
+
+typedef struct {
+    double CDi;            /* with the tip/root correction if requested */
+    double CDi_uncorrected;
+    /* Caller-provided arrays of n entries (may be NULL). */
+    double *alpha_i;       /* induced angle per strip [rad] */
+    double *cdi;           /* section induced drag coefficient per strip */
+} fv_drag_output;
+
+int fv_induced_drag(const fv_drag_input *in, fv_drag_output *out, fv_error *err);
+
+#endif

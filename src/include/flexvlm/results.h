@@ -1,0 +1,53 @@
+/* Everything one aerodynamic solve produces. Arrays are owned by the struct;
+ * fv_results_alloc sizes them once so that a caller (the server, a coupling
+ * loop) can reuse one fv_results for many solves of the same mesh. */
+#ifndef FLEXVLM_RESULTS_H
+#define FLEXVLM_RESULTS_H
+
+#include "error.h"
+
+typedef struct {
+    int n_panels, n_strips, n_nodes;
+    int refactorised;       /* 1: this solve assembled and factorised */
+
+    /* Whole wing (both semi-wings), wind axes unless said otherwise. */
+    double CL, CL_alpha;    /* CL_alpha = CL / alpha [1/rad] */
+    double CL_spanwise, CL_chordwise; /* parts of CL from the two TN D-6142 terms */
+    double CDi, CDi_CL2, CDi_uncorrected;
+    double lift;            /* N, both semi-wings */
+    double induced_drag;    /* N, both semi-wings */
+    double nz;              /* lift / weight, 0 if no weight */
+    double q;               /* dynamic pressure used */
+
+    /* Right semi-wing, global body axes; moment about the origin. */
+    double force[3], moment[3];
+
+    double *gamma;          /* n_panels circulations [m^2/s] */
+
+    /* Strips (spanwise columns i = 0..nb-1). */
+    double *strip_y;        /* mid-span y of the strip */
+    double *strip_chord;    /* mean chord */
+    double *strip_cl;       /* section lift coefficient */
+    double *strip_cl_span;  /* spanwise-vortex part of cl */
+    double *strip_cl_chord; /* chordwise-vortex part of cl */
+    double *strip_load;     /* cl c / (CL c_ref) */
+    double *strip_cdi;      /* section induced drag coefficient */
+    double *strip_alpha_i_deg;
+    double *strip_alpha_eff_deg;
+
+    /* Panels. */
+    double *panel_dp;       /* pressure jump [Pa], along the panel normal */
+    double *panel_dcp;      /* dp / q */
+    double *panel_force;    /* 3 n_panels [N], global body axes */
+    double *panel_point;    /* 3 n_panels, point of action */
+    double *panel_normal;   /* 3 n_panels, unit, +z side */
+
+    double *node_force;     /* 3 n_nodes [N]: panel forces distributed to corners */
+} fv_results;
+
+int fv_results_alloc(fv_results *r, int n_panels, int n_strips, int n_nodes, fv_error *err);
+void fv_results_free(fv_results *r);
+/* Deep copy into an already allocated dst of the same sizes. */
+int fv_results_copy(fv_results *dst, const fv_results *src, fv_error *err);
+
+#endif

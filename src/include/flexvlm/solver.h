@@ -1,0 +1,50 @@
+/* The vortex-lattice solver of one case. It owns copies of the case and the
+ * mesh, the panel geometry, the influence matrix and its LU factorisation.
+ * A solve with the same nodes (within the case's geometry tolerance) reuses
+ * the factorisation; a flow change only re-solves; a node change rebuilds the
+ * geometry, reassembles and refactorises. The counters in fv_solver_stats let
+ * callers see which happened. Not thread-safe per handle; different handles
+ * may be used from different threads at once. */
+#ifndef FLEXVLM_SOLVER_H
+#define FLEXVLM_SOLVER_H
+
+#include <stddef.h>
+#include "case.h"
+#include "mesh.h"
+#include "results.h"
+
+typedef struct fv_solver fv_solver;
+
+typedef struct {
+    long n_geometry;    /* panel geometry builds */
+    long n_assemble;    /* influence matrix assemblies */
+    long n_factorise;   /* dgetrf calls */
+    long n_solve;       /* dgetrs calls */
+    /* Seconds spent in the last fv_solver_solve, by phase. */
+    double t_geometry, t_assemble, t_factorise, t_solve, t_loads, t_drag, t_total;
+    size_t bytes;       /* memory currently held by the handle */
+} fv_solver_stats;
+
+/* Copies c and m; they may be freed afterwards. */
+int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err);
+void fv_solver_destroy(fv_solver *s);
+
+/* xyz: 3 n_nodes current node coordinates, NULL = undeformed mesh.
+ * flow: NULL = the case's flow. res must be allocated for this mesh
+ * (fv_solver_results_alloc). Deformed geometry is validated (finite values,
+ * no collapsed panel) with an error naming the panel. */
+int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
+                    fv_results *res, fv_error *err);
+
+int fv_solver_results_alloc(const fv_solver *s, fv_results *res, fv_error *err);
+void fv_solver_get_stats(const fv_solver *s, fv_solver_stats *st);
+const fv_mesh *fv_solver_mesh(const fv_solver *s);
+const fv_case *fv_solver_case(const fv_solver *s);
+
+/* Memory held (matrix, factors, geometry). */
+size_t fv_solver_bytes(const fv_solver *s);
+/* Drops the matrix and factorisation (cache eviction); the next solve
+ * rebuilds them. Geometry-independent data is kept. */
+void fv_solver_release(fv_solver *s);
+
+#endif

@@ -1,0 +1,22 @@
+/* A minimal test harness: checks count and print, the process exits non-zero
+ * if any failed. Numbers are compared with a stated tolerance. */
+#ifndef FVTEST_H
+#define FVTEST_H
+
+#include <stdio.h>
+
+extern int fvt_failures;
+extern int fvt_checks;
+
+void fvt_check_(int ok, const char *file, int line, const char *what);
+void fvt_near_(double got, double want, double tol, const char *file, int line, const char *what);
+void fvt_rel_(double got, double want, double rtol, const char *file, int line, const char *what);
+int fvt_finish(const char *suite);
+/* Path below the source tree (FLEXVLM_SOURCE_DIR or the compile-time root). */
+const char *fvt_source_path(const char *rel, char *buf, size_t n);
+
+#define FVT_CHECK(cond) fvt_check_(!!(cond), __FILE__, __LINE__, #cond)
+#define FVT_NEAR(got, want, tol) fvt_near_((got), (want), (tol), __FILE__, __LINE__, #got)
+#define FVT_REL(got, want, rtol) fvt_rel_((got), (want), (rtol), __FILE__, __LINE__, #got)
+
+#endif
