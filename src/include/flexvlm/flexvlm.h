@@ -13,5 +13,6 @@
 #include "results.h"
 #include "solver.h"
 #include "drag.h"
+#include "structure.h"
 
 #endif

@@ -1,0 +1,11 @@
+/* Sub-commands of the `flexvlm` command; each lives in its own cmd_*.c file
+ * and returns the process exit status. */
+#ifndef FLEXVLM_CLI_COMMANDS_H
+#define FLEXVLM_CLI_COMMANDS_H
+
+int fv_cmd_solve(int argc, char **argv);    /* flexvlm solve CASE.json ... */
+int fv_cmd_bench(int argc, char **argv);    /* flexvlm bench [--panels N] [--json FILE] */
+int fv_cmd_beam(int argc, char **argv);     /* flexvlm beam CASE.json --loads F [--json F] */
+int fv_cmd_coupled(int argc, char **argv);  /* flexvlm coupled CASE.json [--json F] [--out DIR] */
+
+#endif
