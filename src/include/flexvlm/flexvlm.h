@@ -14,5 +14,6 @@
 #include "solver.h"
 #include "drag.h"
 #include "structure.h"
+#include "coupling.h"
 
 #endif

@@ -1,0 +1,146 @@
+/* The static aeroelastic coupling loop shared by every structural solver and
+ * every way of reaching the aerodynamics: the in-process run (fv_solver behind
+ * fv_aero_solver_fn) and the client-server run (a DDS adapter implementing
+ * fv_aero_fn) call the same fv_coupled_run, so they give the same result to
+ * round-off.
+ *
+ * Scheme: first a rigid solve on the undeformed mesh at full dynamic pressure
+ * (CL_rigid); then `increments` load increments, increment k of n with the
+ * flow density scaled by k/n (q ramps, CL per shape is unchanged; loads.ramp =
+ * k/n for gravity), each with sub-iterations x -> S(x) accelerated by constant
+ * relaxation, Aitken or IQN-ILS until
+ *     ||S(x) - x|| <= max(tolerance * ||S(x) - x0||, abs_tolerance)
+ * (x = node coordinates, x0 = undeformed mesh, Euclidean norms over all 3 n
+ * coordinates) with min/max iterations. The reported state of an increment is
+ * the last aerodynamic input x and the loads computed on it (so shape and
+ * loads belong together); its residual is below tolerance by construction. */
+#ifndef FLEXVLM_COUPLING_H
+#define FLEXVLM_COUPLING_H
+
+#include "case.h"
+#include "mesh.h"
+#include "results.h"
+#include "structure.h"
+
+/* ---- Aerodynamics as seen by the loop ------------------------------------ */
+
+/* Loads on node set xyz (3 n_nodes) for this flow. res is allocated by the
+ * loop for the mesh (fv_results_alloc(n_panels, nb, n_nodes)) and reused.
+ * increment 0 / iteration 0 is the rigid solve; increments and iterations
+ * count from 1 otherwise (an adapter may use them as a sequence number). */
+typedef int (*fv_aero_fn)(void *ctx, const double *xyz, const fv_flow *flow,
+                          int increment, int iteration, fv_results *res,
+                          fv_error *err);
+
+/* The in-process adapter: ctx is an fv_solver *. */
+int fv_aero_solver_fn(void *ctx, const double *xyz, const fv_flow *flow,
+                      int increment, int iteration, fv_results *res,
+                      fv_error *err);
+
+/* ---- What the loop reports while it runs -------------------------------- */
+
+/* One sub-iteration (also once for the rigid solve: increment 0, iteration 0,
+ * residual 0). Times are wall-clock seconds of the aero call and the
+ * structural solve of this iteration. */
+typedef struct {
+    int increment, n_increments, iteration;
+    double ramp;                 /* k / n */
+    double residual;             /* ||S(x) - x|| [m] */
+    double rel_residual;         /* residual / ||S(x) - x0|| (0 if that is 0) */
+    double CL, CDi, lift;        /* loads on x (lift at the ramped q) */
+    double tip[3];               /* tip displacement of x [m] */
+    int refactorised;            /* the aero solve refactorised its matrix */
+    double t_aero, t_struct;
+    double omega;                /* relaxation factor applied after this one (0 for IQN-ILS) */
+    int converged;               /* this iteration met the criterion */
+} fv_iteration_info;
+
+typedef void (*fv_iteration_fn)(void *ctx, const fv_iteration_info *it);
+
+/* End of one increment (also increment 0: the rigid solve). The pointers are
+ * valid during the call only. A non-zero return stops the run with that
+ * code (e.g. a checkpoint or VTK file that could not be written). */
+typedef struct {
+    int increment, n_increments, iterations, converged;
+    double ramp, residual, rel_residual;
+    double CL, CDi, lift, tip[3];
+    const fv_mesh *mesh;
+    const double *xyz;           /* 3 n_nodes, the state reported */
+    const fv_results *res;       /* loads on xyz */
+} fv_increment_info;
+
+typedef int (*fv_increment_fn)(void *ctx, const fv_increment_info *inc, fv_error *err);
+
+typedef struct {
+    fv_iteration_fn on_iteration;   /* may be NULL */
+    void *iteration_ctx;
+    fv_increment_fn on_increment;   /* may be NULL */
+    void *increment_ctx;
+} fv_coupled_hooks;
+
+/* ---- The result --------------------------------------------------------- */
+
+typedef struct {
+    int increment, iterations, converged;
+    double ramp, residual, rel_residual;
+    double CL, CDi, lift, tip_displacement[3];
+} fv_increment_summary;
+
+typedef struct {
+    int converged;               /* every increment converged */
+    int n_increments;            /* increments attempted (entries below) */
+    fv_increment_summary *increments;  /* owned */
+    int total_iterations;        /* aero + structure evaluations, rigid solve excluded */
+    int failed_increment, failed_iteration;  /* 0 if none */
+    double CL, CL_rigid, lift, CDi;
+    double tip_displacement[3];  /* [m] at the tip of the elastic axis, or the
+                                    mean of the tip chord when there is none */
+    double residual, rel_residual;
+    int n_nodes;
+    double *xyz;                 /* 3 n_nodes final node coordinates, owned */
+    int has_results;
+    fv_results results;          /* loads on xyz, owned */
+    fv_results rigid;            /* loads on the undeformed mesh, owned (has_results) */
+} fv_coupled_result;
+
+/* c->coupling is used as given (fv_case_init sets its defaults); st produces
+ * the deformed nodes. out is always initialised, also on failure (partial
+ * results of the increments done are kept) and must be released with
+ * fv_coupled_result_free. Failures: FV_ERR_CONVERGENCE naming the increment
+ * and iteration (max_iterations reached, residual growth beyond
+ * divergence_factor times the first residual of the increment, or non-finite
+ * values); errors of aero or st are passed on with the increment/iteration
+ * prepended. */
+int fv_coupled_run(const fv_case *c, const fv_mesh *m,
+                   fv_aero_fn aero, void *aero_ctx,
+                   const fv_structure_solver *st,
+                   const fv_coupled_hooks *hooks,
+                   fv_coupled_result *out, fv_error *err);
+
+void fv_coupled_result_free(fv_coupled_result *r);
+
+/* Displacement of the tip (elastic-axis node of the tip chord if the mesh has
+ * one, else the mean of the tip chord nodes) between xyz0 and xyz. */
+void fv_coupled_tip_displacement(const fv_mesh *m, const double *xyz0,
+                                 const double *xyz, double tip[3]);
+
+/* ---- Accelerators (src/coupling/accel_*.c) ------------------------------- */
+/* A fixed-point accelerator on a vector of size n: given the current input x
+ * and its image S(x), proposes the next input. Constant relaxation, Aitken
+ * (Irons-Tuck / Kuettler-Wall) and IQN-ILS (Degroote et al. 2009) share it. */
+typedef struct fv_accelerator fv_accelerator;
+
+/* Uses cfg->acceleration, relaxation and iqn_reuse. */
+int fv_accel_create(const fv_coupling *cfg, int n, fv_accelerator **out, fv_error *err);
+void fv_accel_destroy(fv_accelerator *a);
+/* Begins a new increment (new load level): forgets the history of the last
+ * one (IQN-ILS keeps the columns of iqn_reuse previous increments). */
+void fv_accel_new_increment(fv_accelerator *a);
+/* x, sx: n entries; x_next: n entries (may not alias x or sx). */
+int fv_accel_update(fv_accelerator *a, const double *x, const double *sx,
+                    double *x_next, fv_error *err);
+/* Relaxation factor of the last update (constant, Aitken), 0 for IQN-ILS. */
+double fv_accel_omega(const fv_accelerator *a);
+const char *fv_accel_name(fv_accel kind);
+
+#endif
