@@ -82,8 +82,14 @@ typedef struct {
     fv_coupling coupling;
 } fv_case;
 
+/* Sizes above these are refused with FV_ERR_LIMIT (dense N x N system). */
+#define FV_CASE_MAX_PANELS 100000
+#define FV_CASE_MAX_REGIONS 1000
+
 /* Defaults for every optional field; regions NULL. */
 void fv_case_init(fv_case *c);
+/* Defaults of one region's section (all zero except nu = 0.3). */
+void fv_section_defaults(fv_section *s);
 /* Deep copy (regions and sections duplicated). */
 int fv_case_copy(fv_case *dst, const fv_case *src, fv_error *err);
 void fv_case_free(fv_case *c);

@@ -1,0 +1,298 @@
+/* Geometric and range checks of a case, shared by the JSON reader and by
+ * cases built in C (tests, server). Every message starts with the JSON key
+ * path of the field at fault, so a user can find it in the case file. The
+ * checks are the ones the mesher and solver rely on: after this passes,
+ * fv_mesh_build cannot fail except for memory. */
+#include "flexvlm/case.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Relative tolerance for "the same point" (region junctions, an elastic-axis
+ * point lying on its chord). */
+#define JOIN_RTOL 1e-9
+#define ON_CHORD_RTOL 1e-6
+
+static double dist3(const double a[3], const double b[3])
+{
+    double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    return sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+static int finite3(const double p[3])
+{
+    return isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]);
+}
+
+static int check_point(const double p[3], int r, const char *what, fv_error *err)
+{
+    if (!finite3(p))
+        return fv_fail(err, FV_ERR_INVALID, "wing.regions[%d].%s: coordinates must be finite", r, what);
+    return FV_OK;
+}
+
+/* A chord must run aft (x grows from leading to trailing edge). */
+static int check_chord(const double le[3], const double te[3], int r, const char *which, fv_error *err)
+{
+    if (!(te[0] - le[0] > 0.0) || !(dist3(le, te) > 0.0))
+        return fv_fail(err, FV_ERR_GEOMETRY,
+                       "wing.regions[%d].%s_te: %s chord must be positive (trailing edge aft of the leading edge, got %g m in x)",
+                       r, which, which, te[0] - le[0]);
+    return FV_OK;
+}
+
+/* Span of an edge measured in the y-z plane, so that dihedral counts. */
+static int check_span(const double root[3], const double tip[3], int r, const char *edge, fv_error *err)
+{
+    double dy = tip[1] - root[1], dz = tip[2] - root[2];
+    double s = sqrt(dy * dy + dz * dz);
+    if (!(s > 0.0) || dy < 0.0)
+        return fv_fail(err, FV_ERR_GEOMETRY,
+                       "wing.regions[%d].tip_%s: span must be positive (tip outboard of the root, got dy = %g m, length %g m in the y-z plane)",
+                       r, edge, dy, s);
+    return FV_OK;
+}
+
+/* The elastic-axis point must lie on its chord, strictly between LE and TE. */
+static int check_on_chord(const double p[3], const double le[3], const double te[3],
+                          int r, const char *key, fv_error *err)
+{
+    double c[3] = { te[0] - le[0], te[1] - le[1], te[2] - le[2] };
+    double d[3] = { p[0] - le[0], p[1] - le[1], p[2] - le[2] };
+    double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    double t = (d[0] * c[0] + d[1] * c[1] + d[2] * c[2]) / cc;
+    double off[3] = { d[0] - t * c[0], d[1] - t * c[1], d[2] - t * c[2] };
+    double o = sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]);
+    if (!(t > 0.0 && t < 1.0) || o > ON_CHORD_RTOL * sqrt(cc))
+        return fv_fail(err, FV_ERR_GEOMETRY,
+                       "wing.regions[%d].elastic_axis.%s: point must lie on the %s chord between leading and trailing edge "
+                       "(chord fraction %g, %g m off the chord line)", r, key, key, t, o);
+    return FV_OK;
+}
+
+static int check_region(const fv_case *c, int r, double y_plane, fv_error *err)
+{
+    const fv_region *g = &c->regions[r];
+    int rc;
+    if ((rc = check_point(g->root_le, r, "root_le", err)) || (rc = check_point(g->root_te, r, "root_te", err)) ||
+        (rc = check_point(g->tip_le, r, "tip_le", err)) || (rc = check_point(g->tip_te, r, "tip_te", err)))
+        return rc;
+    if (g->n_span < 1)
+        return fv_fail(err, FV_ERR_INVALID, "wing.regions[%d].n_span: must be >= 1 (got %d)", r, g->n_span);
+    if ((rc = check_chord(g->root_le, g->root_te, r, "root", err)) ||
+        (rc = check_chord(g->tip_le, g->tip_te, r, "tip", err)) ||
+        (rc = check_span(g->root_le, g->tip_le, r, "le", err)) ||
+        (rc = check_span(g->root_te, g->tip_te, r, "te", err)))
+        return rc;
+    const double *pts[4] = { g->root_le, g->root_te, g->tip_le, g->tip_te };
+    const char *names[4] = { "root_le", "root_te", "tip_le", "tip_te" };
+    double tol = JOIN_RTOL * (1.0 + fabs(y_plane));
+    for (int k = 0; k < 4; k++)
+        if (pts[k][1] < y_plane - tol)
+            return fv_fail(err, FV_ERR_GEOMETRY,
+                           "wing.regions[%d].%s: y = %g lies left of the symmetry plane y = %g (only the right semi-wing is given)",
+                           r, names[k], pts[k][1], y_plane);
+    if (g->has_elastic_axis) {
+        if (!finite3(g->ea_root) || !finite3(g->ea_tip))
+            return fv_fail(err, FV_ERR_INVALID, "wing.regions[%d].elastic_axis: coordinates must be finite", r);
+        if ((rc = check_on_chord(g->ea_root, g->root_le, g->root_te, r, "root", err)) ||
+            (rc = check_on_chord(g->ea_tip, g->tip_le, g->tip_te, r, "tip", err)))
+            return rc;
+    }
+    return FV_OK;
+}
+
+static double region_scale(const fv_region *g)
+{
+    double s = dist3(g->root_le, g->root_te);
+    double t = dist3(g->tip_le, g->tip_te);
+    double u = dist3(g->root_le, g->tip_le);
+    return fmax(s, fmax(t, u));
+}
+
+static int check_joins(const fv_case *c, fv_error *err)
+{
+    for (int r = 0; r + 1 < c->n_regions; r++) {
+        const fv_region *a = &c->regions[r], *b = &c->regions[r + 1];
+        double tol = JOIN_RTOL * fmax(region_scale(a), region_scale(b));
+        if (dist3(a->tip_le, b->root_le) > tol)
+            return fv_fail(err, FV_ERR_GEOMETRY,
+                           "wing.regions[%d].root_le: region does not join the previous one (regions[%d].tip_le is %g m away)",
+                           r + 1, r, dist3(a->tip_le, b->root_le));
+        if (dist3(a->tip_te, b->root_te) > tol)
+            return fv_fail(err, FV_ERR_GEOMETRY,
+                           "wing.regions[%d].root_te: region does not join the previous one (regions[%d].tip_te is %g m away)",
+                           r + 1, r, dist3(a->tip_te, b->root_te));
+        if (a->has_elastic_axis != b->has_elastic_axis)
+            return fv_fail(err, FV_ERR_INVALID,
+                           "wing.regions[%d].elastic_axis: give an elastic axis for every region or for none", r + 1);
+        if (a->has_elastic_axis && dist3(a->ea_tip, b->ea_root) > tol)
+            return fv_fail(err, FV_ERR_GEOMETRY,
+                           "wing.regions[%d].elastic_axis.root: does not meet regions[%d].elastic_axis.tip (%g m away)",
+                           r + 1, r, dist3(a->ea_tip, b->ea_root));
+    }
+    return FV_OK;
+}
+
+static int check_wing(const fv_case *c, fv_error *err)
+{
+    if (c->n_regions < 1 || !c->regions)
+        return fv_fail(err, FV_ERR_INVALID, "wing.regions: at least one region is required");
+    if (c->n_regions > FV_CASE_MAX_REGIONS)
+        return fv_fail(err, FV_ERR_LIMIT, "wing.regions: %d regions, at most %d allowed", c->n_regions, FV_CASE_MAX_REGIONS);
+    if (c->n_chord < 1)
+        return fv_fail(err, FV_ERR_INVALID, "wing.n_chord: must be >= 1 (got %d)", c->n_chord);
+    if (c->n_chord > FV_CASE_MAX_PANELS)
+        return fv_fail(err, FV_ERR_LIMIT, "wing.n_chord: %d chordwise panels, at most %d panels allowed", c->n_chord, FV_CASE_MAX_PANELS);
+    if ((unsigned)c->root_gap > FV_ROOT_GAP_OFFSET)
+        return fv_fail(err, FV_ERR_INVALID, "wing.root_gap: unknown value %d", (int)c->root_gap);
+    if (c->root_gap == FV_ROOT_GAP_OFFSET && !isfinite(c->y_offset))
+        return fv_fail(err, FV_ERR_INVALID, "wing.root_gap: y offset must be finite");
+    double y_plane = c->root_gap == FV_ROOT_GAP_OFFSET ? c->y_offset : 0.0;
+
+    long long nb = 0;
+    for (int r = 0; r < c->n_regions; r++) {
+        int rc = check_region(c, r, y_plane, err);
+        if (rc)
+            return rc;
+        nb += c->regions[r].n_span;
+        if (nb * (long long)c->n_chord > FV_CASE_MAX_PANELS)
+            return fv_fail(err, FV_ERR_LIMIT,
+                           "wing.regions[%d].n_span: the mesh would have more than %d panels", r, FV_CASE_MAX_PANELS);
+    }
+    if (c->regions[0].has_elastic_axis && c->n_chord % 2)
+        return fv_fail(err, FV_ERR_INVALID,
+                       "wing.n_chord: must be even with an elastic axis (half the panels ahead of it, half behind; got %d)", c->n_chord);
+    if (c->root_gap == FV_ROOT_GAP_DUMMY) {
+        const fv_region *g = &c->regions[0];
+        if (!(g->root_le[1] > 0.0) || !(g->root_te[1] > 0.0))
+            return fv_fail(err, FV_ERR_GEOMETRY,
+                           "wing.root_gap: \"dummy\" panels need the root off the x axis (wing.regions[0].root_le/root_te y > 0)");
+    }
+    return check_joins(c, err);
+}
+
+static int positive(double v, const char *key, fv_error *err)
+{
+    if (!isfinite(v) || !(v > 0.0))
+        return fv_fail(err, FV_ERR_INVALID, "%s: must be a finite number > 0 (got %g)", key, v);
+    return FV_OK;
+}
+
+static int nonnegative(double v, const char *key, fv_error *err)
+{
+    if (!isfinite(v) || v < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "%s: must be a finite number >= 0 (got %g)", key, v);
+    return FV_OK;
+}
+
+static int finite(double v, const char *key, fv_error *err)
+{
+    if (!isfinite(v))
+        return fv_fail(err, FV_ERR_INVALID, "%s: must be finite", key);
+    return FV_OK;
+}
+
+static int check_flow(const fv_case *c, fv_error *err)
+{
+    int rc;
+    if ((rc = positive(c->s_ref, "reference.area", err)) || (rc = positive(c->c_ref, "reference.chord", err)) ||
+        (rc = positive(c->b_ref, "reference.span", err)) || (rc = positive(c->flow.speed, "flow.speed", err)) ||
+        (rc = positive(c->flow.density, "flow.density", err)) || (rc = finite(c->flow.alpha_deg, "flow.alpha_deg", err)) ||
+        (rc = finite(c->flow.beta_deg, "flow.beta_deg", err)) || (rc = nonnegative(c->flow.cd0, "flow.cd0", err)) ||
+        (rc = nonnegative(c->weight, "weight", err)))
+        return rc;
+    if (!(fabs(c->flow.alpha_deg) < 90.0))
+        return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: must lie in (-90, 90) (got %g)", c->flow.alpha_deg);
+    if (!(fabs(c->flow.beta_deg) < 90.0))
+        return fv_fail(err, FV_ERR_INVALID, "flow.beta_deg: must lie in (-90, 90) (got %g)", c->flow.beta_deg);
+    if ((unsigned)c->solver.loads > FV_LOADS_KJ)
+        return fv_fail(err, FV_ERR_INVALID, "solver.loads: unknown method %d", (int)c->solver.loads);
+    if ((unsigned)c->solver.span_spacing > FV_SPACING_COSINE)
+        return fv_fail(err, FV_ERR_INVALID, "wing.span_spacing: unknown spacing %d", (int)c->solver.span_spacing);
+    if (c->solver.tip_correction != 0 && c->solver.tip_correction != 1)
+        return fv_fail(err, FV_ERR_INVALID, "solver.tip_correction: must be 0 or 1");
+    return nonnegative(c->solver.geometry_tolerance, "solver.geometry_tolerance", err);
+}
+
+static int check_section(const fv_structure *s, int r, fv_error *err)
+{
+    const fv_section *x = &s->sections[r];
+    char key[64];
+    int rc = FV_OK;
+#define KEY(name) (snprintf(key, sizeof key, "structure.%s[%d]", name, r), key)
+    if (s->model == FV_STRUCT_BEAM) {
+        if ((rc = positive(x->EA, KEY("EA"), err)) || (rc = positive(x->GJ, KEY("GJ"), err)) ||
+            (rc = positive(x->EI_flap, KEY("EI_flap"), err)) || (rc = positive(x->EI_chord, KEY("EI_chord"), err)) ||
+            (rc = nonnegative(x->mass_per_length, KEY("mass_per_length"), err)) ||
+            (rc = finite(x->mass_offset, KEY("mass_offset"), err)))
+            return rc;
+    } else {
+        if ((rc = positive(x->thickness, KEY("thickness"), err)) || (rc = positive(x->E, KEY("E"), err)) ||
+            (rc = nonnegative(x->density, KEY("density"), err)))
+            return rc;
+        if (!(x->nu > -1.0 && x->nu < 0.5))
+            return fv_fail(err, FV_ERR_INVALID, "%s: Poisson ratio must lie in (-1, 0.5) (got %g)", KEY("nu"), x->nu);
+    }
+#undef KEY
+    return rc;
+}
+
+static int check_structure(const fv_case *c, fv_error *err)
+{
+    const fv_structure *s = &c->structure;
+    if (s->model != FV_STRUCT_BEAM && s->model != FV_STRUCT_CALCULIX)
+        return fv_fail(err, FV_ERR_INVALID, "structure.model: must be \"beam\" or \"calculix\"");
+    if (!s->sections)
+        return fv_fail(err, FV_ERR_INVALID, "structure: section properties missing (one per region)");
+    if (s->model == FV_STRUCT_BEAM) {
+        if (s->elements < 1 || s->elements > FV_CASE_MAX_PANELS)
+            return fv_fail(err, FV_ERR_INVALID, "structure.elements: must be in 1..%d (got %d)", FV_CASE_MAX_PANELS, s->elements);
+        if (!(s->axis_chord_fraction >= 0.0 && s->axis_chord_fraction <= 1.0))
+            return fv_fail(err, FV_ERR_INVALID, "structure.axis_chord_fraction: must lie in [0, 1] (got %g)", s->axis_chord_fraction);
+    }
+    int rc = finite(s->gravity, "structure.gravity", err);
+    for (int r = 0; !rc && r < c->n_regions; r++)
+        rc = check_section(s, r, err);
+    return rc;
+}
+
+static int check_coupling(const fv_coupling *k, fv_error *err)
+{
+    if (k->increments < 1 || k->increments > 100000)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.increments: must be in 1..100000 (got %d)", k->increments);
+    if (k->min_iterations < 1)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.min_iterations: must be >= 1 (got %d)", k->min_iterations);
+    if (k->max_iterations < k->min_iterations || k->max_iterations > 100000)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.max_iterations: must be in min_iterations..100000 (got %d)", k->max_iterations);
+    int rc;
+    if ((rc = positive(k->tolerance, "coupling.tolerance", err)) ||
+        (rc = nonnegative(k->abs_tolerance, "coupling.abs_tolerance", err)))
+        return rc;
+    if (!(k->relaxation > 0.0 && k->relaxation <= 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "coupling.relaxation: must lie in (0, 1] (got %g)", k->relaxation);
+    if ((unsigned)k->acceleration > FV_ACCEL_IQN_ILS)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.acceleration: unknown scheme %d", (int)k->acceleration);
+    if (k->iqn_reuse < 0 || k->iqn_reuse > 1000)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.iqn_reuse: must be in 0..1000 (got %d)", k->iqn_reuse);
+    if (!isfinite(k->divergence_factor) || !(k->divergence_factor > 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "coupling.divergence_factor: must be a finite number > 1 (got %g)", k->divergence_factor);
+    return FV_OK;
+}
+
+int fv_case_validate(const fv_case *c, fv_error *err)
+{
+    if (!c)
+        return fv_fail(err, FV_ERR_INVALID, "case: NULL");
+    if (!c->name[0] || memchr(c->name, '\0', sizeof c->name) == NULL || strchr(c->name, '/'))
+        return fv_fail(err, FV_ERR_INVALID, "name: must be a non-empty file-name-safe string (no '/')");
+    int rc = check_wing(c, err);
+    if (!rc)
+        rc = check_flow(c, err);
+    if (!rc && c->has_structure)
+        rc = check_structure(c, err);
+    if (!rc && c->has_coupling)
+        rc = check_coupling(&c->coupling, err);
+    return rc;
+}
