@@ -16,6 +16,12 @@ typedef struct {
     double aspect_ratio;   /* b^2 / S */
     double c_ref;
     int tip_correction;    /* corraitip: cubic extrapolation of the last two points */
+    /* Added fields (zero = the dissertation's behaviour): */
+    int root_correction;   /* corraitip at the root too (root off the x axis); n >= 6 */
+    double s_ref;          /* reference area, full wing; > 0: CDi uses 4 c_ref^2/S
+                              (exact for any c_ref); 0: Eq. 3.45's 4/AR, which
+                              assumes c_ref = S/b */
+    const double *chord;   /* strip chord, for out->cdi only (may be NULL otherwise) */
 } fv_drag_input;
 
 typedef struct {

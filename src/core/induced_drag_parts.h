@@ -1,0 +1,36 @@
+/* Internal pieces of the Kalman-Giesing-Rodden induced drag (induced_drag.c):
+ * the per-strip parabolic fit, the Multhopp integral over one parabolic strip,
+ * and MATLAB-style pchip extrapolation for the tip/root correction. Kept apart
+ * so that each piece can be unit-tested on its own; not part of the public API. */
+#ifndef FLEXVLM_INDUCED_DRAG_PARTS_H
+#define FLEXVLM_INDUCED_DRAG_PARTS_H
+
+/* f(eta) = a eta^2 + b eta + c over one strip. */
+typedef struct {
+    double a, b, c;
+} fv_parabola;
+
+/* Fits f through the strip values v[0..n-1] at the centres eta[] with the
+ * neighbours at eta_i - (e_i + e_{i-1}) and eta_i + (e_i + e_{i+1})
+ * (Eq. 3.32-3.36) and the root/tip rules (Eq. 3.37-3.38): the root neighbour
+ * is the mirror image (same value, e_{i-1} = e_i), the tip neighbour is the
+ * tip itself (value 0, e_{i+1} = 0). n >= 2. */
+void fv_kgr_fit_strips(int n, const double *eta, const double *e, const double *v,
+                       fv_parabola *fit);
+
+/* Integral of f over the strip [eta - e, eta + e]. */
+double fv_kgr_strip_integral(const fv_parabola *f, double eta, double e);
+
+/* Hadamard finite part of
+ *   int_{eta-e}^{eta+e} f(s) [1/(y-s)^2 + 1/(y+s)^2] ds,
+ * the Multhopp kernel of a symmetric load folded onto the right wing. y must
+ * not be a strip edge and y + s must not vanish (y > 0, s >= 0). */
+double fv_kgr_multhopp_strip(const fv_parabola *f, double eta, double e, double y);
+
+/* Value at xq of the shape-preserving piecewise cubic Hermite interpolant
+ * through (x[k], v[k]), k < m, x increasing, m >= 3, extrapolating with the end
+ * piece outside [x[0], x[m-1]]: MATLAB's interp1(x, v, xq, 'cubic', 'extrap'),
+ * which VLM4FW uses for corraitip. */
+double fv_kgr_pchip(int m, const double *x, const double *v, double xq);
+
+#endif
