@@ -1,0 +1,330 @@
+/* fv_coupled_run: the static aeroelastic loop of coupling.h (rigid solve,
+ * load increments on the dynamic pressure, accelerated sub-iterations on the
+ * node coordinates). It owns no solver: aerodynamics and structure come in as
+ * callbacks so that the in-process and the client-server runs are one code
+ * path. Aero results are written straight into out->results and out->xyz is
+ * refreshed after every aero call, so that a failure anywhere leaves the
+ * last consistent state (shape + loads) in the result. */
+#include "flexvlm/coupling.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef struct {
+    const fv_case *c;
+    const fv_mesh *m;
+    fv_aero_fn aero;
+    void *aero_ctx;
+    const fv_structure_solver *st;
+    const fv_coupled_hooks *hooks;
+    fv_coupled_result *out;
+    fv_accelerator *acc;
+    int n;                       /* 3 n_nodes */
+    double *x, *sx, *x_next;     /* current input, its image, next input */
+    double limit;                /* convergence limit of the last evaluation [m] */
+} loop;
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double dist(int n, const double *a, const double *b)
+{
+    double s = 0.0;
+    for (int i = 0; i < n; i++) {
+        double d = a[i] - b[i];
+        s += d * d;
+    }
+    return sqrt(s);
+}
+
+static int first_nonfinite(int n, const double *v)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(v[i]))
+            return i;
+    return -1;
+}
+
+/* Prefixes the callee's message with where in the run it failed. */
+static int pass_on(fv_error *err, int rc, const char *who, int inc, int it)
+{
+    if (err) {
+        char msg[FV_ERROR_MSG_LEN];
+        memcpy(msg, err->msg, sizeof msg);
+        msg[sizeof msg - 1] = '\0';
+        fv_fail(err, rc, "coupling increment %d iteration %d: %s: %s", inc, it, who, msg);
+    }
+    return rc;
+}
+
+static int check_inputs(const fv_case *c, const fv_mesh *m, fv_aero_fn aero,
+                        const fv_structure_solver *st, fv_error *err)
+{
+    if (!c || !m || !aero || !st || !st->solve)
+        return fv_fail(err, FV_ERR_INVALID, "fv_coupled_run: NULL case, mesh, aero or structure");
+    if (!m->xyz || m->n_nodes < 1 || m->n_panels < 1 || m->nb < 1)
+        return fv_fail(err, FV_ERR_INVALID, "fv_coupled_run: empty mesh");
+    const fv_coupling *k = &c->coupling;
+    if (k->increments < 1)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.increments: %d must be >= 1", k->increments);
+    if (k->max_iterations < 1 || k->max_iterations < k->min_iterations)
+        return fv_fail(err, FV_ERR_INVALID,
+                       "coupling.max_iterations: %d must be >= 1 and >= min_iterations (%d)",
+                       k->max_iterations, k->min_iterations);
+    if (!(k->tolerance >= 0.0) || !(k->abs_tolerance >= 0.0))
+        return fv_fail(err, FV_ERR_INVALID, "coupling.tolerance/abs_tolerance: must be >= 0");
+    if (!(k->divergence_factor > 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "coupling.divergence_factor: %g must be > 1",
+                       k->divergence_factor);
+    return FV_OK;
+}
+
+static int alloc_result(loop *L, fv_error *err)
+{
+    fv_coupled_result *o = L->out;
+    const fv_mesh *m = L->m;
+    int ninc = L->c->coupling.increments;
+    o->n_nodes = m->n_nodes;
+    o->xyz = malloc(sizeof(double) * (size_t)L->n);
+    o->increments = calloc((size_t)ninc, sizeof *o->increments);
+    L->x = malloc(sizeof(double) * (size_t)L->n);
+    L->sx = malloc(sizeof(double) * (size_t)L->n);
+    L->x_next = malloc(sizeof(double) * (size_t)L->n);
+    if (!o->xyz || !o->increments || !L->x || !L->sx || !L->x_next)
+        return fv_fail(err, FV_ERR_NOMEM, "fv_coupled_run: state of %d nodes", m->n_nodes);
+    int rc = fv_results_alloc(&o->results, m->n_panels, m->nb, m->n_nodes, err);
+    if (rc != FV_OK)
+        return rc;
+    rc = fv_results_alloc(&o->rigid, m->n_panels, m->nb, m->n_nodes, err);
+    if (rc != FV_OK) {
+        fv_results_free(&o->results);
+        return rc;
+    }
+    o->has_results = 1;
+    return FV_OK;
+}
+
+static void report_iteration(loop *L, const fv_iteration_info *it)
+{
+    if (L->hooks && L->hooks->on_iteration)
+        L->hooks->on_iteration(L->hooks->iteration_ctx, it);
+}
+
+static int report_increment(loop *L, const fv_increment_summary *s,
+                            const double *xyz, const fv_results *res, fv_error *err)
+{
+    if (!L->hooks || !L->hooks->on_increment)
+        return FV_OK;
+    fv_increment_info inc = {
+        .increment = s->increment, .n_increments = L->c->coupling.increments,
+        .iterations = s->iterations, .converged = s->converged,
+        .ramp = s->ramp, .residual = s->residual, .rel_residual = s->rel_residual,
+        .CL = s->CL, .CDi = s->CDi, .lift = s->lift,
+        .mesh = L->m, .xyz = xyz, .res = res,
+    };
+    memcpy(inc.tip, s->tip_displacement, sizeof inc.tip);
+    int rc = L->hooks->on_increment(L->hooks->increment_ctx, &inc, err);
+    if (rc != FV_OK)
+        return pass_on(err, rc, "increment hook", s->increment, s->iterations);
+    return FV_OK;
+}
+
+static int rigid_solve(loop *L, fv_error *err)
+{
+    fv_coupled_result *o = L->out;
+    double t0 = now_s();
+    int rc = L->aero(L->aero_ctx, L->m->xyz, &L->c->flow, 0, 0, &o->rigid, err);
+    if (rc != FV_OK)
+        return pass_on(err, rc, "rigid aerodynamic solve", 0, 0);
+    o->CL_rigid = o->rigid.CL;
+    fv_iteration_info it = {
+        .increment = 0, .n_increments = L->c->coupling.increments, .iteration = 0,
+        .ramp = 1.0, .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift,
+        .refactorised = o->rigid.refactorised, .t_aero = now_s() - t0,
+        .omega = 0.0, .converged = 1,
+    };
+    report_iteration(L, &it);
+    fv_increment_summary s = {
+        .increment = 0, .iterations = 0, .converged = 1, .ramp = 1.0,
+        .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift,
+    };
+    return report_increment(L, &s, L->m->xyz, &o->rigid, err);
+}
+
+/* One evaluation x -> S(x); fills the summary with the state of x. */
+static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp,
+                    fv_increment_summary *s, fv_iteration_info *it, fv_error *err)
+{
+    fv_coupled_result *o = L->out;
+    const fv_mesh *m = L->m;
+    double t0 = now_s();
+    int rc = L->aero(L->aero_ctx, L->x, flow, inc, iter, &o->results, err);
+    if (rc != FV_OK)
+        return pass_on(err, rc, "aerodynamic solve", inc, iter);
+    memcpy(o->xyz, L->x, sizeof(double) * (size_t)L->n);
+    double t1 = now_s();
+    fv_struct_loads loads = {
+        .n_nodes = m->n_nodes, .n_panels = m->n_panels, .xyz = L->x,
+        .node_force = o->results.node_force, .panel_dp = o->results.panel_dp, .ramp = ramp,
+    };
+    rc = L->st->solve(L->st->ctx, &loads, L->sx, err);
+    if (rc != FV_OK)
+        return pass_on(err, rc, L->st->name ? L->st->name : "structure", inc, iter);
+    double t2 = now_s();
+    int bad = first_nonfinite(L->n, L->sx);
+    if (bad >= 0)
+        return fv_fail(err, FV_ERR_CONVERGENCE,
+                       "coupling increment %d iteration %d: structure returned a non-finite "
+                       "coordinate (node %d)", inc, iter, bad / 3);
+
+    double r = dist(L->n, L->sx, L->x);
+    double d = dist(L->n, L->sx, m->xyz);
+    s->iterations = iter;
+    s->residual = r;
+    s->rel_residual = d > 0.0 ? r / d : 0.0;
+    s->CL = o->results.CL;
+    s->CDi = o->results.CDi;
+    s->lift = o->results.lift;
+    fv_coupled_tip_displacement(m, m->xyz, L->x, s->tip_displacement);
+    o->total_iterations++;
+
+    const fv_coupling *k = &L->c->coupling;
+    double lim = fmax(k->tolerance * d, k->abs_tolerance);
+    L->limit = lim;
+    *it = (fv_iteration_info){
+        .increment = inc, .n_increments = k->increments, .iteration = iter, .ramp = ramp,
+        .residual = r, .rel_residual = s->rel_residual, .CL = s->CL, .CDi = s->CDi,
+        .lift = s->lift, .refactorised = o->results.refactorised,
+        .t_aero = t1 - t0, .t_struct = t2 - t1,
+        .converged = iter >= k->min_iterations && r <= lim,
+    };
+    memcpy(it->tip, s->tip_displacement, sizeof it->tip);
+    return FV_OK;
+}
+
+static void keep_summary(loop *L, const fv_increment_summary *s)
+{
+    fv_coupled_result *o = L->out;
+    o->increments[s->increment - 1] = *s;
+    o->n_increments = s->increment;
+    o->CL = s->CL;
+    o->CDi = s->CDi;
+    o->lift = s->lift;
+    o->residual = s->residual;
+    o->rel_residual = s->rel_residual;
+    memcpy(o->tip_displacement, s->tip_displacement, sizeof o->tip_displacement);
+}
+
+static int run_increment(loop *L, int inc, fv_error *err)
+{
+    const fv_coupling *k = &L->c->coupling;
+    double ramp = (double)inc / (double)k->increments;
+    fv_flow flow = L->c->flow;
+    flow.density *= ramp;
+    fv_accel_new_increment(L->acc);
+    fv_increment_summary s = { .increment = inc, .ramp = ramp };
+    double r_first = 0.0;
+    for (int iter = 1; iter <= k->max_iterations; iter++) {
+        fv_iteration_info it;
+        int rc = evaluate(L, inc, iter, &flow, ramp, &s, &it, err);
+        if (rc != FV_OK) {
+            L->out->failed_increment = inc;
+            L->out->failed_iteration = iter;
+            return rc;
+        }
+        if (iter == 1)
+            r_first = s.residual;
+        int diverged = r_first > 0.0 && s.residual > k->divergence_factor * r_first;
+        s.converged = it.converged;
+        keep_summary(L, &s);
+        if (!it.converged && !diverged && iter < k->max_iterations) {
+            rc = fv_accel_update(L->acc, L->x, L->sx, L->x_next, err);
+            if (rc == FV_OK && first_nonfinite(L->n, L->x_next) >= 0)
+                rc = fv_fail(err, FV_ERR_CONVERGENCE, "%s produced a non-finite update",
+                             fv_accel_name(k->acceleration));
+            if (rc != FV_OK) {
+                L->out->failed_increment = inc;
+                L->out->failed_iteration = iter;
+                return pass_on(err, rc, "acceleration", inc, iter);
+            }
+            it.omega = fv_accel_omega(L->acc);
+        }
+        report_iteration(L, &it);
+        if (it.converged)
+            return report_increment(L, &s, L->out->xyz, &L->out->results, err);
+        if (diverged || iter == k->max_iterations) {
+            L->out->failed_increment = inc;
+            L->out->failed_iteration = iter;
+            if (diverged)
+                return fv_fail(err, FV_ERR_CONVERGENCE,
+                               "coupling increment %d iteration %d: diverged, residual %.3e m "
+                               "grew beyond %g times the first (%.3e m)",
+                               inc, iter, s.residual, k->divergence_factor, r_first);
+            return fv_fail(err, FV_ERR_CONVERGENCE,
+                           "coupling increment %d: not converged after %d iterations "
+                           "(coupling.max_iterations), residual %.3e m, limit %.3e m",
+                           inc, iter, s.residual, L->limit);
+        }
+        double *t = L->x;
+        L->x = L->x_next;
+        L->x_next = t;
+    }
+    return FV_OK; /* not reached: the loop returns on its last iteration */
+}
+
+int fv_coupled_run(const fv_case *c, const fv_mesh *m,
+                   fv_aero_fn aero, void *aero_ctx,
+                   const fv_structure_solver *st,
+                   const fv_coupled_hooks *hooks,
+                   fv_coupled_result *out, fv_error *err)
+{
+    if (!out)
+        return fv_fail(err, FV_ERR_INVALID, "fv_coupled_run: NULL result");
+    memset(out, 0, sizeof *out);
+    fv_error local;
+    if (!err) {
+        fv_error_clear(&local);
+        err = &local;
+    }
+    int rc = check_inputs(c, m, aero, st, err);
+    if (rc != FV_OK)
+        return rc;
+    loop L = { .c = c, .m = m, .aero = aero, .aero_ctx = aero_ctx, .st = st,
+               .hooks = hooks, .out = out, .n = 3 * m->n_nodes };
+    rc = alloc_result(&L, err);
+    if (rc == FV_OK)
+        rc = fv_accel_create(&c->coupling, L.n, &L.acc, err);
+    if (rc == FV_OK)
+        rc = rigid_solve(&L, err);
+    if (rc == FV_OK) {
+        memcpy(L.x, m->xyz, sizeof(double) * (size_t)L.n);
+        memcpy(out->xyz, m->xyz, sizeof(double) * (size_t)L.n);
+        for (int inc = 1; inc <= c->coupling.increments && rc == FV_OK; inc++)
+            rc = run_increment(&L, inc, err);
+    }
+    out->converged = rc == FV_OK;
+    fv_accel_destroy(L.acc);
+    free(L.x);
+    free(L.sx);
+    free(L.x_next);
+    return rc;
+}
+
+void fv_coupled_result_free(fv_coupled_result *r)
+{
+    if (!r)
+        return;
+    free(r->xyz);
+    free(r->increments);
+    if (r->has_results) {
+        fv_results_free(&r->results);
+        fv_results_free(&r->rigid);
+    }
+    memset(r, 0, sizeof *r);
+}
