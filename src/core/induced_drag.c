@@ -155,8 +155,8 @@ int fv_induced_drag(const fv_drag_input *in, fv_drag_output *out, fv_error *err)
         alpha_n[i] = -s / (8.0 * KGR_PI);
     }
 
-    /* CDi = (2/S) int_{-b/2}^{b/2}... = (4 c_ref^2 / S) CL^2 sum; Eq. 3.45
-     * writes 4/AR, equal when c_ref = S/b. */
+    /* CDi = (1/S) int_{-b/2}^{b/2} cl c alpha_i dy = (4 c_ref^2 / S) CL^2 sum;
+     * Eq. 3.45 writes 4/AR, which is the same only when c_ref = S/b. */
     double factor = in->s_ref > 0.0 ? 4.0 * in->c_ref * in->c_ref / in->s_ref
                                     : 4.0 / in->aspect_ratio;
     double CL2 = in->CL * in->CL;
