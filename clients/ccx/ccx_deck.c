@@ -1,0 +1,200 @@
+/* Writes the CalculiX deck of the shell model. The aerodynamic mesh is used
+ * as it is: node and element ids are the mesh's 0-based ids plus one, so the
+ * .dat displacements map back without a table. The model and the loads are
+ * two files because the coupling loop changes only the loads: the model text
+ * can be produced once and the loads file rewritten per run. */
+#include "fvccx.h"
+
+#include <math.h>
+
+/* ccx reads at most 16 entries per data line. */
+#define FVCCX_PER_LINE 16
+
+void fvccx_options_init(fvccx_options *o)
+{
+    o->ccx_path = "ccx";
+    o->work_base = NULL;
+    o->timeout_s = 300.0;
+    o->keep_jobs = 0;
+    o->nlgeom = 1;
+    o->threads = 1;
+    o->initial_increment = 1.0;
+    o->max_pressure = 1e6;
+    o->gravity_scale = 1.0;
+}
+
+double fvccx_pressure_from_dp(double dp)
+{
+    /* Measured (tests/ccx/test_ccx_plate.c, sign check; CALCULIX.md agrees):
+     * with the +z shell normal of our connectivity a positive ccx P pushes
+     * the plate up, along the normal, just as flexvlm's dp > 0 does. */
+    return dp;
+}
+
+static int pos_finite(double v) { return isfinite(v) && v > 0.0; }
+
+int fvccx_check_model(const fv_case *c, const fv_mesh *m, fv_error *err)
+{
+    if (!c || !m)
+        return fv_fail(err, FV_ERR_INVALID, "calculix: case and mesh are required");
+    if (!c->has_structure || c->structure.model != FV_STRUCT_CALCULIX)
+        return fv_fail(err, FV_ERR_INVALID, "structure.model: must be \"calculix\" for the ccx solver");
+    if (c->n_regions < 1 || !c->structure.sections)
+        return fv_fail(err, FV_ERR_INVALID, "structure.sections: one section per wing region is required");
+    for (int r = 0; r < c->n_regions; r++) {
+        const fv_section *s = &c->structure.sections[r];
+        if (!pos_finite(s->thickness))
+            return fv_fail(err, FV_ERR_INVALID, "structure.sections[%d].thickness: must be > 0 m (got %g)", r,
+                           s->thickness);
+        if (!pos_finite(s->E))
+            return fv_fail(err, FV_ERR_INVALID, "structure.sections[%d].E: must be > 0 Pa (got %g)", r, s->E);
+        if (!isfinite(s->nu) || s->nu <= -1.0 || s->nu >= 0.5)
+            return fv_fail(err, FV_ERR_INVALID, "structure.sections[%d].nu: must be in (-1, 0.5) (got %g)", r,
+                           s->nu);
+        if (!isfinite(s->density) || s->density < 0.0)
+            return fv_fail(err, FV_ERR_INVALID, "structure.sections[%d].density: must be >= 0 kg/m^3 (got %g)",
+                           r, s->density);
+    }
+    if (!isfinite(c->structure.gravity) || c->structure.gravity < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "structure.gravity: must be >= 0 m/s^2 (got %g)", c->structure.gravity);
+    if (m->nb < 1 || m->npc < 1 || m->n_nodes != (m->nb + 1) * (m->npc + 1) || m->n_panels != m->nb * m->npc ||
+        !m->xyz)
+        return fv_fail(err, FV_ERR_INVALID, "mesh: inconsistent sizes (nb %d, npc %d, %d nodes, %d panels)", m->nb,
+                       m->npc, m->n_nodes, m->n_panels);
+    for (int k = 0; k < 3 * m->n_nodes; k++)
+        if (!isfinite(m->xyz[k]))
+            return fv_fail(err, FV_ERR_GEOMETRY, "mesh.xyz: node %d has a non-finite coordinate", k / 3 + 1);
+    if (m->n_root < 1 || !m->root_nodes)
+        return fv_fail(err, FV_ERR_INVALID, "mesh.root_nodes: a clamped root is required");
+    for (int k = 0; k < m->n_root; k++)
+        if (m->root_nodes[k] < 0 || m->root_nodes[k] >= m->n_nodes)
+            return fv_fail(err, FV_ERR_INVALID, "mesh.root_nodes[%d]: node %d out of range", k, m->root_nodes[k]);
+    if (!m->strip_region)
+        return fv_fail(err, FV_ERR_INVALID, "mesh.strip_region: missing");
+    for (int i = 0; i < m->nb; i++)
+        if (m->strip_region[i] < 0 || m->strip_region[i] >= c->n_regions)
+            return fv_fail(err, FV_ERR_INVALID, "mesh.strip_region[%d]: region %d out of range", i,
+                           m->strip_region[i]);
+    return FV_OK;
+}
+
+static void write_elements(FILE *f, const fv_mesh *m, int region)
+{
+    int any = 0;
+    for (int j = 0; j < m->npc; j++)
+        for (int i = 0; i < m->nb; i++) {
+            if (m->strip_region[i] != region)
+                continue;
+            if (!any)
+                fprintf(f, "*ELEMENT, TYPE=S4, ELSET=R%d\n", region + 1);
+            any = 1;
+            /* LE_A, TE_A, TE_B, LE_B: counter-clockwise seen from +z. */
+            int la = fv_mesh_node(m, i, j), lb = fv_mesh_node(m, i + 1, j);
+            int ta = fv_mesh_node(m, i, j + 1), tb = fv_mesh_node(m, i + 1, j + 1);
+            fprintf(f, "%d, %d, %d, %d, %d\n", i + j * m->nb + 1, la + 1, ta + 1, tb + 1, lb + 1);
+        }
+}
+
+static int region_has_strips(const fv_mesh *m, int region)
+{
+    for (int i = 0; i < m->nb; i++)
+        if (m->strip_region[i] == region)
+            return 1;
+    return 0;
+}
+
+int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
+                      const char *loads_name, fv_error *err)
+{
+    int rc = fvccx_check_model(c, m, err);
+    if (rc)
+        return rc;
+    fvccx_options defaults;
+    if (!o) {
+        fvccx_options_init(&defaults);
+        o = &defaults;
+    }
+    if (!(o->initial_increment > 0.0 && o->initial_increment <= 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "calculix.initial_increment: must be in (0, 1] (got %g)",
+                       o->initial_increment);
+    if (!loads_name || !*loads_name)
+        return fv_fail(err, FV_ERR_INVALID, "calculix: loads file name is required");
+
+    fprintf(f, "** flexvlm CalculiX shell model: %s (%d x %d panels)\n", c->name, m->npc, m->nb);
+    fprintf(f, "*HEADING\nflexvlm %s\n", c->name);
+    fprintf(f, "*NODE, NSET=NALL\n");
+    for (int n = 0; n < m->n_nodes; n++)
+        fprintf(f, "%d, %.15g, %.15g, %.15g\n", n + 1, m->xyz[3 * n], m->xyz[3 * n + 1], m->xyz[3 * n + 2]);
+    for (int r = 0; r < c->n_regions; r++)
+        write_elements(f, m, r);
+
+    /* All elements, for body loads (gravity). */
+    fprintf(f, "*ELSET, ELSET=EALL\n");
+    for (int e = 0; e < m->n_panels; e++)
+        fprintf(f, "%d%s", e + 1, (e + 1) % FVCCX_PER_LINE == 0 || e + 1 == m->n_panels ? "\n" : ", ");
+    fprintf(f, "*NSET, NSET=ROOT\n");
+    for (int k = 0; k < m->n_root; k++)
+        fprintf(f, "%d%s", m->root_nodes[k] + 1,
+                (k + 1) % FVCCX_PER_LINE == 0 || k + 1 == m->n_root ? "\n" : ", ");
+    /* The dissertation's BC builder: every root node clamped in all 6 dof. */
+    fprintf(f, "*BOUNDARY\nROOT, 1, 6\n");
+
+    for (int r = 0; r < c->n_regions; r++) {
+        if (!region_has_strips(m, r))
+            continue;
+        const fv_section *s = &c->structure.sections[r];
+        fprintf(f, "*MATERIAL, NAME=M%d\n*ELASTIC\n%.15g, %.15g\n", r + 1, s->E, s->nu);
+        /* Density matters only for gravity; leave it out when zero. */
+        if (s->density > 0.0)
+            fprintf(f, "*DENSITY\n%.15g\n", s->density);
+        fprintf(f, "*SHELL SECTION, ELSET=R%d, MATERIAL=M%d\n%.15g\n", r + 1, r + 1, s->thickness);
+    }
+
+    fprintf(f, "*STEP%s, INC=1000\n", o->nlgeom ? ", NLGEOM" : "");
+    fprintf(f, "*STATIC\n%.15g, 1.0\n", o->initial_increment);
+    /* Default Newton tolerances leave ~5e-4 relative noise in U, which the
+     * outer coupling loop would see as a residual that never drops:
+     * tighten the residual (R_n) and correction (C_n) ratios. */
+    fprintf(f, "*CONTROLS, PARAMETERS=FIELD\n1e-7, 1e-6\n");
+    fprintf(f, "*INCLUDE, INPUT=%s\n", loads_name);
+    fprintf(f, "*NODE PRINT, NSET=NALL\nU\n");
+    fprintf(f, "*END STEP\n");
+    if (ferror(f))
+        return fv_fail(err, FV_ERR_IO, "calculix deck: write failed");
+    return FV_OK;
+}
+
+int fvccx_write_loads(FILE *f, int n_panels, const double *panel_dp, double max_pressure, double gravity,
+                      fv_error *err)
+{
+    if (n_panels < 1 || !panel_dp)
+        return fv_fail(err, FV_ERR_INVALID, "loads.panel_dp: missing");
+    if (!(max_pressure > 0.0))
+        return fv_fail(err, FV_ERR_INVALID, "calculix.max_pressure: must be > 0 (got %g)", max_pressure);
+    if (!isfinite(gravity) || gravity < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "structure.gravity: must be >= 0 m/s^2 (got %g)", gravity);
+    for (int p = 0; p < n_panels; p++) {
+        if (!isfinite(panel_dp[p]))
+            return fv_fail(err, FV_ERR_INVALID, "loads.panel_dp[%d]: not finite", p);
+        if (fabs(panel_dp[p]) > max_pressure)
+            return fv_fail(err, FV_ERR_LIMIT, "loads.panel_dp[%d]: |%g| Pa exceeds calculix.max_pressure %g Pa",
+                           p, panel_dp[p], max_pressure);
+    }
+    if (!f)
+        return FV_OK; /* validation only */
+    fprintf(f, "** flexvlm loads: follower pressure per element (one line each, no duplicates)\n");
+    int any = 0;
+    for (int p = 0; p < n_panels; p++) {
+        if (panel_dp[p] == 0.0)
+            continue;
+        if (!any)
+            fprintf(f, "*DLOAD\n");
+        any = 1;
+        fprintf(f, "%d, P, %.15g\n", p + 1, fvccx_pressure_from_dp(panel_dp[p]));
+    }
+    if (gravity > 0.0)
+        fprintf(f, "*DLOAD\nEALL, GRAV, %.15g, 0., 0., -1.\n", gravity);
+    if (ferror(f))
+        return fv_fail(err, FV_ERR_IO, "calculix loads: write failed");
+    return FV_OK;
+}

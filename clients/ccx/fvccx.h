@@ -1,0 +1,128 @@
+/* flexvlm_ccx: CalculiX (ccx) as the shell structural solver of flexvlm.
+ * The aerodynamic mesh is the shell mesh: one S4 element per panel, one node
+ * per aerodynamic node, so loads and displacements need no mapping. It is a
+ * library of its own (not part of src/) because it writes files and runs an
+ * external program; it keeps the library's habits otherwise: every fallible
+ * function returns an fv_code and fills an fv_error, nothing is printed.
+ *
+ * Pieces, usable on their own (tests use them one by one):
+ *   deck    fvccx_write_model / fvccx_write_loads: Abaqus-format input
+ *   job     fvccx_job_create / fvccx_job_remove: one directory per run
+ *   run     fvccx_run: fork/exec ccx with a timeout, stdout captured
+ *   dat     fvccx_parse_displacements: last U block of the .dat file
+ *   solver  fvccx_structure_create: an fv_structure_solver for the
+ *           coupling loop (deck + run + read, from the undeformed state) */
+#ifndef FLEXVLM_CCX_H
+#define FLEXVLM_CCX_H
+
+#include <stdio.h>
+
+#include "flexvlm/case.h"
+#include "flexvlm/error.h"
+#include "flexvlm/mesh.h"
+#include "flexvlm/structure.h"
+
+typedef struct {
+    const char *ccx_path;     /* program: a path, or a name looked up in PATH; default "ccx" */
+    const char *work_base;    /* parent of the job directories; default $TMPDIR or /tmp */
+    double timeout_s;         /* wall-clock limit of one ccx run [s]; default 300 */
+    int keep_jobs;            /* 1: leave job directories on disk (debugging) */
+    int nlgeom;               /* 1: geometrically nonlinear step (default); 0: linear */
+    int threads;              /* OMP_NUM_THREADS of ccx; default 1 (2 were slower) */
+    double initial_increment; /* first *STATIC increment as a step fraction, (0, 1]; default 1 */
+    double max_pressure;      /* |panel dp| above this [Pa] is rejected before running; default 1e6 */
+    double gravity_scale;     /* multiplies case gravity (structure.gravity, -z); default 1 */
+} fvccx_options;
+
+void fvccx_options_init(fvccx_options *o);
+
+/* ---- deck ---- */
+
+/* Checks what the deck needs from case and mesh: a CalculiX structure with
+ * one section per region, positive finite thickness/E, nu in (-1, 0.5),
+ * density >= 0, a consistent mesh. The message names the field. */
+int fvccx_check_model(const fv_case *c, const fv_mesh *m, fv_error *err);
+
+/* The model deck (everything but the loads): nodes, S4 elements with an
+ * ELSET per region, materials and shell sections, clamped root, the static
+ * step that pulls the loads in with *INCLUDE, INPUT=loads_name, and the
+ * displacement output. */
+int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
+                      const char *loads_name, fv_error *err);
+
+/* The loads file: one follower *DLOAD per panel with a non-zero pressure
+ * jump (panel_dp[p], n_panels entries, +dp = net force along the upward
+ * panel normal) and, if gravity > 0, a GRAV load of the given magnitude on
+ * every element along -z. Rejects non-finite values and |dp| > max_pressure
+ * naming the panel. With f == NULL only the checks are made. */
+int fvccx_write_loads(FILE *f, int n_panels, const double *panel_dp, double max_pressure,
+                      double gravity, fv_error *err);
+
+/* CalculiX pressure for a flexvlm pressure jump. With the element
+ * connectivity LE_A, TE_A, TE_B, LE_B the shell normal is +z (up); a
+ * positive ccx P pushes along that normal, so P = dp (tests/ccx checks it). */
+double fvccx_pressure_from_dp(double dp);
+
+/* ---- job directory ---- */
+
+/* Creates base/flexvlm-ccx-XXXXXX (mkdtemp) and writes its path to dir. */
+int fvccx_job_create(const char *base, char *dir, size_t dir_size, fv_error *err);
+/* Removes the files directly inside dir and dir itself (ccx writes no
+ * sub-directories). */
+int fvccx_job_remove(const char *dir, fv_error *err);
+
+/* ---- run ---- */
+
+typedef struct {
+    int exit_status;   /* exit code of ccx, -1 if killed by a signal */
+    int term_signal;   /* signal that ended it, 0 if none */
+    int timed_out;     /* 1 if it was killed because of the timeout */
+    int finished;      /* stdout contains "Job finished" */
+    double seconds;    /* wall-clock time of the run */
+} fvccx_run_info;
+
+/* Resolves ccx_path (a path with '/', or a name searched in PATH) to an
+ * executable file; FV_ERR_EXTERNAL "ccx not found: ..." otherwise. */
+int fvccx_find_program(const char *ccx_path, char *resolved, size_t n, fv_error *err);
+
+/* Runs `ccx -i job` in dir (dir/job.inp must exist) with OMP_NUM_THREADS =
+ * threads, stdout and stderr to dir/ccx.log, stdin from /dev/null, killed
+ * after timeout_s. Returns FV_OK only if ccx exited with 0 and printed
+ * "Job finished"; otherwise FV_ERR_EXTERNAL with the reason and the last
+ * line of the log. info (may be NULL) is filled in both cases. */
+int fvccx_run(const char *ccx_path, const char *dir, const char *job, double timeout_s, int threads,
+              fvccx_run_info *info, fv_error *err);
+
+/* ---- .dat reader ---- */
+
+/* Parses the LAST block " displacements (vx,vy,vz) for set NALL and time"
+ * of a .dat text into u (3 n_nodes, node ids 1..n_nodes). Every node must
+ * appear exactly once with finite values. */
+int fvccx_parse_displacements(const char *text, int n_nodes, double *u, fv_error *err);
+
+/* Reads a whole file into a NUL-terminated malloc'd buffer (*text, caller
+ * frees). An empty file is FV_ERR_EXTERNAL (ccx writes the .dat even when
+ * it fails). */
+int fvccx_read_file(const char *path, char **text, fv_error *err);
+
+/* ---- the structural solver ---- */
+
+/* An fv_structure_solver named "calculix". Copies what it needs from case,
+ * mesh and options (strings too). Each solve() runs the whole analysis from
+ * the undeformed state with loads->panel_dp as given (already scaled by the
+ * coupling loop's ramp) and returns undeformed + U. */
+int fvccx_structure_create(const fv_case *c, const fv_mesh *m, const fvccx_options *o,
+                           fv_structure_solver *out, fv_error *err);
+
+typedef struct {
+    int runs;              /* completed solve() calls */
+    double last_seconds;   /* wall-clock of the last ccx run */
+    double total_seconds;  /* of all runs */
+    char last_job_dir[512];/* kept job directory of the last run ("" if removed) */
+} fvccx_stats;
+
+/* Statistics of a solver made by fvccx_structure_create (FV_ERR_INVALID
+ * for another solver). */
+int fvccx_structure_stats(const fv_structure_solver *s, fvccx_stats *out, fv_error *err);
+
+#endif

@@ -1,0 +1,153 @@
+/* Deck writer, input checks and .dat reader of the CalculiX client, without
+ * running ccx: ids and connectivity, 16 entries per data line, the clamped
+ * root, rejected inputs naming the field, the last displacement block, the
+ * Fortran three-digit exponent, missing and non-finite values. */
+#include "fvccx.h"
+#include "fvtest.h"
+#include "plate.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char *render_model(const plate *p, fv_error *err, int *rc)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    *rc = fvccx_write_model(f, &p->c, &p->m, NULL, "loads.inp", err);
+    fclose(f);
+    return buf;
+}
+
+/* Longest number of comma-separated entries on a data line. */
+static int max_entries(const char *text)
+{
+    int best = 0, n = 1;
+    for (const char *s = text; *s; s++) {
+        if (*s == ',')
+            n++;
+        if (*s == '\n') {
+            best = n > best ? n : best;
+            n = 1;
+        }
+    }
+    return best;
+}
+
+static void test_model(void)
+{
+    plate p;
+    fv_error err;
+    int rc;
+    /* 20 chordwise panels: 21 root nodes, more than one data line. */
+    FVT_CHECK(plate_build(&p, 20, 3, 0.3) == 0);
+    char *deck = render_model(&p, &err, &rc);
+    FVT_CHECK(rc == FV_OK);
+    FVT_CHECK(strstr(deck, "*ELEMENT, TYPE=S4, ELSET=R1\n") != NULL);
+    FVT_CHECK(strstr(deck, "S4R") == NULL);
+    /* Panel (0,0) = element 1: LE_A 1, TE_A node(0,1) = nb+2 = 5, TE_B 6, LE_B 2. */
+    FVT_CHECK(strstr(deck, "\n1, 1, 5, 6, 2\n") != NULL);
+    /* Panel (2,19) = 2 + 19*3 + 1 = 60: LE_A 2+19*4+1 = 79, TE_A 83, TE_B 84, LE_B 80. */
+    FVT_CHECK(strstr(deck, "\n60, 79, 83, 84, 80\n") != NULL);
+    FVT_CHECK(strstr(deck, "*BOUNDARY\nROOT, 1, 6\n") != NULL);
+    FVT_CHECK(strstr(deck, "*NSET, NSET=ROOT\n1, 5, 9, 13,") != NULL);
+    FVT_CHECK(strstr(deck, "*STEP, NLGEOM") != NULL);
+    FVT_CHECK(strstr(deck, "*CONTROLS, PARAMETERS=FIELD\n") != NULL);
+    FVT_CHECK(strstr(deck, "*INCLUDE, INPUT=loads.inp\n") != NULL);
+    FVT_CHECK(strstr(deck, "*NODE PRINT, NSET=NALL\nU\n") != NULL);
+    FVT_CHECK(strstr(deck, "*SHELL SECTION, ELSET=R1, MATERIAL=M1\n0.0008124\n") != NULL);
+    FVT_CHECK(max_entries(deck) <= 16);
+    free(deck);
+
+    /* Zero thickness, bad nu: rejected, the message names the field. */
+    p.section.thickness = 0.0;
+    deck = render_model(&p, &err, &rc);
+    free(deck);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "structure.sections[0].thickness") != NULL);
+    p.section.thickness = PLATE_T;
+    p.section.nu = 0.5;
+    fv_structure_solver s;
+    rc = fvccx_structure_create(&p.c, &p.m, NULL, &s, &err);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "structure.sections[0].nu") != NULL);
+    p.section.nu = 0.3;
+    p.c.structure.model = FV_STRUCT_BEAM;
+    rc = fvccx_check_model(&p.c, &p.m, &err);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "structure.model") != NULL);
+    plate_free(&p);
+}
+
+static void test_loads(void)
+{
+    double dp[20];
+    for (int k = 0; k < 20; k++)
+        dp[k] = k == 3 ? 0.0 : 10.0 + k;
+    char *buf = NULL;
+    size_t len = 0;
+    fv_error err;
+    FILE *f = open_memstream(&buf, &len);
+    int rc = fvccx_write_loads(f, 20, dp, 1e6, 9.81, &err);
+    fclose(f);
+    FVT_CHECK(rc == FV_OK);
+    FVT_CHECK(strstr(buf, "\n1, P, 10\n") != NULL);
+    FVT_CHECK(strstr(buf, "\n4, P,") == NULL); /* zero pressure left out */
+    FVT_CHECK(strstr(buf, "\n20, P, 29\n") != NULL);
+    FVT_CHECK(strstr(buf, "EALL, GRAV, 9.81, 0., 0., -1.\n") != NULL);
+    /* One line per element: no duplicates for ccx to add up. */
+    int lines = 0;
+    for (char *s = buf; (s = strstr(s, ", P, ")) != NULL; s++)
+        lines++;
+    FVT_CHECK(lines == 19);
+    free(buf);
+    FVT_NEAR(fvccx_pressure_from_dp(5.0), 5.0, 0.0);
+
+    /* Absurd and non-finite loads: rejected before anything runs. */
+    dp[7] = 5e7;
+    rc = fvccx_write_loads(NULL, 20, dp, 1e6, 0.0, &err);
+    FVT_CHECK(rc == FV_ERR_LIMIT && strstr(err.msg, "panel_dp[7]") != NULL);
+    dp[7] = NAN;
+    rc = fvccx_write_loads(NULL, 20, dp, 1e6, 0.0, &err);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "panel_dp[7]") != NULL);
+}
+
+static const char DAT[] =
+    "\n                        S T E P       1\n\n"
+    " displacements (vx,vy,vz) for set NALL and time  0.5000000E+00\n\n"
+    "         1  1.000000E-01  0.000000E+00  0.000000E+00\n"
+    "         2  1.000000E-01  0.000000E+00  0.000000E+00\n"
+    "         3  1.000000E-01  0.000000E+00  0.000000E+00\n"
+    "\n"
+    " displacements (vx,vy,vz) for set NALL and time  0.1000000E+01\n\n"
+    "         2 -2.500000E-03  1.234567-100  4.000000E+00\n"
+    "         1  0.000000E+00  0.000000E+00  0.000000E+00\n"
+    "         3  1.500000E-02 -3.000000E-05  7.000000E-03\n";
+
+static void test_dat(void)
+{
+    double u[9];
+    fv_error err;
+    FVT_CHECK(fvccx_parse_displacements(DAT, 3, u, &err) == FV_OK);
+    FVT_NEAR(u[0], 0.0, 0.0); /* the last block, not the first */
+    FVT_NEAR(u[3], -2.5e-3, 1e-18);
+    FVT_REL(u[4], 1.234567e-100, 1e-12);
+    FVT_NEAR(u[5], 4.0, 0.0);
+    FVT_NEAR(u[8], 7e-3, 1e-18);
+    /* Wrong node count, no block, NaN, duplicate node. */
+    FVT_CHECK(fvccx_parse_displacements(DAT, 4, u, &err) == FV_ERR_PARSE);
+    FVT_CHECK(strstr(err.msg, "expected 4") != NULL);
+    FVT_CHECK(fvccx_parse_displacements("nothing here\n", 3, u, &err) == FV_ERR_PARSE);
+    const char *nan_dat = " displacements (vx,vy,vz) for set NALL and time  0.1E+01\n\n"
+                          "  1 NaN 0.0 0.0\n";
+    FVT_CHECK(fvccx_parse_displacements(nan_dat, 1, u, &err) == FV_ERR_EXTERNAL);
+    const char *dup_dat = " displacements (vx,vy,vz) for set NALL and time  0.1E+01\n\n"
+                          "  1 0.0 0.0 0.0\n  1 0.0 0.0 0.0\n";
+    FVT_CHECK(fvccx_parse_displacements(dup_dat, 2, u, &err) == FV_ERR_PARSE);
+}
+
+int main(void)
+{
+    test_model();
+    test_loads();
+    test_dat();
+    return fvt_finish("test_ccx_deck");
+}
