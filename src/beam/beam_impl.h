@@ -1,0 +1,45 @@
+/* The beam object's layout, shared by the files of src/beam (creation and
+ * accessors, loads, the Newton solver); not part of the public API. */
+#ifndef FLEXVLM_BEAM_IMPL_H
+#define FLEXVLM_BEAM_IMPL_H
+
+#include "flexvlm/beam.h"
+
+#include "element.h"
+
+/* Loads reduced to the nodes: dead force F and moment M, and for the forces
+ * applied at linked points B = sum arm F^T (3x3, row-major), which gives the
+ * configuration-dependent moment axial(R B) = sum (R arm) x F. Linear in the
+ * loads, so a load path is a straight line between two such sets. */
+typedef struct {
+    double *F, *M, *B; /* 3n, 3n, 9n */
+} fvb_nodal_set;
+
+struct fv_beam {
+    int n;                 /* nodes */
+    double *X;             /* 3n undeformed */
+    double *u;             /* 3n displacement */
+    double *q;             /* 4n rotation quaternions */
+    fvb_element *el;       /* n - 1 */
+    double *gmass;         /* n lumped mass [kg] */
+    double *gmarm;         /* 3n lumped first moment of mass about the node [kg m] */
+    double gravity;
+    double length;         /* sum of element lengths, the scale of translations */
+    fv_beam_options opt;
+    fvb_nodal_set applied; /* loads of the last converged state */
+    fvb_nodal_set target, path; /* work: the new loads, and the loads at a step */
+    fv_beam_report report;
+    /* work for Newton */
+    double *ab, *rhs, *fint, *u_save, *q_save;
+    int *ipiv;
+};
+
+int fvb_nodal_set_alloc(fvb_nodal_set *s, int n);
+void fvb_nodal_set_free(fvb_nodal_set *s);
+void fvb_nodal_set_zero(fvb_nodal_set *s, int n);
+/* Reduces loads (and the scaled gravity) to nodal sets; validates indices. */
+int fvb_loads_reduce(const fv_beam *b, const fv_beam_loads *loads, fvb_nodal_set *out, fv_error *err);
+/* Current external moment at node k of a set: M + axial(R_k B). */
+void fvb_set_moment(const fv_beam *b, const fvb_nodal_set *s, int k, double m[3]);
+
+#endif

@@ -1,0 +1,141 @@
+/* Corotational frame element (see element.h for the formulation). The
+ * corotated frame: e1 along the current chord, e3 normal to e1 and to the mean
+ * q of the two nodal chord vectors, e2 = e3 x e1. The local nodal rotations
+ * are the rotation vectors of Rr^T R_node E0; their variation follows from the
+ * spins of the nodes and of the frame (derived in the comments below), which
+ * gives the internal force as the exact gradient of the strain energy. */
+#include "element.h"
+
+#include "rotation.h"
+
+#include <math.h>
+#include <string.h>
+
+int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], const double ref[3])
+{
+    double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+    double l = fvb_norm(d);
+    if (!(l > 0))
+        return 1;
+    double e1[3] = {d[0] / l, d[1] / l, d[2] / l}, e2[3], e3[3];
+    double r = fvb_dot(ref, e1);
+    for (int k = 0; k < 3; k++)
+        e2[k] = ref[k] - r * e1[k];
+    double n2 = fvb_norm(e2);
+    if (!(n2 > 1e-9 * fvb_norm(ref)))
+        return 2;
+    for (int k = 0; k < 3; k++)
+        e2[k] /= n2;
+    fvb_cross(e1, e2, e3);
+    e->l0 = l;
+    for (int k = 0; k < 3; k++) {
+        e->E0[3 * k + 0] = e1[k];
+        e->E0[3 * k + 1] = e2[k];
+        e->E0[3 * k + 2] = e3[k];
+    }
+    return 0;
+}
+
+void fvb_element_force(const fvb_element *e, const double xa[3], const double xb[3],
+                       const double qa[4], const double qb[4], double f[12], double *energy)
+{
+    double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+    double l = fvb_norm(d);
+    double Ra[9], Rb[9];
+    fvb_quat_to_matrix(qa, Ra);
+    fvb_quat_to_matrix(qb, Rb);
+    double e20[3] = {e->E0[1], e->E0[4], e->E0[7]};
+    double pa[3], pb[3], q[3], e1[3], e2[3], e3[3];
+    fvb_mat_vec(Ra, e20, pa);
+    fvb_mat_vec(Rb, e20, pb);
+    for (int k = 0; k < 3; k++) {
+        e1[k] = d[k] / l;
+        q[k] = 0.5 * (pa[k] + pb[k]);
+    }
+    fvb_cross(e1, q, e3);
+    double nc = fvb_norm(e3);
+    for (int k = 0; k < 3; k++)
+        e3[k] /= nc;
+    fvb_cross(e3, e1, e2);
+    double q1 = fvb_dot(q, e1), q2 = fvb_dot(q, e2); /* q2 = |e1 x q| > 0 */
+    double Rr[9];
+    for (int k = 0; k < 3; k++) {
+        Rr[3 * k + 0] = e1[k];
+        Rr[3 * k + 1] = e2[k];
+        Rr[3 * k + 2] = e3[k];
+    }
+    /* local rotations: rotation vectors of Rr^T R E0 */
+    double Qa[9], Qb[9], ta[3], tb[3];
+    fvb_mat_tmul(Rr, Ra, Qa);
+    fvb_mat_mul(Qa, e->E0, Qa);
+    fvb_mat_tmul(Rr, Rb, Qb);
+    fvb_mat_mul(Qb, e->E0, Qb);
+    fvb_matrix_to_rotvec(Qa, ta);
+    fvb_matrix_to_rotvec(Qb, tb);
+
+    double L0 = e->l0, u = l - L0;
+    double N = e->EA / L0 * u;
+    double mt = e->GJ / L0 * (tb[0] - ta[0]);
+    double ma[3] = {-mt, e->EI2 / L0 * (4 * ta[1] + 2 * tb[1]), e->EI3 / L0 * (4 * ta[2] + 2 * tb[2])};
+    double mb[3] = {mt, e->EI2 / L0 * (2 * ta[1] + 4 * tb[1]), e->EI3 / L0 * (2 * ta[2] + 4 * tb[2])};
+    if (energy)
+        *energy = 0.5 * N * u + 0.5 * mt * (tb[0] - ta[0]) +
+                  0.5 * (ma[1] * ta[1] + mb[1] * tb[1] + ma[2] * ta[2] + mb[2] * tb[2]);
+
+    /* d theta = J^{-1}(theta) (Rr^T dw_node - omega): moments conjugate to spins */
+    double Sa[3], Sb[3], S[3];
+    fvb_jinv_t(ta, ma, Sa);
+    fvb_jinv_t(tb, mb, Sb);
+    for (int k = 0; k < 3; k++)
+        S[k] = Sa[k] + Sb[k];
+    /* frame spin omega (local components):
+     *   omega3 = e2.dd / l, omega2 = -e3.dd / l,
+     *   omega1 = -(q1 e3.dd / l - (dwa.(pa x e3) + dwb.(pb x e3)) / 2) / q2 */
+    double h[3], ca[3], cb[3], ma_g[3], mb_g[3];
+    for (int k = 0; k < 3; k++)
+        h[k] = (-S[2] * e2[k] + S[1] * e3[k] + S[0] * q1 / q2 * e3[k]) / l;
+    fvb_cross(pa, e3, ca);
+    fvb_cross(pb, e3, cb);
+    fvb_mat_vec(Rr, Sa, ma_g);
+    fvb_mat_vec(Rr, Sb, mb_g);
+    double s1 = S[0] / (2 * q2);
+    for (int k = 0; k < 3; k++) {
+        f[k] = -N * e1[k] - h[k];
+        f[3 + k] = ma_g[k] - s1 * ca[k];
+        f[6 + k] = N * e1[k] + h[k];
+        f[9 + k] = mb_g[k] - s1 * cb[k];
+    }
+}
+
+void fvb_element_tangent(const fvb_element *e, const double xa[3], const double xb[3],
+                         const double qa[4], const double qb[4], double K[144])
+{
+    /* step: relative to the element length for translations, absolute
+     * (radians) for spins; ~cbrt(eps) balances truncation and round-off */
+    const double hr = 1e-5;
+    double fp[12], fm[12];
+    for (int j = 0; j < 12; j++) {
+        double xa_p[3], xb_p[3], qa_p[4], qb_p[4], xa_m[3], xb_m[3], qa_m[4], qb_m[4];
+        memcpy(xa_p, xa, sizeof xa_p);
+        memcpy(xb_p, xb, sizeof xb_p);
+        memcpy(qa_p, qa, sizeof qa_p);
+        memcpy(qb_p, qb, sizeof qb_p);
+        memcpy(xa_m, xa, sizeof xa_m);
+        memcpy(xb_m, xb, sizeof xb_m);
+        memcpy(qa_m, qa, sizeof qa_m);
+        memcpy(qb_m, qb, sizeof qb_m);
+        int blk = j / 3, c = j % 3;
+        double h = (blk == 0 || blk == 2) ? hr * e->l0 : hr;
+        double dw[3] = {0, 0, 0};
+        switch (blk) {
+        case 0: xa_p[c] += h; xa_m[c] -= h; break;
+        case 2: xb_p[c] += h; xb_m[c] -= h; break;
+        case 1: dw[c] = h; fvb_quat_spin(qa_p, dw); dw[c] = -h; fvb_quat_spin(qa_m, dw); break;
+        default: dw[c] = h; fvb_quat_spin(qb_p, dw); dw[c] = -h; fvb_quat_spin(qb_m, dw); break;
+        }
+        fvb_element_force(e, xa_p, xb_p, qa_p, qb_p, fp, NULL);
+        fvb_element_force(e, xa_m, xb_m, qa_m, qb_m, fm, NULL);
+        for (int i = 0; i < 12; i++)
+            K[12 * i + j] = (fp[i] - fm[i]) / (2 * h);
+    }
+}

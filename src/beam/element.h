@@ -1,0 +1,36 @@
+/* The 2-node corotational frame element of the beam (internal to src/beam).
+ * Its local behaviour is the linear Euler-Bernoulli/St-Venant element (axial
+ * EA, torsion GJ, bending EI about the two section axes) written in a frame
+ * that follows the element chord and the mean of the two nodal section
+ * triads; all geometric nonlinearity lives in that frame, so large
+ * displacements and rotations are exact for small strains (Crisfield 1990,
+ * Battini & Pacoste 2002 use the same idea). The internal force is derived
+ * analytically from the strain energy; the tangent is its central
+ * finite-difference derivative (accurate to ~1e-8 relative, enough for
+ * Newton to converge to round-off), which avoids hand-deriving the lengthy
+ * consistent tangent. */
+#ifndef FLEXVLM_BEAM_ELEMENT_H
+#define FLEXVLM_BEAM_ELEMENT_H
+
+typedef struct {
+    double l0;
+    double E0[9];   /* row-major, columns: axis e1, chord e2, normal e3 = e1 x e2 */
+    double EA, GJ;
+    double EI2;     /* about e2 (deflection along e3, out of the wing plane: flap) */
+    double EI3;     /* about e3 (deflection along e2, in the wing plane: chord) */
+} fvb_element;
+
+/* Returns 0, or 1 if the element has zero length, 2 if ref is parallel to it. */
+int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], const double ref[3]);
+
+/* Internal force f (12: force a, moment a, force b, moment b; global axes,
+ * conjugate to translations and spatial spins) and strain energy, at current
+ * node positions xa, xb and nodal rotations qa, qb (quaternions). */
+void fvb_element_force(const fvb_element *e, const double xa[3], const double xb[3],
+                       const double qa[4], const double qb[4], double f[12], double *energy);
+
+/* K (12 x 12, row-major) = d f / d (dxa, dwa, dxb, dwb), dw spins applied as q <- exp(dw) q. */
+void fvb_element_tangent(const fvb_element *e, const double xa[3], const double xb[3],
+                         const double qa[4], const double qb[4], double K[144]);
+
+#endif

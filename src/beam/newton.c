@@ -1,0 +1,187 @@
+/* Static equilibrium of the beam: Newton-Raphson on the residual
+ * r = f_int - f_ext with multiplicative rotation updates, inside a load
+ * stepping loop that ramps from the last converged loads to the new ones,
+ * halves the step when Newton fails (no convergence in max_iterations, a
+ * non-finite value, or an update rotating a node by more than
+ * max_rotation_step) and doubles it again after easy steps. The tangent is
+ * assembled in LAPACK band storage (the beam is a chain: half-bandwidth 11)
+ * and includes the load stiffness of the linked-point moments, so Newton
+ * stays quadratic for follower-like moment arms. */
+#include "beam_impl.h"
+
+#include "rotation.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <string.h>
+
+#define KL 11
+#define KU 11
+#define LDAB (2 * KL + KU + 1)
+
+static void path_at(fv_beam *b, double lam)
+{
+    int n = b->n;
+    for (int i = 0; i < 3 * n; i++) {
+        b->path.F[i] = b->applied.F[i] + lam * (b->target.F[i] - b->applied.F[i]);
+        b->path.M[i] = b->applied.M[i] + lam * (b->target.M[i] - b->applied.M[i]);
+    }
+    for (int i = 0; i < 9 * n; i++)
+        b->path.B[i] = b->applied.B[i] + lam * (b->target.B[i] - b->applied.B[i]);
+}
+
+static void band_add(double *ab, int i, int j, double v)
+{
+    ab[(size_t)j * LDAB + KL + KU + i - j] += v;
+}
+
+/* Residual into b->rhs (free dofs, node k >= 1 at 6 (k - 1)), tangent into
+ * b->ab when want_k; returns the infinity norm of the residual and the load
+ * scale in *scale. */
+static double assemble(fv_beam *b, int want_k, double *scale)
+{
+    int n = b->n, ndof = 6 * (n - 1);
+    memset(b->fint, 0, sizeof(double) * 6 * (size_t)n);
+    if (want_k)
+        memset(b->ab, 0, sizeof(double) * LDAB * (size_t)ndof);
+    double f[12], K[144];
+    for (int e = 0; e < n - 1; e++) {
+        double xa[3], xb[3];
+        for (int i = 0; i < 3; i++) {
+            xa[i] = b->X[3 * e + i] + b->u[3 * e + i];
+            xb[i] = b->X[3 * e + 3 + i] + b->u[3 * e + 3 + i];
+        }
+        const double *qa = &b->q[4 * e], *qb = &b->q[4 * e + 4];
+        fvb_element_force(&b->el[e], xa, xb, qa, qb, f, NULL);
+        for (int i = 0; i < 12; i++)
+            b->fint[6 * e + i] += f[i];
+        if (!want_k)
+            continue;
+        fvb_element_tangent(&b->el[e], xa, xb, qa, qb, K);
+        for (int i = 0; i < 12; i++) {
+            int gi = 6 * e + i - 6;
+            if (gi < 0)
+                continue;
+            for (int j = 0; j < 12; j++) {
+                int gj = 6 * e + j - 6;
+                if (gj >= 0)
+                    band_add(b->ab, gi, gj, K[12 * i + j]);
+            }
+        }
+    }
+    double res = 0, sc = 0;
+    for (int k = 1; k < n; k++) {
+        double m[3];
+        fvb_set_moment(b, &b->path, k, m);
+        for (int i = 0; i < 3; i++) {
+            double fe = b->path.F[3 * k + i], fi = b->fint[6 * k + i], mi = b->fint[6 * k + 3 + i];
+            double r1 = fi - fe, r2 = mi - m[i];
+            b->rhs[6 * (k - 1) + i] = -r1;
+            b->rhs[6 * (k - 1) + 3 + i] = -r2;
+            res = fmax(res, fmax(fabs(r1), fabs(r2)));
+            sc = fmax(sc, fmax(fmax(fabs(fe), fabs(m[i])), fmax(fabs(fi), fabs(mi))));
+        }
+        if (want_k) {
+            /* d r / d w = -d (R B) x / d w = tr(C) I - C, C = R B */
+            double R[9], C[9];
+            fvb_quat_to_matrix(&b->q[4 * k], R);
+            fvb_mat_mul(R, &b->path.B[9 * k], C);
+            double tr = C[0] + C[4] + C[8];
+            int g = 6 * (k - 1) + 3;
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++)
+                    band_add(b->ab, g + i, g + j, (i == j ? tr : 0.0) - C[3 * i + j]);
+        }
+    }
+    *scale = sc;
+    return res;
+}
+
+/* Newton at fixed loads b->path; 0 on convergence, -1 on failure. */
+static int newton(fv_beam *b, int *iterations, double *residual)
+{
+    int n = b->n, ndof = 6 * (n - 1);
+    const fv_beam_options *o = &b->opt;
+    int inc_small = 0;
+    for (int it = 0;; it++) {
+        double scale, res = assemble(b, 1, &scale);
+        *residual = res;
+        if (!isfinite(res))
+            return -1;
+        if (res <= o->tolerance * scale || res == 0.0 || inc_small)
+            return 0;
+        if (it == o->max_iterations)
+            return -1;
+        ++*iterations;
+        lapack_int info = LAPACKE_dgbsv(LAPACK_COL_MAJOR, ndof, KL, KU, 1, b->ab, LDAB, b->ipiv, b->rhs, ndof);
+        if (info != 0)
+            return -1;
+        double du = 0, dw = 0;
+        for (int k = 1; k < n; k++)
+            for (int i = 0; i < 3; i++) {
+                double a = b->rhs[6 * (k - 1) + i], w = b->rhs[6 * (k - 1) + 3 + i];
+                if (!isfinite(a) || !isfinite(w))
+                    return -1;
+                du = fmax(du, fabs(a));
+                dw = fmax(dw, fabs(w));
+            }
+        if (dw > o->max_rotation_step)
+            return -1;
+        for (int k = 1; k < n; k++) {
+            for (int i = 0; i < 3; i++)
+                b->u[3 * k + i] += b->rhs[6 * (k - 1) + i];
+            fvb_quat_spin(&b->q[4 * k], &b->rhs[6 * (k - 1) + 3]);
+        }
+        inc_small = du <= o->increment_tolerance * b->length && dw <= o->increment_tolerance;
+    }
+}
+
+int fv_beam_solve(fv_beam *b, const fv_beam_loads *loads, fv_error *err)
+{
+    int rc = fvb_loads_reduce(b, loads, &b->target, err);
+    if (rc)
+        return rc;
+    fv_beam_report *rep = &b->report;
+    memset(rep, 0, sizeof *rep);
+    int n = b->n;
+    double lam = 0.0, dlam = 1.0 / b->opt.initial_steps, res = 0.0;
+    while (lam < 1.0) {
+        double trial = lam + dlam >= 1.0 - 1e-12 ? 1.0 : lam + dlam;
+        memcpy(b->u_save, b->u, sizeof(double) * 3 * (size_t)n);
+        memcpy(b->q_save, b->q, sizeof(double) * 4 * (size_t)n);
+        path_at(b, trial);
+        int its = 0;
+        if (newton(b, &its, &res) == 0) {
+            rep->iterations += its;
+            rep->steps++;
+            lam = trial;
+            if (its <= 4)
+                dlam *= 2.0;
+            continue;
+        }
+        rep->iterations += its;
+        memcpy(b->u, b->u_save, sizeof(double) * 3 * (size_t)n);
+        memcpy(b->q, b->q_save, sizeof(double) * 4 * (size_t)n);
+        dlam *= 0.5;
+        if (++rep->cutbacks > b->opt.max_cutbacks) {
+            /* keep the loads of the state we stay in, for the next warm start */
+            path_at(b, lam);
+            fvb_nodal_set tmp = b->applied;
+            b->applied = b->path;
+            b->path = tmp;
+            rep->load_reached = lam;
+            double sc;
+            rep->residual = assemble(b, 0, &sc);
+            return fv_fail(err, FV_ERR_CONVERGENCE,
+                           "beam: Newton failed after %d step halvings; load level reached %.6g of this "
+                           "load change (residual %.3g at the failed step)",
+                           rep->cutbacks, lam, res);
+        }
+    }
+    fvb_nodal_set tmp = b->applied;
+    b->applied = b->target;
+    b->target = tmp;
+    rep->load_reached = 1.0;
+    rep->residual = res;
+    return FV_OK;
+}

@@ -1,0 +1,110 @@
+/* The built-in geometrically nonlinear beam: a chain of 2-node corotational
+ * frame elements (6 dof per node, node 0 clamped) solved for static
+ * equilibrium by Newton-Raphson with load increments and automatic cut-back.
+ * Loads are dead forces and moments at beam nodes, plus dead forces applied
+ * at points rigidly attached to a node's cross-section (the aerodynamic
+ * nodes, the offset centre of mass): their moment arm turns with the
+ * section, so force and moment are transferred exactly in the deformed shape.
+ *
+ * It is also an fv_structure_solver built from a case and its aerodynamic
+ * mesh (fv_beam_structure_create): docs/BEAM.md describes the model, the
+ * link to the mesh and the choices made. */
+#ifndef FLEXVLM_BEAM_H
+#define FLEXVLM_BEAM_H
+
+#include "case.h"
+#include "mesh.h"
+#include "structure.h"
+
+typedef struct fv_beam fv_beam;
+
+/* Geometry and properties, copied by fv_beam_create. Element e joins nodes
+ * e and e + 1; node 0 is clamped. */
+typedef struct {
+    int n_nodes;                 /* >= 2 */
+    const double *xyz;           /* 3 n_nodes, undeformed node positions [m] */
+    const double *chord_ref;     /* 3 (n_nodes - 1): per element, the section's chord
+                                  * direction (made normal to the element by the beam) */
+    const fv_section *sections;  /* EA, GJ, EI_flap, EI_chord, mass_per_length, mass_offset */
+    const int *element_section;  /* n_nodes - 1 indices into sections, NULL = all 0 */
+    int n_sections;
+    double gravity;              /* m/s^2 along -z (0 = none); the mass sits
+                                  * mass_offset along the chord direction (aft +) */
+} fv_beam_def;
+
+typedef struct {
+    int max_iterations;          /* Newton iterations per load step (default 30) */
+    double tolerance;            /* residual / load scale (default 1e-10) */
+    double increment_tolerance;  /* or step / (beam length, 1 rad) (default 1e-11) */
+    int initial_steps;           /* first try the load change in this many steps (1) */
+    int max_cutbacks;            /* halvings of the step before giving up (default 40) */
+    double max_rotation_step;    /* a Newton update rotating a node more [rad] is
+                                  * treated as divergence (default 1.0) */
+} fv_beam_options;
+
+void fv_beam_options_default(fv_beam_options *o);
+
+typedef struct {
+    const double *node_force;    /* 3 n_nodes [N] global, or NULL */
+    const double *node_moment;   /* 3 n_nodes [N m] global, or NULL */
+    int n_points;                /* forces at points rigidly linked to a node's section */
+    const int *point_node;       /* n_points beam node indices */
+    const double *point_arm;     /* 3 n_points: undeformed point - undeformed node [m] */
+    const double *point_force;   /* 3 n_points [N] global (dead) */
+    double gravity_scale;        /* multiplies the beam's own weight (0 = none) */
+} fv_beam_loads;
+
+typedef struct {
+    int steps;            /* converged load steps of the last solve */
+    int iterations;       /* Newton iterations, all steps (failed ones too) */
+    int cutbacks;         /* step halvings */
+    double load_reached;  /* fraction of the load change of the last solve reached */
+    double residual;      /* final residual (infinity norm) [N, N m] */
+} fv_beam_report;
+
+int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt /* NULL = defaults */,
+                   fv_beam **out, fv_error *err);
+void fv_beam_destroy(fv_beam *b);
+
+/* Static equilibrium under loads, starting from the last converged state and
+ * ramping from the last converged loads to these (warm start). On failure
+ * returns FV_ERR_CONVERGENCE naming the load level reached; the beam stays
+ * at that last converged state. */
+int fv_beam_solve(fv_beam *b, const fv_beam_loads *loads, fv_error *err);
+/* Back to the undeformed, unloaded state. */
+void fv_beam_reset(fv_beam *b);
+
+int fv_beam_n_nodes(const fv_beam *b);
+const fv_beam_report *fv_beam_last_report(const fv_beam *b);
+/* Displacement and rotation vector [rad] of node k (rotation of the section
+ * from the undeformed one, global axes). */
+void fv_beam_node_displacement(const fv_beam *b, int k, double u[3]);
+void fv_beam_node_rotation(const fv_beam *b, int k, double rotvec[3]);
+void fv_beam_node_rotation_matrix(const fv_beam *b, int k, double R[9]); /* row-major */
+/* Current position of a point rigidly linked to node k at undeformed arm a. */
+void fv_beam_point_position(const fv_beam *b, int k, const double arm[3], double out[3]);
+/* The equivalent nodal forces/moments (3 n_nodes each) that loads produce in
+ * the current configuration, gravity and linked points included: what the
+ * equilibrium balances, and what the rigid-link conservation test checks. */
+int fv_beam_nodal_loads(const fv_beam *b, const fv_beam_loads *loads, double *force, double *moment,
+                        fv_error *err);
+/* Strain energy [J] in the current configuration. */
+double fv_beam_strain_energy(const fv_beam *b);
+
+/* ---- the fv_structure_solver on an aerodynamic mesh ---- */
+
+/* Beam along the elastic axis (mesh row ea_row, else axis_chord_fraction of
+ * every chord), a node at every aerodynamic station i (refined by an integer
+ * factor when structure.elements > nb), sections per region; every aero node
+ * rigidly linked to the station's beam node. solve() applies
+ * loads->node_force at the aero nodes plus gravity * loads->ramp. */
+int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_options *opt,
+                             fv_structure_solver *out, fv_error *err);
+/* The beam inside a solver made by fv_beam_structure_create (NULL otherwise). */
+fv_beam *fv_beam_structure_beam(const fv_structure_solver *s);
+/* Beam node of aero station i (i = 0..nb). */
+int fv_beam_structure_station_node(const fv_structure_solver *s, int i);
+/* Displacement of the elastic-axis tip (last beam node) [m]. */
+void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3]);
+
+#endif

@@ -1,0 +1,2 @@
+# Tests of the built-in nonlinear beam (src/beam).
+fv_add_test(test_beam_elastica test_beam_elastica.c elastica.c LABELS beam TIMEOUT 120)
