@@ -1,0 +1,178 @@
+/* Child process helpers of the security tests (see secproc.h). */
+#include "secproc.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+pid_t sp_spawn_env(const char *config, const char *out_path, char *const argv[], char *const extra_env[])
+{
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid != 0)
+        return pid;
+    int fd = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+        dup2(fd, 1);
+        dup2(fd, 2);
+        close(fd);
+    }
+    if (config) {
+        char uri[4096];
+        snprintf(uri, sizeof uri, "file://%s", config);
+        setenv("CYCLONEDDS_URI", uri, 1);
+    }
+    for (int i = 0; extra_env && extra_env[i]; i++)
+        putenv(extra_env[i]);
+    execv(argv[0], argv);
+    fprintf(stderr, "exec %s: %s\n", argv[0], strerror(errno));
+    _exit(127);
+}
+
+pid_t sp_spawn(const char *config, const char *out_path, char *const argv[])
+{
+    return sp_spawn_env(config, out_path, argv, NULL);
+}
+
+int sp_wait(pid_t pid, double timeout_s)
+{
+    if (pid <= 0)
+        return -1;
+    double t0 = now_s();
+    for (;;) {
+        int st;
+        pid_t r = waitpid(pid, &st, WNOHANG);
+        if (r == pid)
+            return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+        if (r < 0)
+            return -1;
+        if (now_s() - t0 > timeout_s) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &st, 0);
+            return -2;
+        }
+        usleep(10000);
+    }
+}
+
+int sp_stop(pid_t pid, double timeout_s)
+{
+    if (pid <= 0)
+        return -1;
+    kill(pid, SIGTERM);
+    return sp_wait(pid, timeout_s);
+}
+
+int sp_run(const char *config, const char *out_path, char *const argv[], double timeout_s)
+{
+    return sp_wait(sp_spawn(config, out_path, argv), timeout_s);
+}
+
+static int find_line(const char *path, const char *key, char *rest, size_t n)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char line[1024];
+    size_t k = strlen(key);
+    int found = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (strncmp(line, key, k) == 0 && (line[k] == ' ' || line[k] == '\n' || line[k] == '\0')) {
+            const char *p = line + k;
+            while (*p == ' ')
+                p++;
+            snprintf(rest, n, "%s", p);
+            rest[strcspn(rest, "\n")] = '\0';
+            found = 1;
+            break;
+        }
+    }
+    fclose(f);
+    return found;
+}
+
+double sp_value(const char *path, const char *key)
+{
+    char rest[1024];
+    if (!find_line(path, key, rest, sizeof rest))
+        return NAN;
+    char *end;
+    double v = strtod(rest, &end);
+    return end == rest ? NAN : v;
+}
+
+const char *sp_word(const char *path, const char *key, char *buf, size_t n)
+{
+    char rest[1024];
+    if (!find_line(path, key, rest, sizeof rest))
+        return NULL;
+    rest[strcspn(rest, " ")] = '\0';
+    snprintf(buf, n, "%s", rest);
+    return buf;
+}
+
+int sp_wait_for_line(const char *path, const char *key, double timeout_s)
+{
+    double t0 = now_s();
+    char rest[1024];
+    while (now_s() - t0 < timeout_s) {
+        if (find_line(path, key, rest, sizeof rest))
+            return 1;
+        usleep(20000);
+    }
+    return 0;
+}
+
+int sp_read_file(const char *path, char *buf, size_t n)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    size_t r = fread(buf, 1, n - 1, f);
+    fclose(f);
+    buf[r] = '\0';
+    while (r > 0 && (buf[r - 1] == '\n' || buf[r - 1] == '\r'))
+        buf[--r] = '\0';
+    return 0;
+}
+
+int sp_make_pki(const char *dir, char *const clients[])
+{
+    const char *src = getenv("FLEXVLM_SOURCE_DIR");
+    char script[4096], log[4096];
+    snprintf(script, sizeof script, "%s/deploy/security/make-test-pki.sh", src ? src : ".");
+    snprintf(log, sizeof log, "%s.log", dir);
+    char *argv[16] = { "/bin/bash", script, (char *)dir };
+    int argc = 3;
+    for (int i = 0; clients && clients[i] && argc < 15; i++)
+        argv[argc++] = clients[i];
+    argv[argc] = NULL;
+    int rc = sp_run(NULL, log, argv, 60.0);
+    if (rc == 3) {
+        char msg[1024];
+        if (sp_read_file(log, msg, sizeof msg) == 0)
+            fprintf(stderr, "%s\n", msg);
+        return 77;
+    }
+    if (rc != 0) {
+        char msg[2048];
+        fprintf(stderr, "make-test-pki.sh failed (%d)\n", rc);
+        if (sp_read_file(log, msg, sizeof msg) == 0)
+            fprintf(stderr, "%s\n", msg);
+    }
+    return rc;
+}

@@ -1,0 +1,195 @@
+/* DDS Security of the wire contract, verified with real processes: a test
+ * PKI is made with deploy/security/make-test-pki.sh, then every role runs as
+ * its own process (tests/security/secprobe.c) with its own identity's
+ * CYCLONEDDS_URI, against an echo server that counts requests per client id:
+ *  - client1 (valid identity and permissions) completes N round trips;
+ *  - rogue (its own CA) and forger (our CA, permissions signed by its own CA)
+ *    do create participants and try to read client1's replies and send
+ *    requests: they receive nothing, nobody matches their writers, and the
+ *    server counts no request from them, while client1 is served;
+ *  - client2 is refused a reader on client1's reply partition (and on the
+ *    wildcard "flexvlm.client.*") though it reads server status, which
+ *    shows it is authenticated and connected;
+ *  - a permissions document with one byte changed after signing makes
+ *    participant creation fail;
+ *  - the monitor may read status but not write requests or status, nor read
+ *    replies;
+ *  - a participant without security sees nothing of the secure domain.
+ * The same client/server pair without security gives the latency baseline,
+ * printed (not asserted). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "fvtest.h"
+#include "secproc.h"
+
+#define N_REQ 50
+#define DOMAIN_SECURE "71"
+#define DOMAIN_PLAIN "72"
+#define ROGUE_ID "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
+#define FORGER_ID "bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb"
+
+static char work[2048], pki[2048];
+
+static const char *path(char *buf, const char *a, const char *b)
+{
+    snprintf(buf, 2048, "%s/%s%s", work, a, b ? b : "");
+    return buf;
+}
+
+static const char *cfg(char *buf, const char *who)
+{
+    snprintf(buf, 2048, "%s/%s/cyclonedds.xml", pki, who);
+    return buf;
+}
+
+static int word_is(const char *file, const char *key, const char *want)
+{
+    char w[64];
+    return sp_word(file, key, w, sizeof w) && strcmp(w, want) == 0;
+}
+
+static double zero_if_nan(double v) { return isnan(v) ? 0.0 : v; }
+
+int main(void)
+{
+    const char *bin = getenv("FLEXVLM_BINARY_DIR");
+    snprintf(work, sizeof work, "%s/tests/security/probe-work", bin ? bin : ".");
+    mkdir(work, 0755);
+    snprintf(pki, sizeof pki, "%s/pki", work);
+    int rc = sp_make_pki(pki, NULL);
+    if (rc == 77) {
+        printf("SKIP: DDS Security plugins not available\n");
+        return 77;
+    }
+    FVT_CHECK(rc == 0);
+    if (rc != 0)
+        return fvt_finish("security_probe");
+
+    char c1[64], c2[64], b1[2048], b2[2048], f_srv[2048], f_c1[2048], f_rogue[2048], f_forger[2048],
+        f_c2[2048], f_tamp[2048], f_mon[2048], f_plain[2048], f_psrv[2048], f_pcli[2048];
+    snprintf(b1, sizeof b1, "%s/client1/client_id", pki);
+    snprintf(b2, sizeof b2, "%s/client2/client_id", pki);
+    FVT_CHECK(sp_read_file(b1, c1, sizeof c1) == 0 && strlen(c1) == 32);
+    FVT_CHECK(sp_read_file(b2, c2, sizeof c2) == 0 && strlen(c2) == 32);
+    path(f_srv, "server.out", NULL);
+    path(f_c1, "client1.out", NULL);
+    path(f_rogue, "rogue.out", NULL);
+    path(f_forger, "forger.out", NULL);
+    path(f_c2, "client2.out", NULL);
+    path(f_tamp, "tampered.out", NULL);
+    path(f_mon, "monitor.out", NULL);
+    path(f_plain, "unsecured.out", NULL);
+    path(f_psrv, "plain-server.out", NULL);
+    path(f_pcli, "plain-client.out", NULL);
+
+    /* Can this installation load the plugins at all? */
+    char *a_part[] = { FV_SECPROBE, "participant", DOMAIN_SECURE, NULL };
+    char f_part[2048];
+    path(f_part, "participant.out", NULL);
+    rc = sp_run(cfg(b1, "server"), f_part, a_part, 30);
+    if (rc != 0 && sp_wait_for_line(f_part, "participant", 0.1) && !word_is(f_part, "participant", "ok")) {
+        char msg[4096];
+        sp_read_file(f_part, msg, sizeof msg);
+        if (strstr(msg, "oad") && strstr(msg, "ibrary")) {
+            printf("SKIP: DDS Security plugins cannot be loaded:\n%s\n", msg);
+            return 77;
+        }
+    }
+    FVT_CHECK(rc == 0);
+
+    char *a_srv[] = { FV_SECPROBE, "server", DOMAIN_SECURE, "60", NULL };
+    pid_t srv = sp_spawn(cfg(b1, "server"), f_srv, a_srv);
+    FVT_CHECK(sp_wait_for_line(f_srv, "ready", 30));
+
+    char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, ROGUE_ID, "4", NULL };
+    char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, FORGER_ID, "4", NULL };
+    char *a_c2[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, c2, "4", NULL };
+    char *a_c1[] = { FV_SECPROBE, "client", DOMAIN_SECURE, c1, "50", "10", NULL };
+    char *a_plain[] = { FV_SECPROBE, "client", DOMAIN_SECURE, ROGUE_ID, "1", "3", NULL };
+    pid_t p_rogue = sp_spawn(cfg(b1, "rogue"), f_rogue, a_rogue);
+    pid_t p_forger = sp_spawn(cfg(b1, "forger"), f_forger, a_forger);
+    pid_t p_c2 = sp_spawn(cfg(b1, "client2"), f_c2, a_c2);
+    char loopback[2048];
+    snprintf(loopback, sizeof loopback, "%s/deploy/dds/loopback.xml", getenv("FLEXVLM_SOURCE_DIR") ? getenv("FLEXVLM_SOURCE_DIR") : ".");
+    pid_t p_plain = sp_spawn(loopback, f_plain, a_plain);
+    /* client1 runs while the attackers are active */
+    int rc_c1 = sp_run(cfg(b1, "client1"), f_c1, a_c1, 40);
+    int rc_rogue = sp_wait(p_rogue, 30), rc_forger = sp_wait(p_forger, 30), rc_c2 = sp_wait(p_c2, 30);
+    int rc_plain = sp_wait(p_plain, 30);
+
+    char *a_tamp[] = { FV_SECPROBE, "participant", DOMAIN_SECURE, NULL };
+    int rc_tamp = sp_run(cfg(b1, "tampered"), f_tamp, a_tamp, 30);
+    char *a_mon[] = { FV_SECPROBE, "monitor", DOMAIN_SECURE, "5", NULL };
+    int rc_mon = sp_run(cfg(b1, "monitor"), f_mon, a_mon, 30);
+    int rc_srv = sp_stop(srv, 20);
+
+    /* client1: served completely and correctly */
+    FVT_CHECK(rc_c1 == 0);
+    FVT_NEAR(sp_value(f_c1, "replies"), N_REQ, 0);
+    FVT_NEAR(sp_value(f_c1, "wrong"), 0, 0);
+    /* server: every request of client1, none of the attackers */
+    FVT_CHECK(rc_srv == 0);
+    char key[128];
+    snprintf(key, sizeof key, "requests %s", c1);
+    FVT_NEAR(sp_value(f_srv, key), N_REQ, 0);
+    snprintf(key, sizeof key, "requests %s", ROGUE_ID);
+    FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
+    snprintf(key, sizeof key, "requests %s", FORGER_ID);
+    FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
+    FVT_NEAR(sp_value(f_srv, "reply_errors"), 0, 0);
+    /* rogue and forger: their participant and endpoints exist (the attack
+     * was made), yet nothing reaches them and nobody reads what they write */
+    const char *att[2] = { f_rogue, f_forger };
+    int att_rc[2] = { rc_rogue, rc_forger };
+    for (int i = 0; i < 2; i++) {
+        FVT_CHECK(att_rc[i] == 0);
+        FVT_CHECK(word_is(att[i], "participant", "ok"));
+        FVT_CHECK(word_is(att[i], "snoop_reader", "ok"));
+        FVT_CHECK(word_is(att[i], "request_writer", "ok"));
+        FVT_CHECK(sp_value(att[i], "written") > 10);
+        FVT_NEAR(sp_value(att[i], "received"), 0, 0);
+        FVT_NEAR(sp_value(att[i], "status_seen"), 0, 0);
+        FVT_NEAR(sp_value(att[i], "writer_matched"), 0, 0);
+    }
+    /* client2: authenticated (sees server status, its requests match) but
+     * refused on client1's partition and on the wildcard */
+    FVT_CHECK(rc_c2 == 0);
+    FVT_CHECK(word_is(f_c2, "snoop_reader", "refused"));
+    FVT_CHECK(word_is(f_c2, "wildcard_reader", "refused"));
+    FVT_CHECK(word_is(f_c2, "status_reader", "ok"));
+    FVT_CHECK(sp_value(f_c2, "status_seen") >= 1);
+    FVT_NEAR(sp_value(f_c2, "writer_matched"), 1, 0);
+    FVT_NEAR(sp_value(f_c2, "received"), 0, 0);
+    /* tampered permissions: no participant */
+    FVT_CHECK(rc_tamp == 3);
+    FVT_CHECK(word_is(f_tamp, "participant", "refused"));
+    /* monitor: status only */
+    FVT_CHECK(rc_mon == 0);
+    FVT_CHECK(word_is(f_mon, "status_reader", "ok"));
+    FVT_CHECK(word_is(f_mon, "iteration_reader", "ok"));
+    FVT_CHECK(sp_value(f_mon, "status_seen") >= 1);
+    FVT_CHECK(word_is(f_mon, "request_writer", "refused"));
+    FVT_CHECK(word_is(f_mon, "status_writer", "refused"));
+    FVT_CHECK(word_is(f_mon, "reply_reader", "refused"));
+    /* a participant without security never matches the secure server */
+    FVT_CHECK(rc_plain == 5);
+    FVT_NEAR(sp_value(f_plain, "matched"), 0, 0);
+
+    /* Baseline without security (printed, not asserted). */
+    char *a_psrv[] = { FV_SECPROBE, "server", DOMAIN_PLAIN, "60", NULL };
+    char *a_pcli[] = { FV_SECPROBE, "client", DOMAIN_PLAIN, c1, "50", "10", NULL };
+    pid_t psrv = sp_spawn(loopback, f_psrv, a_psrv);
+    FVT_CHECK(sp_wait_for_line(f_psrv, "ready", 30));
+    int rc_pcli = sp_run(loopback, f_pcli, a_pcli, 40);
+    sp_stop(psrv, 20);
+    FVT_CHECK(rc_pcli == 0);
+    printf("secure  : handshake+match %.1f ms, round trip median %.1f us, p90 %.1f us (%d requests)\n",
+           sp_value(f_c1, "handshake_ms"), sp_value(f_c1, "rtt_median_us"), sp_value(f_c1, "rtt_p90_us"), N_REQ);
+    printf("unsecure: discovery+match %.1f ms, round trip median %.1f us, p90 %.1f us (%d requests)\n",
+           sp_value(f_pcli, "handshake_ms"), sp_value(f_pcli, "rtt_median_us"), sp_value(f_pcli, "rtt_p90_us"), N_REQ);
+    return fvt_finish("security_probe");
+}
