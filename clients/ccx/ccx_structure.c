@@ -6,6 +6,7 @@
  * loads file is new each call. */
 #include "fvccx.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,7 +16,7 @@ typedef struct {
     double *u;               /* scratch displacements, 3 n_nodes */
     char *model;             /* rendered model deck */
     size_t model_len;
-    double gravity;          /* m/s^2 applied along -z */
+    double gravity;          /* m/s^2 along -z at ramp 1 */
     char *ccx_path, *work_base;
     double timeout_s, max_pressure;
     int keep_jobs, threads;
@@ -67,7 +68,7 @@ static int write_text(const char *dir, const char *name, const char *text, size_
     return bad ? fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path) : FV_OK;
 }
 
-static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, fv_error *err)
+static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, double gravity, fv_error *err)
 {
     char path[4096];
     if (join(path, sizeof path, dir, LOADS_NAME, err))
@@ -75,7 +76,7 @@ static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, fv_e
     FILE *f = fopen(path, "w");
     if (!f)
         return fv_fail(err, FV_ERR_IO, "calculix job: cannot write %s", path);
-    int rc = fvccx_write_loads(f, c->n_panels, dp, c->max_pressure, c->gravity, err);
+    int rc = fvccx_write_loads(f, c->n_panels, dp, c->max_pressure, gravity, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
     return rc;
@@ -91,8 +92,13 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
                        loads->n_nodes, loads->n_panels, c->n_nodes, c->n_panels);
     if (!loads->panel_dp)
         return fv_fail(err, FV_ERR_INVALID, "loads.panel_dp: the CalculiX solver needs panel pressures");
+    /* Gravity ramps with the dynamic pressure, as in the beam: the loop's
+     * increments are the dissertation's Abaqus step time for all loads. */
+    if (!isfinite(loads->ramp) || loads->ramp < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "loads.ramp: must be finite and >= 0 (got %g)", loads->ramp);
+    double gravity = c->gravity * loads->ramp;
     /* Check the loads before creating anything on disk. */
-    int rc = fvccx_write_loads(NULL, c->n_panels, loads->panel_dp, c->max_pressure, c->gravity, err);
+    int rc = fvccx_write_loads(NULL, c->n_panels, loads->panel_dp, c->max_pressure, gravity, err);
     if (rc)
         return rc;
 
@@ -102,7 +108,7 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
         return rc;
     rc = write_text(dir, "job.inp", c->model, c->model_len, err);
     if (!rc)
-        rc = write_loads(c, dir, loads->panel_dp, err);
+        rc = write_loads(c, dir, loads->panel_dp, gravity, err);
     fvccx_run_info info;
     if (!rc)
         rc = fvccx_run(c->ccx_path, dir, "job", c->timeout_s, c->threads, &info, err);
@@ -124,6 +130,10 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
         c->stats.total_seconds += info.seconds;
     }
     /* A failed job is kept when asked, so its log can be read. */
+    if (rc != FV_OK && !c->keep_jobs && err) {
+        size_t n = strlen(err->msg);
+        snprintf(err->msg + n, sizeof err->msg - n, " (job directory removed; keep_jobs keeps it)");
+    }
     if (c->keep_jobs) {
         if (snprintf(c->stats.last_job_dir, sizeof c->stats.last_job_dir, "%s", dir) >=
             (int)sizeof c->stats.last_job_dir)

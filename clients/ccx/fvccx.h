@@ -109,8 +109,10 @@ int fvccx_read_file(const char *path, char **text, fv_error *err);
 
 /* An fv_structure_solver named "calculix". Copies what it needs from case,
  * mesh and options (strings too). Each solve() runs the whole analysis from
- * the undeformed state with loads->panel_dp as given (already scaled by the
- * coupling loop's ramp) and returns undeformed + U. */
+ * the undeformed state with loads->panel_dp as given (the coupling loop has
+ * already ramped the dynamic pressure) and gravity scaled by loads->ramp
+ * (as the beam does), and returns undeformed + U. loads->node_force and
+ * loads->xyz are not used: the pressures act on the shell itself. */
 int fvccx_structure_create(const fv_case *c, const fv_mesh *m, const fvccx_options *o,
                            fv_structure_solver *out, fv_error *err);
 

@@ -9,11 +9,12 @@
 #include <stdlib.h>
 
 /* Tip deflection of the plate under a uniform pressure jump dp. */
-static double tip_under(plate *p, double dp, int nlgeom, double gravity, double *seconds)
+static double tip_run(plate *p, double dp, int nlgeom, double gravity, double ramp, double inc, double *seconds)
 {
     fvccx_options o;
     fvccx_options_init(&o);
     o.nlgeom = nlgeom;
+    o.initial_increment = inc;
     p->c.structure.gravity = gravity;
     fv_structure_solver s;
     fv_error err;
@@ -28,7 +29,7 @@ static double tip_under(plate *p, double dp, int nlgeom, double gravity, double 
     double *xyz = malloc(3 * (size_t)p->m.n_nodes * sizeof *xyz);
     for (int k = 0; k < p->m.n_panels; k++)
         dps[k] = dp;
-    fv_struct_loads L = {p->m.n_nodes, p->m.n_panels, p->m.xyz, NULL, dps, 1.0};
+    fv_struct_loads L = {p->m.n_nodes, p->m.n_panels, p->m.xyz, NULL, dps, ramp};
     int rc = s.solve(s.ctx, &L, xyz, &err);
     if (rc != FV_OK)
         fprintf(stderr, "solve: %s\n", err.msg);
@@ -42,6 +43,11 @@ static double tip_under(plate *p, double dp, int nlgeom, double gravity, double 
     free(xyz);
     s.destroy(s.ctx);
     return w;
+}
+
+static double tip_under(plate *p, double dp, int nlgeom, double gravity, double *seconds)
+{
+    return tip_run(p, dp, nlgeom, gravity, 1.0, 1.0, seconds);
 }
 
 int main(void)
@@ -86,6 +92,24 @@ int main(void)
            -plate_eb_tip(qg));
     FVT_REL(wg, wp, 0.005);
     FVT_REL(wg, -plate_eb_tip(qg), 0.01);
+    /* Gravity follows the coupling loop's ramp. */
+    double wg2 = tip_run(&p, 0.0, 0, g, 0.5, 1.0, &t);
+    FVT_REL(wg2, 0.5 * wg, 1e-5);
+    plate_free(&p);
+
+    /* Large deflection (tip ~31 % of the span): the tightened Newton
+     * tolerances make the answer independent of the increment path to the
+     * 7 digits ccx prints (the default controls differ by ~2e-5 here), and
+     * the follower-pressure NLGEOM answer is clearly below the linear one. */
+    FVT_CHECK(plate_build(&p, 4, 10, 0.33) == 0);
+    double t1, t2;
+    double wa = tip_run(&p, 200.0, 1, 0.0, 1.0, 1.0, &t1);
+    double wb = tip_run(&p, 200.0, 1, 0.0, 1.0, 0.1, &t2);
+    double wlin = tip_run(&p, 200.0, 0, 0.0, 1.0, 1.0, &t);
+    printf("4x10 nu=0.33 q=200 Pa: NLGEOM w_tip %.7e (1 increment first, %.3f s), %.7e (0.1 first, %.3f s), "
+           "linear %.7e\n", wa, t1, wb, t2, wlin);
+    FVT_REL(wb, wa, 2e-6);
+    FVT_CHECK(wa > 0.25 * PLATE_SPAN && wa < 0.97 * wlin);
     plate_free(&p);
     return fvt_finish("test_ccx_plate");
 }
