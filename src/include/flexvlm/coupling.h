@@ -143,4 +143,39 @@ int fv_accel_update(fv_accelerator *a, const double *x, const double *sx,
 double fv_accel_omega(const fv_accelerator *a);
 const char *fv_accel_name(fv_accel kind);
 
+/* ---- Iteration history (src/coupling/iteration_log.c) -------------------- */
+/* A growing array of fv_iteration_info; fv_iteration_log_append is an
+ * fv_iteration_fn (ctx = the log). An allocation failure sets `truncated`
+ * and drops the entry rather than failing the run. */
+typedef struct {
+    fv_iteration_info *items;
+    int n, cap, truncated;
+} fv_iteration_log;
+
+void fv_iteration_log_append(void *ctx, const fv_iteration_info *it);
+void fv_iteration_log_free(fv_iteration_log *l);
+
+/* ---- Writers of coupled results (src/io/coupled_*.c) --------------------- */
+
+/* JSON summary: converged, iterations (total), tip_displacement [x, y, z] m,
+ * CL, CL_rigid, lift, CDi, residual, per-increment entries, the span loads
+ * (rigid and flexible), the final nodes, and the iteration history if given
+ * (history may be NULL). error_msg (may be NULL) is stored as "error". */
+int fv_coupled_write_json(const char *path, const fv_case *c, const fv_mesh *m,
+                          const fv_coupled_result *r, const fv_iteration_log *history,
+                          const char *error_msg, fv_error *err);
+
+/* A VTK time series that ParaView plays: one XML PolyData file per increment
+ * (dir/base_NNNN.vtp: the deformed wing, displacement and nodal force per
+ * node, dp, dCp and panel force per panel) and dir/base.pvd listing them,
+ * rewritten after every increment so that a run that stops early still
+ * leaves a playable series. Time = load ramp (the rigid solve at 0).
+ * fv_vtk_series_hook is an fv_increment_fn (ctx = the series). */
+typedef struct fv_vtk_series fv_vtk_series;
+
+int fv_vtk_series_create(const char *dir, const char *base, fv_vtk_series **out, fv_error *err);
+int fv_vtk_series_hook(void *ctx, const fv_increment_info *inc, fv_error *err);
+int fv_vtk_series_count(const fv_vtk_series *s);
+void fv_vtk_series_destroy(fv_vtk_series *s);
+
 #endif
