@@ -1,0 +1,264 @@
+/* `flexvlm coupled CASE.json [--json FILE] [--out DIR] [options]`: the static
+ * aeroelastic run in one process, without DDS: an fv_solver behind
+ * fv_aero_solver_fn and the structure the case names (the built-in beam, or
+ * CalculiX when this program was built with the flexvlm_ccx library), driven
+ * by the same fv_coupled_run as the client-server run. Prints one line per
+ * iteration and a summary, writes the JSON summary (also after a failure,
+ * with the partial results) and, with --out, the VTK series.
+ * Exit status: 0 converged, 1 failed (message on stderr), 2 usage. */
+#include "commands.h"
+
+#include "flexvlm/beam.h"
+#include "flexvlm/flexvlm.h"
+#ifdef FLEXVLM_HAVE_CCX
+#include "fvccx.h"
+#endif
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+typedef struct {
+    const char *case_path, *json_path, *out_dir;
+    const char *acceleration;   /* override, NULL = the case's */
+    double relaxation;          /* > 0 overrides */
+    int increments, max_iterations, quiet;
+    double tolerance;
+    const char *ccx;            /* ccx program */
+} options;
+
+typedef struct {
+    fv_iteration_log log;
+    fv_vtk_series *vtk;
+    int quiet;
+    double semi_span;
+} run_ctx;
+
+static void usage(FILE *f)
+{
+    fputs("usage: flexvlm coupled CASE.json [--json FILE] [--out DIR]\n"
+          "         [--acceleration constant|aitken|iqn-ils] [--relaxation W]\n"
+          "         [--increments N] [--max-iterations N] [--tolerance T] [--ccx PROGRAM] [--quiet]\n"
+          "  Static aeroelastic equilibrium in one process (VLM + the case's structure).\n"
+          "  --json FILE  summary (default DIR/<case>_coupled.json with --out)\n"
+          "  --out DIR    VTK series DIR/<case>.pvd + DIR/<case>_NNNN.vtp (created if missing)\n", f);
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    memset(o, 0, sizeof *o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int takes = 1;
+        if (!strcmp(a, "--json") && v) o->json_path = v;
+        else if (!strcmp(a, "--out") && v) o->out_dir = v;
+        else if (!strcmp(a, "--acceleration") && v) o->acceleration = v;
+        else if (!strcmp(a, "--relaxation") && v) o->relaxation = atof(v);
+        else if (!strcmp(a, "--increments") && v) o->increments = atoi(v);
+        else if (!strcmp(a, "--max-iterations") && v) o->max_iterations = atoi(v);
+        else if (!strcmp(a, "--tolerance") && v) o->tolerance = atof(v);
+        else if (!strcmp(a, "--ccx") && v) o->ccx = v;
+        else {
+            takes = 0;
+            if (!strcmp(a, "--quiet")) o->quiet = 1;
+            else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
+            else if (a[0] == '-' || o->case_path) {
+                fprintf(stderr, "flexvlm coupled: unexpected argument '%s'\n", a);
+                return 2;
+            } else o->case_path = a;
+        }
+        i += takes;
+    }
+    if (!o->case_path) {
+        usage(stderr);
+        return 2;
+    }
+    return 0;
+}
+
+static int apply_overrides(const options *o, fv_case *c)
+{
+    fv_coupling *k = &c->coupling;
+    if (o->acceleration) {
+        if (!strcmp(o->acceleration, "constant")) k->acceleration = FV_ACCEL_CONSTANT;
+        else if (!strcmp(o->acceleration, "aitken")) k->acceleration = FV_ACCEL_AITKEN;
+        else if (!strcmp(o->acceleration, "iqn-ils")) k->acceleration = FV_ACCEL_IQN_ILS;
+        else {
+            fprintf(stderr, "flexvlm coupled: --acceleration: unknown method '%s'\n", o->acceleration);
+            return 2;
+        }
+    }
+    if (o->relaxation > 0) k->relaxation = o->relaxation;
+    if (o->increments > 0) k->increments = o->increments;
+    if (o->max_iterations > 0) k->max_iterations = o->max_iterations;
+    if (o->tolerance > 0) k->tolerance = o->tolerance;
+    if (k->min_iterations > k->max_iterations) k->min_iterations = k->max_iterations;
+    return 0;
+}
+
+static void print_iteration(void *ctx, const fv_iteration_info *it)
+{
+    run_ctx *r = ctx;
+    fv_iteration_log_append(&r->log, it);
+    if (r->quiet)
+        return;
+    if (it->increment == 0) {
+        printf("rigid          CL %.6f  lift %.5g N  CDi %.6f  (%.1f ms)\n", it->CL, it->lift, it->CDi,
+               1e3 * it->t_aero);
+        return;
+    }
+    printf("inc %d/%d it %3d  residual %.3e m (rel %.2e)  CL %.6f  tip dz %+.6f m  w %.3g%s  "
+           "aero %.1f ms  struct %.1f ms%s\n",
+           it->increment, it->n_increments, it->iteration, it->residual, it->rel_residual, it->CL,
+           it->tip[2], it->omega, it->refactorised ? "  refactorised" : "", 1e3 * it->t_aero,
+           1e3 * it->t_struct, it->converged ? "  converged" : "");
+    fflush(stdout);
+}
+
+static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
+{
+    run_ctx *r = ctx;
+    return r->vtk ? fv_vtk_series_hook(r->vtk, inc, err) : FV_OK;
+}
+
+static void print_summary(const fv_case *c, const fv_coupled_result *res, double semi_span)
+{
+    printf("\ncase %s (%s, %s): %s, %d increment(s), %d iterations\n", c->name,
+           c->structure.model == FV_STRUCT_CALCULIX ? "calculix" : "beam",
+           fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
+           res->n_increments, res->total_iterations);
+    double d = res->CL_rigid != 0 ? 100.0 * (res->CL / res->CL_rigid - 1.0) : 0.0;
+    printf("  CL_rigid %.6f   CL %.6f   (%+.2f %%)\n", res->CL_rigid, res->CL, d);
+    printf("  lift %.6g N (rigid %.6g N)   CDi %.6g (rigid %.6g)\n", res->lift,
+           res->has_results ? res->rigid.lift : 0.0, res->CDi, res->has_results ? res->rigid.CDi : 0.0);
+    printf("  tip displacement [m]  x %+.6f  y %+.6f  z %+.6f", res->tip_displacement[0],
+           res->tip_displacement[1], res->tip_displacement[2]);
+    if (semi_span > 0)
+        printf("   (dz = %.3f semi-span)", res->tip_displacement[2] / semi_span);
+    printf("\n  final residual %.3e m (rel %.2e)\n  iterations per increment:", res->residual,
+           res->rel_residual);
+    for (int i = 0; i < res->n_increments; i++)
+        printf(" %d", res->increments[i].iterations);
+    printf("\n");
+}
+
+static int make_dir(const char *dir)
+{
+    char buf[1024];
+    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
+        return -1;
+    for (char *p = buf + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+                return -1;
+            *p = '/';
+        }
+    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+static int make_structure(const fv_case *c, const fv_mesh *m, const options *o,
+                          fv_structure_solver *st, fv_error *err)
+{
+    if (!c->has_structure || c->structure.model == FV_STRUCT_NONE)
+        return fv_fail(err, FV_ERR_INVALID, "structure: the case has no structure section");
+    if (c->structure.model == FV_STRUCT_BEAM)
+        return fv_beam_structure_create(c, m, NULL, st, err);
+#ifdef FLEXVLM_HAVE_CCX
+    fvccx_options co;
+    fvccx_options_init(&co);
+    if (o->ccx)
+        co.ccx_path = o->ccx;
+    return fvccx_structure_create(c, m, &co, st, err);
+#else
+    (void)o;
+    return fv_fail(err, FV_ERR_INVALID,
+                   "structure.model \"calculix\": this flexvlm was built without the CalculiX client");
+#endif
+}
+
+static int run(const options *o, fv_case *c)
+{
+    fv_error err;
+    fv_error_clear(&err);
+    fv_mesh m;
+    memset(&m, 0, sizeof m);
+    fv_solver *solver = NULL;
+    fv_structure_solver st;
+    memset(&st, 0, sizeof st);
+    run_ctx ctx;
+    memset(&ctx, 0, sizeof ctx);
+    ctx.quiet = o->quiet;
+    ctx.semi_span = 0.5 * c->b_ref;
+    fv_coupled_result res;
+    memset(&res, 0, sizeof res);
+    char json_buf[1024];
+    const char *json_path = o->json_path;
+
+    int rc = fv_mesh_build(c, &m, &err);
+    if (rc == FV_OK)
+        rc = fv_solver_create(c, &m, &solver, &err);
+    if (rc == FV_OK)
+        rc = make_structure(c, &m, o, &st, &err);
+    if (rc == FV_OK && o->out_dir) {
+        if (make_dir(o->out_dir) != 0)
+            rc = fv_fail(&err, FV_ERR_IO, "%s: cannot create directory (%s)", o->out_dir, strerror(errno));
+        else
+            rc = fv_vtk_series_create(o->out_dir, c->name, &ctx.vtk, &err);
+        if (rc == FV_OK && !json_path) {
+            snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", o->out_dir, c->name);
+            json_path = json_buf;
+        }
+    }
+    int ran = 0;
+    if (rc == FV_OK) {
+        fv_coupled_hooks hooks = { print_iteration, &ctx, on_increment, &ctx };
+        rc = fv_coupled_run(c, &m, fv_aero_solver_fn, solver, &st, &hooks, &res, &err);
+        ran = 1;
+        print_summary(c, &res, ctx.semi_span);
+    }
+    int status = rc == FV_OK ? 0 : 1;
+    if (rc != FV_OK)
+        fprintf(stderr, "flexvlm coupled: %s: %s\n", o->case_path, err.msg);
+    if (ran && json_path) {
+        fv_error werr;
+        if (fv_coupled_write_json(json_path, c, &m, &res, &ctx.log, rc == FV_OK ? NULL : err.msg, &werr) != FV_OK) {
+            fprintf(stderr, "flexvlm coupled: %s\n", werr.msg);
+            status = 1;
+        } else if (!o->quiet) {
+            printf("  wrote %s\n", json_path);
+        }
+    }
+    if (ran && ctx.vtk && !o->quiet)
+        printf("  wrote %s/%s.pvd (%d files)\n", o->out_dir, c->name, fv_vtk_series_count(ctx.vtk));
+    fv_coupled_result_free(&res);
+    fv_iteration_log_free(&ctx.log);
+    fv_vtk_series_destroy(ctx.vtk);
+    if (st.destroy)
+        st.destroy(st.ctx);
+    if (solver)
+        fv_solver_destroy(solver);
+    fv_mesh_free(&m);
+    return status;
+}
+
+int fv_cmd_coupled(int argc, char **argv)
+{
+    options o;
+    int rc = parse_args(argc, argv, &o);
+    if (rc)
+        return rc;
+    fv_case c;
+    fv_error err;
+    if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
+        return 1;
+    }
+    rc = apply_overrides(&o, &c);
+    int status = rc ? rc : run(&o, &c);
+    fv_case_free(&c);
+    return status;
+}
