@@ -276,7 +276,7 @@ all_status=($SERVER_STATUS_TOPICS $ITER_STATUS_TOPICS)
 
 # server: reads requests, writes replies in every client partition and its status
 d="$out/server"; make_identity "$d" server "$ca" identity_ca
-rules=$(rule subscribe $REQUEST_TOPICS $ITER_STATUS_TOPICS -- "${shared_parts[@]}"
+rules=$(rule subscribe $REQUEST_TOPICS -- "${shared_parts[@]}"
         rule publish $REPLY_TOPICS -- "${CLIENT_PARTITION_PREFIX}*"
         rule publish $SERVER_STATUS_TOPICS -- "${shared_parts[@]}")
 permissions_doc "$d/permissions.xml" server "$rules"

@@ -12,6 +12,12 @@
 #include <time.h>
 #include <unistd.h>
 
+static void sleep_ms(int ms)
+{
+    struct timespec ts = { ms / 1000, (long)(ms % 1000) * 1000000L };
+    nanosleep(&ts, NULL);
+}
+
 static double now_s(void)
 {
     struct timespec ts;
@@ -36,8 +42,15 @@ pid_t sp_spawn_env(const char *config, const char *out_path, char *const argv[],
         snprintf(uri, sizeof uri, "file://%s", config);
         setenv("CYCLONEDDS_URI", uri, 1);
     }
-    for (int i = 0; extra_env && extra_env[i]; i++)
-        putenv(extra_env[i]);
+    for (int i = 0; extra_env && extra_env[i]; i++) {
+        char kv[4096];
+        snprintf(kv, sizeof kv, "%s", extra_env[i]);
+        char *eq = strchr(kv, '=');
+        if (eq) {
+            *eq = '\0';
+            setenv(kv, eq + 1, 1);
+        }
+    }
     execv(argv[0], argv);
     fprintf(stderr, "exec %s: %s\n", argv[0], strerror(errno));
     _exit(127);
@@ -65,7 +78,7 @@ int sp_wait(pid_t pid, double timeout_s)
             waitpid(pid, &st, 0);
             return -2;
         }
-        usleep(10000);
+        sleep_ms(10);
     }
 }
 
@@ -132,7 +145,7 @@ int sp_wait_for_line(const char *path, const char *key, double timeout_s)
     while (now_s() - t0 < timeout_s) {
         if (find_line(path, key, rest, sizeof rest))
             return 1;
-        usleep(20000);
+        sleep_ms(20);
     }
     return 0;
 }

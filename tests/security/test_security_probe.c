@@ -32,17 +32,17 @@
 #define ROGUE_ID "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
 #define FORGER_ID "bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb"
 
-static char work[2048], pki[2048];
+static char work[1024], pki[1200];
 
 static const char *path(char *buf, const char *a, const char *b)
 {
-    snprintf(buf, 2048, "%s/%s%s", work, a, b ? b : "");
+    snprintf(buf, 2048, "%.1024s/%.400s%.400s", work, a, b ? b : "");
     return buf;
 }
 
 static const char *cfg(char *buf, const char *who)
 {
-    snprintf(buf, 2048, "%s/%s/cyclonedds.xml", pki, who);
+    snprintf(buf, 2048, "%.1200s/%.400s/cyclonedds.xml", pki, who);
     return buf;
 }
 
@@ -57,9 +57,9 @@ static double zero_if_nan(double v) { return isnan(v) ? 0.0 : v; }
 int main(void)
 {
     const char *bin = getenv("FLEXVLM_BINARY_DIR");
-    snprintf(work, sizeof work, "%s/tests/security/probe-work", bin ? bin : ".");
+    snprintf(work, sizeof work, "%.900s/tests/security/probe-work", bin ? bin : ".");
     mkdir(work, 0755);
-    snprintf(pki, sizeof pki, "%s/pki", work);
+    snprintf(pki, sizeof pki, "%.1100s/pki", work);
     int rc = sp_make_pki(pki, NULL);
     if (rc == 77) {
         printf("SKIP: DDS Security plugins not available\n");
