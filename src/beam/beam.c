@@ -12,8 +12,8 @@
 void fv_beam_options_default(fv_beam_options *o)
 {
     o->max_iterations = 30;
-    o->tolerance = 1e-10;
-    o->increment_tolerance = 1e-11;
+    o->tolerance = 1e-9;
+    o->increment_tolerance = 1e-10;
     o->initial_steps = 1;
     o->max_cutbacks = 40;
     o->max_rotation_step = 1.0;
@@ -165,11 +165,20 @@ int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt, fv_beam *
         el->EI2 = s->EI_flap;
         el->EI3 = s->EI_chord;
         b->length += el->l0;
+        b->k_axial_max = fmax(b->k_axial_max, el->EA / el->l0);
     }
     lump_mass(b, def);
     fv_beam_reset(b);
     *out = b;
     return FV_OK;
+}
+
+int fv_beam_set_options(fv_beam *b, const fv_beam_options *opt, fv_error *err)
+{
+    int rc = check_options(opt, err);
+    if (!rc)
+        b->opt = *opt;
+    return rc;
 }
 
 void fv_beam_destroy(fv_beam *b)
@@ -231,12 +240,9 @@ double fv_beam_strain_energy(const fv_beam *b)
 {
     double total = 0, f[12];
     for (int e = 0; e < b->n - 1; e++) {
-        double xa[3], xb[3], w;
-        for (int i = 0; i < 3; i++) {
-            xa[i] = b->X[3 * e + i] + b->u[3 * e + i];
-            xb[i] = b->X[3 * e + 3 + i] + b->u[3 * e + 3 + i];
-        }
-        fvb_element_force(&b->el[e], xa, xb, &b->q[4 * e], &b->q[4 * e + 4], f, &w);
+        double w;
+        const double *ua = &b->u[3 * e], *ub = &b->u[3 * e + 3];
+        fvb_element_force(&b->el[e], ua, ub, &b->q[4 * e], &b->q[4 * e + 4], f, &w);
         total += w;
     }
     return total;

@@ -25,6 +25,7 @@ struct fv_beam {
     double *gmarm;         /* 3n lumped first moment of mass about the node [kg m] */
     double gravity;
     double length;         /* sum of element lengths, the scale of translations */
+    double k_axial_max;    /* max EA / l0: sets the round-off floor of the residual */
     fv_beam_options opt;
     fvb_nodal_set applied; /* loads of the last converged state */
     fvb_nodal_set target, path; /* work: the new loads, and the loads at a step */

@@ -28,6 +28,8 @@ int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], con
         e2[k] /= n2;
     fvb_cross(e1, e2, e3);
     e->l0 = l;
+    for (int k = 0; k < 3; k++)
+        e->D0[k] = d[k];
     for (int k = 0; k < 3; k++) {
         e->E0[3 * k + 0] = e1[k];
         e->E0[3 * k + 1] = e2[k];
@@ -36,10 +38,13 @@ int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], con
     return 0;
 }
 
-void fvb_element_force(const fvb_element *e, const double xa[3], const double xb[3],
-                       const double qa[4], const double qb[4], double f[12], double *energy)
+/* with_axial = 0 leaves out the bar force N e1, whose tangent is added in
+ * closed form (see fvb_element_tangent) */
+static void force_parts(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
+                        const double qb[4], double f[12], double *energy, int with_axial)
 {
-    double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
+    double d[3] = {e->D0[0] + du[0], e->D0[1] + du[1], e->D0[2] + du[2]};
     double l = fvb_norm(d);
     double Ra[9], Rb[9];
     fvb_quat_to_matrix(qa, Ra);
@@ -73,13 +78,14 @@ void fvb_element_force(const fvb_element *e, const double xa[3], const double xb
     fvb_matrix_to_rotvec(Qa, ta);
     fvb_matrix_to_rotvec(Qb, tb);
 
-    double L0 = e->l0, u = l - L0;
-    double N = e->EA / L0 * u;
+    /* l - l0 = (2 D0.du + du.du) / (l + l0), free of cancellation */
+    double L0 = e->l0, u = (2.0 * fvb_dot(e->D0, du) + fvb_dot(du, du)) / (l + L0);
+    double N = with_axial ? e->EA / L0 * u : 0.0;
     double mt = e->GJ / L0 * (tb[0] - ta[0]);
     double ma[3] = {-mt, e->EI2 / L0 * (4 * ta[1] + 2 * tb[1]), e->EI3 / L0 * (4 * ta[2] + 2 * tb[2])};
     double mb[3] = {mt, e->EI2 / L0 * (2 * ta[1] + 4 * tb[1]), e->EI3 / L0 * (2 * ta[2] + 4 * tb[2])};
     if (energy)
-        *energy = 0.5 * N * u + 0.5 * mt * (tb[0] - ta[0]) +
+        *energy = 0.5 * e->EA / L0 * u * u + 0.5 * mt * (tb[0] - ta[0]) +
                   0.5 * (ma[1] * ta[1] + mb[1] * tb[1] + ma[2] * ta[2] + mb[2] * tb[2]);
 
     /* d theta = J^{-1}(theta) (Rr^T dw_node - omega): moments conjugate to spins */
@@ -107,35 +113,56 @@ void fvb_element_force(const fvb_element *e, const double xa[3], const double xb
     }
 }
 
-void fvb_element_tangent(const fvb_element *e, const double xa[3], const double xb[3],
+void fvb_element_force(const fvb_element *e, const double ua[3], const double ub[3],
+                       const double qa[4], const double qb[4], double f[12], double *energy)
+{
+    force_parts(e, ua, ub, qa, qb, f, energy, 1);
+}
+
+void fvb_element_tangent(const fvb_element *e, const double ua[3], const double ub[3],
                          const double qa[4], const double qb[4], double K[144])
 {
-    /* step: relative to the element length for translations, absolute
-     * (radians) for spins; ~cbrt(eps) balances truncation and round-off */
-    const double hr = 1e-5;
+    /* Bar part in closed form: K = EA/l0 e1 e1^T + N/l (I - e1 e1^T) on the
+     * translations. Differencing it instead would put its truncation error,
+     * ~EA (h/l)^2, into the far softer bending modes and stall Newton. */
+    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
+    double d[3] = {e->D0[0] + du[0], e->D0[1] + du[1], e->D0[2] + du[2]};
+    double l = fvb_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
+    double N = e->EA / e->l0 * (2.0 * fvb_dot(e->D0, du) + fvb_dot(du, du)) / (l + e->l0);
+    /* step of the rest: relative to the element length for translations,
+     * absolute (radians) for spins */
+    const double hr = 1e-6;
     double fp[12], fm[12];
     for (int j = 0; j < 12; j++) {
-        double xa_p[3], xb_p[3], qa_p[4], qb_p[4], xa_m[3], xb_m[3], qa_m[4], qb_m[4];
-        memcpy(xa_p, xa, sizeof xa_p);
-        memcpy(xb_p, xb, sizeof xb_p);
+        double ua_p[3], ub_p[3], qa_p[4], qb_p[4], ua_m[3], ub_m[3], qa_m[4], qb_m[4];
+        memcpy(ua_p, ua, sizeof ua_p);
+        memcpy(ub_p, ub, sizeof ub_p);
         memcpy(qa_p, qa, sizeof qa_p);
         memcpy(qb_p, qb, sizeof qb_p);
-        memcpy(xa_m, xa, sizeof xa_m);
-        memcpy(xb_m, xb, sizeof xb_m);
+        memcpy(ua_m, ua, sizeof ua_m);
+        memcpy(ub_m, ub, sizeof ub_m);
         memcpy(qa_m, qa, sizeof qa_m);
         memcpy(qb_m, qb, sizeof qb_m);
         int blk = j / 3, c = j % 3;
         double h = (blk == 0 || blk == 2) ? hr * e->l0 : hr;
         double dw[3] = {0, 0, 0};
         switch (blk) {
-        case 0: xa_p[c] += h; xa_m[c] -= h; break;
-        case 2: xb_p[c] += h; xb_m[c] -= h; break;
+        case 0: ua_p[c] += h; ua_m[c] -= h; break;
+        case 2: ub_p[c] += h; ub_m[c] -= h; break;
         case 1: dw[c] = h; fvb_quat_spin(qa_p, dw); dw[c] = -h; fvb_quat_spin(qa_m, dw); break;
         default: dw[c] = h; fvb_quat_spin(qb_p, dw); dw[c] = -h; fvb_quat_spin(qb_m, dw); break;
         }
-        fvb_element_force(e, xa_p, xb_p, qa_p, qb_p, fp, NULL);
-        fvb_element_force(e, xa_m, xb_m, qa_m, qb_m, fm, NULL);
+        force_parts(e, ua_p, ub_p, qa_p, qb_p, fp, NULL, 0);
+        force_parts(e, ua_m, ub_m, qa_m, qb_m, fm, NULL, 0);
         for (int i = 0; i < 12; i++)
             K[12 * i + j] = (fp[i] - fm[i]) / (2 * h);
     }
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            double k = e->EA / e->l0 * e1[i] * e1[j] + N / l * ((i == j) - e1[i] * e1[j]);
+            K[12 * i + j] += k;
+            K[12 * (i + 6) + j + 6] += k;
+            K[12 * i + j + 6] -= k;
+            K[12 * (i + 6) + j] -= k;
+        }
 }

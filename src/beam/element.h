@@ -14,6 +14,7 @@
 
 typedef struct {
     double l0;
+    double D0[3];   /* undeformed chord xb - xa */
     double E0[9];   /* row-major, columns: axis e1, chord e2, normal e3 = e1 x e2 */
     double EA, GJ;
     double EI2;     /* about e2 (deflection along e3, out of the wing plane: flap) */
@@ -24,13 +25,15 @@ typedef struct {
 int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], const double ref[3]);
 
 /* Internal force f (12: force a, moment a, force b, moment b; global axes,
- * conjugate to translations and spatial spins) and strain energy, at current
- * node positions xa, xb and nodal rotations qa, qb (quaternions). */
-void fvb_element_force(const fvb_element *e, const double xa[3], const double xb[3],
+ * conjugate to translations and spatial spins) and strain energy, at nodal
+ * displacements ua, ub and nodal rotations qa, qb (quaternions). The
+ * elongation is computed from the displacements, not from positions, so that
+ * a large EA does not amplify the round-off of l - l0. */
+void fvb_element_force(const fvb_element *e, const double ua[3], const double ub[3],
                        const double qa[4], const double qb[4], double f[12], double *energy);
 
 /* K (12 x 12, row-major) = d f / d (dxa, dwa, dxb, dwb), dw spins applied as q <- exp(dw) q. */
-void fvb_element_tangent(const fvb_element *e, const double xa[3], const double xb[3],
+void fvb_element_tangent(const fvb_element *e, const double ua[3], const double ub[3],
                          const double qa[4], const double qb[4], double K[144]);
 
 #endif

@@ -13,6 +13,7 @@
 
 #include <lapacke.h>
 #include <math.h>
+#include <float.h>
 #include <string.h>
 
 #define KL 11
@@ -46,18 +47,14 @@ static double assemble(fv_beam *b, int want_k, double *scale)
         memset(b->ab, 0, sizeof(double) * LDAB * (size_t)ndof);
     double f[12], K[144];
     for (int e = 0; e < n - 1; e++) {
-        double xa[3], xb[3];
-        for (int i = 0; i < 3; i++) {
-            xa[i] = b->X[3 * e + i] + b->u[3 * e + i];
-            xb[i] = b->X[3 * e + 3 + i] + b->u[3 * e + 3 + i];
-        }
+        const double *ua = &b->u[3 * e], *ub = &b->u[3 * e + 3];
         const double *qa = &b->q[4 * e], *qb = &b->q[4 * e + 4];
-        fvb_element_force(&b->el[e], xa, xb, qa, qb, f, NULL);
+        fvb_element_force(&b->el[e], ua, ub, qa, qb, f, NULL);
         for (int i = 0; i < 12; i++)
             b->fint[6 * e + i] += f[i];
         if (!want_k)
             continue;
-        fvb_element_tangent(&b->el[e], xa, xb, qa, qb, K);
+        fvb_element_tangent(&b->el[e], ua, ub, qa, qb, K);
         for (int i = 0; i < 12; i++) {
             int gi = 6 * e + i - 6;
             if (gi < 0)
@@ -108,7 +105,14 @@ static int newton(fv_beam *b, int *iterations, double *residual)
         *residual = res;
         if (!isfinite(res))
             return -1;
-        if (res <= o->tolerance * scale || res == 0.0 || inc_small)
+        /* a displacement is only known to eps |u|, so the bar forces, and
+         * with them the residual, to ~eps (EA / l) |u|: below that no
+         * iteration can improve it */
+        double umax = 0;
+        for (int i = 0; i < 3 * n; i++)
+            umax = fmax(umax, fabs(b->u[i]));
+        double floor = 4.0 * DBL_EPSILON * b->k_axial_max * umax;
+        if (res <= fmax(o->tolerance * scale, floor) || res == 0.0 || inc_small)
             return 0;
         if (it == o->max_iterations)
             return -1;

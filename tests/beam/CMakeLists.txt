@@ -1,2 +1,3 @@
 # Tests of the built-in nonlinear beam (src/beam).
 fv_add_test(test_beam_elastica test_beam_elastica.c elastica.c LABELS beam TIMEOUT 120)
+fv_add_test(test_beam_linear test_beam_linear.c LABELS beam TIMEOUT 120)

@@ -34,8 +34,10 @@ typedef struct {
 
 typedef struct {
     int max_iterations;          /* Newton iterations per load step (default 30) */
-    double tolerance;            /* residual / load scale (default 1e-10) */
-    double increment_tolerance;  /* or step / (beam length, 1 rad) (default 1e-11) */
+    double tolerance;            /* residual / load scale (default 1e-9); residuals
+                                  * below the round-off floor 4 eps max(EA/l) max|u|
+                                  * count as converged too */
+    double increment_tolerance;  /* or step / (beam length, 1 rad) (default 1e-10) */
     int initial_steps;           /* first try the load change in this many steps (1) */
     int max_cutbacks;            /* halvings of the step before giving up (default 40) */
     double max_rotation_step;    /* a Newton update rotating a node more [rad] is
@@ -65,6 +67,7 @@ typedef struct {
 int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt /* NULL = defaults */,
                    fv_beam **out, fv_error *err);
 void fv_beam_destroy(fv_beam *b);
+int fv_beam_set_options(fv_beam *b, const fv_beam_options *opt, fv_error *err);
 
 /* Static equilibrium under loads, starting from the last converged state and
  * ramping from the last converged loads to these (warm start). On failure
@@ -104,6 +107,11 @@ int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_o
 fv_beam *fv_beam_structure_beam(const fv_structure_solver *s);
 /* Beam node of aero station i (i = 0..nb). */
 int fv_beam_structure_station_node(const fv_structure_solver *s, int i);
+/* The beam-node forces and moments (3 n_beam_nodes each) the aero node forces
+ * (plus gravity * ramp) of loads amount to in the current shape: the exact
+ * rigid-link transfer, for output and for the conservation test. */
+int fv_beam_structure_nodal_loads(const fv_structure_solver *s, const fv_struct_loads *loads, double *force,
+                                  double *moment, fv_error *err);
 /* Displacement of the elastic-axis tip (last beam node) [m]. */
 void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3]);
 

@@ -1,0 +1,205 @@
+/* The beam as an fv_structure_solver on the aerodynamic mesh. The beam runs
+ * along the elastic axis with a node at every aerodynamic station i (the
+ * simplest link that is exact: each aero node is rigidly attached to the
+ * cross-section of its own station, so no interpolation is involved),
+ * optionally refined by an integer factor when structure.elements asks for
+ * more elements than strips. Aero nodal forces are applied at their points
+ * on the rigid sections (force + moment with the finite rotation, see
+ * loads.c) and the deformed aero nodes are x_beam + u + R arm. */
+#include "flexvlm/beam.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    fv_beam *beam;
+    int nb, refine, n_aero;
+    int *point_node;   /* n_aero: beam node of each aero node */
+    double *point_arm; /* 3 n_aero */
+} beam_ctx;
+
+static int beam_solve(void *ctx, const fv_struct_loads *loads, double *xyz_out, fv_error *err);
+
+static void beam_destroy(void *ctx)
+{
+    beam_ctx *b = ctx;
+    if (!b)
+        return;
+    fv_beam_destroy(b->beam);
+    free(b->point_node);
+    free(b->point_arm);
+    free(b);
+}
+
+static void station_point(const fv_case *c, const fv_mesh *m, int i, double p[3])
+{
+    if (m->ea_row >= 0) {
+        memcpy(p, &m->xyz[3 * fv_mesh_node(m, i, m->ea_row)], sizeof(double) * 3);
+        return;
+    }
+    const double *le = &m->xyz[3 * fv_mesh_node(m, i, 0)], *te = &m->xyz[3 * fv_mesh_node(m, i, m->npc)];
+    double f = c->structure.axis_chord_fraction;
+    for (int k = 0; k < 3; k++)
+        p[k] = le[k] + f * (te[k] - le[k]);
+}
+
+static int check_inputs(const fv_case *c, const fv_mesh *m, fv_error *err)
+{
+    if (!c || !m || !m->xyz || !m->strip_region)
+        return fv_fail(err, FV_ERR_INVALID, "beam structure: case and mesh are required");
+    if (c->structure.model == FV_STRUCT_CALCULIX)
+        return fv_fail(err, FV_ERR_INVALID, "structure.model: \"calculix\" is not the beam");
+    if (!c->structure.sections)
+        return fv_fail(err, FV_ERR_INVALID, "structure: section properties missing (one per region)");
+    if (m->nb < 1 || m->npc < 1 || m->n_nodes != (m->nb + 1) * (m->npc + 1))
+        return fv_fail(err, FV_ERR_INVALID, "beam structure: mesh sizes inconsistent (nb %d, npc %d, nodes %d)",
+                       m->nb, m->npc, m->n_nodes);
+    if (m->ea_row > m->npc)
+        return fv_fail(err, FV_ERR_INVALID, "mesh.ea_row: %d beyond the trailing edge row %d", m->ea_row, m->npc);
+    if (c->structure.elements < 0)
+        return fv_fail(err, FV_ERR_INVALID, "structure.elements: must be >= 0 (got %d)", c->structure.elements);
+    for (int i = 0; i < m->nb; i++)
+        if (m->strip_region[i] < 0 || m->strip_region[i] >= c->n_regions)
+            return fv_fail(err, FV_ERR_INVALID, "mesh.strip_region[%d]: %d is not a region", i, m->strip_region[i]);
+    return FV_OK;
+}
+
+int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_options *opt,
+                             fv_structure_solver *out, fv_error *err)
+{
+    memset(out, 0, sizeof *out);
+    int rc = check_inputs(c, m, err);
+    if (rc)
+        return rc;
+    int nb = m->nb, refine = c->structure.elements > nb ? (c->structure.elements + nb - 1) / nb : 1;
+    int ne = nb * refine, n = ne + 1;
+    beam_ctx *b = calloc(1, sizeof *b);
+    double *xyz = malloc(sizeof(double) * 3 * (size_t)n), *ref = malloc(sizeof(double) * 3 * (size_t)ne);
+    int *sec = malloc(sizeof(int) * (size_t)ne);
+    if (b) {
+        b->point_node = malloc(sizeof(int) * (size_t)m->n_nodes);
+        b->point_arm = malloc(sizeof(double) * 3 * (size_t)m->n_nodes);
+    }
+    if (!b || !xyz || !ref || !sec || !b->point_node || !b->point_arm) {
+        free(xyz);
+        free(ref);
+        free(sec);
+        beam_destroy(b);
+        return fv_fail(err, FV_ERR_NOMEM, "beam structure: %d nodes", n);
+    }
+    b->nb = nb;
+    b->refine = refine;
+    b->n_aero = m->n_nodes;
+    for (int i = 0; i < nb; i++) {
+        double pa[3], pb[3], chord[3];
+        station_point(c, m, i, pa);
+        station_point(c, m, i + 1, pb);
+        for (int k = 0; k < 3; k++)
+            chord[k] = m->xyz[3 * fv_mesh_node(m, i, m->npc) + k] - m->xyz[3 * fv_mesh_node(m, i, 0) + k] +
+                       m->xyz[3 * fv_mesh_node(m, i + 1, m->npc) + k] - m->xyz[3 * fv_mesh_node(m, i + 1, 0) + k];
+        for (int s = 0; s < refine; s++) {
+            int e = i * refine + s;
+            for (int k = 0; k < 3; k++) {
+                xyz[3 * e + k] = pa[k] + (double)s / refine * (pb[k] - pa[k]);
+                ref[3 * e + k] = chord[k];
+            }
+            sec[e] = m->strip_region[i];
+        }
+        if (i == nb - 1)
+            memcpy(&xyz[3 * ne], pb, sizeof pb);
+    }
+    for (int j = 0; j <= m->npc; j++)
+        for (int i = 0; i <= nb; i++) {
+            int p = fv_mesh_node(m, i, j);
+            double s[3];
+            station_point(c, m, i, s);
+            b->point_node[p] = i * refine;
+            for (int k = 0; k < 3; k++)
+                b->point_arm[3 * p + k] = m->xyz[3 * p + k] - s[k];
+        }
+    fv_beam_def d = {.n_nodes = n,
+                     .xyz = xyz,
+                     .chord_ref = ref,
+                     .sections = c->structure.sections,
+                     .element_section = sec,
+                     .n_sections = c->n_regions,
+                     .gravity = c->structure.gravity};
+    rc = fv_beam_create(&d, opt, &b->beam, err);
+    free(xyz);
+    free(ref);
+    free(sec);
+    if (rc) {
+        beam_destroy(b);
+        return rc;
+    }
+    out->name = "beam";
+    out->ctx = b;
+    out->solve = beam_solve;
+    out->destroy = beam_destroy;
+    return FV_OK;
+}
+
+static int to_beam_loads(const beam_ctx *b, const fv_struct_loads *loads, fv_beam_loads *bl, fv_error *err)
+{
+    if (!loads || !loads->node_force || loads->n_nodes != b->n_aero)
+        return fv_fail(err, FV_ERR_INVALID, "beam structure loads: node_force for %d aerodynamic nodes required",
+                       b->n_aero);
+    if (!isfinite(loads->ramp))
+        return fv_fail(err, FV_ERR_INVALID, "beam structure loads.ramp: not finite");
+    fv_beam_loads t = {.n_points = b->n_aero,
+                       .point_node = b->point_node,
+                       .point_arm = b->point_arm,
+                       .point_force = loads->node_force,
+                       .gravity_scale = loads->ramp};
+    *bl = t;
+    return FV_OK;
+}
+
+static int beam_solve(void *ctx, const fv_struct_loads *loads, double *xyz_out, fv_error *err)
+{
+    beam_ctx *b = ctx;
+    fv_beam_loads bl;
+    int rc = to_beam_loads(b, loads, &bl, err);
+    if (rc)
+        return rc;
+    rc = fv_beam_solve(b->beam, &bl, err);
+    /* written on failure too: the last converged shape, for partial results */
+    for (int p = 0; p < b->n_aero; p++)
+        fv_beam_point_position(b->beam, b->point_node[p], &b->point_arm[3 * p], &xyz_out[3 * p]);
+    return rc;
+}
+
+fv_beam *fv_beam_structure_beam(const fv_structure_solver *s)
+{
+    if (!s || s->solve != beam_solve || !s->ctx)
+        return NULL;
+    return ((beam_ctx *)s->ctx)->beam;
+}
+
+int fv_beam_structure_station_node(const fv_structure_solver *s, int i)
+{
+    if (!fv_beam_structure_beam(s))
+        return -1;
+    const beam_ctx *b = s->ctx;
+    return i < 0 || i > b->nb ? -1 : i * b->refine;
+}
+
+int fv_beam_structure_nodal_loads(const fv_structure_solver *s, const fv_struct_loads *loads, double *force,
+                                  double *moment, fv_error *err)
+{
+    if (!fv_beam_structure_beam(s))
+        return fv_fail(err, FV_ERR_INVALID, "structure solver: not a beam");
+    const beam_ctx *b = s->ctx;
+    fv_beam_loads bl;
+    int rc = to_beam_loads(b, loads, &bl, err);
+    return rc ? rc : fv_beam_nodal_loads(b->beam, &bl, force, moment, err);
+}
+
+void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3])
+{
+    fv_beam *beam = fv_beam_structure_beam(s);
+    u[0] = u[1] = u[2] = 0.0;
+    if (beam)
+        fv_beam_node_displacement(beam, fv_beam_n_nodes(beam) - 1, u);
+}
