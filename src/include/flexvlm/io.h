@@ -1,0 +1,58 @@
+/* File writers and readers of flexvlm (src/io): the dissertation's exchange
+ * files (.nod0/.nod, .conn, .bc, .paout, .faout), their Nastran bulk-data
+ * equivalent, span loads and panel/node tables as CSV, a legacy VTK file for
+ * ParaView, and the results JSON. docs/FILES.md describes every layout.
+ * Coordinates are written as given (case axes: the symmetry-plane offset of
+ * root_gap is NOT added, unlike VLM4FW's yofst: our case coordinates are
+ * already physical). Ids in files are 1-based. Every function returns an
+ * fv_code and names the file in its error message. */
+#ifndef FLEXVLM_IO_H
+#define FLEXVLM_IO_H
+
+#include "case.h"
+#include "mesh.h"
+#include "results.h"
+
+/* .nod0 / .nod: "id, x, y, z" per node, 17 significant digits (bit-exact
+ * round trip). xyz: 3 n_nodes. */
+int fv_write_nodes(const char *path, int n_nodes, const double *xyz, fv_error *err);
+/* Reads a .nod/.nod0 file into xyz (3 n_nodes, caller-owned). Ids must run
+ * 1..n_nodes in order, every coordinate must be finite, and the file must
+ * hold exactly n_nodes nodes; errors give the line number. Blank lines and
+ * lines starting with '#' are skipped. */
+int fv_read_nodes(const char *path, int n_nodes, double *xyz, fv_error *err);
+
+/* .conn: "panel, LE_A, TE_A, TE_B, LE_B" (Abaqus counter-clockwise order). */
+int fv_write_conn(const char *path, const fv_mesh *m, fv_error *err);
+/* .bc: "node, 1,6, +0.00000000e+00" per clamped root node (Abaqus *BOUNDARY). */
+int fv_write_bc(const char *path, const fv_mesh *m, fv_error *err);
+/* Nastran bulk data: GRID* (large field), CQUAD4 (PID 1), SPC1 123456 on the
+ * root nodes (SID 1). xyz NULL = the mesh's undeformed nodes. */
+int fv_write_nastran(const char *path, const fv_mesh *m, const double *xyz, fv_error *err);
+
+/* .paout: "panel, dp" (dissertation layout, what DLOAD reads). */
+int fv_write_paout(const char *path, const fv_results *r, fv_error *err);
+/* .faout: "node, dof, F" lines, all dof 1 then 2 then 3 (dissertation layout,
+ * an Abaqus/CalculiX *CLOAD data block). */
+int fv_write_faout(const char *path, const fv_results *r, fv_error *err);
+/* Panel table CSV: panel,i,j,dp,dcp,fx,fy,fz,px,py,pz,nx,ny,nz. */
+int fv_write_panels_csv(const char *path, const fv_mesh *m, const fv_results *r, fv_error *err);
+/* Node table CSV: node,x,y,z,fx,fy,fz. xyz NULL = undeformed nodes. */
+int fv_write_nodes_csv(const char *path, const fv_mesh *m, const double *xyz, const fv_results *r, fv_error *err);
+/* Span loads CSV: y,chord,cl,cl_span,cl_chord,load,cdi,alpha_i_deg,alpha_eff_deg. */
+int fv_write_span_csv(const char *path, const fv_results *r, fv_error *err);
+/* Legacy ASCII VTK unstructured grid of quads; cell data dp, dcp, force and
+ * point data node_force when r is not NULL. xyz NULL = undeformed nodes. */
+int fv_write_vtk(const char *path, const fv_mesh *m, const double *xyz, const fv_results *r, fv_error *err);
+
+/* Results as JSON text (malloc'ed, caller frees with free()). c may be NULL
+ * (then name and flow are omitted). */
+int fv_results_json(const fv_case *c, const fv_results *r, char **out, fv_error *err);
+int fv_write_results_json(const char *path, const fv_case *c, const fv_results *r, fv_error *err);
+
+/* Every file above into dir, named <c->name>.<ext> (see docs/FILES.md);
+ * r NULL writes the mesh files only. xyz NULL = undeformed nodes. */
+int fv_write_all(const char *dir, const fv_case *c, const fv_mesh *m, const double *xyz,
+                 const fv_results *r, fv_error *err);
+
+#endif
