@@ -1,0 +1,338 @@
+/* The synchronous calls: a request is written with the next sequence number,
+ * then the client waits for the reply carrying that number in its own
+ * partition; on timeout the SAME request (same seq) is written again, up to
+ * `retries` times, so the server either answers from its reply cache or, if
+ * the original is still running, ignores the duplicate. Replies with other
+ * sequence numbers (late duplicates of earlier answers) are dropped. */
+#include "client_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void fvc_call_defaults(const fvc_call *in, fvc_call *out)
+{
+    out->timeout = in && in->timeout > 0 ? in->timeout : 30.0;
+    out->retries = in && in->retries >= 0 ? in->retries : 2;
+    if (!in)
+        out->retries = 2;
+}
+
+int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
+                    int (*accept)(const void *sample, void *arg), void *arg, double timeout)
+{
+    dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
+    if (cond < 0)
+        return FV_ERR_EXTERNAL;
+    dds_waitset_attach(c->ws, cond, 0);
+    double deadline = fvc_now() + timeout;
+    int rc = FV_ERR_IO;
+    for (;;) {
+        void *buf[1] = { out };
+        dds_sample_info_t info;
+        dds_return_t n = dds_take(rd, buf, &info, 1, 1);
+        if (n > 0) {
+            if (info.valid_data && accept(out, arg)) {
+                rc = FV_OK;
+                break;
+            }
+            dds_sample_free(out, desc, DDS_FREE_CONTENTS);
+            memset(out, 0, desc->m_size);
+            continue;
+        }
+        double left = deadline - fvc_now();
+        if (left <= 0)
+            break;
+        dds_waitset_wait(c->ws, NULL, 0, (dds_duration_t)(left * 1e9));
+    }
+    dds_waitset_detach(c->ws, cond);
+    dds_delete(cond);
+    return rc;
+}
+
+typedef struct {
+    const uint8_t *id;
+    uint64_t seq;
+} reply_key;
+
+/* Every reply type starts with client_id then seq (see the IDL). */
+typedef struct {
+    flexvlm_ClientId client_id;
+    uint64_t seq;
+} reply_head;
+
+static int accept_reply(const void *sample, void *arg)
+{
+    const reply_key *k = arg;
+    const reply_head *h = sample;
+    return memcmp(h->client_id, k->id, 16) == 0 && h->seq == k->seq;
+}
+
+/* Writes request (already carrying seq) and waits for its reply. */
+static int call(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq, dds_entity_t rd,
+                const dds_topic_descriptor_t *desc, void *reply, const fvc_call *call_in, const char *what,
+                int *attempts, double *t_last, fv_error *err)
+{
+    fvc_call cl;
+    fvc_call_defaults(call_in, &cl);
+    reply_key k = { c->id, seq };
+    for (int a = 0; a <= cl.retries; a++) {
+        double t0 = fvc_now();
+        dds_return_t r = dds_write(w, request);
+        if (r < 0)
+            return fvc_dds_fail(err, r, what);
+        if (attempts)
+            *attempts = a + 1;
+        if (fvc_wait_sample(c, rd, desc, reply, accept_reply, &k, cl.timeout) == FV_OK) {
+            if (t_last)
+                *t_last = fvc_now() - t0;
+            return FV_OK;
+        }
+        if (!fvc_server_alive(c) && a == cl.retries)
+            break;
+    }
+    return fv_fail(err, FV_ERR_IO, "%s seq %llu: no reply from %s after %d attempt(s) of %.1f s%s", what,
+                   (unsigned long long)seq, c->server_id, cl.retries + 1, cl.timeout,
+                   fvc_server_alive(c) ? "" : " (server not alive)");
+}
+
+static int status_error(int status, const char *msg, const char *what, fv_error *err)
+{
+    return fv_fail(err, status > 0 && status < 100 ? status : FV_ERR_INVALID, "%s: server error %d: %s", what,
+                   status, msg ? msg : "");
+}
+
+void fvc_case_info_free(fvc_case_info *ci)
+{
+    if (!ci)
+        return;
+    free(ci->nodes);
+    free(ci->connectivity);
+    free(ci->root_nodes);
+    memset(ci, 0, sizeof *ci);
+}
+
+int fvc_open_case(fvc_client *c, const char *case_json, const fvc_call *cl, fvc_case_info *out, fv_error *err)
+{
+    memset(out, 0, sizeof *out);
+    flexvlm_OpenCaseRequest req;
+    memset(&req, 0, sizeof req);
+    memcpy(req.client_id, c->id, 16);
+    req.seq = c->next_seq++;
+    req.case_json = (char *)(case_json ? case_json : "");
+    flexvlm_OpenCaseReply rep;
+    memset(&rep, 0, sizeof rep);
+    int rc = call(c, c->w_open, &req, req.seq, c->r_open_reply, &flexvlm_OpenCaseReply_desc, &rep, cl,
+                  "OpenCaseRequest", NULL, NULL, err);
+    if (rc)
+        return rc;
+    if (rep.status) {
+        rc = status_error(rep.status, rep.message, "open case", err);
+    } else {
+        out->handle = rep.case_handle;
+        snprintf(out->name, sizeof out->name, "%s", rep.case_name ? rep.case_name : "");
+        out->nb = rep.nb;
+        out->npc = rep.npc;
+        out->n_nodes = (int)(rep.nodes._length / 3);
+        out->n_panels = (int)(rep.connectivity._length / 4);
+        out->n_root = (int)rep.root_nodes._length;
+        out->ea_row = rep.ea_row;
+        out->s_ref = rep.s_ref;
+        out->c_ref = rep.c_ref;
+        out->b_ref = rep.b_ref;
+        out->speed = rep.speed;
+        out->density = rep.density;
+        out->alpha_deg = rep.alpha_deg;
+        out->nodes = malloc(sizeof(double) * (rep.nodes._length + 1));
+        out->connectivity = malloc(sizeof(int) * (rep.connectivity._length + 1));
+        out->root_nodes = malloc(sizeof(int) * (rep.root_nodes._length + 1));
+        if (!out->nodes || !out->connectivity || !out->root_nodes) {
+            fvc_case_info_free(out);
+            rc = fv_fail(err, FV_ERR_NOMEM, "open case: out of memory");
+        } else {
+            if (rep.nodes._length)
+                memcpy(out->nodes, rep.nodes._buffer, sizeof(double) * rep.nodes._length);
+            for (uint32_t i = 0; i < rep.connectivity._length; i++)
+                out->connectivity[i] = rep.connectivity._buffer[i];
+            for (uint32_t i = 0; i < rep.root_nodes._length; i++)
+                out->root_nodes[i] = rep.root_nodes._buffer[i];
+        }
+    }
+    dds_sample_free(&rep, &flexvlm_OpenCaseReply_desc, DDS_FREE_CONTENTS);
+    return rc;
+}
+
+int fvc_close_case(fvc_client *c, uint64_t handle, const fvc_call *cl, fv_error *err)
+{
+    flexvlm_CloseCaseRequest req;
+    memset(&req, 0, sizeof req);
+    memcpy(req.client_id, c->id, 16);
+    req.seq = c->next_seq++;
+    req.case_handle = handle;
+    flexvlm_CloseCaseReply rep;
+    memset(&rep, 0, sizeof rep);
+    int rc = call(c, c->w_close, &req, req.seq, c->r_close_reply, &flexvlm_CloseCaseReply_desc, &rep, cl,
+                  "CloseCaseRequest", NULL, NULL, err);
+    if (!rc && rep.status)
+        rc = status_error(rep.status, rep.message, "close case", err);
+    dds_sample_free(&rep, &flexvlm_CloseCaseReply_desc, DDS_FREE_CONTENTS);
+    return rc;
+}
+
+static int loads_call(fvc_client *c, const fvc_call *cl, fv_results *res, fvc_loads_info *info, fv_error *err)
+{
+    flexvlm_LoadsRequest *req = c->last_loads;
+    flexvlm_LoadsReply rep;
+    memset(&rep, 0, sizeof rep);
+    fvc_loads_info local;
+    if (!info)
+        info = &local;
+    memset(info, 0, sizeof *info);
+    info->seq = req->seq;
+    int rc = call(c, c->w_loads, req, req->seq, c->r_loads_reply, &flexvlm_LoadsReply_desc, &rep, cl,
+                  "LoadsRequest", &info->attempts, &info->t_round_trip, err);
+    if (rc)
+        return rc;
+    info->status = rep.status;
+    info->refactorised = rep.refactorised;
+    info->from_cache = rep.from_cache;
+    info->n_geometry = (long)rep.n_geometry;
+    info->n_assemble = (long)rep.n_assemble;
+    info->n_factorise = (long)rep.n_factorise;
+    info->n_solve = (long)rep.n_solve;
+    info->t_queue = rep.t_queue;
+    info->t_solve = rep.t_solve;
+    info->t_assemble = rep.t_assemble;
+    info->t_factorise = rep.t_factorise;
+    info->t_server = rep.t_total;
+    if (rep.status)
+        rc = status_error(rep.status, rep.message, "loads", err);
+    else
+        rc = fvc_reply_to_results(&rep, res, err);
+    dds_sample_free(&rep, &flexvlm_LoadsReply_desc, DDS_FREE_CONTENTS);
+    return rc;
+}
+
+int fvc_request_loads(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
+                      int n_values, const fvc_flow *flow, const fvc_call *cl, fv_results *res,
+                      fvc_loads_info *info, fv_error *err)
+{
+    if (n_values < 0 || (n_values > 0 && !xyz))
+        return fv_fail(err, FV_ERR_INVALID, "loads: n_values = %d with %s xyz", n_values, xyz ? "a" : "no");
+    flexvlm_LoadsRequest *req = c->last_loads;
+    if (!req) {
+        req = c->last_loads = flexvlm_LoadsRequest__alloc();
+        if (!req)
+            return fv_fail(err, FV_ERR_NOMEM, "loads request: out of memory");
+    }
+    /* The request keeps its own copy of the nodes so that a resend sends
+     * exactly what the first attempt sent. */
+    if (req->nodes._maximum < (uint32_t)n_values) {
+        dds_free(req->nodes._buffer);
+        req->nodes._buffer = dds_alloc(sizeof(double) * (size_t)n_values);
+        if (!req->nodes._buffer) {
+            req->nodes._maximum = req->nodes._length = 0;
+            return fv_fail(err, FV_ERR_NOMEM, "loads request: out of memory");
+        }
+        req->nodes._maximum = (uint32_t)n_values;
+        req->nodes._release = true;
+    }
+    if (n_values)
+        memcpy(req->nodes._buffer, xyz, sizeof(double) * (size_t)n_values);
+    req->nodes._length = (uint32_t)n_values;
+    memcpy(req->client_id, c->id, 16);
+    req->seq = c->next_seq++;
+    req->case_handle = handle;
+    req->increment = increment;
+    req->iteration = iteration;
+    req->flow_override = flow != NULL;
+    req->alpha_deg = flow ? flow->alpha_deg : 0;
+    req->speed = flow ? flow->speed : 0;
+    req->density = flow ? flow->density : 0;
+    return loads_call(c, cl, res, info, err);
+}
+
+int fvc_resend_last_loads(fvc_client *c, const fvc_call *cl, fv_results *res, fvc_loads_info *info,
+                          fv_error *err)
+{
+    if (!c->last_loads)
+        return fv_fail(err, FV_ERR_INVALID, "resend: no loads request sent yet");
+    return loads_call(c, cl, res, info, err);
+}
+
+int fvc_publish_iteration(fvc_client *c, const fvc_iteration *it, fv_error *err)
+{
+    flexvlm_IterationStatus s;
+    memset(&s, 0, sizeof s);
+    memcpy(s.client_id, c->id, 16);
+    s.case_handle = it->case_handle;
+    s.client_name = c->name;
+    s.case_name = (char *)(it->case_name ? it->case_name : "");
+    s.increment = it->increment;
+    s.iteration = it->iteration;
+    s.residual = it->residual;
+    s.CL = it->CL;
+    s.CDi = it->CDi;
+    s.tip_deflection = it->tip_deflection;
+    s.refactorised = it->refactorised != 0;
+    s.solve_time = it->solve_time;
+    s.converged = it->converged != 0;
+    dds_return_t r = dds_write(c->w_iteration, &s);
+    return r < 0 ? fvc_dds_fail(err, r, "IterationStatus write") : FV_OK;
+}
+
+int fvc_server_alive(fvc_client *c)
+{
+    dds_liveliness_changed_status_t st;
+    if (dds_get_liveliness_changed_status(c->r_status, &st) < 0)
+        return 0;
+    return st.alive_count > 0;
+}
+
+static int accept_newer(const void *sample, void *arg)
+{
+    (void)sample;
+    (void)arg;
+    return 1;
+}
+
+int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, double timeout, fv_error *err)
+{
+    memset(out, 0, sizeof *out);
+    flexvlm_ServerStatus st;
+    memset(&st, 0, sizeof st);
+    int rc;
+    if (wait_newer) {
+        rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_newer, NULL, timeout);
+    } else {
+        /* read (not take) the latest: KEEP_LAST 1 per server. */
+        void *buf[1] = { &st };
+        dds_sample_info_t info;
+        dds_return_t n = dds_read(c->r_status, buf, &info, 1, 1);
+        rc = n > 0 && info.valid_data ? FV_OK : FV_ERR_IO;
+        if (rc && n > 0)
+            dds_sample_free(&st, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
+        if (rc)
+            rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_newer, NULL, timeout);
+    }
+    if (rc)
+        return fv_fail(err, FV_ERR_IO, "no ServerStatus within %.1f s", timeout);
+    snprintf(out->server_id, sizeof out->server_id, "%s", st.server_id ? st.server_id : "");
+    snprintf(out->version, sizeof out->version, "%s", st.version ? st.version : "");
+    out->protocol_version = st.protocol_version;
+    out->workers = st.workers;
+    out->busy_workers = st.busy_workers;
+    out->queued = st.queued;
+    out->clients = st.clients;
+    out->cases = st.cases;
+    out->requests = st.requests;
+    out->solves = st.solves;
+    out->cache_hits = st.cache_hits;
+    out->evictions = st.evictions;
+    out->cache_bytes = st.cache_bytes;
+    out->cache_budget = st.cache_budget;
+    out->uptime = st.uptime;
+    dds_sample_free(&st, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
+    return FV_OK;
+}

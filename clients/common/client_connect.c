@@ -1,0 +1,237 @@
+/* Connecting to a server: a random 128-bit identity, the DDS entities (reply
+ * readers in the client's own partition, request writers on the shared
+ * topics), waiting for a ServerStatus, the hello handshake, and waiting until
+ * the server's request readers have matched ours so the first request is not
+ * sent into the void. */
+#include "client_internal.h"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/random.h>
+#include <time.h>
+#include <unistd.h>
+
+double fvc_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what)
+{
+    return fv_fail(err, FV_ERR_EXTERNAL, "dds: %s: %s", what, dds_strretcode(rc));
+}
+
+void fvc_options_init(fvc_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->name = "client";
+    o->domain_id = -1;
+    o->connect_timeout = 10.0;
+}
+
+static int random_id(uint8_t id[16])
+{
+    if (getrandom(id, 16, 0) == 16)
+        return 1;
+    int fd = open("/dev/urandom", O_RDONLY);
+    if (fd < 0)
+        return 0;
+    ssize_t n = read(fd, id, 16);
+    close(fd);
+    return n == 16;
+}
+
+const char *fvc_client_id_hex(const fvc_client *c) { return c->hex; }
+const char *fvc_server_id(const fvc_client *c) { return c->server_id; }
+
+static int accept_any(const void *sample, void *arg)
+{
+    (void)sample;
+    (void)arg;
+    return 1;
+}
+
+static int accept_my_hello(const void *sample, void *arg)
+{
+    const flexvlm_HelloReply *r = sample;
+    return memcmp(r->client_id, ((fvc_client *)arg)->id, 16) == 0;
+}
+
+static int wait_matched(dds_entity_t w, double deadline)
+{
+    for (;;) {
+        dds_publication_matched_status_t st;
+        if (dds_get_publication_matched_status(w, &st) >= 0 && st.current_count > 0)
+            return 1;
+        if (fvc_now() > deadline)
+            return 0;
+        dds_sleepfor(DDS_MSECS(5));
+    }
+}
+
+static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
+{
+    c->participant = dds_create_participant(dom, NULL, NULL);
+    if (c->participant < 0)
+        return fvc_dds_fail(err, c->participant, "create_participant (is CYCLONEDDS_URI set?)");
+    dds_entity_t p = c->participant;
+    struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {
+        { &c->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence() },
+        { &c->t_hello_reply, &flexvlm_HelloReply_desc, FVW_TOPIC_HELLO_REPLY, fvw_qos_reply() },
+        { &c->t_open, &flexvlm_OpenCaseRequest_desc, FVW_TOPIC_OPEN, fvw_qos_request() },
+        { &c->t_open_reply, &flexvlm_OpenCaseReply_desc, FVW_TOPIC_OPEN_REPLY, fvw_qos_reply() },
+        { &c->t_loads, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_qos_request() },
+        { &c->t_loads_reply, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, fvw_qos_reply() },
+        { &c->t_close, &flexvlm_CloseCaseRequest_desc, FVW_TOPIC_CLOSE, fvw_qos_request() },
+        { &c->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
+        { &c->t_iteration, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, fvw_qos_iteration() },
+        { &c->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
+    };
+    int rc = FV_OK;
+    for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++) {
+        if (!rc) {
+            *topics[i].t = dds_create_topic(p, topics[i].d, topics[i].name, topics[i].q, NULL);
+            if (*topics[i].t < 0)
+                rc = fvc_dds_fail(err, *topics[i].t, topics[i].name);
+        }
+        dds_delete_qos(topics[i].q);
+    }
+    if (rc)
+        return rc;
+
+    char part[FVW_PARTITION_LEN];
+    fvw_client_partition(c->id, part);
+    dds_entity_t sub_mine = fvw_subscriber(p, part);
+    if (sub_mine < 0)
+        return fvc_dds_fail(err, sub_mine, "subscriber in the client partition");
+    dds_qos_t *qrep = fvw_qos_reply(), *qreq = fvw_qos_request(), *qpres = fvw_qos_presence(),
+              *qit = fvw_qos_iteration();
+    c->r_hello_reply = dds_create_reader(sub_mine, c->t_hello_reply, qrep, NULL);
+    c->r_open_reply = dds_create_reader(sub_mine, c->t_open_reply, qrep, NULL);
+    c->r_loads_reply = dds_create_reader(sub_mine, c->t_loads_reply, qrep, NULL);
+    c->r_close_reply = dds_create_reader(sub_mine, c->t_close_reply, qrep, NULL);
+    c->r_status = dds_create_reader(p, c->t_status, qpres, NULL);
+    c->w_open = dds_create_writer(p, c->t_open, qreq, NULL);
+    c->w_loads = dds_create_writer(p, c->t_loads, qreq, NULL);
+    c->w_close = dds_create_writer(p, c->t_close, qreq, NULL);
+    c->w_iteration = dds_create_writer(p, c->t_iteration, qit, NULL);
+    /* Keep the hello alive only as long as this process: no autodispose on
+     * a crash is needed, the lease runs out by itself. */
+    c->w_hello = dds_create_writer(p, c->t_hello, qpres, NULL);
+    dds_delete_qos(qrep);
+    dds_delete_qos(qreq);
+    dds_delete_qos(qpres);
+    dds_delete_qos(qit);
+    dds_entity_t all[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_status,
+                           c->w_open, c->w_loads, c->w_close, c->w_iteration, c->w_hello };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        if (all[i] < 0)
+            return fvc_dds_fail(err, all[i], "reader/writer creation");
+    c->ws = dds_create_waitset(p);
+    if (c->ws < 0)
+        return fvc_dds_fail(err, c->ws, "waitset");
+    return FV_OK;
+}
+
+int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
+{
+    *out = NULL;
+    fvc_options def;
+    if (!opts) {
+        fvc_options_init(&def);
+        opts = &def;
+    }
+    fvc_client *c = calloc(1, sizeof *c);
+    if (!c)
+        return fv_fail(err, FV_ERR_NOMEM, "client: out of memory");
+    if (!random_id(c->id)) {
+        free(c);
+        return fv_fail(err, FV_ERR_IO, "client id: no random source (getrandom, /dev/urandom)");
+    }
+    fvw_id_hex(c->id, c->hex);
+    snprintf(c->name, sizeof c->name, "%s", opts->name ? opts->name : "client");
+    c->next_seq = 1;
+    dds_domainid_t dom = DDS_DOMAIN_DEFAULT;
+    const char *env = getenv("FLEXVLM_DOMAIN_ID");
+    if (opts->domain_id >= 0)
+        dom = (dds_domainid_t)opts->domain_id;
+    else if (env && *env)
+        dom = (dds_domainid_t)atoi(env);
+    double timeout = opts->connect_timeout > 0 ? opts->connect_timeout : 10.0;
+    double deadline = fvc_now() + timeout;
+
+    int rc = create_entities(c, dom, err);
+    if (rc) {
+        fvc_disconnect(c);
+        return rc;
+    }
+    flexvlm_ServerStatus st;
+    memset(&st, 0, sizeof st);
+    rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_any, NULL, timeout);
+    if (rc) {
+        fvc_disconnect(c);
+        return fv_fail(err, FV_ERR_IO, "no flexvlm-server answered within %.1f s (domain %d, ServerStatus)",
+                       timeout, (int)dom);
+    }
+    dds_sample_free(&st, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
+
+    flexvlm_ClientHello h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.client_id, c->id, 16);
+    h.protocol_version = opts->protocol_version ? opts->protocol_version : flexvlm_PROTOCOL_VERSION;
+    h.name = c->name;
+    h.pid = (long long)getpid();
+    dds_return_t w = dds_write(c->w_hello, &h);
+    if (w < 0) {
+        fvc_disconnect(c);
+        return fvc_dds_fail(err, w, "ClientHello write");
+    }
+    flexvlm_HelloReply hr;
+    memset(&hr, 0, sizeof hr);
+    double left = deadline - fvc_now();
+    rc = fvc_wait_sample(c, c->r_hello_reply, &flexvlm_HelloReply_desc, &hr, accept_my_hello, c,
+                         left > 0.1 ? left : 0.1);
+    if (rc) {
+        fvc_disconnect(c);
+        return fv_fail(err, FV_ERR_IO, "handshake: no HelloReply within %.1f s", timeout);
+    }
+    snprintf(c->server_id, sizeof c->server_id, "%s", hr.server_id ? hr.server_id : "");
+    if (hr.status != 0) {
+        rc = fv_fail(err, hr.status < 100 ? hr.status : FV_ERR_INVALID, "handshake rejected by %s: %s",
+                     c->server_id, hr.message ? hr.message : "");
+        dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
+        fvc_disconnect(c);
+        return rc;
+    }
+    dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
+    if (!wait_matched(c->w_open, deadline) || !wait_matched(c->w_loads, deadline) ||
+        !wait_matched(c->w_close, deadline)) {
+        fvc_disconnect(c);
+        return fv_fail(err, FV_ERR_IO, "server %s did not match the request writers within %.1f s",
+                       c->server_id, timeout);
+    }
+    *out = c;
+    return FV_OK;
+}
+
+void fvc_disconnect(fvc_client *c)
+{
+    if (!c)
+        return;
+    if (c->w_hello > 0) {
+        flexvlm_ClientHello h;
+        memset(&h, 0, sizeof h);
+        memcpy(h.client_id, c->id, 16);
+        h.name = c->name;
+        dds_dispose(c->w_hello, &h);  /* the server frees our cases now */
+    }
+    if (c->participant > 0)
+        dds_delete(c->participant);
+    if (c->last_loads)
+        flexvlm_LoadsRequest_free(c->last_loads, DDS_FREE_ALL);
+    free(c);
+}

@@ -1,0 +1,35 @@
+/* The client handle's innards, shared by the client library's files only. */
+#ifndef FVC_INTERNAL_H
+#define FVC_INTERNAL_H
+
+#include <dds/dds.h>
+#include "flexvlm_client.h"
+#include "flexvlm_wire.h"
+
+struct fvc_client {
+    uint8_t id[16];
+    char hex[33];
+    char name[64];
+    char server_id[128];
+    uint64_t next_seq;
+    dds_entity_t participant;
+    dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
+    dds_entity_t t_close, t_close_reply, t_iteration, t_status;
+    dds_entity_t w_hello, w_open, w_loads, w_close, w_iteration;
+    dds_entity_t r_hello_reply, r_open_reply, r_loads_reply, r_close_reply, r_status;
+    dds_entity_t ws;                     /* one waitset per reply reader kind */
+    flexvlm_LoadsRequest *last_loads;    /* for fvc_resend_last_loads, owned */
+    uint64_t status_seen;                /* source timestamp of the last status read */
+};
+
+double fvc_now(void);
+int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what);
+/* Waits until a sample on rd passes accept(sample, arg) and copies it into
+ * out (own memory, caller frees contents); others are taken and dropped. */
+int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
+                    int (*accept)(const void *sample, void *arg), void *arg, double timeout);
+void fvc_call_defaults(const fvc_call *in, fvc_call *out);
+/* Loads reply -> fv_results (allocating res when it is zeroed). */
+int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err);
+
+#endif

@@ -1,0 +1,141 @@
+/* The flexvlm client library: the one way every client (structural solvers,
+ * monitors, tests) talks to flexvlm-server. It hides DDS: connect finds a
+ * server and does the version handshake, requests are synchronous with a
+ * timeout and bounded retries that reuse the sequence number (so a lost reply
+ * is answered from the server's reply cache, never solved twice), and replies
+ * arrive only in this client's own partition.
+ *
+ * A client handle is not thread-safe: use one per thread. Errors are fv_code
+ * values with a message in fv_error, as in libflexvlm; a timeout is
+ * FV_ERR_IO. */
+#ifndef FLEXVLM_CLIENT_H
+#define FLEXVLM_CLIENT_H
+
+#include <stdint.h>
+#include "flexvlm/flexvlm.h"
+
+typedef struct fvc_client fvc_client;
+
+typedef struct {
+    const char *name;            /* shown in server logs and the monitor */
+    int domain_id;               /* -1: FLEXVLM_DOMAIN_ID or the DDS default domain */
+    double connect_timeout;      /* s to find a server and finish the handshake (default 10) */
+    unsigned protocol_version;   /* 0: this build's; tests set another to be rejected */
+} fvc_options;
+
+void fvc_options_init(fvc_options *o);
+
+/* Creates the DDS entities, waits for a ServerStatus, sends the hello and
+ * waits for the server's answer. A rejected handshake (protocol version) is
+ * FV_ERR_INVALID with the server's message. */
+int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err);
+/* Tells the server to free this client's cases (disposes the hello) and
+ * deletes everything. NULL is fine. */
+void fvc_disconnect(fvc_client *c);
+
+const char *fvc_client_id_hex(const fvc_client *c);   /* 32 hex digits */
+const char *fvc_server_id(const fvc_client *c);
+
+/* What a server publishes about itself (ServerStatus). */
+typedef struct {
+    char server_id[128];
+    char version[32];
+    unsigned protocol_version;
+    int workers, busy_workers, queued, clients, cases;
+    uint64_t requests, solves, cache_hits, evictions, cache_bytes, cache_budget;
+    double uptime;
+} fvc_server_info;
+
+/* 1 while the server's status writer is alive (liveliness), else 0. */
+int fvc_server_alive(fvc_client *c);
+/* Latest status sample (waits up to timeout s for a newer one than the last
+ * seen when wait_newer is set). */
+int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, double timeout, fv_error *err);
+
+/* ---- Cases --------------------------------------------------------------- */
+
+typedef struct {
+    uint64_t handle;
+    char name[128];
+    int nb, npc, n_nodes, n_panels, n_root, ea_row;
+    double *nodes;               /* 3 n_nodes undeformed coordinates, owned */
+    int *connectivity;           /* 4 n_panels: LE_A, TE_A, TE_B, LE_B, owned */
+    int *root_nodes;             /* n_root clamped nodes, owned */
+    double s_ref, c_ref, b_ref;
+    double speed, density, alpha_deg;   /* the case's flow */
+} fvc_case_info;
+
+void fvc_case_info_free(fvc_case_info *ci);
+
+typedef struct {
+    double timeout;              /* s per attempt (default 30) */
+    int retries;                 /* extra attempts with the same seq (default 2) */
+} fvc_call;
+
+/* case_json: the same JSON as `flexvlm solve`. */
+int fvc_open_case(fvc_client *c, const char *case_json, const fvc_call *call, fvc_case_info *out,
+                  fv_error *err);
+int fvc_close_case(fvc_client *c, uint64_t handle, const fvc_call *call, fv_error *err);
+
+/* ---- Loads --------------------------------------------------------------- */
+
+typedef struct {
+    double alpha_deg, speed, density;
+} fvc_flow;
+
+/* Everything about one reply except the results themselves. */
+typedef struct {
+    uint64_t seq;
+    int status;                  /* 0, an fv_code or a flexvlm_STATUS_* code */
+    int refactorised, from_cache;
+    int attempts;                /* requests sent (1 + retries used) */
+    long n_geometry, n_assemble, n_factorise, n_solve;  /* the case's counters */
+    double t_queue, t_solve, t_assemble, t_factorise, t_server;  /* server side [s] */
+    double t_round_trip;         /* client side, last attempt [s] */
+} fvc_loads_info;
+
+/* xyz: n_values doubles (3 per node), NULL/0 = undeformed mesh; flow NULL =
+ * the case's flow. res: either zeroed (allocated here to the reply's sizes)
+ * or allocated for this case's mesh. info may be NULL. A server error reply
+ * returns its status (library fv_code) or FV_ERR_INVALID (protocol codes),
+ * with the server's message. */
+int fvc_request_loads(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
+                      int n_values, const fvc_flow *flow, const fvc_call *call, fv_results *res,
+                      fvc_loads_info *info, fv_error *err);
+
+/* Sends the last loads request again with the SAME sequence number (what a
+ * retry after a lost reply does); the server answers from its reply cache.
+ * For tests and diagnostics. */
+int fvc_resend_last_loads(fvc_client *c, const fvc_call *call, fv_results *res, fvc_loads_info *info,
+                          fv_error *err);
+
+/* ---- Monitor ------------------------------------------------------------- */
+
+typedef struct {
+    uint64_t case_handle;
+    const char *case_name;
+    int increment, iteration;
+    double residual;             /* NaN if none */
+    double CL, CDi, tip_deflection, solve_time;
+    int refactorised, converged;
+} fvc_iteration;
+
+int fvc_publish_iteration(fvc_client *c, const fvc_iteration *it, fv_error *err);
+
+/* ---- Adapter for the coupling loop (fv_aero_fn in flexvlm/coupling.h) ---- */
+
+typedef struct {
+    fvc_client *client;
+    uint64_t handle;
+    int n_nodes;
+    fvc_call call;
+    fvc_loads_info last;         /* of the latest call */
+} fvc_aero_ctx;
+
+/* fv_aero_fn: loads on xyz from the server; flow NULL = the case's flow,
+ * otherwise alpha, speed and density are sent as an override. res must be
+ * allocated for the case's mesh. */
+int fvc_aero_eval(void *ctx, const double *xyz, const fv_flow *flow, int increment, int iteration,
+                  fv_results *res, fv_error *err);
+
+#endif

@@ -1,0 +1,93 @@
+/* Topic QoS and partition naming of the wire contract (see flexvlm_wire.h).
+ * Kept next to the IDL because both sides must agree on them exactly. */
+#include "flexvlm_wire.h"
+
+#include <stdio.h>
+
+static dds_qos_t *reliable_base(void)
+{
+    dds_qos_t *q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+    return q;
+}
+
+dds_qos_t *fvw_qos_request(void)
+{
+    dds_qos_t *q = reliable_base();
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+    /* Keyless topic: one instance holding at most this many pending requests
+     * per reader; a full reader exerts back-pressure on reliable writers. */
+    dds_qset_resource_limits(q, 1024, 1, 1024);
+    return q;
+}
+
+dds_qos_t *fvw_qos_reply(void)
+{
+    dds_qos_t *q = reliable_base();
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, FVW_REPLY_DEPTH);
+    dds_qset_resource_limits(q, 4 * FVW_REPLY_DEPTH, 4, FVW_REPLY_DEPTH);
+    return q;
+}
+
+dds_qos_t *fvw_qos_presence(void)
+{
+    dds_qos_t *q = reliable_base();
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+    dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(FVW_LEASE_SEC));
+    return q;
+}
+
+dds_qos_t *fvw_qos_iteration(void)
+{
+    dds_qos_t *q = reliable_base();
+    dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, FVW_ITERATION_DEPTH);
+    dds_qset_resource_limits(q, 256 * FVW_ITERATION_DEPTH, 256, FVW_ITERATION_DEPTH);
+    return q;
+}
+
+void fvw_id_hex(const uint8_t id[16], char hex[33])
+{
+    static const char digits[] = "0123456789abcdef";
+    for (int i = 0; i < 16; i++) {
+        hex[2 * i] = digits[id[i] >> 4];
+        hex[2 * i + 1] = digits[id[i] & 15];
+    }
+    hex[32] = '\0';
+}
+
+void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN])
+{
+    char hex[33];
+    fvw_id_hex(id, hex);
+    snprintf(buf, FVW_PARTITION_LEN, "flexvlm.client.%s", hex);
+}
+
+dds_entity_t fvw_publisher(dds_entity_t participant, const char *partition)
+{
+    dds_qos_t *q = NULL;
+    if (partition) {
+        q = dds_create_qos();
+        dds_qset_partition1(q, partition);
+    }
+    dds_entity_t p = dds_create_publisher(participant, q, NULL);
+    if (q)
+        dds_delete_qos(q);
+    return p;
+}
+
+dds_entity_t fvw_subscriber(dds_entity_t participant, const char *partition)
+{
+    dds_qos_t *q = NULL;
+    if (partition) {
+        q = dds_create_qos();
+        dds_qset_partition1(q, partition);
+    }
+    dds_entity_t s = dds_create_subscriber(participant, q, NULL);
+    if (q)
+        dds_delete_qos(q);
+    return s;
+}

@@ -1,0 +1,52 @@
+/* The parts of the wire contract that IDL cannot express: topic names, the
+ * QoS of every topic and the per-client reply partition. Server and client
+ * library both build their entities from these functions, so the two sides
+ * cannot drift apart (an incompatible QoS would silently never match).
+ * docs/SERVER.md explains each choice. */
+#ifndef FLEXVLM_WIRE_H
+#define FLEXVLM_WIRE_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <dds/dds.h>
+#include "flexvlm_types.h"
+
+#define FVW_TOPIC_HELLO        "flexvlm_ClientHello"
+#define FVW_TOPIC_HELLO_REPLY  "flexvlm_HelloReply"
+#define FVW_TOPIC_OPEN         "flexvlm_OpenCaseRequest"
+#define FVW_TOPIC_OPEN_REPLY   "flexvlm_OpenCaseReply"
+#define FVW_TOPIC_LOADS        "flexvlm_LoadsRequest"
+#define FVW_TOPIC_LOADS_REPLY  "flexvlm_LoadsReply"
+#define FVW_TOPIC_CLOSE        "flexvlm_CloseCaseRequest"
+#define FVW_TOPIC_CLOSE_REPLY  "flexvlm_CloseCaseReply"
+#define FVW_TOPIC_ITERATION    "flexvlm_IterationStatus"
+#define FVW_TOPIC_STATUS       "flexvlm_ServerStatus"
+
+/* Lease of the client hello and server status writers: a process that dies is
+ * noticed after about this long. */
+#define FVW_LEASE_SEC 3
+/* Partition name buffer size: "flexvlm.client." + 32 hex digits + NUL. */
+#define FVW_PARTITION_LEN 48
+/* Depth of the reply history per client (replies are TRANSIENT_LOCAL so that a
+ * reply written before discovery completes still arrives). */
+#define FVW_REPLY_DEPTH 4
+#define FVW_ITERATION_DEPTH 64
+
+/* Shared request topics: reliable, KEEP_ALL, volatile, bounded. */
+dds_qos_t *fvw_qos_request(void);
+/* Reply topics (written in the client's partition). */
+dds_qos_t *fvw_qos_reply(void);
+/* ClientHello and ServerStatus: reliable, TRANSIENT_LOCAL, KEEP_LAST 1,
+ * automatic liveliness with a short lease. */
+dds_qos_t *fvw_qos_presence(void);
+/* IterationStatus: TRANSIENT_LOCAL with a bounded history per (client, case). */
+dds_qos_t *fvw_qos_iteration(void);
+
+/* "flexvlm.client.<32 lowercase hex>" */
+void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN]);
+void fvw_id_hex(const uint8_t id[16], char hex[33]);
+/* Publisher / subscriber restricted to one partition (NULL = default). */
+dds_entity_t fvw_publisher(dds_entity_t participant, const char *partition);
+dds_entity_t fvw_subscriber(dds_entity_t participant, const char *partition);
+
+#endif

@@ -1,0 +1,238 @@
+/* Server configuration from defaults, a JSON file and the command line. The
+ * JSON reader rejects unknown keys and wrong types by name, like the case
+ * reader, so that a typo in a deployed config is an error, not a silent
+ * default. */
+#include "config.h"
+
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+void fvs_config_defaults(fvs_config *c)
+{
+    memset(c, 0, sizeof *c);
+    char host[64] = "host";
+    gethostname(host, sizeof host - 1);
+    host[sizeof host - 1] = '\0';
+    snprintf(c->server_id, sizeof c->server_id, "flexvlm@%s:%ld", host, (long)getpid());
+    c->domain_id = -1;
+    c->workers = 2;
+    c->cache_budget_mb = 1024;
+    c->log_level = FVS_LOG_INFO;
+    c->status_period_ms = 1000;
+    c->max_panels = 20000;
+    c->max_cases_per_client = 16;
+    c->max_clients = 64;
+    c->max_message_kb = 64 * 1024;
+    c->reply_cache = 4;
+    c->max_inflight = 16;
+}
+
+const char *fvs_log_level_name(fvs_log_level l)
+{
+    switch (l) {
+    case FVS_LOG_ERROR: return "error";
+    case FVS_LOG_WARN: return "warn";
+    case FVS_LOG_INFO: return "info";
+    case FVS_LOG_DEBUG: return "debug";
+    }
+    return "?";
+}
+
+static int parse_level(const char *s, fvs_log_level *out)
+{
+    for (int l = FVS_LOG_ERROR; l <= FVS_LOG_DEBUG; l++)
+        if (strcmp(s, fvs_log_level_name((fvs_log_level)l)) == 0) {
+            *out = (fvs_log_level)l;
+            return 1;
+        }
+    return 0;
+}
+
+static int parse_int(const char *s, long lo, long hi, int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno || end == s || *end || v < lo || v > hi)
+        return 0;
+    *out = (int)v;
+    return 1;
+}
+
+static int parse_double(const char *s, double lo, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (errno || end == s || *end || !(v >= lo))
+        return 0;
+    *out = v;
+    return 1;
+}
+
+/* ---- JSON file ---------------------------------------------------------- */
+
+static int json_int(const cJSON *it, const char *key, long lo, long hi, int *out, fv_error *err)
+{
+    if (!cJSON_IsNumber(it) || it->valuedouble != (double)(long)it->valuedouble ||
+        it->valuedouble < lo || it->valuedouble > hi)
+        return fv_fail(err, FV_ERR_INVALID, "config.%s: must be an integer in [%ld, %ld]", key, lo, hi);
+    *out = (int)it->valuedouble;
+    return FV_OK;
+}
+
+static int json_num(const cJSON *it, const char *key, double lo, double *out, fv_error *err)
+{
+    if (!cJSON_IsNumber(it) || !(it->valuedouble >= lo))
+        return fv_fail(err, FV_ERR_INVALID, "config.%s: must be a number >= %g", key, lo);
+    *out = it->valuedouble;
+    return FV_OK;
+}
+
+static int json_str(const cJSON *it, const char *key, char *dst, size_t n, fv_error *err)
+{
+    if (!cJSON_IsString(it) || strlen(it->valuestring) >= n)
+        return fv_fail(err, FV_ERR_INVALID, "config.%s: must be a string shorter than %zu", key, n);
+    memcpy(dst, it->valuestring, strlen(it->valuestring) + 1);
+    return FV_OK;
+}
+
+static int apply_limits(fvs_config *c, const cJSON *obj, fv_error *err)
+{
+    if (!cJSON_IsObject(obj))
+        return fv_fail(err, FV_ERR_INVALID, "config.limits: must be an object");
+    for (const cJSON *it = obj->child; it; it = it->next) {
+        const char *k = it->string;
+        int rc;
+        if (!strcmp(k, "max_panels")) rc = json_int(it, "limits.max_panels", 1, INT_MAX / 8, &c->max_panels, err);
+        else if (!strcmp(k, "max_cases_per_client")) rc = json_int(it, "limits.max_cases_per_client", 1, 100000, &c->max_cases_per_client, err);
+        else if (!strcmp(k, "max_clients")) rc = json_int(it, "limits.max_clients", 1, 100000, &c->max_clients, err);
+        else if (!strcmp(k, "max_message_kb")) rc = json_num(it, "limits.max_message_kb", 1, &c->max_message_kb, err);
+        else if (!strcmp(k, "reply_cache")) rc = json_int(it, "limits.reply_cache", 1, 1024, &c->reply_cache, err);
+        else if (!strcmp(k, "max_inflight")) rc = json_int(it, "limits.max_inflight", 1, 1024, &c->max_inflight, err);
+        else return fv_fail(err, FV_ERR_INVALID, "config.limits.%s: unknown key", k);
+        if (rc)
+            return rc;
+    }
+    return FV_OK;
+}
+
+int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return fv_fail(err, FV_ERR_IO, "config file %s: %s", path, strerror(errno));
+    char *text = NULL;
+    size_t len = 0, cap = 0;
+    for (;;) {
+        if (len + 4096 + 1 > cap) {
+            cap = cap ? 2 * cap : 8192;
+            char *t = realloc(text, cap);
+            if (!t) {
+                free(text);
+                fclose(f);
+                return fv_fail(err, FV_ERR_NOMEM, "config file %s: out of memory", path);
+            }
+            text = t;
+        }
+        size_t got = fread(text + len, 1, 4096, f);
+        len += got;
+        if (got < 4096)
+            break;
+    }
+    fclose(f);
+    text[len] = '\0';
+    cJSON *root = cJSON_Parse(text);
+    free(text);
+    if (!cJSON_IsObject(root)) {
+        cJSON_Delete(root);
+        return fv_fail(err, FV_ERR_PARSE, "config file %s: not a JSON object", path);
+    }
+    int rc = FV_OK;
+    for (const cJSON *it = root->child; it && !rc; it = it->next) {
+        const char *k = it->string;
+        if (!strcmp(k, "server_id")) rc = json_str(it, k, c->server_id, sizeof c->server_id, err);
+        else if (!strcmp(k, "domain_id")) rc = json_int(it, k, -1, 230, &c->domain_id, err);
+        else if (!strcmp(k, "dds_config")) rc = json_str(it, k, c->dds_config, sizeof c->dds_config, err);
+        else if (!strcmp(k, "workers")) rc = json_int(it, k, 1, 256, &c->workers, err);
+        else if (!strcmp(k, "cache_budget_mb")) rc = json_num(it, k, 0, &c->cache_budget_mb, err);
+        else if (!strcmp(k, "status_period_ms")) rc = json_int(it, k, 50, 60000, &c->status_period_ms, err);
+        else if (!strcmp(k, "log_level")) {
+            if (!cJSON_IsString(it) || !parse_level(it->valuestring, &c->log_level))
+                rc = fv_fail(err, FV_ERR_INVALID, "config.log_level: must be error, warn, info or debug");
+        } else if (!strcmp(k, "limits")) rc = apply_limits(c, it, err);
+        else rc = fv_fail(err, FV_ERR_INVALID, "config.%s: unknown key", k);
+    }
+    cJSON_Delete(root);
+    return rc;
+}
+
+/* ---- Command line ------------------------------------------------------- */
+
+void fvs_config_usage(const char *prog)
+{
+    fprintf(stderr,
+            "usage: %s [options]\n"
+            "  --config FILE             JSON config (keys as below, limits in \"limits\")\n"
+            "  --id NAME                 server id shown to clients\n"
+            "  --domain N                DDS domain id (default: FLEXVLM_DOMAIN_ID or DDS default)\n"
+            "  --dds-config URI|XML      Cyclone DDS config (default: inherit CYCLONEDDS_URI)\n"
+            "  --workers N               solver threads (default 2)\n"
+            "  --cache-mb X              budget for all factorisations (default 1024)\n"
+            "  --log-level L             error|warn|info|debug (default info)\n"
+            "  --status-period-ms N      ServerStatus period (default 1000)\n"
+            "  --max-panels N            per case (default 20000)\n"
+            "  --max-cases-per-client N  (default 16)\n"
+            "  --max-clients N           (default 64)\n"
+            "  --max-message-kb X        largest case JSON / node array (default 65536)\n"
+            "  --reply-cache N           replies kept per client (default 4)\n"
+            "  --max-inflight N          outstanding requests per client (default 16)\n",
+            prog);
+}
+
+int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, fv_error *err)
+{
+    *show_help = 0;
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--config")) {
+            if (i + 1 >= argc)
+                return fv_fail(err, FV_ERR_INVALID, "--config: missing file name");
+            int rc = fvs_config_load_json(c, argv[i + 1], err);
+            if (rc)
+                return rc;
+        }
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            *show_help = 1;
+            return FV_OK;
+        }
+        if (i + 1 >= argc)
+            return fv_fail(err, FV_ERR_INVALID, "%s: unknown option or missing value", a);
+        const char *v = argv[++i];
+        int ok = 1;
+        if (!strcmp(a, "--config")) ok = 1;
+        else if (!strcmp(a, "--id")) ok = strlen(v) < sizeof c->server_id && (strcpy(c->server_id, v), 1);
+        else if (!strcmp(a, "--domain")) ok = parse_int(v, -1, 230, &c->domain_id);
+        else if (!strcmp(a, "--dds-config")) ok = strlen(v) < sizeof c->dds_config && (strcpy(c->dds_config, v), 1);
+        else if (!strcmp(a, "--workers")) ok = parse_int(v, 1, 256, &c->workers);
+        else if (!strcmp(a, "--cache-mb")) ok = parse_double(v, 0, &c->cache_budget_mb);
+        else if (!strcmp(a, "--log-level")) ok = parse_level(v, &c->log_level);
+        else if (!strcmp(a, "--status-period-ms")) ok = parse_int(v, 50, 60000, &c->status_period_ms);
+        else if (!strcmp(a, "--max-panels")) ok = parse_int(v, 1, INT_MAX / 8, &c->max_panels);
+        else if (!strcmp(a, "--max-cases-per-client")) ok = parse_int(v, 1, 100000, &c->max_cases_per_client);
+        else if (!strcmp(a, "--max-clients")) ok = parse_int(v, 1, 100000, &c->max_clients);
+        else if (!strcmp(a, "--max-message-kb")) ok = parse_double(v, 1, &c->max_message_kb);
+        else if (!strcmp(a, "--reply-cache")) ok = parse_int(v, 1, 1024, &c->reply_cache);
+        else if (!strcmp(a, "--max-inflight")) ok = parse_int(v, 1, 1024, &c->max_inflight);
+        else return fv_fail(err, FV_ERR_INVALID, "%s: unknown option", a);
+        if (!ok)
+            return fv_fail(err, FV_ERR_INVALID, "%s: bad value '%s'", a, v);
+    }
+    return FV_OK;
+}

@@ -1,0 +1,36 @@
+/* Server configuration: defaults, then a JSON file (--config), then command
+ * line flags, in that order of precedence (later wins). */
+#ifndef FVS_CONFIG_H
+#define FVS_CONFIG_H
+
+#include <stddef.h>
+#include "flexvlm/error.h"
+
+typedef enum { FVS_LOG_ERROR = 0, FVS_LOG_WARN, FVS_LOG_INFO, FVS_LOG_DEBUG } fvs_log_level;
+
+typedef struct {
+    char server_id[128];        /* default: flexvlm@<host>:<pid> */
+    int domain_id;              /* -1: DDS default (or FLEXVLM_DOMAIN_ID) */
+    char dds_config[1024];      /* "" = inherit CYCLONEDDS_URI */
+    int workers;
+    double cache_budget_mb;     /* all case solvers together */
+    fvs_log_level log_level;
+    int status_period_ms;
+    /* Limits: requests beyond them get an error reply naming the limit. */
+    int max_panels;             /* per case */
+    int max_cases_per_client;
+    int max_clients;
+    double max_message_kb;      /* case JSON or node array of one request */
+    int reply_cache;            /* replies kept per client for repeated seqs */
+    int max_inflight;           /* outstanding requests per client */
+} fvs_config;
+
+void fvs_config_defaults(fvs_config *c);
+int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err);
+/* Parses argv (after defaults; --config is applied first wherever it is).
+ * Returns FV_OK, or FV_ERR_INVALID with a message; *show_help set for -h. */
+int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, fv_error *err);
+void fvs_config_usage(const char *prog);
+const char *fvs_log_level_name(fvs_log_level l);
+
+#endif

@@ -1,0 +1,324 @@
+/* The dispatcher thread (the main thread): waits on the DDS readers, takes
+ * every sample, validates what can be checked without a case's solver
+ * (handshake, limits, sizes, known case, owner), answers repeated sequence
+ * numbers from the reply cache and queues the rest on their case. It never
+ * solves, so a slow factorisation never delays the intake of requests. It also
+ * follows client liveliness and publishes ServerStatus. */
+#include "server.h"
+#include "log.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- Clients: handshake and liveliness ----------------------------------- */
+
+static void send_hello_reply(fvs_client *c, int status, const char *msg, const char *server_id)
+{
+    flexvlm_HelloReply r;
+    memset(&r, 0, sizeof r);
+    memcpy(r.client_id, c->id, 16);
+    r.status = status;
+    r.message = (char *)msg;
+    r.protocol_version = flexvlm_PROTOCOL_VERSION;
+    r.server_id = (char *)server_id;
+    dds_return_t rc = dds_write(c->w_hello, &r);
+    if (rc < 0)
+        fvs_log(FVS_LOG_WARN, "client %.8s: HelloReply write failed: %s", c->hex, dds_strretcode(rc));
+}
+
+static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_handle_t ih)
+{
+    pthread_mutex_lock(&s->lock);
+    fvs_client *c = fvs_client_find(s, h->client_id);
+    int n_clients = s->n_clients;
+    pthread_mutex_unlock(&s->lock);
+    if (!c) {
+        fv_error err;
+        c = fvs_client_create(s, h->client_id, h->name, &err);
+        if (!c) {
+            fvs_log(FVS_LOG_ERROR, "%s", err.msg);
+            return;
+        }
+        c->hello_ih = ih;
+        pthread_mutex_lock(&s->lock);
+        c->next = s->clients;
+        s->clients = c;
+        s->n_clients++;
+        pthread_mutex_unlock(&s->lock);
+    }
+    char msg[256];
+    int status = FV_OK;
+    if (h->protocol_version != flexvlm_PROTOCOL_VERSION) {
+        status = flexvlm_STATUS_VERSION;
+        snprintf(msg, sizeof msg,
+                 "protocol version mismatch: client speaks %u, server %s speaks %u; upgrade the client",
+                 h->protocol_version, s->cfg.server_id, flexvlm_PROTOCOL_VERSION);
+    } else if (!c->accepted && n_clients >= s->cfg.max_clients) {
+        status = FV_ERR_LIMIT;
+        snprintf(msg, sizeof msg, "server %s already serves max_clients = %d clients", s->cfg.server_id,
+                 s->cfg.max_clients);
+    } else {
+        snprintf(msg, sizeof msg, "welcome %s", h->name ? h->name : "");
+    }
+    pthread_mutex_lock(&s->lock);
+    c->accepted = status == FV_OK;
+    pthread_mutex_unlock(&s->lock);
+    fvs_log(FVS_LOG_INFO, "hello client=%.8s name=%s pid=%lld version=%u status=%d%s%s", c->hex,
+            h->name ? h->name : "", (long long)h->pid, h->protocol_version, status, status ? " error: " : "",
+            status ? msg : "");
+    send_hello_reply(c, status, msg, s->cfg.server_id);
+}
+
+/* The client's hello instance lost its writer (process died, lease expired)
+ * or was disposed (clean disconnect): free its cases. Busy cases are freed by
+ * their worker when the running job ends. */
+static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_t *id)
+{
+    fvs_client *graveyard = NULL;
+    pthread_mutex_lock(&s->lock);
+    fvs_client *c = NULL;
+    for (fvs_client *k = s->clients; k; k = k->next)
+        if ((ih && k->hello_ih == ih) || (id && memcmp(k->id, id, 16) == 0)) {
+            c = k;
+            break;
+        }
+    if (!c || c->gone) {
+        pthread_mutex_unlock(&s->lock);
+        return;
+    }
+    c->gone = 1;
+    int freed = 0;
+    fvs_case *next;
+    for (fvs_case *cs = s->cases; cs; cs = next) {
+        next = cs->next;
+        if (cs->owner != c)
+            continue;
+        cs->doomed = 1;
+        freed++;
+        if (!cs->busy) {
+            fvs_case_unlink(s, cs, &graveyard);
+            fvs_case_free(cs);
+        }
+    }
+    fvs_log(FVS_LOG_INFO, "gone  client=%.8s name=%s cases freed=%d", c->hex, c->name, freed);
+    fvs_client_unref(s, c, &graveyard);  /* the registry's reference */
+    pthread_mutex_unlock(&s->lock);
+    fvs_client_bury(graveyard);
+}
+
+static void take_hellos(fvs_server *s)
+{
+    for (;;) {
+        void *buf[1] = { NULL };
+        dds_sample_info_t info;
+        dds_return_t n = dds_take(s->r_hello, buf, &info, 1, 1);
+        if (n <= 0)
+            return;
+        const flexvlm_ClientHello *h = buf[0];
+        if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
+            on_hello(s, h, info.instance_handle);
+        else if (info.instance_state != DDS_IST_ALIVE)
+            on_client_gone(s, info.instance_handle, info.valid_data ? h->client_id : NULL);
+        dds_return_loan(s->r_hello, buf, n);
+    }
+}
+
+/* ---- Requests ----------------------------------------------------------- */
+
+typedef struct {
+    const uint8_t *client_id;
+    uint64_t seq, handle;
+    size_t payload_bytes;
+} request_head;
+
+/* Checks common to every request; on success returns the client with a
+ * reference taken (lock held by caller), else replies and returns NULL. */
+static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h, int *cached)
+{
+    *cached = 0;
+    fvs_client *c = fvs_client_find(s, h->client_id);
+    if (!c || c->gone) {
+        char hex[33];
+        fvw_id_hex(h->client_id, hex);
+        fvs_log(FVS_LOG_WARN, "request from unknown client %.8s seq=%llu dropped (no ClientHello)", hex,
+                (unsigned long long)h->seq);
+        return NULL;
+    }
+    const fvs_cached_reply *hit = fvs_client_cache_find(c, h->seq);
+    if (hit && hit->kind == kind) {
+        if (kind == FVS_JOB_LOADS)
+            ((flexvlm_LoadsReply *)hit->reply)->from_cache = true;
+        dds_write(kind == FVS_JOB_OPEN ? c->w_open : kind == FVS_JOB_LOADS ? c->w_loads : c->w_close, hit->reply);
+        s->count.cache_hits++;
+        *cached = 1;
+        fvs_log(FVS_LOG_INFO, "cache client=%.8s seq=%llu answered from the reply cache", c->hex,
+                (unsigned long long)h->seq);
+        return NULL;
+    }
+    if (fvs_client_inflight_has(c, h->seq)) {
+        fvs_log(FVS_LOG_DEBUG, "client %.8s seq=%llu: retry of a request in progress, dropped", c->hex,
+                (unsigned long long)h->seq);
+        *cached = 1;
+        return NULL;
+    }
+    fvs_client_ref(c);
+    return c;
+}
+
+static void reject(fvs_server *s, fvs_client *c, fvs_job_kind kind, const request_head *h, int status,
+                   const char *msg)
+{
+    fvs_log(FVS_LOG_INFO, "%-5s client=%.8s seq=%llu case=%016llx status=%d error: %s",
+            kind == FVS_JOB_OPEN ? "open" : kind == FVS_JOB_LOADS ? "loads" : "close", c->hex,
+            (unsigned long long)h->seq, (unsigned long long)h->handle, status, msg);
+    fvs_reply_error(s, c, kind, h->seq, h->handle, status, msg);
+    fvs_client *graveyard = NULL;
+    pthread_mutex_lock(&s->lock);
+    s->count.errors++;
+    fvs_client_unref(s, c, &graveyard);
+    pthread_mutex_unlock(&s->lock);
+    fvs_client_bury(graveyard);
+}
+
+static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const request_head *h)
+{
+    double t_taken = fvs_now();
+    char msg[FV_ERROR_MSG_LEN];
+    int status = FV_OK, cached;
+    size_t limit = (size_t)(s->cfg.max_message_kb * 1024.0);
+    pthread_mutex_lock(&s->lock);
+    s->count.requests++;
+    fvs_client *c = admit(s, kind, h, &cached);
+    if (!c) {
+        pthread_mutex_unlock(&s->lock);
+        fvs_request_free(kind, sample);
+        return;
+    }
+    fvs_case *cs = NULL;
+    if (!c->accepted) {
+        status = flexvlm_STATUS_HANDSHAKE;
+        snprintf(msg, sizeof msg, "client %.8s: handshake was rejected (protocol version or client limit)", c->hex);
+    } else if (h->payload_bytes > limit) {
+        status = FV_ERR_LIMIT;
+        snprintf(msg, sizeof msg, "%s: %zu bytes exceed the server limit max_message_kb = %g",
+                 kind == FVS_JOB_OPEN ? "case_json" : "nodes", h->payload_bytes, s->cfg.max_message_kb);
+    } else if (kind == FVS_JOB_OPEN) {
+        if (c->n_cases >= s->cfg.max_cases_per_client) {
+            status = FV_ERR_LIMIT;
+            snprintf(msg, sizeof msg, "client %.8s already holds max_cases_per_client = %d cases", c->hex,
+                     s->cfg.max_cases_per_client);
+        } else if (!(cs = fvs_case_new(s, c))) {
+            status = FV_ERR_NOMEM;
+            snprintf(msg, sizeof msg, "case registry: out of memory");
+        }
+    } else {
+        cs = fvs_case_find(s, h->handle);
+        if (!cs || cs->owner != c) {
+            status = flexvlm_STATUS_UNKNOWN_CASE;
+            snprintf(msg, sizeof msg, "case_handle %016llx: unknown case (never opened, closed, or not yours)",
+                     (unsigned long long)h->handle);
+            cs = NULL;
+        }
+    }
+    if (!status && !fvs_client_inflight_add(s, c, h->seq)) {
+        status = FV_ERR_LIMIT;
+        snprintf(msg, sizeof msg, "client %.8s has max_inflight = %d requests outstanding", c->hex,
+                 s->cfg.max_inflight);
+        if (kind == FVS_JOB_OPEN && cs) {
+            cs->doomed = 1;
+            fvs_case_unlink(s, cs, NULL);  /* owner still referenced: no graveyard */
+            fvs_case_free(cs);
+        }
+        cs = NULL;
+    }
+    if (status) {
+        pthread_mutex_unlock(&s->lock);
+        fvs_request_free(kind, sample);
+        reject(s, c, kind, h, status, msg);
+        return;
+    }
+    fvs_job *j = calloc(1, sizeof *j);
+    if (!j) {
+        fvs_client_inflight_remove(c, h->seq);
+        pthread_mutex_unlock(&s->lock);
+        fvs_request_free(kind, sample);
+        reject(s, c, kind, h, FV_ERR_NOMEM, "job: out of memory");
+        return;
+    }
+    j->kind = kind;
+    j->client = c;  /* admit() took the reference */
+    j->seq = h->seq;
+    j->request = sample;
+    j->t_taken = t_taken;
+    fvs_case_push(s, cs, j);
+    pthread_mutex_unlock(&s->lock);
+}
+
+static void take_requests(fvs_server *s, fvs_job_kind kind)
+{
+    dds_entity_t rd = kind == FVS_JOB_OPEN ? s->r_open : kind == FVS_JOB_LOADS ? s->r_loads : s->r_close;
+    for (;;) {
+        void *sample = NULL;
+        switch (kind) {
+        case FVS_JOB_OPEN: sample = flexvlm_OpenCaseRequest__alloc(); break;
+        case FVS_JOB_LOADS: sample = flexvlm_LoadsRequest__alloc(); break;
+        case FVS_JOB_CLOSE: sample = flexvlm_CloseCaseRequest__alloc(); break;
+        }
+        if (!sample)
+            return;
+        void *buf[1] = { sample };
+        dds_sample_info_t info;
+        dds_return_t n = dds_take(rd, buf, &info, 1, 1);
+        if (n <= 0 || !info.valid_data) {
+            fvs_request_free(kind, sample);
+            if (n <= 0)
+                return;
+            continue;
+        }
+        request_head h = { 0 };
+        switch (kind) {
+        case FVS_JOB_OPEN: {
+            flexvlm_OpenCaseRequest *r = sample;
+            h = (request_head){ r->client_id, r->seq, 0, r->case_json ? strlen(r->case_json) : 0 };
+            break;
+        }
+        case FVS_JOB_LOADS: {
+            flexvlm_LoadsRequest *r = sample;
+            h = (request_head){ r->client_id, r->seq, r->case_handle, (size_t)r->nodes._length * sizeof(double) };
+            break;
+        }
+        case FVS_JOB_CLOSE: {
+            flexvlm_CloseCaseRequest *r = sample;
+            h = (request_head){ r->client_id, r->seq, r->case_handle, 0 };
+            break;
+        }
+        }
+        on_request(s, kind, sample, &h);
+    }
+}
+
+void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag)
+{
+    double period = 1e-3 * s->cfg.status_period_ms, next_status = 0, last_status = 0;
+    while (!*stop_flag) {
+        /* Short waits so that a signal (which only sets *stop_flag) is seen. */
+        dds_waitset_wait(s->waitset, NULL, 0, DDS_MSECS(100));
+        bool woken = false;
+        dds_read_guardcondition(s->gc_wake, &woken);
+        if (woken)
+            dds_take_guardcondition(s->gc_wake, &woken);
+        take_hellos(s);
+        take_requests(s, FVS_JOB_OPEN);
+        take_requests(s, FVS_JOB_LOADS);
+        take_requests(s, FVS_JOB_CLOSE);
+        double now = fvs_now();
+        /* Changes (a case opened or freed) are published promptly, but at
+         * most every 50 ms so that a busy server does not flood monitors. */
+        if ((woken && now - last_status >= 0.05) || now >= next_status) {
+            fvs_publish_status(s);
+            last_status = now;
+            next_status = now + period;
+        }
+    }
+}

@@ -1,0 +1,320 @@
+/* What a worker does with one job: open a case (parse, mesh, solver),
+ * compute loads, close; and how replies are built, written to the client's
+ * partition and kept in its reply cache. Runs without the server lock: the
+ * case is marked busy, so its solver is this thread's alone. */
+#include "server.h"
+#include "log.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int copy_doubles(dds_sequence_double *seq, const double *src, size_t n)
+{
+    seq->_buffer = n ? dds_alloc(n * sizeof(double)) : NULL;
+    if (n && !seq->_buffer)
+        return 0;
+    if (n)
+        memcpy(seq->_buffer, src, n * sizeof(double));
+    seq->_length = seq->_maximum = (uint32_t)n;
+    seq->_release = true;
+    return 1;
+}
+
+static int alloc_longs(dds_sequence_long *seq, size_t n)
+{
+    seq->_buffer = n ? dds_alloc(n * sizeof(int32_t)) : NULL;
+    if (n && !seq->_buffer)
+        return 0;
+    seq->_length = seq->_maximum = (uint32_t)n;
+    seq->_release = true;
+    return 1;
+}
+
+static char *dup_string(const char *s)
+{
+    return dds_string_dup(s ? s : "");
+}
+
+static dds_entity_t writer_for(const fvs_client *c, fvs_job_kind kind)
+{
+    switch (kind) {
+    case FVS_JOB_OPEN: return c->w_open;
+    case FVS_JOB_LOADS: return c->w_loads;
+    case FVS_JOB_CLOSE: return c->w_close;
+    }
+    return 0;
+}
+
+void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply)
+{
+    /* Every reply type starts with the client id; set it here once. */
+    memcpy(reply, c->id, 16);
+    pthread_mutex_lock(&s->lock);
+    int gone = c->gone;
+    pthread_mutex_unlock(&s->lock);
+    if (!gone) {
+        dds_return_t r = dds_write(writer_for(c, kind), reply);
+        if (r < 0)
+            fvs_log(FVS_LOG_WARN, "client %.8s seq %llu: reply write failed: %s", c->hex,
+                    (unsigned long long)seq, dds_strretcode(r));
+    }
+    pthread_mutex_lock(&s->lock);
+    fvs_client_cache_put(s, c, seq, kind, reply);
+    pthread_mutex_unlock(&s->lock);
+}
+
+void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
+                     uint64_t handle, int status, const char *msg)
+{
+    void *reply = NULL;
+    switch (kind) {
+    case FVS_JOB_OPEN: {
+        flexvlm_OpenCaseReply *r = flexvlm_OpenCaseReply__alloc();
+        if (r) { r->seq = seq; r->status = status; r->message = dup_string(msg); r->case_name = dup_string(""); }
+        reply = r;
+        break;
+    }
+    case FVS_JOB_LOADS: {
+        flexvlm_LoadsReply *r = flexvlm_LoadsReply__alloc();
+        if (r) { r->seq = seq; r->case_handle = handle; r->status = status; r->message = dup_string(msg); }
+        reply = r;
+        break;
+    }
+    case FVS_JOB_CLOSE: {
+        flexvlm_CloseCaseReply *r = flexvlm_CloseCaseReply__alloc();
+        if (r) { r->seq = seq; r->case_handle = handle; r->status = status; r->message = dup_string(msg); }
+        reply = r;
+        break;
+    }
+    }
+    if (!reply)
+        return;
+    fvs_reply_send(s, c, kind, seq, reply);
+}
+
+/* ---- OpenCase ------------------------------------------------------------ */
+
+static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest *req,
+                     flexvlm_OpenCaseReply *rep, fv_error *err)
+{
+    fv_case c;
+    fv_mesh m;
+    fv_case_init(&c);
+    memset(&m, 0, sizeof m);
+    int rc = fv_case_parse_json(req->case_json ? req->case_json : "", &c, err);
+    if (!rc)
+        rc = fv_case_validate(&c, err);
+    if (!rc)
+        rc = fv_mesh_build(&c, &m, err);
+    if (!rc && m.n_panels > s->cfg.max_panels)
+        rc = fv_fail(err, FV_ERR_LIMIT, "case: %d panels exceed the server limit max_panels = %d",
+                     m.n_panels, s->cfg.max_panels);
+    if (!rc)
+        rc = fv_solver_create(&c, &m, &cs->solver, err);
+    if (!rc)
+        rc = fv_solver_results_alloc(cs->solver, &cs->res, err);
+    if (!rc) {
+        snprintf(cs->name, sizeof cs->name, "%s", c.name);
+        cs->n_nodes = m.n_nodes;
+        cs->n_panels = m.n_panels;
+        rep->case_handle = cs->handle;
+        rep->nb = m.nb;
+        rep->npc = m.npc;
+        rep->ea_row = m.ea_row;
+        rep->s_ref = c.s_ref;
+        rep->c_ref = c.c_ref;
+        rep->b_ref = c.b_ref;
+        rep->speed = c.flow.speed;
+        rep->density = c.flow.density;
+        rep->alpha_deg = c.flow.alpha_deg;
+        if (!copy_doubles(&rep->nodes, m.xyz, 3 * (size_t)m.n_nodes) ||
+            !alloc_longs(&rep->connectivity, 4 * (size_t)m.n_panels) ||
+            !alloc_longs(&rep->root_nodes, (size_t)m.n_root)) {
+            rc = fv_fail(err, FV_ERR_NOMEM, "OpenCaseReply: out of memory");
+        } else {
+            for (int p = 0; p < m.n_panels; p++) {
+                int k[4]; /* LE_A, LE_B, TE_A, TE_B */
+                fv_mesh_panel_corners(&m, p, k);
+                int32_t *o = rep->connectivity._buffer + 4 * p;
+                o[0] = k[0]; o[1] = k[2]; o[2] = k[3]; o[3] = k[1];
+            }
+            for (int i = 0; i < m.n_root; i++)
+                rep->root_nodes._buffer[i] = m.root_nodes[i];
+        }
+    }
+    rep->case_name = dup_string(rc ? "" : c.name);
+    fv_mesh_free(&m);
+    fv_case_free(&c);
+    return rc;
+}
+
+static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
+{
+    const flexvlm_OpenCaseRequest *req = j->request;
+    flexvlm_OpenCaseReply *rep = flexvlm_OpenCaseReply__alloc();
+    if (!rep)
+        return;
+    rep->seq = j->seq;
+    fv_error err;
+    fv_error_clear(&err);
+    double t0 = fvs_now();
+    int rc = open_case(s, cs, req, rep, &err);
+    rep->status = rc;
+    rep->message = dup_string(rc ? err.msg : "ok");
+    if (rc) {
+        pthread_mutex_lock(&s->lock);
+        cs->doomed = 1;
+        s->count.errors++;
+        pthread_mutex_unlock(&s->lock);
+        rep->case_handle = 0;
+    }
+    fvs_log(FVS_LOG_INFO, "open  client=%.8s seq=%llu case=%016llx status=%d panels=%d t=%.1fms%s%s",
+            j->client->hex, (unsigned long long)j->seq, (unsigned long long)cs->handle, rc,
+            cs->n_panels, 1e3 * (fvs_now() - t0), rc ? " error: " : "", rc ? err.msg : "");
+    fvs_reply_send(s, j->client, FVS_JOB_OPEN, j->seq, rep);
+}
+
+/* ---- Loads --------------------------------------------------------------- */
+
+static int check_loads(const fvs_case *cs, const flexvlm_LoadsRequest *req, fv_flow *flow, fv_error *err)
+{
+    uint32_t n = req->nodes._length;
+    if (n != 0 && n != 3u * (uint32_t)cs->n_nodes)
+        return fv_fail(err, FV_ERR_INVALID,
+                       "nodes: %u values, case %016llx has %d nodes (%d values expected)", n,
+                       (unsigned long long)cs->handle, cs->n_nodes, 3 * cs->n_nodes);
+    for (uint32_t i = 0; i < n; i++)
+        if (!isfinite(req->nodes._buffer[i]))
+            return fv_fail(err, FV_ERR_INVALID, "nodes[%u] (node %u, %c): not finite", i, i / 3,
+                           "xyz"[i % 3]);
+    *flow = fv_solver_case(cs->solver)->flow;
+    if (req->flow_override) {
+        if (!isfinite(req->alpha_deg) || fabs(req->alpha_deg) >= 90)
+            return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: must be finite, |alpha| < 90");
+        if (!(req->speed > 0) || !isfinite(req->speed))
+            return fv_fail(err, FV_ERR_INVALID, "flow.speed: must be finite and > 0");
+        if (!(req->density > 0) || !isfinite(req->density))
+            return fv_fail(err, FV_ERR_INVALID, "flow.density: must be finite and > 0");
+        flow->alpha_deg = req->alpha_deg;
+        flow->speed = req->speed;
+        flow->density = req->density;
+    }
+    return FV_OK;
+}
+
+static int fill_loads(flexvlm_LoadsReply *rep, const fv_results *r)
+{
+    rep->refactorised = r->refactorised != 0;
+    rep->CL = r->CL;
+    rep->CL_alpha = r->CL_alpha;
+    rep->CL_spanwise = r->CL_spanwise;
+    rep->CL_chordwise = r->CL_chordwise;
+    rep->CDi = r->CDi;
+    rep->CDi_CL2 = r->CDi_CL2;
+    rep->CDi_uncorrected = r->CDi_uncorrected;
+    rep->lift = r->lift;
+    rep->induced_drag = r->induced_drag;
+    rep->nz = r->nz;
+    rep->q = r->q;
+    memcpy(rep->force, r->force, sizeof rep->force);
+    memcpy(rep->moment, r->moment, sizeof rep->moment);
+    size_t np = (size_t)r->n_panels, ns = (size_t)r->n_strips, nn = (size_t)r->n_nodes;
+    return copy_doubles(&rep->gamma, r->gamma, np) && copy_doubles(&rep->strip_y, r->strip_y, ns) &&
+           copy_doubles(&rep->strip_chord, r->strip_chord, ns) && copy_doubles(&rep->strip_cl, r->strip_cl, ns) &&
+           copy_doubles(&rep->strip_cl_span, r->strip_cl_span, ns) &&
+           copy_doubles(&rep->strip_cl_chord, r->strip_cl_chord, ns) &&
+           copy_doubles(&rep->strip_load, r->strip_load, ns) && copy_doubles(&rep->strip_cdi, r->strip_cdi, ns) &&
+           copy_doubles(&rep->strip_alpha_i_deg, r->strip_alpha_i_deg, ns) &&
+           copy_doubles(&rep->strip_alpha_eff_deg, r->strip_alpha_eff_deg, ns) &&
+           copy_doubles(&rep->panel_dp, r->panel_dp, np) && copy_doubles(&rep->panel_dcp, r->panel_dcp, np) &&
+           copy_doubles(&rep->panel_force, r->panel_force, 3 * np) &&
+           copy_doubles(&rep->panel_point, r->panel_point, 3 * np) &&
+           copy_doubles(&rep->panel_normal, r->panel_normal, 3 * np) &&
+           copy_doubles(&rep->node_force, r->node_force, 3 * nn);
+}
+
+static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
+{
+    const flexvlm_LoadsRequest *req = j->request;
+    flexvlm_LoadsReply *rep = flexvlm_LoadsReply__alloc();
+    if (!rep)
+        return;
+    double t0 = fvs_now();
+    rep->seq = j->seq;
+    rep->case_handle = cs->handle;
+    rep->increment = req->increment;
+    rep->iteration = req->iteration;
+    rep->t_queue = t0 - j->t_taken;
+    fv_error err;
+    fv_error_clear(&err);
+    fv_flow flow;
+    if (!cs->solver) {  /* a guessed handle of a case still opening */
+        flexvlm_LoadsReply_free(rep, DDS_FREE_ALL);
+        fvs_reply_error(s, j->client, FVS_JOB_LOADS, j->seq, cs->handle, flexvlm_STATUS_UNKNOWN_CASE,
+                        "case_handle: case is not open");
+        return;
+    }
+    int rc = check_loads(cs, req, &flow, &err);
+    if (!rc) {
+        const double *xyz = req->nodes._length ? req->nodes._buffer : NULL;
+        rc = fv_solver_solve(cs->solver, xyz, &flow, &cs->res, &err);
+        pthread_mutex_lock(&s->lock);
+        s->count.solves++;
+        pthread_mutex_unlock(&s->lock);
+    }
+    double t1 = fvs_now();
+    fv_solver_stats st;
+    fv_solver_get_stats(cs->solver, &st);
+    rep->n_geometry = st.n_geometry;
+    rep->n_assemble = st.n_assemble;
+    rep->n_factorise = st.n_factorise;
+    rep->n_solve = st.n_solve;
+    rep->t_solve = t1 - t0;
+    rep->t_assemble = rc ? 0 : st.t_assemble;
+    rep->t_factorise = rc ? 0 : st.t_factorise;
+    if (!rc && !fill_loads(rep, &cs->res))
+        rc = fv_fail(&err, FV_ERR_NOMEM, "LoadsReply: out of memory");
+    rep->status = rc;
+    rep->message = dup_string(rc ? err.msg : "ok");
+    if (rc) {
+        pthread_mutex_lock(&s->lock);
+        s->count.errors++;
+        pthread_mutex_unlock(&s->lock);
+    }
+    rep->t_total = fvs_now() - j->t_taken;
+    fvs_log(FVS_LOG_INFO,
+            "loads client=%.8s seq=%llu case=%016llx inc=%d it=%d status=%d refact=%d CL=%.6f t=%.2fms%s%s",
+            j->client->hex, (unsigned long long)j->seq, (unsigned long long)cs->handle, req->increment,
+            req->iteration, rc, rc ? 0 : cs->res.refactorised, rc ? 0.0 : cs->res.CL, 1e3 * rep->t_total,
+            rc ? " error: " : "", rc ? err.msg : "");
+    fvs_reply_send(s, j->client, FVS_JOB_LOADS, j->seq, rep);
+}
+
+/* ---- Close --------------------------------------------------------------- */
+
+static void run_close(fvs_server *s, fvs_case *cs, fvs_job *j)
+{
+    flexvlm_CloseCaseReply *rep = flexvlm_CloseCaseReply__alloc();
+    if (!rep)
+        return;
+    rep->seq = j->seq;
+    rep->case_handle = cs->handle;
+    rep->status = FV_OK;
+    rep->message = dup_string("ok");
+    pthread_mutex_lock(&s->lock);
+    cs->doomed = 1;
+    pthread_mutex_unlock(&s->lock);
+    fvs_log(FVS_LOG_INFO, "close client=%.8s seq=%llu case=%016llx status=0", j->client->hex,
+            (unsigned long long)j->seq, (unsigned long long)cs->handle);
+    fvs_reply_send(s, j->client, FVS_JOB_CLOSE, j->seq, rep);
+}
+
+void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j)
+{
+    switch (j->kind) {
+    case FVS_JOB_OPEN: run_open(s, cs, j); break;
+    case FVS_JOB_LOADS: run_loads(s, cs, j); break;
+    case FVS_JOB_CLOSE: run_close(s, cs, j); break;
+    }
+}

@@ -1,0 +1,100 @@
+/* flexvlm-server: the aero solver daemon. Reads its configuration, opens the
+ * DDS endpoints, starts the worker pool and runs the dispatcher until SIGINT
+ * or SIGTERM, then joins the workers and frees every case and client so that
+ * a sanitizer build exits leak-free. */
+#include "server.h"
+#include "log.h"
+
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/random.h>
+
+static volatile sig_atomic_t stop_requested = 0;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_requested = 1;
+}
+
+static void free_everything(fvs_server *s)
+{
+    fvs_client *graveyard = NULL;
+    pthread_mutex_lock(&s->lock);
+    while (s->cases) {
+        fvs_case *cs = s->cases;
+        cs->doomed = 1;
+        fvs_case_unlink(s, cs, &graveyard);
+        fvs_case_free(cs);
+    }
+    while (s->clients) {
+        fvs_client *c = s->clients;
+        c->gone = 1;
+        c->refs = 1;
+        fvs_client_unref(s, c, &graveyard);
+    }
+    pthread_mutex_unlock(&s->lock);
+    fvs_client_bury(graveyard);
+}
+
+int main(int argc, char **argv)
+{
+    fvs_server srv;
+    memset(&srv, 0, sizeof srv);
+    fvs_config_defaults(&srv.cfg);
+    fv_error err;
+    fv_error_clear(&err);
+    int help = 0;
+    if (fvs_config_from_args(&srv.cfg, argc, argv, &help, &err)) {
+        fprintf(stderr, "flexvlm-server: %s\n", err.msg);
+        fvs_config_usage(argv[0]);
+        return 2;
+    }
+    if (help) {
+        fvs_config_usage(argv[0]);
+        return 0;
+    }
+    fvs_log_set_level(srv.cfg.log_level);
+    pthread_mutex_init(&srv.lock, NULL);
+    pthread_cond_init(&srv.wake, NULL);
+    srv.t_start = fvs_now();
+    uint16_t epoch = 0;
+    if (getrandom(&epoch, sizeof epoch, 0) != (ssize_t)sizeof epoch)
+        epoch = (uint16_t)(srv.t_start * 1000.0);
+    srv.handle_epoch = (uint64_t)(epoch | 1u) << 48;
+
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    signal(SIGPIPE, SIG_IGN);
+
+    int rc = fvs_dds_open(&srv, &err);
+    if (!rc)
+        rc = fvs_workers_start(&srv, &err);
+    if (rc) {
+        fvs_log(FVS_LOG_ERROR, "startup failed: %s", err.msg);
+    } else {
+        const char *uri = getenv("CYCLONEDDS_URI");
+        fvs_log(FVS_LOG_INFO,
+                "flexvlm-server %s (protocol %u) id=%s domain=%d workers=%d cache=%.0fMB dds=%s",
+                FLEXVLM_VERSION_STRING, flexvlm_PROTOCOL_VERSION, srv.cfg.server_id, srv.cfg.domain_id,
+                srv.cfg.workers, srv.cfg.cache_budget_mb,
+                srv.cfg.dds_config[0] ? srv.cfg.dds_config : uri ? uri : "(cyclone default)");
+        fvs_publish_status(&srv);
+        fvs_dispatch(&srv, &stop_requested);
+        fvs_log(FVS_LOG_INFO, "shutting down: %llu requests, %llu solves, %llu cache hits",
+                (unsigned long long)srv.count.requests, (unsigned long long)srv.count.solves,
+                (unsigned long long)srv.count.cache_hits);
+    }
+    fvs_workers_stop(&srv);
+    free_everything(&srv);
+    fvs_dds_close(&srv);
+    pthread_cond_destroy(&srv.wake);
+    pthread_mutex_destroy(&srv.lock);
+    return rc ? 1 : 0;
+}

@@ -1,0 +1,167 @@
+/* The server's shared state: clients, cases, jobs and the worker pool.
+ *
+ * One mutex (srv->lock) guards every list and flag here; solving happens
+ * outside it. A case is a FIFO of jobs plus a busy flag: only the worker that
+ * set busy touches the case's solver, so requests of one case run in order
+ * while different cases run concurrently on the pool. The ready queue holds
+ * cases that have jobs and no worker. A case's first job is its OpenCase, so
+ * loads requests never race the open. Clients and cases are reference-counted
+ * (jobs, cases and the registry hold references) because a client can vanish
+ * (liveliness lost) while its jobs are still queued or running. */
+#ifndef FVS_SERVER_H
+#define FVS_SERVER_H
+
+#include <pthread.h>
+#include <signal.h>
+#include <stdint.h>
+#include <dds/dds.h>
+
+#include "flexvlm/flexvlm.h"
+#include "flexvlm_wire.h"
+#include "config.h"
+
+typedef enum { FVS_JOB_OPEN = 0, FVS_JOB_LOADS, FVS_JOB_CLOSE } fvs_job_kind;
+
+typedef struct fvs_client fvs_client;
+typedef struct fvs_case fvs_case;
+
+typedef struct fvs_job {
+    fvs_job_kind kind;
+    fvs_client *client;          /* reference held */
+    uint64_t seq;
+    void *request;               /* owned sample: OpenCase/Loads/CloseCaseRequest */
+    double t_taken;              /* monotonic seconds when taken from DDS */
+    struct fvs_job *next;
+} fvs_job;
+
+typedef struct {
+    uint64_t seq;
+    fvs_job_kind kind;
+    void *reply;                 /* owned sample of the matching reply type */
+} fvs_cached_reply;
+
+struct fvs_client {
+    uint8_t id[16];
+    char hex[33];
+    char name[64];
+    int refs;
+    int accepted;                /* handshake succeeded */
+    int gone;                    /* liveliness lost or disposed */
+    dds_instance_handle_t hello_ih;
+    dds_entity_t publisher;      /* in the client's partition */
+    dds_entity_t w_hello, w_open, w_loads, w_close;
+    int n_cases;
+    fvs_cached_reply *cache;     /* ring of cache_size entries */
+    int cache_size;
+    int cache_next;
+    uint64_t *inflight;          /* seqs queued or running, cfg.max_inflight */
+    int n_inflight;
+    fvs_client *next;
+};
+
+struct fvs_case {
+    uint64_t handle;
+    fvs_client *owner;           /* reference held */
+    char name[128];
+    fv_solver *solver;           /* NULL until the OpenCase job ran */
+    fv_results res;              /* reused for every solve */
+    int n_nodes, n_panels;
+    fvs_job *head, *tail;
+    int busy;                    /* a worker holds it */
+    int in_ready;                /* on the ready queue */
+    int doomed;                  /* closed, failed to open, or owner gone */
+    int released;                /* factorisation dropped by the budget since the last solve */
+    size_t bytes;                /* fv_solver_bytes after the last solve */
+    uint64_t last_used;          /* LRU stamp */
+    fvs_case *next;              /* registry list */
+    fvs_case *next_ready;
+};
+
+typedef struct {
+    uint64_t requests, solves, cache_hits, evictions, errors;
+} fvs_counters;
+
+typedef struct fvs_server {
+    fvs_config cfg;
+    pthread_mutex_t lock;
+    pthread_cond_t wake;         /* workers: ready queue not empty, or stop */
+    int stop;
+    fvs_client *clients;
+    int n_clients;
+    fvs_case *cases;
+    int n_cases;
+    fvs_case *ready_head, *ready_tail;
+    int busy_workers;
+    uint64_t next_handle;
+    uint64_t handle_epoch;       /* high bits of handles: differ across restarts */
+    uint64_t lru_clock;
+    size_t cache_bytes;
+    fvs_counters count;
+    double t_start;
+    pthread_t *threads;
+    int n_threads;
+
+    dds_entity_t participant, domain;
+    dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
+    dds_entity_t t_close, t_close_reply, t_status;
+    dds_entity_t r_hello, r_open, r_loads, r_close, w_status;
+    dds_entity_t waitset, gc_wake;
+} fvs_server;
+
+double fvs_now(void);
+
+/* server_dds.c: entities shared by all clients. */
+int fvs_dds_open(fvs_server *s, fv_error *err);
+void fvs_dds_close(fvs_server *s);
+void fvs_publish_status(fvs_server *s);
+
+/* clients.c (lock held unless said otherwise) */
+fvs_client *fvs_client_find(fvs_server *s, const uint8_t id[16]);
+/* Creates the record and its reply writers (lock NOT held: DDS calls). */
+fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *name, fv_error *err);
+void fvs_client_ref(fvs_client *c);
+/* Drops one reference; a gone client with none left is unlinked and put on
+ * *graveyard for fvs_client_bury outside the lock. */
+void fvs_client_unref(fvs_server *s, fvs_client *c, fvs_client **graveyard);
+void fvs_client_bury(fvs_client *list);
+int fvs_client_inflight_has(const fvs_client *c, uint64_t seq);
+int fvs_client_inflight_add(fvs_server *s, fvs_client *c, uint64_t seq);
+void fvs_client_inflight_remove(fvs_client *c, uint64_t seq);
+const fvs_cached_reply *fvs_client_cache_find(const fvs_client *c, uint64_t seq);
+/* Takes ownership of reply. */
+void fvs_client_cache_put(fvs_server *s, fvs_client *c, uint64_t seq, fvs_job_kind kind, void *reply);
+
+/* cases.c (lock held) */
+fvs_case *fvs_case_find(fvs_server *s, uint64_t handle);
+fvs_case *fvs_case_new(fvs_server *s, fvs_client *owner);
+/* Appends a job and schedules the case if it is idle. */
+void fvs_case_push(fvs_server *s, fvs_case *cs, fvs_job *j);
+/* Unlinks a doomed, idle case; frees its jobs; returns it for fvs_case_free. */
+void fvs_case_unlink(fvs_server *s, fvs_case *cs, fvs_client **graveyard);
+void fvs_case_free(fvs_case *cs);
+void fvs_job_free(fvs_job *j);
+void fvs_request_free(fvs_job_kind kind, void *request);
+void fvs_reply_free(fvs_job_kind kind, void *reply);
+/* A worker is done with cs: frees it if doomed, else reschedules it if it
+ * has more jobs. */
+void fvs_case_done(fvs_server *s, fvs_case *cs, fvs_client **graveyard);
+/* Drops factorisations of idle cases, least recently used first, until the
+ * budget holds. Lock held; releases it around fv_solver_release. */
+void fvs_cache_enforce(fvs_server *s, fvs_client **graveyard);
+
+/* workers.c */
+int fvs_workers_start(fvs_server *s, fv_error *err);
+void fvs_workers_stop(fvs_server *s);
+
+/* handlers.c: run one job (lock NOT held, case busy). */
+void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j);
+/* Writes an error reply for a request that never reaches a case. */
+void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
+                     uint64_t handle, int status, const char *msg);
+/* Writes reply and stores it in the client's reply cache (takes ownership). */
+void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply);
+
+/* dispatcher.c: the DDS loop; returns when *stop_flag is set. */
+void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag);
+
+#endif

@@ -1,0 +1,146 @@
+/* The server's DDS entities that all clients share: participant, topics,
+ * request readers, hello reader, status writer and the waitset the
+ * dispatcher sleeps on. Per-client reply writers live in clients.c. */
+#include "server.h"
+#include "log.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+double fvs_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int dds_check(dds_entity_t e, const char *what, fv_error *err)
+{
+    if (e < 0)
+        return fv_fail(err, FV_ERR_EXTERNAL, "dds: %s failed: %s", what, dds_strretcode(e));
+    return FV_OK;
+}
+
+static dds_domainid_t domain_of(const fvs_config *c)
+{
+    if (c->domain_id >= 0)
+        return (dds_domainid_t)c->domain_id;
+    const char *env = getenv("FLEXVLM_DOMAIN_ID");
+    if (env && *env)
+        return (dds_domainid_t)atoi(env);
+    return DDS_DOMAIN_DEFAULT;
+}
+
+int fvs_dds_open(fvs_server *s, fv_error *err)
+{
+    dds_domainid_t dom = domain_of(&s->cfg);
+    if (s->cfg.dds_config[0]) {
+        if (dom == DDS_DOMAIN_DEFAULT)
+            dom = 0;
+        s->domain = dds_create_domain(dom, s->cfg.dds_config);
+        if (dds_check(s->domain, "create_domain (dds_config)", err))
+            return err->code;
+    }
+    s->participant = dds_create_participant(dom, NULL, NULL);
+    if (dds_check(s->participant, "create_participant", err))
+        return err->code;
+    dds_entity_t p = s->participant;
+    struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {
+        { &s->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence() },
+        { &s->t_hello_reply, &flexvlm_HelloReply_desc, FVW_TOPIC_HELLO_REPLY, fvw_qos_reply() },
+        { &s->t_open, &flexvlm_OpenCaseRequest_desc, FVW_TOPIC_OPEN, fvw_qos_request() },
+        { &s->t_open_reply, &flexvlm_OpenCaseReply_desc, FVW_TOPIC_OPEN_REPLY, fvw_qos_reply() },
+        { &s->t_loads, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_qos_request() },
+        { &s->t_loads_reply, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, fvw_qos_reply() },
+        { &s->t_close, &flexvlm_CloseCaseRequest_desc, FVW_TOPIC_CLOSE, fvw_qos_request() },
+        { &s->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
+        { &s->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
+    };
+    int rc = FV_OK;
+    for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++) {
+        if (!rc) {
+            *topics[i].t = dds_create_topic(p, topics[i].d, topics[i].name, topics[i].q, NULL);
+            rc = dds_check(*topics[i].t, topics[i].name, err);
+        }
+        dds_delete_qos(topics[i].q);
+    }
+    if (rc)
+        return rc;
+
+    dds_qos_t *qreq = fvw_qos_request(), *qpres = fvw_qos_presence();
+    s->r_open = dds_create_reader(p, s->t_open, qreq, NULL);
+    s->r_loads = dds_create_reader(p, s->t_loads, qreq, NULL);
+    s->r_close = dds_create_reader(p, s->t_close, qreq, NULL);
+    s->r_hello = dds_create_reader(p, s->t_hello, qpres, NULL);
+    s->w_status = dds_create_writer(p, s->t_status, qpres, NULL);
+    dds_delete_qos(qreq);
+    dds_delete_qos(qpres);
+    if (dds_check(s->r_open, "reader OpenCaseRequest", err) || dds_check(s->r_loads, "reader LoadsRequest", err) ||
+        dds_check(s->r_close, "reader CloseCaseRequest", err) || dds_check(s->r_hello, "reader ClientHello", err) ||
+        dds_check(s->w_status, "writer ServerStatus", err))
+        return err->code;
+
+    s->waitset = dds_create_waitset(p);
+    s->gc_wake = dds_create_guardcondition(p);
+    if (dds_check(s->waitset, "waitset", err) || dds_check(s->gc_wake, "guard condition", err))
+        return err->code;
+    dds_entity_t readers[] = { s->r_hello, s->r_open, s->r_loads, s->r_close };
+    for (size_t i = 0; i < 4; i++) {
+        dds_entity_t rc_ = dds_create_readcondition(readers[i], DDS_ANY_STATE);
+        if (dds_check(rc_, "read condition", err))
+            return err->code;
+        dds_return_t r = dds_waitset_attach(s->waitset, rc_, readers[i]);
+        if (r < 0)
+            return fv_fail(err, FV_ERR_EXTERNAL, "dds: waitset_attach: %s", dds_strretcode(r));
+    }
+    dds_return_t r = dds_waitset_attach(s->waitset, s->gc_wake, 0);
+    if (r < 0)
+        return fv_fail(err, FV_ERR_EXTERNAL, "dds: waitset_attach: %s", dds_strretcode(r));
+    return FV_OK;
+}
+
+void fvs_dds_close(fvs_server *s)
+{
+    if (s->w_status > 0) {
+        flexvlm_ServerStatus st;
+        memset(&st, 0, sizeof st);
+        st.server_id = s->cfg.server_id;
+        dds_unregister_instance(s->w_status, &st);
+    }
+    if (s->participant > 0)
+        dds_delete(s->participant);
+    if (s->domain > 0)
+        dds_delete(s->domain);
+    s->participant = s->domain = 0;
+}
+
+void fvs_publish_status(fvs_server *s)
+{
+    flexvlm_ServerStatus st;
+    memset(&st, 0, sizeof st);
+    st.server_id = s->cfg.server_id;
+    st.version = FLEXVLM_VERSION_STRING;
+    st.protocol_version = flexvlm_PROTOCOL_VERSION;
+    pthread_mutex_lock(&s->lock);
+    st.workers = s->n_threads;
+    st.busy_workers = s->busy_workers;
+    long queued = 0;
+    for (fvs_case *c = s->cases; c; c = c->next)
+        for (fvs_job *j = c->head; j; j = j->next)
+            queued++;
+    st.queued = (int32_t)queued;
+    st.clients = s->n_clients;
+    st.cases = s->n_cases;
+    st.requests = s->count.requests;
+    st.solves = s->count.solves;
+    st.cache_hits = s->count.cache_hits;
+    st.evictions = s->count.evictions;
+    st.cache_bytes = s->cache_bytes;
+    st.cache_budget = (uint64_t)(s->cfg.cache_budget_mb * 1048576.0);
+    pthread_mutex_unlock(&s->lock);
+    st.uptime = fvs_now() - s->t_start;
+    dds_return_t r = dds_write(s->w_status, &st);
+    if (r < 0)
+        fvs_log(FVS_LOG_WARN, "ServerStatus write failed: %s", dds_strretcode(r));
+}
