@@ -47,4 +47,11 @@ size_t fv_solver_bytes(const fv_solver *s);
  * rebuilds them. Geometry-independent data is kept. */
 void fv_solver_release(fv_solver *s);
 
+/* The factorisation of the geometry before the current one (kept after a
+ * geometry change so that a later solve can use it as a preconditioner):
+ * column-major LU factors of the n x n system and LAPACK pivots. Returns 1
+ * and fills the pointers (owned by the handle, valid until the next solve
+ * or release) if there is one, else 0. */
+int fv_solver_previous_factor(const fv_solver *s, const double **lu, const int **ipiv, int *n);
+
 #endif

@@ -1,0 +1,97 @@
+/* The one Biot-Savart kernel of the library (internal header).
+ *
+ * A straight vortex filament starting at A with unit direction t induces at P
+ *   v = (t x r1) / (4 pi |t x r1|^2) * (cos1 - cos2),   r1 = P - A,
+ * with cos1 = t.r1/|r1| and cos2 = t.r2/|r2| for a finite segment ending at
+ * B (r2 = P - B), or cos2 = -1 for a semi-infinite leg running to infinity
+ * along t (the trailing legs, t = +x). Writing both cases as one formula is
+ * what keeps the segment, the legs, the mirror image and every use (AIC,
+ * backwash, sidewash, Kutta-Joukowski) on the same code.
+ *
+ * Near the line the squared distance d2 = |t x r1|^2 is replaced by
+ * max(d2, rc2) (a Rankine core of radius rc: the velocity falls linearly to
+ * zero inside it), and a point within a rounding-level distance of the line
+ * (d2 <= FV_BS_ON_LINE * rc2), i.e. on the filament or its prolongation,
+ * gets exactly zero, never NaN.
+ *
+ * The left semi-wing is the mirror image about y = ysym with reversed
+ * orientation. Reflection R (y -> 2 ysym - y) turns a vortex velocity into
+ * -R v; reversing the orientation flips the sign again, so the image of a
+ * filament induces at P exactly R v(P'), P' = R P: the same kernel evaluated
+ * at the mirrored point with the y component negated. */
+#ifndef FV_BIOT_SAVART_H
+#define FV_BIOT_SAVART_H
+
+#include <math.h>
+
+#define FV_BS_ON_LINE 1e-12
+#define FV_BS_INV4PI 0.07957747154594767 /* 1 / (4 pi) */
+
+/* The kernel. r = P - A, t unit direction, cos1 = t.r/|r| (0 if r = 0),
+ * cos2 as above; adds the velocity of unit circulation to v. Callers pass
+ * the cosines so that sweeps can share |P - Q| between the segment and the
+ * leg that meet at a quarter-chord point. Branch-free (selects only) so
+ * that loops over target points vectorise. */
+static inline void fv_bs_core(double rx, double ry, double rz,
+                              double tx, double ty, double tz,
+                              double cos1, double cos2, double rc2,
+                              double *vx, double *vy, double *vz)
+{
+    double cx = ty * rz - tz * ry;
+    double cy = tz * rx - tx * rz;
+    double cz = tx * ry - ty * rx;
+    double d2 = cx * cx + cy * cy + cz * cz;
+    double on = d2 > FV_BS_ON_LINE * rc2 ? 1.0 : 0.0;
+    double f = on * FV_BS_INV4PI * (cos1 - cos2) / (d2 > rc2 ? d2 : rc2);
+    *vx += f * cx;
+    *vy += f * cy;
+    *vz += f * cz;
+}
+
+/* 1 / |r|, or 0 for r = 0 (a point on a filament end). */
+static inline double fv_bs_inv_norm(double rx, double ry, double rz)
+{
+    double r = sqrt(rx * rx + ry * ry + rz * rz);
+    double ok = r > 0.0 ? 1.0 : 0.0;
+    return ok / (r > 0.0 ? r : 1.0);
+}
+
+/* Finite segment A -> B of unit circulation, image included when mirror. */
+void fv_bs_segment(const double p[3], const double a[3], const double b[3],
+                   int mirror, double ysym, double rc2, double v[3]);
+/* Semi-infinite leg from A to +infinity along +x, image included when mirror. */
+void fv_bs_leg(const double p[3], const double a[3],
+               int mirror, double ysym, double rc2, double v[3]);
+
+/* Target points of a sweep, structure of arrays. Masks: a target whose row
+ * equals the source row ignores the row's bound vortices (PSIAB); a target
+ * whose line equals a leg's node line ignores that leg (PSIBD). -1 = none. */
+typedef struct {
+    int n;
+    const double *x, *y, *z;
+    const double *nx, *ny, *nz; /* normals (influence matrix sweeps only) */
+    const double *row, *line;   /* masks as doubles (vector-friendly), may be NULL */
+} fv_bs_targets;
+
+/* One chordwise row of horseshoes: nq quarter-chord points Q[l] (node lines
+ * l = 0..nq-1), bound segments Q[l] -> Q[l+1], legs from every Q[l]. */
+typedef struct {
+    int nq, row;
+    const double *qx, *qy, *qz;
+    double ysym, rc2;
+} fv_bs_row;
+
+/* Influence matrix columns of one row: col[l] (l = 0..nq-2, each a column of
+ * n doubles, stride ld) = normal velocity at every target due to the unit
+ * horseshoe of panel l of the row, image included. */
+void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *t,
+                       double *first_col, long ld, double *work);
+
+/* Induced velocity of the row's horseshoes with k = 0, 1 circulation sets
+ * gam[k][l] (panel l of the row) added to u[k][3][n] (component-major):
+ * u[k*3*n + c*n + m]. Masks of t are honoured. work: 4 n doubles. */
+void fv_bs_row_field(const fv_bs_row *row, const fv_bs_targets *t,
+                     const double *gam0, const double *gam1,
+                     double *u, double *work);
+
+#endif

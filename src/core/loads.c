@@ -1,0 +1,204 @@
+/* Loads of one solve, common to both methods: circulations of this flow
+ * from the two bases, per-panel lift (loads_tnd.c or loads_kj.c), span
+ * loads (Eq. 3.28-3.30), induced drag by Kalman-Giesing-Rodden
+ * (fv_induced_drag), effective and induced angles, panel forces in global
+ * body axes, pressure jumps and conservative nodal forces.
+ *
+ * Decisions where the dissertation is incomplete (see also docs):
+ * - Strip positions for the drag are the arc length along the strip
+ *   chain from the root (the projected y for a planar wing), semi-widths
+ *   half the strip width |AB| in the y-z plane.
+ * - TN D-6142 panel force: the lift l(p) and the drag l(p) sin(alpha_i) +
+ *   cd0 q c s act along the wind axes of the free stream, the lift tilted in
+ *   the y-z plane like the panel normal (so a dihedral panel also carries
+ *   the side force of its normal load). KJ panel force: the vector sum of its
+ *   segment forces (which already hold the near-field induced drag) plus
+ *   the parasite drag.
+ * - Point of action: the mid-point of AB, which is the bilinear image of
+ *   (1/2, 1/4) in the panel, so the corner weights 3/8, 3/8, 1/8, 1/8
+ *   reproduce the panel force and its moment exactly.
+ * - dp = F . n / panel area (true area), dCp = dp / q. */
+#include "loads.h"
+#include "flexvlm/drag.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define DEG (180.0 / 3.14159265358979323846)
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Direction of the TN D-6142 lift of a panel: the panel normal with its
+ * free-stream component removed, scaled to unit vertical (lift) part. */
+static void lift_dir(const fv_panels *g, int p, double ca, double sa, double out[3])
+{
+    double n[3] = {g->pnx[p], g->pny[p], g->pnz[p]};
+    double dd = n[0] * ca + n[2] * sa;
+    double t[3] = {n[0] - dd * ca, n[1], n[2] - dd * sa};
+    double l = -t[0] * sa + t[2] * ca;
+    if (fabs(l) < 1e-6) {
+        out[0] = -sa; out[1] = 0.0; out[2] = ca;
+        return;
+    }
+    out[0] = t[0] / l; out[1] = t[1] / l; out[2] = t[2] / l;
+}
+
+static void nodal_forces(const fv_solver *s, fv_results *r)
+{
+    const fv_mesh *m = &s->m;
+    static const double w[4] = {0.375, 0.375, 0.125, 0.125};
+    memset(r->node_force, 0, sizeof(double) * 3 * (size_t)r->n_nodes);
+    for (int p = 0; p < r->n_panels; p++) {
+        int i = p % m->nb, j = p / m->nb;
+        int cn[4] = {i + j * (m->nb + 1), i + 1 + j * (m->nb + 1), i + (j + 1) * (m->nb + 1),
+                     i + 1 + (j + 1) * (m->nb + 1)};
+        for (int k = 0; k < 4; k++)
+            for (int c = 0; c < 3; c++)
+                r->node_force[3 * (size_t)cn[k] + c] += w[k] * r->panel_force[3 * (size_t)p + c];
+    }
+}
+
+int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_error *err,
+                     double *t_drag)
+{
+    const fv_panels *g = &s->g;
+    const fv_case *c = &s->c;
+    const int nb = g->nb, npc = g->npc, n = g->n_wing, nsys = g->n_sys;
+    const double V = flow->speed, rho = flow->density, q = 0.5 * rho * V * V;
+    const double a = flow->alpha_deg / DEG, ca = cos(a), sa = sin(a), S = c->s_ref;
+    int kj = c->solver.loads == FV_LOADS_KJ;
+
+    size_t need = (size_t)nsys + 4 * (size_t)n + (kj ? 3 * (size_t)n : 0) + 6 * (size_t)nb;
+    double *buf = malloc(need * sizeof *buf);
+    if (!buf)
+        return fv_fail(err, FV_ERR_NOMEM, "loads scratch");
+    double *gam = buf, *ls = gam + nsys, *lt = ls + n, *lsn = lt + n, *ltn = lsn + n;
+    double *kjf = kj ? ltn + n : NULL;
+    double *eta = ltn + n + (kj ? 3 * (size_t)n : 0), *e = eta + nb, *load = e + nb;
+    double *ai = load + nb, *sw = ai + nb, *theta = sw + nb;
+
+    for (int m = 0; m < nsys; m++)
+        gam[m] = V * (ca * s->g_basis[m] + sa * s->g_basis[nsys + m]);
+    fv_panel_lift pl = {V, rho, q, ca, sa, S, gam, ls, lt, lsn, ltn, kjf};
+    if (kj)
+        fv_loads_kj(s, &pl);
+    else
+        fv_loads_tnd(s, &pl);
+
+    /* Whole-wing coefficients and strips. */
+    double CLs = 0.0, CLt = 0.0;
+    for (int p = 0; p < n; p++) {
+        CLs += ls[p];
+        CLt += lt[p];
+        r->gamma[p] = gam[(p % nb + g->dummy) + (p / nb) * g->ns];
+    }
+    r->CL_spanwise = 2.0 * CLs;
+    r->CL_chordwise = 2.0 * CLt;
+    r->CL = r->CL_spanwise + r->CL_chordwise;
+    r->CL_alpha = a != 0.0 ? r->CL / a : 0.0;
+    r->q = q;
+    for (int i = 0; i < nb; i++) {
+        double wsum = 0.0, ysum = 0.0, csum = 0.0, lsum = 0.0, tsum = 0.0, th = 0.0;
+        for (int j = 0; j < npc; j++) {
+            int p = i + j * nb;
+            wsum += g->s[p];
+            ysum += g->my[p];
+            csum += g->cmean[p];
+            lsum += lsn[p];
+            tsum += ltn[p];
+            th += g->theta[p];
+        }
+        double width = wsum / npc;
+        sw[i] = width;
+        theta[i] = th / npc;
+        r->strip_y[i] = ysum / npc;
+        r->strip_chord[i] = csum;
+        double cls = S * lsum / width, clt = S * tsum / width; /* cl c */
+        r->strip_cl_span[i] = cls / csum;
+        r->strip_cl_chord[i] = clt / csum;
+        r->strip_cl[i] = (cls + clt) / csum;
+        load[i] = r->CL != 0.0 ? (cls + clt) / (r->CL * c->c_ref) : 0.0;
+        r->strip_load[i] = load[i];
+        e[i] = 0.5 * width;
+        eta[i] = i == 0 ? e[0] : eta[i - 1] + e[i - 1] + e[i];
+    }
+
+    /* Induced drag (Kalman, Giesing & Rodden). */
+    double t0 = now_s();
+    r->CDi = r->CDi_uncorrected = r->CDi_CL2 = 0.0;
+    memset(ai, 0, sizeof(double) * (size_t)nb);
+    memset(r->strip_cdi, 0, sizeof(double) * (size_t)nb);
+    if (r->CL != 0.0) {
+        fv_drag_input din;
+        memset(&din, 0, sizeof din);
+        din.n = nb;
+        din.eta = eta;
+        din.e = e;
+        din.load = load;
+        din.CL = r->CL;
+        din.aspect_ratio = c->b_ref * c->b_ref / c->s_ref;
+        din.c_ref = c->c_ref;
+        din.tip_correction = c->solver.tip_correction;
+        din.s_ref = c->s_ref;
+        din.chord = r->strip_chord;
+        fv_drag_output dout = {0.0, 0.0, ai, r->strip_cdi};
+        int rc = fv_induced_drag(&din, &dout, err);
+        if (rc) {
+            free(buf);
+            return rc;
+        }
+        r->CDi = dout.CDi;
+        r->CDi_uncorrected = dout.CDi_uncorrected;
+        r->CDi_CL2 = r->CDi / (r->CL * r->CL);
+    }
+    *t_drag = now_s() - t0;
+    for (int i = 0; i < nb; i++) {
+        r->strip_alpha_i_deg[i] = ai[i] * DEG;
+        r->strip_alpha_eff_deg[i] = flow->alpha_deg + theta[i] * DEG - ai[i] * DEG;
+    }
+    r->lift = r->CL * q * S;
+    r->induced_drag = r->CDi * q * S;
+    r->nz = c->weight > 0.0 ? r->lift / c->weight : 0.0;
+
+    /* Panel forces, pressures, moments. */
+    const double eD[3] = {ca, 0.0, sa};
+    memset(r->force, 0, sizeof r->force);
+    memset(r->moment, 0, sizeof r->moment);
+    for (int p = 0; p < n; p++) {
+        int i = p % nb;
+        double f[3], d0 = flow->cd0 * q * g->cmean[p] * g->s[p];
+        if (kj) {
+            for (int k = 0; k < 3; k++)
+                f[k] = kjf[3 * (size_t)p + k] + d0 * eD[k];
+        } else {
+            double L = (ls[p] + lt[p]) * q * S, dir[3];
+            double D = L * sin(ai[i]) + d0;
+            lift_dir(g, p, ca, sa, dir);
+            for (int k = 0; k < 3; k++)
+                f[k] = L * dir[k] + D * eD[k];
+        }
+        double P[3] = {g->mx[p], g->my[p], g->mz[p]}, nn[3] = {g->pnx[p], g->pny[p], g->pnz[p]};
+        for (int k = 0; k < 3; k++) {
+            r->panel_force[3 * (size_t)p + k] = f[k];
+            r->panel_point[3 * (size_t)p + k] = P[k];
+            r->panel_normal[3 * (size_t)p + k] = nn[k];
+            r->force[k] += f[k];
+        }
+        r->moment[0] += P[1] * f[2] - P[2] * f[1];
+        r->moment[1] += P[2] * f[0] - P[0] * f[2];
+        r->moment[2] += P[0] * f[1] - P[1] * f[0];
+        double fn = f[0] * nn[0] + f[1] * nn[1] + f[2] * nn[2];
+        r->panel_dp[p] = fn / g->area[p];
+        r->panel_dcp[p] = r->panel_dp[p] / q;
+    }
+    nodal_forces(s, r);
+    free(buf);
+    return FV_OK;
+}

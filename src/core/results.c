@@ -1,0 +1,75 @@
+/* Lifetime of fv_results: every array sized once for a mesh so that a
+ * caller can reuse one struct for many solves. */
+#include "flexvlm/results.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* The arrays, with their length in units of (panels, strips, nodes). */
+#define RES_ARRAYS(X)                 \
+    X(gamma, 1, 0, 0)                 \
+    X(strip_y, 0, 1, 0)               \
+    X(strip_chord, 0, 1, 0)           \
+    X(strip_cl, 0, 1, 0)              \
+    X(strip_cl_span, 0, 1, 0)         \
+    X(strip_cl_chord, 0, 1, 0)        \
+    X(strip_load, 0, 1, 0)            \
+    X(strip_cdi, 0, 1, 0)             \
+    X(strip_alpha_i_deg, 0, 1, 0)     \
+    X(strip_alpha_eff_deg, 0, 1, 0)   \
+    X(panel_dp, 1, 0, 0)              \
+    X(panel_dcp, 1, 0, 0)             \
+    X(panel_force, 3, 0, 0)           \
+    X(panel_point, 3, 0, 0)           \
+    X(panel_normal, 3, 0, 0)          \
+    X(node_force, 0, 0, 3)
+
+#define LEN(r, a, b, c) ((size_t)(a) * (size_t)(r)->n_panels + (size_t)(b) * (size_t)(r)->n_strips + \
+                         (size_t)(c) * (size_t)(r)->n_nodes)
+
+void fv_results_free(fv_results *r)
+{
+    if (!r)
+        return;
+#define FREE_ONE(name, a, b, c) free(r->name);
+    RES_ARRAYS(FREE_ONE)
+#undef FREE_ONE
+    memset(r, 0, sizeof *r);
+}
+
+int fv_results_alloc(fv_results *r, int n_panels, int n_strips, int n_nodes, fv_error *err)
+{
+    if (!r || n_panels < 1 || n_strips < 1 || n_nodes < 1)
+        return fv_fail(err, FV_ERR_INVALID, "results: sizes must be >= 1 (panels %d, strips %d, nodes %d)",
+                       n_panels, n_strips, n_nodes);
+    memset(r, 0, sizeof *r);
+    r->n_panels = n_panels;
+    r->n_strips = n_strips;
+    r->n_nodes = n_nodes;
+    int ok = 1;
+#define ALLOC_ONE(name, a, b, c) \
+    r->name = calloc(LEN(r, a, b, c), sizeof(double)); \
+    ok = ok && r->name;
+    RES_ARRAYS(ALLOC_ONE)
+#undef ALLOC_ONE
+    if (!ok) {
+        fv_results_free(r);
+        return fv_fail(err, FV_ERR_NOMEM, "results for %d panels", n_panels);
+    }
+    return FV_OK;
+}
+
+int fv_results_copy(fv_results *dst, const fv_results *src, fv_error *err)
+{
+    if (!dst || !src || dst->n_panels != src->n_panels || dst->n_strips != src->n_strips ||
+        dst->n_nodes != src->n_nodes)
+        return fv_fail(err, FV_ERR_INVALID, "results copy: sizes differ");
+    fv_results keep = *dst;
+    *dst = *src; /* scalars */
+#define COPY_ONE(name, a, b, c) \
+    dst->name = keep.name;      \
+    memcpy(dst->name, src->name, LEN(src, a, b, c) * sizeof(double));
+    RES_ARRAYS(COPY_ONE)
+#undef COPY_ONE
+    return FV_OK;
+}

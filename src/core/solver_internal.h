@@ -1,0 +1,45 @@
+/* The fv_solver handle (internal header), shared by the cache logic
+ * (solver.c) and the load methods (loads_*.c).
+ *
+ * Because the symmetric model's right-hand side is -V_inf . n with
+ * V_inf = V (cos a, 0, sin a), every solution is V (cos a g_x + sin a g_z)
+ * for the two basis solutions g_x, g_z of one geometry, and so is every
+ * induced velocity. The handle therefore solves the two basis right-hand
+ * sides (one dgetrs call) and sweeps the two basis velocity fields once per
+ * geometry; a change of flow then costs O(N). */
+#ifndef FV_SOLVER_INTERNAL_H
+#define FV_SOLVER_INTERNAL_H
+
+#include "flexvlm/solver.h"
+#include "panel_geometry.h"
+#include "influence.h"
+
+struct fv_solver {
+    fv_case c;
+    fv_mesh m;
+    fv_panels g;
+    int have_geo;
+    double *geo_xyz;      /* nodes the geometry was built from (3 n_nodes) */
+
+    /* Two LU buffers: the current factorisation and the previous one (kept
+     * reachable after a geometry change, for a stale-factor preconditioner). */
+    double *lu[2];
+    int *ipiv[2];
+    int cur;              /* index of the current factorisation, -1 none */
+    int prev_valid;       /* lu[1 - cur] holds the previous geometry's factors */
+
+    int basis_valid;      /* g_basis and the fields belong to the current geometry */
+    double *g_basis;      /* 2 n_sys: solutions for V_inf = x and V_inf = z */
+    double *field_a;      /* 6 n: backwash (tnd) or bound mid-points (kj) */
+    double *field_b;      /* 6 n: sidewash (tnd) or leg pieces (kj) */
+    double *work;         /* scratch, max(2 n_sys, 2 n_piece) + ... */
+    size_t work_len;
+
+    fv_solver_stats st;
+};
+
+/* Loads of one solve from the basis and the flow (loads.c). */
+int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_error *err,
+                     double *t_drag);
+
+#endif

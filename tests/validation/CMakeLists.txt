@@ -1,0 +1,5 @@
+# Validation against published numbers (dissertation chapter 5).
+add_library(fv_wing_cases STATIC wing_cases.c)
+target_link_libraries(fv_wing_cases PUBLIC flexvlm)
+target_include_directories(fv_wing_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+fv_add_test(validation_garner test_garner.c LIBS fv_wing_cases)
