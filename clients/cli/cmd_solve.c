@@ -1,0 +1,240 @@
+/* `flexvlm solve CASE.json [--nodes FILE] [--out DIR] [--json FILE]`: one
+ * rigid (or given-deformation) aerodynamic solve. Loads and meshes the case,
+ * optionally replaces the nodes by a .nod file, solves, prints a summary and
+ * writes the files of docs/FILES.md into DIR (default: the current folder).
+ * Exit status: 0 solved, 1 failed (message on stderr), 2 usage. */
+#include "commands.h"
+
+#include "flexvlm/flexvlm.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+typedef struct {
+    const char *case_path, *nodes_path, *out_dir, *json_path;
+    int quiet, no_files;
+} options;
+
+static void usage(FILE *f)
+{
+    fputs("usage: flexvlm solve CASE.json [--nodes FILE] [--out DIR] [--json FILE] [--no-files] [--quiet]\n"
+          "  Aerodynamic solve of a case file (docs/CASE_FORMAT.md) by the VLM4FW method.\n"
+          "  --nodes FILE  node coordinates in .nod format (e.g. a deformed wing) instead of the mesh\n"
+          "  --out DIR     folder for the output files (created if missing; default: current folder);\n"
+          "                files are named after the case: NAME.nod0 .nod .conn .bc .bdf .vtk .paout\n"
+          "                .faout NAME_span.csv _panels.csv _nodes.csv _results.json (docs/FILES.md)\n"
+          "  --json FILE   also write the results JSON to FILE ('-' = standard output)\n"
+          "  --no-files    write no files into DIR (only --json, if given)\n"
+          "  --quiet       no summary on standard output\n", f);
+}
+
+/* 0 ok, 1 help printed, 2 usage error. */
+static int parse_args(int argc, char **argv, options *o)
+{
+    memset(o, 0, sizeof *o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char **slot = NULL;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 1;
+        } else if (!strcmp(a, "--nodes")) {
+            slot = &o->nodes_path;
+        } else if (!strcmp(a, "--out")) {
+            slot = &o->out_dir;
+        } else if (!strcmp(a, "--json")) {
+            slot = &o->json_path;
+        } else if (!strcmp(a, "--quiet")) {
+            o->quiet = 1;
+        } else if (!strcmp(a, "--no-files")) {
+            o->no_files = 1;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "flexvlm solve: unknown option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        } else if (!o->case_path) {
+            o->case_path = a;
+        } else {
+            fprintf(stderr, "flexvlm solve: more than one case file ('%s', '%s')\n", o->case_path, a);
+            return 2;
+        }
+        if (slot) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "flexvlm solve: %s needs a value\n", a);
+                return 2;
+            }
+            *slot = argv[++i];
+        }
+    }
+    if (!o->case_path) {
+        fputs("flexvlm solve: no case file given\n", stderr);
+        usage(stderr);
+        return 2;
+    }
+    return 0;
+}
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int ensure_dir(const char *dir)
+{
+    struct stat st;
+    if (stat(dir, &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            return 0;
+        fprintf(stderr, "flexvlm solve: --out %s: not a folder\n", dir);
+        return 1;
+    }
+    if (mkdir(dir, 0777) != 0) {
+        fprintf(stderr, "flexvlm solve: --out %s: cannot create: %s\n", dir, strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+static const char *loads_name(fv_loads_method m) { return m == FV_LOADS_KJ ? "kj (vector Kutta-Joukowski)" : "tnd6142"; }
+
+static const char *gap_name(const fv_case *c)
+{
+    static char buf[64];
+    switch (c->root_gap) {
+    case FV_ROOT_GAP_DUMMY: return "dummy root panels";
+    case FV_ROOT_GAP_OFFSET: snprintf(buf, sizeof buf, "symmetry plane at y = %g m", c->y_offset); return buf;
+    default: return "none";
+    }
+}
+
+static void print_summary(const fv_case *c, const fv_mesh *m, const fv_results *r, const fv_solver_stats *st,
+                          const options *o, double wall)
+{
+    double q = 0.5 * c->flow.density * c->flow.speed * c->flow.speed;
+    printf("flexvlm solve: %s (%s)\n", c->name, o->case_path);
+    printf("  mesh      %d chordwise x %d spanwise = %d panels, %d nodes, %d region%s, root gap: %s\n", m->npc, m->nb,
+           m->n_panels, m->n_nodes, c->n_regions, c->n_regions == 1 ? "" : "s", gap_name(c));
+    if (o->nodes_path)
+        printf("  nodes     %s\n", o->nodes_path);
+    printf("  flow      V = %g m/s, rho = %g kg/m^3, alpha = %g deg, q = %g Pa\n", c->flow.speed, c->flow.density,
+           c->flow.alpha_deg, q);
+    printf("  loads     %s, tip correction %s\n", loads_name(c->solver.loads), c->solver.tip_correction ? "on" : "off");
+    printf("  CL        %.6f\n", r->CL);
+    printf("  CL_alpha  %.6f /rad\n", r->CL_alpha);
+    printf("  CDi       %.6f  (uncorrected %.6f)\n", r->CDi, r->CDi_uncorrected);
+    printf("  CDi/CL^2  %.6f  (elliptic 1/(pi AR) = %.6f)\n", r->CDi_CL2,
+           c->s_ref / (3.14159265358979323846 * c->b_ref * c->b_ref));
+    printf("  lift      %.6g N (both semi-wings)\n", r->lift);
+    if (c->weight > 0.0)
+        printf("  nz        %.6f (weight %g N)\n", r->nz, c->weight);
+    else
+        printf("  nz        - (no weight given)\n");
+    printf("  time      %.4f s solve (geometry %.4f, assembly %.4f, factorisation %.4f, loads %.4f, drag %.4f), "
+           "%.4f s in all\n", st->t_total, st->t_geometry, st->t_assemble, st->t_factorise, st->t_loads, st->t_drag,
+           wall);
+}
+
+static int write_outputs(const options *o, const fv_case *c, const fv_mesh *m, const double *xyz,
+                         const fv_results *r)
+{
+    fv_error e;
+    fv_error_clear(&e);
+    if (!o->no_files) {
+        const char *dir = o->out_dir ? o->out_dir : ".";
+        if (ensure_dir(dir))
+            return 1;
+        if (fv_write_all(dir, c, m, xyz, r, &e) != FV_OK) {
+            fprintf(stderr, "flexvlm solve: %s\n", e.msg);
+            return 1;
+        }
+        if (!o->quiet)
+            printf("  files     %s/%s.{nod0,nod,conn,bc,bdf,vtk,paout,faout}, %s_{span,panels,nodes}.csv, "
+                   "%s_results.json\n", dir, c->name, c->name, c->name);
+    }
+    if (o->json_path) {
+        if (!strcmp(o->json_path, "-")) {
+            char *text;
+            if (fv_results_json(c, r, &text, &e) != FV_OK) {
+                fprintf(stderr, "flexvlm solve: %s\n", e.msg);
+                return 1;
+            }
+            puts(text);
+            free(text);
+        } else if (fv_write_results_json(o->json_path, c, r, &e) != FV_OK) {
+            fprintf(stderr, "flexvlm solve: %s\n", e.msg);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int fv_cmd_solve(int argc, char **argv)
+{
+    options o;
+    int a = parse_args(argc, argv, &o);
+    if (a)
+        return a == 1 ? 0 : 2;
+    if (o.json_path && !strcmp(o.json_path, "-"))
+        o.quiet = 1; /* keep standard output valid JSON */
+
+    double t0 = now();
+    fv_error e;
+    fv_error_clear(&e);
+    fv_case c;
+    fv_mesh m;
+    fv_solver *s = NULL;
+    fv_results r;
+    double *xyz = NULL;
+    int status = 1, have_case = 0, have_mesh = 0, have_res = 0;
+    memset(&r, 0, sizeof r);
+
+    if (fv_case_load_file(o.case_path, &c, &e) != FV_OK)
+        goto fail;
+    have_case = 1;
+    if (fv_mesh_build(&c, &m, &e) != FV_OK)
+        goto fail;
+    have_mesh = 1;
+    if (o.nodes_path) {
+        xyz = malloc(3 * (size_t)m.n_nodes * sizeof *xyz);
+        if (!xyz) {
+            fv_fail(&e, FV_ERR_NOMEM, "node coordinates");
+            goto fail;
+        }
+        if (fv_read_nodes(o.nodes_path, m.n_nodes, xyz, &e) != FV_OK)
+            goto fail;
+    }
+    if (fv_solver_create(&c, &m, &s, &e) != FV_OK)
+        goto fail;
+    if (fv_solver_results_alloc(s, &r, &e) != FV_OK)
+        goto fail;
+    have_res = 1;
+    if (fv_solver_solve(s, xyz, NULL, &r, &e) != FV_OK)
+        goto fail;
+    fv_solver_stats st;
+    fv_solver_get_stats(s, &st);
+    if (!o.quiet)
+        print_summary(&c, &m, &r, &st, &o, now() - t0);
+    status = write_outputs(&o, &c, &m, xyz, &r);
+    goto done;
+
+fail:
+    fprintf(stderr, "flexvlm solve: %s (%s)\n", e.msg, fv_code_name(e.code));
+    status = 1;
+done:
+    if (have_res)
+        fv_results_free(&r);
+    if (s)
+        fv_solver_destroy(s);
+    free(xyz);
+    if (have_mesh)
+        fv_mesh_free(&m);
+    if (have_case)
+        fv_case_free(&c);
+    return status;
+}
