@@ -1,2 +1,6 @@
 fv_add_test(test_case_json test_case_json.c LABELS io TIMEOUT 60)
 fv_add_test(test_writers test_writers.c LABELS io TIMEOUT 60)
+if(TARGET flexvlm_cli)
+  fv_add_test(test_cli_solve test_cli_solve.c LABELS io cli TIMEOUT 120)
+  add_dependencies(test_cli_solve flexvlm_cli)
+endif()
