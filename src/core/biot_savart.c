@@ -61,6 +61,17 @@ void fv_bs_leg(const double p[3], const double a[3],
     }
 }
 
+void fv_bs_horseshoe(const double p[3], const double a[3], const double b[3],
+                     int mirror, double ysym, double rc2, double v[3])
+{
+    double la[3] = {0.0, 0.0, 0.0};
+    fv_bs_segment(p, a, b, mirror, ysym, rc2, v);
+    fv_bs_leg(p, b, mirror, ysym, rc2, v);
+    fv_bs_leg(p, a, mirror, ysym, rc2, la);
+    for (int k = 0; k < 3; k++)
+        v[k] -= la[k];
+}
+
 /* Unit direction and validity of segment l of a row. */
 static void seg_dir(const fv_bs_row *row, int l, double t[3])
 {

@@ -63,6 +63,10 @@ void fv_bs_segment(const double p[3], const double a[3], const double b[3],
 void fv_bs_leg(const double p[3], const double a[3],
                int mirror, double ysym, double rc2, double v[3]);
 
+/* Unit horseshoe: leg from +infinity to A, bound A -> B, leg B -> +infinity. */
+void fv_bs_horseshoe(const double p[3], const double a[3], const double b[3],
+                     int mirror, double ysym, double rc2, double v[3]);
+
 /* Target points of a sweep, structure of arrays. Masks: a target whose row
  * equals the source row ignores the row's bound vortices (PSIAB); a target
  * whose line equals a leg's node line ignores that leg (PSIBD). -1 = none. */
