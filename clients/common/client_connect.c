@@ -45,6 +45,24 @@ static int random_id(uint8_t id[16])
     return n == 16;
 }
 
+/* A fixed id from FLEXVLM_CLIENT_ID (32 hex digits): with DDS Security the
+ * client's permissions name its reply partition flexvlm.client.<id>, so the
+ * id must be known when they are signed (docs/SECURITY.md). */
+static int fixed_id(const char *hex, uint8_t id[16])
+{
+    if (strlen(hex) != 32)
+        return 0;
+    for (int i = 0; i < 32; i++) {
+        char ch = hex[i];
+        int v = ch >= '0' && ch <= '9' ? ch - '0' : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10
+              : ch >= 'A' && ch <= 'F' ? ch - 'A' + 10 : -1;
+        if (v < 0)
+            return 0;
+        id[i / 2] = (uint8_t)(i % 2 ? (id[i / 2] | v) : v << 4);
+    }
+    return 1;
+}
+
 const char *fvc_client_id_hex(const fvc_client *c) { return c->hex; }
 const char *fvc_server_id(const fvc_client *c) { return c->server_id; }
 
@@ -148,7 +166,13 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     fvc_client *c = calloc(1, sizeof *c);
     if (!c)
         return fv_fail(err, FV_ERR_NOMEM, "client: out of memory");
-    if (!random_id(c->id)) {
+    const char *fixed = getenv("FLEXVLM_CLIENT_ID");
+    if (fixed && *fixed) {
+        if (!fixed_id(fixed, c->id)) {
+            free(c);
+            return fv_fail(err, FV_ERR_INVALID, "FLEXVLM_CLIENT_ID: \"%.40s\" is not 32 hex digits", fixed);
+        }
+    } else if (!random_id(c->id)) {
         free(c);
         return fv_fail(err, FV_ERR_IO, "client id: no random source (getrandom, /dev/urandom)");
     }

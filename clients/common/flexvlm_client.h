@@ -27,7 +27,9 @@ void fvc_options_init(fvc_options *o);
 
 /* Creates the DDS entities, waits for a ServerStatus, sends the hello and
  * waits for the server's answer. A rejected handshake (protocol version) is
- * FV_ERR_INVALID with the server's message. */
+ * FV_ERR_INVALID with the server's message. The client id is random unless
+ * FLEXVLM_CLIENT_ID gives one (32 hex digits; needed with DDS Security, whose
+ * permissions name the client's reply partition: docs/SECURITY.md). */
 int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err);
 /* Tells the server to free this client's cases (disposes the hello) and
  * deletes everything. NULL is fine. */
