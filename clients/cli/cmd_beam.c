@@ -1,13 +1,393 @@
-/* Placeholder for `flexvlm beam` so that the command links; its owner
- * replaces this file with the real sub-command. */
+/* `flexvlm beam CASE.json --loads LOADS.json [--json OUT] [--quiet]`: the
+ * structural-only mode of the built-in nonlinear beam, for checking the model
+ * on its own: the case's wing and `structure` section make the beam (as the
+ * coupled run does), the loads file gives forces at aerodynamic nodes and/or
+ * forces and moments at beam nodes (format in docs/BEAM.md), one static
+ * solve, and the beam node displacements/rotations and the deformed
+ * aerodynamic nodes come out as JSON. Exit status: 0 converged, 1 failed
+ * (message on stderr; the JSON, if asked for, still holds the state reached),
+ * 2 usage. */
 #include "commands.h"
 
+#include "flexvlm/flexvlm.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *case_path, *loads_path, *json_path;
+    int quiet;
+} options;
+
+typedef struct {
+    double *aero_force;  /* 3 n_aero */
+    double *beam_force;  /* 3 n_beam */
+    double *beam_moment; /* 3 n_beam */
+    double gravity_scale;
+    int steps;
+} loads_in;
+
+static void usage(FILE *f)
+{
+    fputs("usage: flexvlm beam CASE.json --loads LOADS.json [--json FILE] [--quiet]\n"
+          "  Static solve of the case's nonlinear beam (structure.model \"beam\") under given loads.\n"
+          "  --loads FILE  forces at aerodynamic nodes and/or forces and moments at beam nodes (docs/BEAM.md)\n"
+          "  --json FILE   write displacements and rotations as JSON to FILE ('-' = standard output)\n"
+          "  --quiet       no summary on standard output\n", f);
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    memset(o, 0, sizeof *o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char **slot = NULL;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 1;
+        } else if (!strcmp(a, "--loads")) {
+            slot = &o->loads_path;
+        } else if (!strcmp(a, "--json")) {
+            slot = &o->json_path;
+        } else if (!strcmp(a, "--quiet")) {
+            o->quiet = 1;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "flexvlm beam: unknown option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        } else if (!o->case_path) {
+            o->case_path = a;
+        } else {
+            fprintf(stderr, "flexvlm beam: more than one case file ('%s', '%s')\n", o->case_path, a);
+            return 2;
+        }
+        if (slot) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "flexvlm beam: %s needs a value\n", a);
+                return 2;
+            }
+            *slot = argv[++i];
+        }
+    }
+    if (!o->case_path || !o->loads_path) {
+        fputs("flexvlm beam: a case file and --loads are required\n", stderr);
+        usage(stderr);
+        return 2;
+    }
+    return 0;
+}
+
+static char *read_text(const char *path, fv_error *e)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        fv_fail(e, FV_ERR_IO, "%s: cannot open", path);
+        return NULL;
+    }
+    size_t cap = 4096, len = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t got = fread(buf + len, 1, cap - len - 1, f);
+        len += got;
+        if (len + 1 < cap)
+            break;
+        char *nb = realloc(buf, cap *= 2);
+        if (!nb) {
+            free(buf);
+            buf = NULL;
+        }
+        buf = nb;
+    }
+    fclose(f);
+    if (!buf) {
+        fv_fail(e, FV_ERR_NOMEM, "%s", path);
+        return NULL;
+    }
+    buf[len] = '\0';
+    return buf;
+}
+
+/* A [x, y, z] array of finite numbers. */
+static int vec3(const cJSON *v, const char *where, double out[3], fv_error *e)
+{
+    if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != 3)
+        return fv_fail(e, FV_ERR_PARSE, "loads %s: must be an array of 3 numbers", where);
+    for (int k = 0; k < 3; k++) {
+        const cJSON *x = cJSON_GetArrayItem(v, k);
+        if (!cJSON_IsNumber(x) || !isfinite(x->valuedouble))
+            return fv_fail(e, FV_ERR_PARSE, "loads %s[%d]: not a finite number", where, k);
+        out[k] = x->valuedouble;
+    }
+    return FV_OK;
+}
+
+static int node_index(const cJSON *item, const char *where, int n, fv_error *e)
+{
+    const cJSON *k = cJSON_GetObjectItemCaseSensitive(item, "node");
+    if (!cJSON_IsNumber(k) || k->valuedouble != floor(k->valuedouble) || k->valuedouble < 0 || k->valuedouble >= n)
+        return fv_fail(e, FV_ERR_PARSE, "loads %s.node: must be an integer in 0..%d", where, n - 1), -1;
+    return (int)k->valuedouble;
+}
+
+static int add_entry(const cJSON *item, const char *where, int n, double *force, double *moment, fv_error *e)
+{
+    char w[96];
+    for (const cJSON *m = item->child; m; m = m->next)
+        if (strcmp(m->string, "node") && strcmp(m->string, "force") && (!moment || strcmp(m->string, "moment")))
+            return fv_fail(e, FV_ERR_PARSE, "loads %s: unknown key \"%s\"", where, m->string);
+    int k = node_index(item, where, n, e);
+    if (k < 0)
+        return FV_ERR_PARSE;
+    const cJSON *f = cJSON_GetObjectItemCaseSensitive(item, "force");
+    const cJSON *mo = moment ? cJSON_GetObjectItemCaseSensitive(item, "moment") : NULL;
+    double v[3];
+    int rc;
+    if (f) {
+        snprintf(w, sizeof w, "%s.force", where);
+        if ((rc = vec3(f, w, v, e)))
+            return rc;
+        for (int i = 0; i < 3; i++)
+            force[3 * k + i] += v[i];
+    }
+    if (mo) {
+        snprintf(w, sizeof w, "%s.moment", where);
+        if ((rc = vec3(mo, w, v, e)))
+            return rc;
+        for (int i = 0; i < 3; i++)
+            moment[3 * k + i] += v[i];
+    }
+    return FV_OK;
+}
+
+static int parse_loads(const char *text, int n_aero, int n_beam, loads_in *L, fv_error *e)
+{
+    cJSON *root = cJSON_Parse(text);
+    if (!root || !cJSON_IsObject(root)) {
+        cJSON_Delete(root);
+        return fv_fail(e, FV_ERR_PARSE, "loads: not a JSON object");
+    }
+    int rc = FV_OK;
+    L->gravity_scale = 1.0;
+    L->steps = 1;
+    char where[64];
+    for (const cJSON *m = root->child; m && !rc; m = m->next) {
+        if (!strcmp(m->string, "node_forces")) {
+            if (!cJSON_IsArray(m) || cJSON_GetArraySize(m) != n_aero) {
+                rc = fv_fail(e, FV_ERR_PARSE, "loads node_forces: must hold %d [fx, fy, fz] (one per aerodynamic node)",
+                             n_aero);
+                break;
+            }
+            int p = 0;
+            for (const cJSON *v = m->child; v && !rc; v = v->next, p++) {
+                double f[3];
+                snprintf(where, sizeof where, "node_forces[%d]", p);
+                if (!(rc = vec3(v, where, f, e)))
+                    for (int i = 0; i < 3; i++)
+                        L->aero_force[3 * p + i] += f[i];
+            }
+        } else if (!strcmp(m->string, "aero_node_loads") || !strcmp(m->string, "beam_node_loads")) {
+            int beam = m->string[0] == 'b';
+            if (!cJSON_IsArray(m)) {
+                rc = fv_fail(e, FV_ERR_PARSE, "loads %s: must be an array of {\"node\", ...}", m->string);
+                break;
+            }
+            int p = 0;
+            for (const cJSON *v = m->child; v && !rc; v = v->next, p++) {
+                snprintf(where, sizeof where, "%s[%d]", m->string, p);
+                if (!cJSON_IsObject(v))
+                    rc = fv_fail(e, FV_ERR_PARSE, "loads %s: must be an object", where);
+                else
+                    rc = beam ? add_entry(v, where, n_beam, L->beam_force, L->beam_moment, e)
+                              : add_entry(v, where, n_aero, L->aero_force, NULL, e);
+            }
+        } else if (!strcmp(m->string, "gravity_scale")) {
+            if (!cJSON_IsNumber(m) || !isfinite(m->valuedouble))
+                rc = fv_fail(e, FV_ERR_PARSE, "loads gravity_scale: must be a number");
+            else
+                L->gravity_scale = m->valuedouble;
+        } else if (!strcmp(m->string, "steps")) {
+            if (!cJSON_IsNumber(m) || m->valuedouble != floor(m->valuedouble) || m->valuedouble < 1 ||
+                m->valuedouble > 1e6)
+                rc = fv_fail(e, FV_ERR_PARSE, "loads steps: must be an integer >= 1");
+            else
+                L->steps = (int)m->valuedouble;
+        } else if (strcmp(m->string, "description")) {
+            rc = fv_fail(e, FV_ERR_PARSE, "loads: unknown key \"%s\"", m->string);
+        }
+    }
+    cJSON_Delete(root);
+    return rc;
+}
+
+static cJSON *vec_json(const double v[3]) { return cJSON_CreateDoubleArray(v, 3); }
+
+static cJSON *result_json(const fv_case *c, const fv_structure_solver *s, const fv_mesh *m, const double *xyz,
+                          int rc, const fv_error *e)
+{
+    const fv_beam *b = fv_beam_structure_beam(s);
+    const fv_beam_report *rep = fv_beam_last_report(b);
+    int n = fv_beam_n_nodes(b);
+    cJSON *j = cJSON_CreateObject();
+    cJSON_AddStringToObject(j, "case", c->name);
+    cJSON_AddBoolToObject(j, "converged", rc == FV_OK);
+    if (rc)
+        cJSON_AddStringToObject(j, "error", e->msg);
+    cJSON_AddNumberToObject(j, "load_reached", rep->load_reached);
+    cJSON_AddNumberToObject(j, "steps", rep->steps);
+    cJSON_AddNumberToObject(j, "iterations", rep->iterations);
+    cJSON_AddNumberToObject(j, "cutbacks", rep->cutbacks);
+    cJSON_AddNumberToObject(j, "residual", rep->residual);
+    cJSON_AddNumberToObject(j, "strain_energy", fv_beam_strain_energy(b));
+    double u[3], r[3], x[3];
+    fv_beam_node_displacement(b, n - 1, u);
+    fv_beam_node_rotation(b, n - 1, r);
+    cJSON_AddItemToObject(j, "tip_displacement", vec_json(u));
+    cJSON_AddItemToObject(j, "tip_rotation", vec_json(r));
+    cJSON *bn = cJSON_AddArrayToObject(j, "beam_nodes");
+    for (int k = 0; k < n; k++) {
+        cJSON *o = cJSON_CreateObject();
+        fv_beam_node_position(b, k, x);
+        fv_beam_node_displacement(b, k, u);
+        fv_beam_node_rotation(b, k, r);
+        cJSON_AddNumberToObject(o, "node", k);
+        cJSON_AddItemToObject(o, "xyz", vec_json(x));
+        cJSON_AddItemToObject(o, "displacement", vec_json(u));
+        cJSON_AddItemToObject(o, "rotation", vec_json(r));
+        cJSON_AddItemToArray(bn, o);
+    }
+    cJSON *st = cJSON_AddArrayToObject(j, "station_nodes");
+    for (int i = 0; i <= m->nb; i++)
+        cJSON_AddItemToArray(st, cJSON_CreateNumber(fv_beam_structure_station_node(s, i)));
+    cJSON *an = cJSON_AddArrayToObject(j, "aero_node_displacements");
+    for (int p = 0; p < m->n_nodes; p++) {
+        double d[3] = {xyz[3 * p] - m->xyz[3 * p], xyz[3 * p + 1] - m->xyz[3 * p + 1], xyz[3 * p + 2] - m->xyz[3 * p + 2]};
+        cJSON_AddItemToArray(an, vec_json(d));
+    }
+    return j;
+}
+
+static int write_json(const char *path, cJSON *j)
+{
+    char *text = cJSON_Print(j);
+    if (!text) {
+        fputs("flexvlm beam: out of memory writing JSON\n", stderr);
+        return 1;
+    }
+    int bad = 0;
+    if (!strcmp(path, "-")) {
+        puts(text);
+    } else {
+        FILE *f = fopen(path, "w");
+        bad = !f || fputs(text, f) < 0 || fputc('\n', f) < 0;
+        if (f && fclose(f))
+            bad = 1;
+        if (bad)
+            fprintf(stderr, "flexvlm beam: --json %s: cannot write\n", path);
+    }
+    free(text);
+    return bad;
+}
 
 int fv_cmd_beam(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fputs("flexvlm beam: not implemented yet\n", stderr);
-    return 2;
+    options o;
+    int a = parse_args(argc, argv, &o);
+    if (a)
+        return a == 1 ? 0 : 2;
+    if (o.json_path && !strcmp(o.json_path, "-"))
+        o.quiet = 1;
+    fv_error e;
+    fv_error_clear(&e);
+    fv_case c;
+    fv_mesh m;
+    fv_structure_solver s;
+    loads_in L = {0};
+    double *xyz = NULL;
+    char *text = NULL;
+    int have_case = 0, have_mesh = 0, have_s = 0, status = 1;
+    memset(&s, 0, sizeof s);
+
+    if (fv_case_load_file(o.case_path, &c, &e) != FV_OK)
+        goto fail;
+    have_case = 1;
+    if (!c.has_structure || c.structure.model != FV_STRUCT_BEAM) {
+        fv_fail(&e, FV_ERR_INVALID, "%s: structure.model must be \"beam\"", o.case_path);
+        goto fail;
+    }
+    if (fv_mesh_build(&c, &m, &e) != FV_OK)
+        goto fail;
+    have_mesh = 1;
+    if (fv_beam_structure_create(&c, &m, NULL, &s, &e) != FV_OK)
+        goto fail;
+    have_s = 1;
+    fv_beam *b = fv_beam_structure_beam(&s);
+    int nbeam = fv_beam_n_nodes(b);
+    L.aero_force = calloc((size_t)3 * m.n_nodes, sizeof(double));
+    L.beam_force = calloc((size_t)3 * nbeam, sizeof(double));
+    L.beam_moment = calloc((size_t)3 * nbeam, sizeof(double));
+    xyz = malloc(sizeof(double) * 3 * (size_t)m.n_nodes);
+    if (!L.aero_force || !L.beam_force || !L.beam_moment || !xyz) {
+        fv_fail(&e, FV_ERR_NOMEM, "beam loads");
+        goto fail;
+    }
+    if (!(text = read_text(o.loads_path, &e)))
+        goto fail;
+    if (parse_loads(text, m.n_nodes, nbeam, &L, &e) != FV_OK) {
+        char msg[FV_ERROR_MSG_LEN];
+        snprintf(msg, sizeof msg, "%s", e.msg);
+        fv_fail(&e, e.code, "%s: %s", o.loads_path, msg);
+        goto fail;
+    }
+    if (L.steps > 1) {
+        fv_beam_options opt;
+        fv_beam_options_default(&opt);
+        opt.initial_steps = L.steps;
+        if (fv_beam_set_options(b, &opt, &e) != FV_OK)
+            goto fail;
+    }
+    fv_struct_loads aero = {.n_nodes = m.n_nodes, .n_panels = m.n_panels, .xyz = m.xyz,
+                            .node_force = L.aero_force, .ramp = L.gravity_scale};
+    int rc = fv_beam_structure_solve_extra(&s, &aero, L.beam_force, L.beam_moment, xyz, &e);
+    const fv_beam_report *rep = fv_beam_last_report(b);
+    if (!o.quiet) {
+        double u[3], r[3];
+        fv_beam_structure_tip_displacement(&s, u);
+        fv_beam_node_rotation(b, nbeam - 1, r);
+        printf("flexvlm beam: %s (%s), %d beam nodes, loads %s\n", c.name, o.case_path, nbeam, o.loads_path);
+        printf("  %s: %d load steps, %d Newton iterations, %d cut-backs, load reached %.6g\n",
+               rc == FV_OK ? "converged" : "FAILED", rep->steps, rep->iterations, rep->cutbacks, rep->load_reached);
+        printf("  tip displacement  %.6e %.6e %.6e m\n", u[0], u[1], u[2]);
+        printf("  tip rotation      %.6e %.6e %.6e rad\n", r[0], r[1], r[2]);
+    }
+    if (o.json_path) {
+        cJSON *j = result_json(&c, &s, &m, xyz, rc, &e);
+        int bad = !j || write_json(o.json_path, j);
+        cJSON_Delete(j);
+        if (bad && rc == FV_OK) {
+            status = 1;
+            goto done;
+        }
+    }
+    if (rc != FV_OK)
+        goto fail;
+    status = 0;
+    goto done;
+fail:
+    fprintf(stderr, "flexvlm beam: %s\n", e.msg);
+done:
+    free(text);
+    free(xyz);
+    free(L.aero_force);
+    free(L.beam_force);
+    free(L.beam_moment);
+    if (have_s)
+        s.destroy(s.ctx);
+    if (have_mesh)
+        fv_mesh_free(&m);
+    if (have_case)
+        fv_case_free(&c);
+    return status;
 }

@@ -227,6 +227,11 @@ void fv_beam_node_rotation(const fv_beam *b, int k, double rotvec[3]) { fvb_quat
 
 void fv_beam_node_rotation_matrix(const fv_beam *b, int k, double R[9]) { fvb_quat_to_matrix(&b->q[4 * k], R); }
 
+void fv_beam_node_position(const fv_beam *b, int k, double xyz[3])
+{
+    memcpy(xyz, &b->X[3 * k], sizeof(double) * 3);
+}
+
 void fv_beam_point_position(const fv_beam *b, int k, const double arm[3], double out[3])
 {
     double R[9], a[3];

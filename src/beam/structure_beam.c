@@ -156,18 +156,39 @@ static int to_beam_loads(const beam_ctx *b, const fv_struct_loads *loads, fv_bea
     return FV_OK;
 }
 
+static int solve_with(beam_ctx *b, const fv_beam_loads *bl, double *xyz_out, fv_error *err)
+{
+    int rc = fv_beam_solve(b->beam, bl, err);
+    /* written on failure too: the last converged shape, for partial results */
+    for (int p = 0; p < b->n_aero; p++)
+        fv_beam_point_position(b->beam, b->point_node[p], &b->point_arm[3 * p], &xyz_out[3 * p]);
+    return rc;
+}
+
 static int beam_solve(void *ctx, const fv_struct_loads *loads, double *xyz_out, fv_error *err)
 {
     beam_ctx *b = ctx;
     fv_beam_loads bl;
     int rc = to_beam_loads(b, loads, &bl, err);
-    if (rc)
-        return rc;
-    rc = fv_beam_solve(b->beam, &bl, err);
-    /* written on failure too: the last converged shape, for partial results */
-    for (int p = 0; p < b->n_aero; p++)
-        fv_beam_point_position(b->beam, b->point_node[p], &b->point_arm[3 * p], &xyz_out[3 * p]);
-    return rc;
+    return rc ? rc : solve_with(b, &bl, xyz_out, err);
+}
+
+int fv_beam_structure_solve_extra(const fv_structure_solver *s, const fv_struct_loads *aero,
+                                  const double *beam_force, const double *beam_moment, double *xyz_out,
+                                  fv_error *err)
+{
+    if (!fv_beam_structure_beam(s))
+        return fv_fail(err, FV_ERR_INVALID, "structure solver: not a beam");
+    beam_ctx *b = s->ctx;
+    fv_beam_loads bl = {0};
+    if (aero) {
+        int rc = to_beam_loads(b, aero, &bl, err);
+        if (rc)
+            return rc;
+    }
+    bl.node_force = beam_force;
+    bl.node_moment = beam_moment;
+    return solve_with(b, &bl, xyz_out, err);
 }
 
 fv_beam *fv_beam_structure_beam(const fv_structure_solver *s)

@@ -84,6 +84,8 @@ const fv_beam_report *fv_beam_last_report(const fv_beam *b);
 void fv_beam_node_displacement(const fv_beam *b, int k, double u[3]);
 void fv_beam_node_rotation(const fv_beam *b, int k, double rotvec[3]);
 void fv_beam_node_rotation_matrix(const fv_beam *b, int k, double R[9]); /* row-major */
+/* Undeformed position of node k. */
+void fv_beam_node_position(const fv_beam *b, int k, double xyz[3]);
 /* Current position of a point rigidly linked to node k at undeformed arm a. */
 void fv_beam_point_position(const fv_beam *b, int k, const double arm[3], double out[3]);
 /* The equivalent nodal forces/moments (3 n_nodes each) that loads produce in
@@ -107,6 +109,12 @@ int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_o
 fv_beam *fv_beam_structure_beam(const fv_structure_solver *s);
 /* Beam node of aero station i (i = 0..nb). */
 int fv_beam_structure_station_node(const fv_structure_solver *s, int i);
+/* solve() with, in addition to the aero loads (NULL = none), dead forces and
+ * moments at the beam nodes (3 n_beam_nodes each, NULL = none): the
+ * structural-only mode of `flexvlm beam`. */
+int fv_beam_structure_solve_extra(const fv_structure_solver *s, const fv_struct_loads *aero,
+                                  const double *beam_force, const double *beam_moment, double *xyz_out,
+                                  fv_error *err);
 /* The beam-node forces and moments (3 n_beam_nodes each) the aero node forces
  * (plus gravity * ramp) of loads amount to in the current shape: the exact
  * rigid-link transfer, for output and for the conservation test. */
