@@ -14,6 +14,7 @@
 #include "solver.h"
 #include "drag.h"
 #include "structure.h"
+#include "beam.h"
 #include "io.h"
 #include "coupling.h"
 
