@@ -1,0 +1,17 @@
+# Server integration tests: real flexvlm-server and client processes over DDS
+# on the loopback configuration (CYCLONEDDS_URI set by fv_add_test). Each
+# driver uses its own DDS domain id so that tests running in parallel (and
+# other suites' servers) never see each other.
+add_executable(fvs_test_client test_client.c)
+target_link_libraries(fvs_test_client PRIVATE flexvlm_client fvtest)
+
+add_library(fvs_test_driver STATIC proc.c driver.c)
+target_link_libraries(fvs_test_driver PUBLIC flexvlm_client fvtest)
+target_compile_definitions(fvs_test_driver PRIVATE
+  FVS_SERVER_EXE="$<TARGET_FILE:flexvlm-server>" FVS_CLIENT_EXE="$<TARGET_FILE:fvs_test_client>")
+target_include_directories(fvs_test_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+foreach(t interleaved errors liveliness)
+  fv_add_test(test_server_${t} test_server_${t}.c LIBS fvs_test_driver LABELS server TIMEOUT 300)
+  add_dependencies(test_server_${t} flexvlm-server fvs_test_client)
+endforeach()

@@ -1,0 +1,52 @@
+/* Integration test: a client that opens two cases and is then killed with
+ * SIGKILL (no goodbye) must have its cases freed once its liveliness lease
+ * (FVW_LEASE_SEC) runs out; the server's status shows the cases count drop. */
+#include "driver.h"
+#include "flexvlm_wire.h"
+#include "fvtest.h"
+
+#include <signal.h>
+#include <stdio.h>
+#include <time.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int main(void)
+{
+    fvp_test_env(73);
+    fvp_child srv;
+    FVT_CHECK(fvd_start_server(&srv, "test-liveliness", NULL));
+    fvc_client *watch = fvd_connect("watch", 30.0);
+    FVT_CHECK(watch != NULL);
+    if (!watch) {
+        fvd_stop_server(&srv);
+        return fvt_finish("server liveliness");
+    }
+    char path[1024];
+    fvp_example("ae249_4x10.json", path, sizeof path);
+    const char *argv[] = { fvp_client_exe(), "hold", path, "2", NULL };
+    fvp_child h;
+    FVT_CHECK(fvp_spawn(&h, (char *const *)argv, 1));
+    char line[64] = "";
+    FVT_CHECK(fvp_read_line(&h, line, sizeof line, 60.0));
+    fvc_server_info st;
+    FVT_CHECK(fvd_wait_status(watch, 2, 2, 10.0, &st));
+    printf("client holding: cases %d clients %d\n", st.cases, st.clients);
+    fvp_signal(&h, SIGKILL);
+    double t0 = now_s();
+    FVT_CHECK(fvp_wait(&h, 10.0) == 128 + SIGKILL);
+    int ok = fvd_wait_status(watch, 0, 1, 4.0 * FVW_LEASE_SEC + 5.0, &st);
+    printf("after SIGKILL: cases %d clients %d, freed after %.2f s (lease %d s)\n", st.cases, st.clients,
+           now_s() - t0, FVW_LEASE_SEC);
+    FVT_CHECK(ok);
+    fvc_disconnect(watch);
+    int rc = fvd_stop_server(&srv);
+    printf("server exit status %d\n", rc);
+    FVT_CHECK(rc == 0);
+    return fvt_finish("server liveliness");
+}
