@@ -278,6 +278,12 @@ int fvc_publish_iteration(fvc_client *c, const fvc_iteration *it, fv_error *err)
     s.refactorised = it->refactorised != 0;
     s.solve_time = it->solve_time;
     s.converged = it->converged != 0;
+    if (it->n_strips > 0 && it->strip_y && it->strip_load) {
+        s.strip_y._length = s.strip_y._maximum = (uint32_t)it->n_strips;
+        s.strip_y._buffer = (double *)it->strip_y;
+        s.strip_load._length = s.strip_load._maximum = (uint32_t)it->n_strips;
+        s.strip_load._buffer = (double *)it->strip_load;
+    }
     dds_return_t r = dds_write(c->w_iteration, &s);
     return r < 0 ? fvc_dds_fail(err, r, "IterationStatus write") : FV_OK;
 }

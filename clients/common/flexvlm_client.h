@@ -120,6 +120,8 @@ typedef struct {
     double residual;             /* NaN if none */
     double CL, CDi, tip_deflection, solve_time;
     int refactorised, converged;
+    int n_strips;                /* span loading, optional (0/NULL = none) */
+    const double *strip_y, *strip_load;
 } fvc_iteration;
 
 int fvc_publish_iteration(fvc_client *c, const fvc_iteration *it, fv_error *err);
