@@ -267,11 +267,14 @@ static int check_coupling(const fv_coupling *k, fv_error *err)
     if (k->max_iterations < k->min_iterations || k->max_iterations > 100000)
         return fv_fail(err, FV_ERR_INVALID, "coupling.max_iterations: must be in min_iterations..100000 (got %d)", k->max_iterations);
     int rc;
-    if ((rc = positive(k->tolerance, "coupling.tolerance", err)) ||
+    if ((rc = nonnegative(k->tolerance, "coupling.tolerance", err)) ||
         (rc = nonnegative(k->abs_tolerance, "coupling.abs_tolerance", err)))
         return rc;
-    if (!(k->relaxation > 0.0 && k->relaxation <= 1.0))
-        return fv_fail(err, FV_ERR_INVALID, "coupling.relaxation: must lie in (0, 1] (got %g)", k->relaxation);
+    if (k->tolerance == 0.0 && k->abs_tolerance == 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "coupling.tolerance: tolerance and abs_tolerance cannot both be 0 (no convergence test)");
+    /* Up to 2: over-relaxation of a constant scheme or Aitken's start value. */
+    if (!(k->relaxation > 0.0 && k->relaxation <= 2.0))
+        return fv_fail(err, FV_ERR_INVALID, "coupling.relaxation: must lie in (0, 2] (got %g)", k->relaxation);
     if ((unsigned)k->acceleration > FV_ACCEL_IQN_ILS)
         return fv_fail(err, FV_ERR_INVALID, "coupling.acceleration: unknown scheme %d", (int)k->acceleration);
     if (k->iqn_reuse < 0 || k->iqn_reuse > 1000)

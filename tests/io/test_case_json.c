@@ -224,8 +224,11 @@ static void test_rejections(void)
     reject("\"axis_chord_fraction\": 0.4", "\"axis_chord_fraction\": 1.5", FV_ERR_INVALID, "structure.axis_chord_fraction: must lie in [0, 1]");
     reject("\"increments\": 3", "\"increments\": 0", FV_ERR_INVALID, "coupling.increments: must be in");
     reject("\"max_iterations\": 40", "\"max_iterations\": 1", FV_ERR_INVALID, "coupling.max_iterations: must be in");
-    reject("\"tolerance\": 1e-7", "\"tolerance\": 0", FV_ERR_INVALID, "coupling.tolerance: must be a finite number > 0");
-    reject("\"relaxation\": 0.3", "\"relaxation\": 1.5", FV_ERR_INVALID, "coupling.relaxation: must lie in (0, 1]");
+    reject("\"tolerance\": 1e-7", "\"tolerance\": -1", FV_ERR_INVALID, "coupling.tolerance: must be a finite number >= 0");
+    reject("\"tolerance\": 1e-7,\n   \"abs_tolerance\": 1e-9", "\"tolerance\": 0, \"abs_tolerance\": 0", FV_ERR_INVALID,
+           "coupling.tolerance: tolerance and abs_tolerance cannot both be 0");
+    reject("\"relaxation\": 0.3", "\"relaxation\": 2.5", FV_ERR_INVALID, "coupling.relaxation: must lie in (0, 2]");
+    reject("\"relaxation\": 0.3", "\"relaxation\": 0", FV_ERR_INVALID, "coupling.relaxation: must lie in (0, 2]");
     reject("\"divergence_factor\": 50", "\"divergence_factor\": 1", FV_ERR_INVALID, "coupling.divergence_factor: must be");
 
     /* Bad enum strings. */
