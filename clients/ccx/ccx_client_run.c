@@ -37,6 +37,7 @@ static void on_iteration(void *ctx, const fv_iteration_info *it)
     fvc_iteration m = {.case_handle = r->handle,
                        .case_name = r->case_name,
                        .increment = it->increment,
+                       .n_increments = it->n_increments,
                        .iteration = it->iteration,
                        .residual = it->increment == 0 ? NAN : it->residual,
                        .CL = it->CL,

@@ -270,6 +270,7 @@ int fvc_publish_iteration(fvc_client *c, const fvc_iteration *it, fv_error *err)
     s.client_name = c->name;
     s.case_name = (char *)(it->case_name ? it->case_name : "");
     s.increment = it->increment;
+    s.n_increments = it->n_increments;
     s.iteration = it->iteration;
     s.residual = it->residual;
     s.CL = it->CL;

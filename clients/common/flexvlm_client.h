@@ -116,7 +116,7 @@ int fvc_resend_last_loads(fvc_client *c, const fvc_call *call, fv_results *res, 
 typedef struct {
     uint64_t case_handle;
     const char *case_name;
-    int increment, iteration;
+    int increment, n_increments, iteration;
     double residual;             /* NaN if none */
     double CL, CDi, tip_deflection, solve_time;
     int refactorised, converged;
