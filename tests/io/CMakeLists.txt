@@ -1,4 +1,5 @@
 fv_add_test(test_case_json test_case_json.c LABELS io TIMEOUT 60)
+fv_add_test(test_case_mutations test_case_mutations.c LABELS io TIMEOUT 120)
 fv_add_test(test_writers test_writers.c LABELS io TIMEOUT 60)
 if(TARGET flexvlm_cli)
   fv_add_test(test_cli_solve test_cli_solve.c LABELS io cli TIMEOUT 120)
