@@ -1,0 +1,142 @@
+/* The monitor's DDS side (flexvlm_monitor.h): subscriptions only. Samples are
+ * copied into plain structs so that the monitor program never sees DDS
+ * types. */
+#include "flexvlm_monitor.h"
+#include "flexvlm_wire.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct fvc_monitor {
+    dds_entity_t participant, t_iteration, t_status, r_iteration, r_status, ws, rc;
+};
+
+static int dds_err(fv_error *err, dds_return_t rc, const char *what)
+{
+    return fv_fail(err, FV_ERR_EXTERNAL, "dds: %s: %s", what, dds_strretcode(rc));
+}
+
+int fvc_monitor_create(int domain_id, fvc_monitor **out, fv_error *err)
+{
+    *out = NULL;
+    fvc_monitor *m = calloc(1, sizeof *m);
+    if (!m)
+        return fv_fail(err, FV_ERR_NOMEM, "monitor: out of memory");
+    dds_domainid_t dom = DDS_DOMAIN_DEFAULT;
+    const char *env = getenv("FLEXVLM_DOMAIN_ID");
+    if (domain_id >= 0)
+        dom = (dds_domainid_t)domain_id;
+    else if (env && *env)
+        dom = (dds_domainid_t)atoi(env);
+    int rc = FV_OK;
+    m->participant = dds_create_participant(dom, NULL, NULL);
+    if (m->participant < 0) {
+        rc = dds_err(err, m->participant, "create_participant (is CYCLONEDDS_URI set?)");
+        free(m);
+        return rc;
+    }
+    dds_qos_t *qit = fvw_qos_iteration(), *qpres = fvw_qos_presence();
+    m->t_iteration = dds_create_topic(m->participant, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, qit, NULL);
+    m->t_status = dds_create_topic(m->participant, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, qpres, NULL);
+    if (m->t_iteration < 0 || m->t_status < 0)
+        rc = dds_err(err, m->t_iteration < 0 ? m->t_iteration : m->t_status, "monitor topics");
+    if (!rc) {
+        m->r_iteration = dds_create_reader(m->participant, m->t_iteration, qit, NULL);
+        m->r_status = dds_create_reader(m->participant, m->t_status, qpres, NULL);
+        if (m->r_iteration < 0 || m->r_status < 0)
+            rc = dds_err(err, m->r_iteration < 0 ? m->r_iteration : m->r_status, "monitor readers");
+    }
+    dds_delete_qos(qit);
+    dds_delete_qos(qpres);
+    if (!rc) {
+        m->ws = dds_create_waitset(m->participant);
+        m->rc = dds_create_readcondition(m->r_iteration, DDS_ANY_STATE);
+        if (m->ws < 0 || m->rc < 0 || dds_waitset_attach(m->ws, m->rc, 0) < 0)
+            rc = fv_fail(err, FV_ERR_EXTERNAL, "dds: monitor waitset");
+    }
+    if (rc) {
+        fvc_monitor_destroy(m);
+        return rc;
+    }
+    *out = m;
+    return FV_OK;
+}
+
+void fvc_monitor_destroy(fvc_monitor *m)
+{
+    if (!m)
+        return;
+    if (m->participant > 0)
+        dds_delete(m->participant);
+    free(m);
+}
+
+static void copy_text(char *dst, size_t n, const char *src)
+{
+    snprintf(dst, n, "%s", src ? src : "");
+}
+
+static void to_sample(const flexvlm_IterationStatus *s, const dds_sample_info_t *si, fvc_iteration_sample *o)
+{
+    memset(o, 0, offsetof(fvc_iteration_sample, strip_y));
+    fvw_id_hex(s->client_id, o->client_hex);
+    copy_text(o->client_name, sizeof o->client_name, s->client_name);
+    copy_text(o->case_name, sizeof o->case_name, s->case_name);
+    o->case_handle = s->case_handle;
+    o->increment = s->increment;
+    o->n_increments = s->n_increments;
+    o->iteration = s->iteration;
+    o->residual = s->residual;
+    o->CL = s->CL;
+    o->CDi = s->CDi;
+    o->tip_deflection = s->tip_deflection;
+    o->solve_time = s->solve_time;
+    o->refactorised = s->refactorised;
+    o->converged = s->converged;
+    o->source_time = (double)si->source_timestamp * 1e-9;
+    uint32_t n = s->strip_y._length < s->strip_load._length ? s->strip_y._length : s->strip_load._length;
+    if (n > FVC_MONITOR_MAX_STRIPS)
+        n = FVC_MONITOR_MAX_STRIPS;
+    o->n_strips = (int)n;
+    for (uint32_t i = 0; i < n; i++) {
+        o->strip_y[i] = s->strip_y._buffer[i];
+        o->strip_load[i] = s->strip_load._buffer[i];
+    }
+}
+
+#define TAKE_BATCH 16
+
+int fvc_monitor_take(fvc_monitor *m, fvc_iteration_sample *buf, int max, double timeout, int *n,
+                     fv_error *err)
+{
+    *n = 0;
+    dds_return_t w = dds_waitset_wait(m->ws, NULL, 0, timeout > 0 ? DDS_SECS(timeout) : 0);
+    if (w < 0)
+        return dds_err(err, w, "monitor wait");
+    while (*n < max) {
+        void *ptrs[TAKE_BATCH] = {0};
+        dds_sample_info_t info[TAKE_BATCH];
+        int want = max - *n < TAKE_BATCH ? max - *n : TAKE_BATCH;
+        dds_return_t got = dds_take(m->r_iteration, ptrs, info, (size_t)want, (uint32_t)want);
+        if (got < 0)
+            return dds_err(err, got, "monitor take");
+        if (got == 0)
+            break;
+        for (int i = 0; i < got; i++)
+            if (info[i].valid_data)
+                to_sample(ptrs[i], &info[i], &buf[(*n)++]);
+        dds_return_loan(m->r_iteration, ptrs, got);
+    }
+    return FV_OK;
+}
+
+int fvc_monitor_servers_alive(fvc_monitor *m)
+{
+    dds_liveliness_changed_status_t st;
+    if (dds_get_liveliness_changed_status(m->r_status, &st) < 0)
+        return 0;
+    return (int)st.alive_count;
+}

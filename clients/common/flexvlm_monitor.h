@@ -1,0 +1,43 @@
+/* The listening side of the monitor topic: a monitor is a participant with
+ * one IterationStatus reader (TRANSIENT_LOCAL, so it also receives the recent
+ * history of publishers that are still alive) and a ServerStatus reader. It
+ * never writes and has no client identity. Part of the client library so that
+ * no program outside it touches DDS. */
+#ifndef FLEXVLM_MONITOR_H
+#define FLEXVLM_MONITOR_H
+
+#include <stdint.h>
+#include "flexvlm/error.h"
+
+typedef struct fvc_monitor fvc_monitor;
+
+#define FVC_MONITOR_MAX_STRIPS 1024
+
+typedef struct {
+    char client_hex[33];
+    char client_name[64];
+    uint64_t case_handle;
+    char case_name[128];
+    int increment, n_increments, iteration;
+    double residual;           /* NaN when the client reported none */
+    double CL, CDi, tip_deflection, solve_time;
+    int refactorised, converged;
+    double source_time;        /* s since the epoch, from the publisher's clock */
+    int n_strips;              /* span loading, up to FVC_MONITOR_MAX_STRIPS */
+    double strip_y[FVC_MONITOR_MAX_STRIPS];
+    double strip_load[FVC_MONITOR_MAX_STRIPS];
+} fvc_iteration_sample;
+
+/* domain_id -1: FLEXVLM_DOMAIN_ID or the DDS default domain. */
+int fvc_monitor_create(int domain_id, fvc_monitor **out, fv_error *err);
+void fvc_monitor_destroy(fvc_monitor *m);
+
+/* Waits up to timeout s for iteration samples and takes at most max of them
+ * into buf, oldest first; *n = 0 after a timeout. */
+int fvc_monitor_take(fvc_monitor *m, fvc_iteration_sample *buf, int max, double timeout, int *n,
+                     fv_error *err);
+
+/* Servers whose status writers are alive now. */
+int fvc_monitor_servers_alive(fvc_monitor *m);
+
+#endif

@@ -1,0 +1,231 @@
+/* flexvlm-monitor: follows the coupling iterations of every run on the DDS
+ * domain as they arrive, one line each, tagged by case and client, with a
+ * summary when a run's last increment converges. It only listens, so any
+ * number of monitors can run beside the clients; a late one still sees the
+ * recent history that live publishers keep (TRANSIENT_LOCAL). Plots and CSV
+ * are written at the end (SIGINT/SIGTERM, --runs, --duration) or on SIGUSR1. */
+#include "flexvlm_monitor.h"
+#include "monitor_plot.h"
+#include "monitor_runs.h"
+
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef struct {
+    const char *case_filter, *client_filter, *csv_path, *plot_dir, *gnuplot;
+    int runs_wanted;       /* exit after this many runs converged, 0 = never */
+    double duration;       /* exit after this many seconds, 0 = never */
+    int quiet;
+} mon_options;
+
+static volatile sig_atomic_t g_stop, g_plot_now;
+
+static void on_stop(int sig) { (void)sig; g_stop = 1; }
+static void on_usr1(int sig) { (void)sig; g_plot_now = 1; }
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: flexvlm-monitor [options]\n"
+            "  --case NAME      only runs of this case name\n"
+            "  --client NAME    only runs of this client name\n"
+            "  --csv FILE       write every iteration as CSV\n"
+            "  --plots DIR      write convergence and span-load plots (PNG, SVG) at the end\n"
+            "                   and on SIGUSR1\n"
+            "  --runs N         stop after N runs have converged\n"
+            "  --duration S     stop after S seconds\n"
+            "  --gnuplot PATH   gnuplot program (default gnuplot)\n"
+            "  --quiet          no per-iteration lines\n"
+            "DDS: CYCLONEDDS_URI selects the configuration, FLEXVLM_DOMAIN_ID the domain.\n");
+}
+
+static int parse_args(int argc, char **argv, mon_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->gnuplot = "gnuplot";
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            exit(0);
+        } else if (!strcmp(a, "--quiet")) {
+            o->quiet = 1;
+            continue;
+        }
+        if (!v) {
+            fprintf(stderr, "flexvlm-monitor: %s needs a value (see --help)\n", a);
+            return -1;
+        }
+        char *end = NULL;
+        if (!strcmp(a, "--case"))
+            o->case_filter = v;
+        else if (!strcmp(a, "--client"))
+            o->client_filter = v;
+        else if (!strcmp(a, "--csv"))
+            o->csv_path = v;
+        else if (!strcmp(a, "--plots"))
+            o->plot_dir = v;
+        else if (!strcmp(a, "--gnuplot"))
+            o->gnuplot = v;
+        else if (!strcmp(a, "--runs")) {
+            long n = strtol(v, &end, 10);
+            if (*end || n < 0) {
+                fprintf(stderr, "flexvlm-monitor: --runs: \"%s\" is not a count\n", v);
+                return -1;
+            }
+            o->runs_wanted = (int)n;
+        } else if (!strcmp(a, "--duration")) {
+            o->duration = strtod(v, &end);
+            if (*end || !(o->duration >= 0)) {
+                fprintf(stderr, "flexvlm-monitor: --duration: \"%s\" is not a number of seconds\n", v);
+                return -1;
+            }
+        } else {
+            fprintf(stderr, "flexvlm-monitor: unknown option %s (see --help)\n", a);
+            return -1;
+        }
+        i++;
+    }
+    return 0;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void print_point(const fvc_iteration_sample *s)
+{
+    if (s->increment == 0) {
+        printf("[%s/%s] rigid      CL %.6f  CDi %.6f\n", s->case_name, s->client_name, s->CL, s->CDi);
+        return;
+    }
+    printf("[%s/%s] inc %d/%d it %3d  residual %.3e  CL %.6f  tip %+.5f m%s  %.1f ms%s\n", s->case_name,
+           s->client_name, s->increment, s->n_increments, s->iteration, s->residual, s->CL, s->tip_deflection,
+           s->refactorised ? "  refact" : "", 1e3 * s->solve_time, s->converged ? "  converged" : "");
+}
+
+static void print_summary(const mon_run *r)
+{
+    int iters = 0;
+    for (int i = 0; i < r->n_points; i++)
+        if (r->points[i].increment > 0)
+            iters++;
+    const mon_point *last = &r->points[r->n_points - 1];
+    printf("== [%s/%s] converged: CL rigid %.6f -> flexible %.6f, tip deflection %+.5f m, %d iterations in %d "
+           "increments\n",
+           r->case_name, r->client_name, r->CL_rigid, last->CL, last->tip_deflection, iters, last->increment);
+}
+
+static void write_csv_row(FILE *f, const fvc_iteration_sample *s)
+{
+    fprintf(f, "%s,%s,%llu,%s,%d,%d,%d,%.9e,%.12g,%.12g,%.9e,%d,%.6e,%d\n", s->client_hex, s->client_name,
+            (unsigned long long)s->case_handle, s->case_name, s->increment, s->n_increments, s->iteration,
+            s->residual, s->CL, s->CDi, s->tip_deflection, s->refactorised, s->solve_time, s->converged);
+}
+
+static void plot(const mon_runs *runs, const mon_options *o)
+{
+    char msg[512];
+    if (mon_write_plots(runs, o->plot_dir, o->gnuplot, msg, sizeof msg) != 0)
+        fprintf(stderr, "flexvlm-monitor: plots: %s\n", msg);
+    else
+        fprintf(stderr, "flexvlm-monitor: plots written to %s (convergence, span_load: .png .svg)\n", o->plot_dir);
+}
+
+int main(int argc, char **argv)
+{
+    mon_options o;
+    if (parse_args(argc, argv, &o) != 0)
+        return 2;
+    FILE *csv = NULL;
+    if (o.csv_path) {
+        csv = fopen(o.csv_path, "w");
+        if (!csv) {
+            fprintf(stderr, "flexvlm-monitor: --csv: cannot write %s\n", o.csv_path);
+            return 2;
+        }
+        fprintf(csv, "client_id,client,case_handle,case,increment,n_increments,iteration,residual,CL,CDi,"
+                     "tip_deflection,refactorised,solve_time,converged\n");
+    }
+    signal(SIGINT, on_stop);
+    signal(SIGTERM, on_stop);
+    signal(SIGUSR1, on_usr1);
+
+    fv_error err;
+    fvc_monitor *m = NULL;
+    if (fvc_monitor_create(-1, &m, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
+        if (csv)
+            fclose(csv);
+        return 1;
+    }
+    fprintf(stderr, "flexvlm-monitor: listening%s%s%s%s\n", o.case_filter ? " case=" : "",
+            o.case_filter ? o.case_filter : "", o.client_filter ? " client=" : "", o.client_filter ? o.client_filter : "");
+
+    enum { BATCH = 32 };
+    fvc_iteration_sample *buf = malloc(BATCH * sizeof *buf);
+    mon_runs runs = {0};
+    int converged_runs = 0, rc = 0;
+    double t0 = now_s();
+    while (!g_stop && buf) {
+        if (o.duration > 0 && now_s() - t0 >= o.duration)
+            break;
+        int n = 0;
+        if (fvc_monitor_take(m, buf, BATCH, 0.2, &n, &err) != FV_OK) {
+            fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
+            rc = 1;
+            break;
+        }
+        for (int i = 0; i < n; i++) {
+            const fvc_iteration_sample *s = &buf[i];
+            if ((o.case_filter && strcmp(o.case_filter, s->case_name)) ||
+                (o.client_filter && strcmp(o.client_filter, s->client_name)))
+                continue;
+            int was_converged = 0, is_new = 0;
+            for (int r = 0; r < runs.n_runs; r++)
+                if (runs.runs[r].case_handle == s->case_handle && !strcmp(runs.runs[r].client_hex, s->client_hex))
+                    was_converged = runs.runs[r].converged;
+            mon_run *run = mon_runs_add(&runs, s, &is_new);
+            if (!run) {
+                fprintf(stderr, "flexvlm-monitor: out of memory\n");
+                g_stop = 1;
+                rc = 1;
+                break;
+            }
+            if (!is_new)
+                continue;
+            if (!o.quiet)
+                print_point(s);
+            if (csv)
+                write_csv_row(csv, s);
+            if (run->converged && !was_converged) {
+                print_summary(run);
+                converged_runs++;
+            }
+        }
+        fflush(stdout);
+        if (o.runs_wanted > 0 && converged_runs >= o.runs_wanted)
+            break;
+        if (g_plot_now && o.plot_dir) {
+            g_plot_now = 0;
+            plot(&runs, &o);
+        }
+    }
+    if (o.plot_dir)
+        plot(&runs, &o);
+    printf("flexvlm-monitor: %d runs seen, %d converged\n", runs.n_runs, converged_runs);
+    if (csv)
+        fclose(csv);
+    free(buf);
+    mon_runs_free(&runs);
+    fvc_monitor_destroy(m);
+    return rc;
+}

@@ -1,0 +1,139 @@
+/* gnuplot drives the drawing; we write the data blocks (one per run, with an
+ * index gnuplot selects) and a script per plot, then run gnuplot on it. A
+ * missing gnuplot is reported, not fatal for the monitor. */
+#include "monitor_plot.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static const char *run_title(const mon_run *r, char *buf, size_t n)
+{
+    snprintf(buf, n, "%s / %s", r->case_name, r->client_name);
+    for (char *p = buf; *p; p++)
+        if (*p == '"' || *p == '\\')
+            *p = '\'';
+    return buf;
+}
+
+static int write_convergence_data(const mon_runs *runs, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    for (int i = 0; i < runs->n_runs; i++) {
+        const mon_run *r = &runs->runs[i];
+        fprintf(f, "# run %d: %s/%s\n# global_iteration increment iteration residual CL tip\n", i,
+                r->case_name, r->client_name);
+        int k = 0;
+        for (int p = 0; p < r->n_points; p++) {
+            const mon_point *pt = &r->points[p];
+            if (pt->increment == 0 || !isfinite(pt->residual) || pt->residual <= 0)
+                continue;
+            fprintf(f, "%d %d %d %.9e %.9e %.9e\n", ++k, pt->increment, pt->iteration, pt->residual, pt->CL,
+                    pt->tip_deflection);
+        }
+        if (k == 0)
+            fprintf(f, "0 0 0 NaN NaN NaN\n");
+        fprintf(f, "\n\n");
+    }
+    return fclose(f);
+}
+
+static int write_span_data(const mon_runs *runs, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    for (int i = 0; i < runs->n_runs; i++) {
+        const mon_run *r = &runs->runs[i];
+        fprintf(f, "# run %d: %s/%s\n# y load\n", i, r->case_name, r->client_name);
+        for (int s = 0; s < r->n_strips; s++)
+            fprintf(f, "%.9e %.9e\n", r->strip_y[s], r->strip_load[s]);
+        if (r->n_strips == 0)
+            fprintf(f, "NaN NaN\n");
+        fprintf(f, "\n\n");
+    }
+    return fclose(f);
+}
+
+static int write_script(const mon_runs *runs, const char *dir, const char *stem, const char *title,
+                        const char *xlabel, const char *ylabel, int logy, const char *columns)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s.gp", dir, stem);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    for (int t = 0; t < 2; t++) {
+        if (t == 0)
+            fprintf(f, "set terminal pngcairo size 900,600\nset output '%s/%s.png'\n", dir, stem);
+        else
+            fprintf(f, "set terminal svg size 900,600\nset output '%s/%s.svg'\n", dir, stem);
+        fprintf(f, "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\nset grid\nset key outside right\n", title,
+                xlabel, ylabel);
+        fprintf(f, logy ? "set logscale y\nset format y '%%.0e'\n" : "unset logscale y\n");
+        fprintf(f, "plot ");
+        for (int i = 0; i < runs->n_runs; i++) {
+            char buf[256];
+            fprintf(f, "%s'%s/%s.dat' index %d using %s with linespoints title \"%s\"", i ? ", \\\n     " : "",
+                    dir, stem, i, columns, run_title(&runs->runs[i], buf, sizeof buf));
+        }
+        fprintf(f, "\n");
+    }
+    return fclose(f);
+}
+
+static int run_gnuplot(const char *gnuplot, const char *script)
+{
+    pid_t pid = fork();
+    if (pid < 0)
+        return -1;
+    if (pid == 0) {
+        execlp(gnuplot, gnuplot, script, (char *)NULL);
+        _exit(127);
+    }
+    int st = 0;
+    if (waitpid(pid, &st, 0) < 0)
+        return -1;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, char *msg, size_t n)
+{
+    char path[1024];
+    if (runs->n_runs == 0) {
+        snprintf(msg, n, "no runs seen: nothing to plot");
+        return -1;
+    }
+    snprintf(path, sizeof path, "%s/convergence.dat", dir);
+    if (write_convergence_data(runs, path) != 0) {
+        snprintf(msg, n, "cannot write %s", path);
+        return -1;
+    }
+    snprintf(path, sizeof path, "%s/span_load.dat", dir);
+    if (write_span_data(runs, path) != 0) {
+        snprintf(msg, n, "cannot write %s", path);
+        return -1;
+    }
+    if (write_script(runs, dir, "convergence", "Coupling residual", "iteration (all increments)",
+                     "displacement residual [m]", 1, "1:4") != 0 ||
+        write_script(runs, dir, "span_load", "Span loading (latest iteration)", "y [m]",
+                     "cl c / (CL c_ref)", 0, "1:2") != 0) {
+        snprintf(msg, n, "cannot write gnuplot scripts in %s", dir);
+        return -1;
+    }
+    const char *stems[] = {"convergence", "span_load"};
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/%s.gp", dir, stems[i]);
+        int rc = run_gnuplot(gnuplot, path);
+        if (rc != 0) {
+            snprintf(msg, n, "%s failed on %s (exit %d)%s", gnuplot, path, rc,
+                     rc == 127 ? ": is gnuplot installed?" : "");
+            return -1;
+        }
+    }
+    return 0;
+}

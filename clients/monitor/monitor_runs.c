@@ -1,0 +1,80 @@
+/* Bookkeeping of runs for the monitor: find-or-create by (client, case),
+ * append points, keep the last span loading. */
+#include "monitor_runs.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void mon_runs_free(mon_runs *r)
+{
+    for (int i = 0; i < r->n_runs; i++) {
+        free(r->runs[i].points);
+        free(r->runs[i].strip_y);
+        free(r->runs[i].strip_load);
+    }
+    free(r->runs);
+    memset(r, 0, sizeof *r);
+}
+
+static mon_run *find_or_create(mon_runs *r, const fvc_iteration_sample *s)
+{
+    for (int i = 0; i < r->n_runs; i++)
+        if (r->runs[i].case_handle == s->case_handle && strcmp(r->runs[i].client_hex, s->client_hex) == 0)
+            return &r->runs[i];
+    if (r->n_runs == r->cap_runs) {
+        int cap = r->cap_runs ? 2 * r->cap_runs : 8;
+        mon_run *nr = realloc(r->runs, (size_t)cap * sizeof *nr);
+        if (!nr)
+            return NULL;
+        r->runs = nr;
+        r->cap_runs = cap;
+    }
+    mon_run *run = &r->runs[r->n_runs++];
+    memset(run, 0, sizeof *run);
+    memcpy(run->client_hex, s->client_hex, sizeof run->client_hex);
+    memcpy(run->client_name, s->client_name, sizeof run->client_name);
+    memcpy(run->case_name, s->case_name, sizeof run->case_name);
+    run->case_handle = s->case_handle;
+    run->CL_rigid = NAN;
+    return run;
+}
+
+mon_run *mon_runs_add(mon_runs *r, const fvc_iteration_sample *s, int *is_new)
+{
+    *is_new = 0;
+    mon_run *run = find_or_create(r, s);
+    if (!run)
+        return NULL;
+    for (int i = run->n_points - 1; i >= 0; i--)
+        if (run->points[i].increment == s->increment && run->points[i].iteration == s->iteration)
+            return run;
+    if (run->n_points == run->cap_points) {
+        int cap = run->cap_points ? 2 * run->cap_points : 32;
+        mon_point *np = realloc(run->points, (size_t)cap * sizeof *np);
+        if (!np)
+            return NULL;
+        run->points = np;
+        run->cap_points = cap;
+    }
+    run->points[run->n_points++] = (mon_point){s->increment, s->iteration, s->residual, s->CL, s->CDi,
+                                               s->tip_deflection, s->solve_time, s->refactorised, s->converged};
+    *is_new = 1;
+    if (s->increment == 0)
+        run->CL_rigid = s->CL;
+    if (s->converged && s->n_increments > 0 && s->increment == s->n_increments)
+        run->converged = 1;
+    if (s->n_strips > 0) {
+        double *y = realloc(run->strip_y, (size_t)s->n_strips * sizeof *y);
+        if (y)
+            run->strip_y = y;
+        double *l = y ? realloc(run->strip_load, (size_t)s->n_strips * sizeof *l) : NULL;
+        if (l) {
+            run->strip_load = l;
+            run->n_strips = s->n_strips;
+            memcpy(run->strip_y, s->strip_y, (size_t)s->n_strips * sizeof *y);
+            memcpy(run->strip_load, s->strip_load, (size_t)s->n_strips * sizeof *l);
+        }
+    }
+    return run;
+}
