@@ -278,7 +278,10 @@ static int run_client(int domain, const char *hex, int n, double timeout)
 }
 
 /* ---- snoop: read another client's replies, write requests as WRITE_HEX ---- */
-static int run_snoop(int domain, const char *read_hex, const char *write_hex, double secs)
+/* Runs at least secs; then stops once it saw server status and a matched
+ * request writer, or at max_secs (an authorised peer under load may need
+ * longer than secs to finish its handshake). */
+static int run_snoop(int domain, const char *read_hex, const char *write_hex, double secs, double max_secs)
 {
     uint8_t rid[16], wid[16];
     char part[FVW_PARTITION_LEN];
@@ -295,7 +298,12 @@ static int run_snoop(int domain, const char *read_hex, const char *write_hex, do
     long received = 0, status_seen = 0, written = 0, wmatched = 0;
     double t0 = now_s();
     uint64_t seq = 1000;
-    while (!stop_flag && now_s() - t0 < secs) {
+    for (;;) {
+        double t = now_s() - t0;
+        if (stop_flag || t >= max_secs)
+            break;
+        if (t >= secs && (max_secs <= secs || (status_seen > 0 && wmatched > 0)))
+            break;
         if (wr >= 0) {
             flexvlm_LoadsRequest rq;
             memset(&rq, 0, sizeof rq);
@@ -379,14 +387,14 @@ int main(int argc, char **argv)
     if (argc >= 6 && strcmp(argv[1], "client") == 0)
         return run_client(atoi(argv[2]), argv[3], atoi(argv[4]), atof(argv[5]));
     if (argc >= 6 && strcmp(argv[1], "snoop") == 0)
-        return run_snoop(atoi(argv[2]), argv[3], argv[4], atof(argv[5]));
+        return run_snoop(atoi(argv[2]), argv[3], argv[4], atof(argv[5]), argc > 6 ? atof(argv[6]) : atof(argv[5]));
     if (argc >= 4 && strcmp(argv[1], "monitor") == 0)
         return run_monitor(atoi(argv[2]), atof(argv[3]));
     fprintf(stderr,
             "usage: secprobe participant DOMAIN\n"
             "       secprobe server DOMAIN SECS\n"
             "       secprobe client DOMAIN HEXID N TIMEOUT\n"
-            "       secprobe snoop DOMAIN READ_HEXID WRITE_HEXID SECS\n"
+            "       secprobe snoop DOMAIN READ_HEXID WRITE_HEXID SECS [MAX_SECS]\n"
             "       secprobe monitor DOMAIN SECS\n");
     return 2;
 }

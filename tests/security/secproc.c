@@ -1,6 +1,7 @@
 /* Child process helpers of the security tests (see secproc.h). */
 #include "secproc.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -8,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -163,11 +165,21 @@ int sp_read_file(const char *path, char *buf, size_t n)
     return 0;
 }
 
-int sp_make_pki(const char *dir, char *const clients[])
+const char *sp_source_dir(void)
 {
     const char *src = getenv("FLEXVLM_SOURCE_DIR");
+#ifdef FV_SOURCE_DIR
+    if (!src || !*src)
+        src = FV_SOURCE_DIR;
+#endif
+    return src && *src ? src : ".";
+}
+
+int sp_make_pki(const char *dir, char *const clients[])
+{
+    const char *src = sp_source_dir();
     char script[4096], log[4096];
-    snprintf(script, sizeof script, "%s/deploy/security/make-test-pki.sh", src ? src : ".");
+    snprintf(script, sizeof script, "%s/deploy/security/make-test-pki.sh", src);
     snprintf(log, sizeof log, "%s.log", dir);
     char *argv[16] = { "/bin/bash", script, (char *)dir };
     int argc = 3;
@@ -188,4 +200,62 @@ int sp_make_pki(const char *dir, char *const clients[])
             fprintf(stderr, "%s\n", msg);
     }
     return rc;
+}
+
+int sp_mkdirs(const char *dir)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", dir);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p == '/') {
+            *p = '\0';
+            mkdir(buf, 0755);
+            *p = '/';
+        }
+    }
+    return mkdir(buf, 0755) == 0 || errno == EEXIST ? 0 : -1;
+}
+
+int sp_wait_for_text(const char *path, const char *needle, double timeout_s)
+{
+    double t0 = now_s();
+    do {
+        FILE *f = fopen(path, "r");
+        if (f) {
+            char line[4096];
+            int found = 0;
+            while (!found && fgets(line, sizeof line, f))
+                found = strstr(line, needle) != NULL;
+            fclose(f);
+            if (found)
+                return 1;
+        }
+        sleep_ms(20);
+    } while (now_s() - t0 < timeout_s);
+    return 0;
+}
+
+void sp_dump_dir(const char *dir, const char *suffix)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    size_t ls = strlen(suffix);
+    while ((e = readdir(d)) != NULL) {
+        size_t ln = strlen(e->d_name);
+        if (ln < ls || strcmp(e->d_name + ln - ls, suffix) != 0)
+            continue;
+        char p[4096], line[2048];
+        snprintf(p, sizeof p, "%.2000s/%.1000s", dir, e->d_name);
+        FILE *f = fopen(p, "r");
+        if (!f)
+            continue;
+        fprintf(stderr, "---- %s\n", e->d_name);
+        while (fgets(line, sizeof line, f))
+            if (!strstr(line, "fsm:") && !strstr(line, "(code:") && !strstr(line, "dq.builtin"))
+                fputs(line, stderr);
+        fclose(f);
+    }
+    closedir(d);
 }

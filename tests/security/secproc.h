@@ -27,11 +27,20 @@ double sp_value(const char *path, const char *key);
 const char *sp_word(const char *path, const char *key, char *buf, size_t n);
 /* Polls until a line starting with key appears, at most timeout_s. */
 int sp_wait_for_line(const char *path, const char *key, double timeout_s);
+/* Polls until some line contains needle, at most timeout_s. */
+int sp_wait_for_text(const char *path, const char *needle, double timeout_s);
+/* Prints every file of dir ending in suffix to stderr (diagnostics of a
+ * failed test), without the security plugins' handshake chatter. */
+void sp_dump_dir(const char *dir, const char *suffix);
+/* mkdir -p (0755). */
+int sp_mkdirs(const char *dir);
 /* Reads a whole small file into buf (trailing newline stripped). */
 int sp_read_file(const char *path, char *buf, size_t n);
 
 
 
+/* FLEXVLM_SOURCE_DIR, else the source tree this was built from. */
+const char *sp_source_dir(void);
 /* Runs deploy/security/make-test-pki.sh into dir (extra args: client specs,
  * NULL-terminated). Returns 0 on success, 77 when the DDS Security plugins
  * are not installed (the caller skips visibly), another value on failure. */

@@ -21,7 +21,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "fvtest.h"
 #include "secproc.h"
@@ -58,7 +57,7 @@ int main(void)
 {
     const char *bin = getenv("FLEXVLM_BINARY_DIR");
     snprintf(work, sizeof work, "%.900s/tests/security/probe-work", bin ? bin : ".");
-    mkdir(work, 0755);
+    sp_mkdirs(work);
     snprintf(pki, sizeof pki, "%.1100s/pki", work);
     int rc = sp_make_pki(pki, NULL);
     if (rc == 77) {
@@ -107,14 +106,14 @@ int main(void)
 
     char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, ROGUE_ID, "4", NULL };
     char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, FORGER_ID, "4", NULL };
-    char *a_c2[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, c2, "4", NULL };
-    char *a_c1[] = { FV_SECPROBE, "client", DOMAIN_SECURE, c1, "50", "10", NULL };
+    char *a_c2[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, c2, "4", "30", NULL };
+    char *a_c1[] = { FV_SECPROBE, "client", DOMAIN_SECURE, c1, "50", "20", NULL };
     char *a_plain[] = { FV_SECPROBE, "client", DOMAIN_SECURE, ROGUE_ID, "1", "3", NULL };
     pid_t p_rogue = sp_spawn(cfg(b1, "rogue"), f_rogue, a_rogue);
     pid_t p_forger = sp_spawn(cfg(b1, "forger"), f_forger, a_forger);
     pid_t p_c2 = sp_spawn(cfg(b1, "client2"), f_c2, a_c2);
     char loopback[2048];
-    snprintf(loopback, sizeof loopback, "%s/deploy/dds/loopback.xml", getenv("FLEXVLM_SOURCE_DIR") ? getenv("FLEXVLM_SOURCE_DIR") : ".");
+    snprintf(loopback, sizeof loopback, "%.1900s/deploy/dds/loopback.xml", sp_source_dir());
     pid_t p_plain = sp_spawn(loopback, f_plain, a_plain);
     /* client1 runs while the attackers are active */
     int rc_c1 = sp_run(cfg(b1, "client1"), f_c1, a_c1, 40);
@@ -123,7 +122,7 @@ int main(void)
 
     char *a_tamp[] = { FV_SECPROBE, "participant", DOMAIN_SECURE, NULL };
     int rc_tamp = sp_run(cfg(b1, "tampered"), f_tamp, a_tamp, 30);
-    char *a_mon[] = { FV_SECPROBE, "monitor", DOMAIN_SECURE, "5", NULL };
+    char *a_mon[] = { FV_SECPROBE, "monitor", DOMAIN_SECURE, "20", NULL };
     int rc_mon = sp_run(cfg(b1, "monitor"), f_mon, a_mon, 30);
     int rc_srv = sp_stop(srv, 20);
 
@@ -181,7 +180,7 @@ int main(void)
 
     /* Baseline without security (printed, not asserted). */
     char *a_psrv[] = { FV_SECPROBE, "server", DOMAIN_PLAIN, "60", NULL };
-    char *a_pcli[] = { FV_SECPROBE, "client", DOMAIN_PLAIN, c1, "50", "10", NULL };
+    char *a_pcli[] = { FV_SECPROBE, "client", DOMAIN_PLAIN, c1, "50", "20", NULL };
     pid_t psrv = sp_spawn(loopback, f_psrv, a_psrv);
     FVT_CHECK(sp_wait_for_line(f_psrv, "ready", 30));
     int rc_pcli = sp_run(loopback, f_pcli, a_pcli, 40);
@@ -191,5 +190,7 @@ int main(void)
            sp_value(f_c1, "handshake_ms"), sp_value(f_c1, "rtt_median_us"), sp_value(f_c1, "rtt_p90_us"), N_REQ);
     printf("unsecure: discovery+match %.1f ms, round trip median %.1f us, p90 %.1f us (%d requests)\n",
            sp_value(f_pcli, "handshake_ms"), sp_value(f_pcli, "rtt_median_us"), sp_value(f_pcli, "rtt_p90_us"), N_REQ);
+    if (fvt_failures)
+        sp_dump_dir(work, ".out");
     return fvt_finish("security_probe");
 }

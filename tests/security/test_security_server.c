@@ -1,0 +1,205 @@
+/* DDS Security with the real flexvlm-server and the real client library
+ * (tests/security/secclient.c), every process with its own identity's
+ * CYCLONEDDS_URI from deploy/security/make-test-pki.sh:
+ *  - client1 (FLEXVLM_CLIENT_ID = the id its permissions name) connects,
+ *    opens a case, gets N loads replies whose CL and CDi equal an in-process
+ *    solve exactly, and closes it;
+ *  - meanwhile rogue (foreign CA) and forger (our identity CA, permissions
+ *    signed by its own CA) try to read client1's replies and send requests:
+ *    they receive nothing, their writers never match, and the server log
+ *    names no request from them;
+ *  - client2's identity claiming client1's id (to get client1's partition)
+ *    is refused: the client library cannot create its reply reader;
+ *  - the tampered permissions, an unsecured participant and client1
+ *    without its fixed id cannot connect at all;
+ *  - the monitor reads the server's status and may not write requests.
+ * If the client library does not yet honour FLEXVLM_CLIENT_ID
+ * (docs/SECURITY.md, "Needs from the client library"), the client1 part
+ * cannot run: the other checks still run and the test then reports itself
+ * skipped (exit 77) with that reason. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fvtest.h"
+#include "secproc.h"
+
+#define DOMAIN "73"
+#define N_LOADS "5"
+#define ROGUE_ID "cccccccccccccccccccccccccccccccc"
+#define FORGER_ID "dddddddddddddddddddddddddddddddd"
+
+static char work[1024], pki[1200];
+
+static char *out(char *buf, const char *name)
+{
+    snprintf(buf, 2048, "%.1024s/%.400s.out", work, name);
+    return buf;
+}
+
+static char *cfg(char *buf, const char *who)
+{
+    snprintf(buf, 2048, "%.1200s/%.400s/cyclonedds.xml", pki, who);
+    return buf;
+}
+
+static int word_is(const char *file, const char *key, const char *want)
+{
+    char w[64];
+    return sp_word(file, key, w, sizeof w) && strcmp(w, want) == 0;
+}
+
+/* Lines of a file containing needle. */
+static int count_lines(const char *path, const char *needle)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[4096];
+    int n = 0;
+    while (fgets(line, sizeof line, f))
+        if (strstr(line, needle))
+            n++;
+    fclose(f);
+    return n;
+}
+
+/* Whether the client library reads FLEXVLM_CLIENT_ID (see head comment). */
+static int library_has_fixed_id(const char *src)
+{
+    char p[2048];
+    snprintf(p, sizeof p, "%.1900s/clients/common/client_connect.c", src);
+    return count_lines(p, "FLEXVLM_CLIENT_ID") > 0;
+}
+
+int main(void)
+{
+    const char *bin = getenv("FLEXVLM_BINARY_DIR");
+    const char *src = sp_source_dir();
+    snprintf(work, sizeof work, "%.900s/tests/security/server-work", bin ? bin : ".");
+    sp_mkdirs(work);
+    snprintf(pki, sizeof pki, "%.1100s/pki", work);
+    int rc = sp_make_pki(pki, NULL);
+    if (rc == 77) {
+        printf("SKIP: DDS Security plugins not available\n");
+        return 77;
+    }
+    FVT_CHECK(rc == 0);
+    if (rc != 0)
+        return fvt_finish("security_server");
+
+    char c1[64], c2[64], b[2048], b2[2048], casefile[2048], loopback[2048];
+    snprintf(b, sizeof b, "%.1200s/client1/client_id", pki);
+    FVT_CHECK(sp_read_file(b, c1, sizeof c1) == 0 && strlen(c1) == 32);
+    snprintf(b, sizeof b, "%.1200s/client2/client_id", pki);
+    FVT_CHECK(sp_read_file(b, c2, sizeof c2) == 0 && strlen(c2) == 32);
+    snprintf(casefile, sizeof casefile, "%.1900s/examples/ae249_4x10.json", src);
+    snprintf(loopback, sizeof loopback, "%.1900s/deploy/dds/loopback.xml", src);
+    char env_c1[80], env_junk[80];
+    snprintf(env_c1, sizeof env_c1, "FLEXVLM_CLIENT_ID=%s", c1);
+    snprintf(env_junk, sizeof env_junk, "FLEXVLM_CLIENT_ID=");
+
+    char f_srv[2048], f_c1[2048], f_rogue[2048], f_forger[2048], f_imp[2048], f_tamp[2048], f_mon[2048],
+        f_plain[2048], f_rand[2048];
+    out(f_srv, "server");
+    out(f_c1, "client1");
+    out(f_rogue, "rogue");
+    out(f_forger, "forger");
+    out(f_imp, "client2-as-client1");
+    out(f_tamp, "tampered");
+    out(f_mon, "monitor");
+    out(f_plain, "unsecured");
+    out(f_rand, "client1-random-id");
+
+    char *a_srv[] = { FV_SERVER, "--domain", DOMAIN, "--log-level", "info", "--workers", "2",
+                      "--status-period-ms", "200", NULL };
+    pid_t srv = sp_spawn(cfg(b, "server"), f_srv, a_srv);
+    /* the start-up line is "hh:mm:ss.mmm info  flexvlm-server ..." */
+    FVT_CHECK(sp_wait_for_text(f_srv, "flexvlm-server ", 30));
+    FVT_CHECK(count_lines(f_srv, "flexvlm-server ") == 1);
+
+    char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN, c1, ROGUE_ID, "5", NULL };
+    char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN, c1, FORGER_ID, "5", NULL };
+    pid_t p_rogue = sp_spawn(cfg(b, "rogue"), f_rogue, a_rogue);
+    pid_t p_forger = sp_spawn(cfg(b, "forger"), f_forger, a_forger);
+
+    char *a_cli[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "30", NULL };
+    /* the refused ones are expected to fail: a short connect timeout */
+    char *a_bad[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "3", NULL };
+    char *e_c1[] = { env_c1, NULL };
+    char *e_rand[] = { env_junk, NULL };
+    pid_t p_c1 = sp_spawn_env(cfg(b, "client1"), f_c1, a_cli, e_c1);
+    /* client2's identity asking for client1's reply partition */
+    pid_t p_imp = sp_spawn_env(cfg(b2, "client2"), f_imp, a_bad, e_c1);
+    pid_t p_tamp = sp_spawn_env(cfg(b, "tampered"), f_tamp, a_bad, e_c1);
+    pid_t p_plain = sp_spawn_env(loopback, f_plain, a_bad, e_c1);
+    pid_t p_rand = sp_spawn_env(cfg(b, "client1"), f_rand, a_bad, e_rand);
+    int rc_c1 = sp_wait(p_c1, 60), rc_imp = sp_wait(p_imp, 60), rc_tamp = sp_wait(p_tamp, 60);
+    int rc_plain = sp_wait(p_plain, 60), rc_rand = sp_wait(p_rand, 60);
+    char *a_mon[] = { FV_SECPROBE, "monitor", DOMAIN, "20", NULL };
+    int rc_mon = sp_run(cfg(b, "monitor"), f_mon, a_mon, 30);
+    int rc_rogue = sp_wait(p_rogue, 30), rc_forger = sp_wait(p_forger, 30);
+    int rc_srv = sp_stop(srv, 30);
+    FVT_CHECK(rc_srv == 0);
+
+    int positive = library_has_fixed_id(src);
+    if (positive) {
+        FVT_CHECK(rc_c1 == 0);
+        FVT_CHECK(word_is(f_c1, "connect", "ok"));
+        FVT_CHECK(word_is(f_c1, "client_id", c1));
+        FVT_CHECK(word_is(f_c1, "open", "ok"));
+        FVT_NEAR(sp_value(f_c1, "replies"), atoi(N_LOADS), 0);
+        /* served over encrypted DDS, still bit-identical to the library */
+        FVT_CHECK(sp_value(f_c1, "CL_server") == sp_value(f_c1, "CL_local"));
+        FVT_CHECK(sp_value(f_c1, "CDi_server") == sp_value(f_c1, "CDi_local"));
+        FVT_CHECK(sp_value(f_c1, "CL_local") > 0.05);
+        FVT_CHECK(word_is(f_c1, "close", "ok"));
+        char key[64];
+        snprintf(key, sizeof key, "loads client=%.8s", c1);
+        FVT_NEAR(count_lines(f_srv, key), atoi(N_LOADS), 0);
+        snprintf(key, sizeof key, "hello client=%.8s", c1);
+        FVT_NEAR(count_lines(f_srv, key), 1, 0);
+        printf("secure client library: %s requests, round trip median %.1f us (ae249_4x10, cached geometry)\n",
+               N_LOADS, sp_value(f_c1, "rtt_median_us"));
+    } else {
+        printf("NOTE: clients/common ignores FLEXVLM_CLIENT_ID: the authenticated-client part cannot run\n");
+    }
+    /* attackers: created everything, got nothing, reached nobody */
+    const char *att[2] = { f_rogue, f_forger };
+    int att_rc[2] = { rc_rogue, rc_forger };
+    for (int i = 0; i < 2; i++) {
+        FVT_CHECK(att_rc[i] == 0);
+        FVT_CHECK(word_is(att[i], "participant", "ok"));
+        FVT_CHECK(word_is(att[i], "snoop_reader", "ok"));
+        FVT_CHECK(sp_value(att[i], "written") > 10);
+        FVT_NEAR(sp_value(att[i], "received"), 0, 0);
+        FVT_NEAR(sp_value(att[i], "status_seen"), 0, 0);
+        FVT_NEAR(sp_value(att[i], "writer_matched"), 0, 0);
+    }
+    FVT_NEAR(count_lines(f_srv, "client=" "cccccccc"), 0, 0);
+    FVT_NEAR(count_lines(f_srv, "client=" "dddddddd"), 0, 0);
+    /* refused identities and configurations */
+    FVT_CHECK(rc_imp == 3);
+    FVT_CHECK(word_is(f_imp, "connect", "failed"));
+    FVT_CHECK(rc_tamp == 3);
+    FVT_CHECK(rc_plain == 3);
+    FVT_CHECK(rc_rand == 3);
+    char key[64];
+    snprintf(key, sizeof key, "client=%.8s", c2);
+    FVT_NEAR(count_lines(f_srv, key), 0, 0);
+    /* monitor: reads the real server's status, may not write requests */
+    FVT_CHECK(rc_mon == 0);
+    FVT_CHECK(sp_value(f_mon, "status_seen") >= 1);
+    FVT_CHECK(word_is(f_mon, "request_writer", "refused"));
+    FVT_CHECK(word_is(f_mon, "reply_reader", "refused"));
+
+    if (fvt_failures)
+        sp_dump_dir(work, ".out");
+    int r = fvt_finish("security_server");
+    if (r == 0 && !positive) {
+        printf("SKIP: authenticated client part needs FLEXVLM_CLIENT_ID in the client library (docs/SECURITY.md)\n");
+        return 77;
+    }
+    return r;
+}
