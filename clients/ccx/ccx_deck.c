@@ -21,6 +21,7 @@ void fvccx_options_init(fvccx_options *o)
     o->initial_increment = 1.0;
     o->max_pressure = 1e6;
     o->gravity_scale = 1.0;
+    o->adapt_increment = 1;
 }
 
 double fvccx_pressure_from_dp(double dp)
@@ -103,23 +104,11 @@ static int region_has_strips(const fv_mesh *m, int region)
     return 0;
 }
 
-int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
-                      const char *loads_name, fv_error *err)
+int fvccx_write_model_data(FILE *f, const fv_case *c, const fv_mesh *m, fv_error *err)
 {
     int rc = fvccx_check_model(c, m, err);
     if (rc)
         return rc;
-    fvccx_options defaults;
-    if (!o) {
-        fvccx_options_init(&defaults);
-        o = &defaults;
-    }
-    if (!(o->initial_increment > 0.0 && o->initial_increment <= 1.0))
-        return fv_fail(err, FV_ERR_INVALID, "calculix.initial_increment: must be in (0, 1] (got %g)",
-                       o->initial_increment);
-    if (!loads_name || !*loads_name)
-        return fv_fail(err, FV_ERR_INVALID, "calculix: loads file name is required");
-
     fprintf(f, "** flexvlm CalculiX shell model: %s (%d x %d panels)\n", c->name, m->npc, m->nb);
     fprintf(f, "*HEADING\nflexvlm %s\n", c->name);
     fprintf(f, "*NODE, NSET=NALL\n");
@@ -127,7 +116,6 @@ int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_o
         fprintf(f, "%d, %.15g, %.15g, %.15g\n", n + 1, m->xyz[3 * n], m->xyz[3 * n + 1], m->xyz[3 * n + 2]);
     for (int r = 0; r < c->n_regions; r++)
         write_elements(f, m, r);
-
     /* All elements, for body loads (gravity). */
     fprintf(f, "*ELSET, ELSET=EALL\n");
     for (int e = 0; e < m->n_panels; e++)
@@ -149,9 +137,25 @@ int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_o
             fprintf(f, "*DENSITY\n%.15g\n", s->density);
         fprintf(f, "*SHELL SECTION, ELSET=R%d, MATERIAL=M%d\n%.15g\n", r + 1, r + 1, s->thickness);
     }
+    if (ferror(f))
+        return fv_fail(err, FV_ERR_IO, "calculix deck: write failed");
+    return FV_OK;
+}
 
-    fprintf(f, "*STEP%s, INC=1000\n", o->nlgeom ? ", NLGEOM" : "");
-    fprintf(f, "*STATIC\n%.15g, 1.0\n", o->initial_increment);
+int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *loads_name, fv_error *err)
+{
+    if (!(initial_increment > 0.0 && initial_increment <= 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "calculix.initial_increment: must be in (0, 1] (got %g)",
+                       initial_increment);
+    if (!loads_name || !*loads_name)
+        return fv_fail(err, FV_ERR_INVALID, "calculix: loads file name is required");
+    fprintf(f, "*STEP%s, INC=1000\n", nlgeom ? ", NLGEOM" : "");
+    fprintf(f, "*STATIC\n%.15g, 1.0\n", initial_increment);
+    /* Follower pressures converge linearly in ccx (7-10 Newton iterations
+     * per increment here), which the default time-incrementation checks
+     * (I_0 = 4, I_R = 8, I_C = 16) take for divergence and cut back on:
+     * allow twice as many before judging. */
+    fprintf(f, "*CONTROLS, PARAMETERS=TIME INCREMENTATION\n8, 16, 9, 32, 10, 4\n");
     /* Default Newton tolerances leave ~5e-4 relative noise in U, which the
      * outer coupling loop would see as a residual that never drops:
      * tighten the residual (R_n) and correction (C_n) ratios. */
@@ -162,6 +166,18 @@ int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_o
     if (ferror(f))
         return fv_fail(err, FV_ERR_IO, "calculix deck: write failed");
     return FV_OK;
+}
+
+int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
+                      const char *loads_name, fv_error *err)
+{
+    fvccx_options defaults;
+    if (!o) {
+        fvccx_options_init(&defaults);
+        o = &defaults;
+    }
+    int rc = fvccx_write_model_data(f, c, m, err);
+    return rc ? rc : fvccx_write_step(f, o->nlgeom, o->initial_increment, loads_name, err);
 }
 
 int fvccx_write_loads(FILE *f, int n_panels, const double *panel_dp, double max_pressure, double gravity,

@@ -2,8 +2,15 @@
  * complete nonlinear analysis from the undeformed state with the given
  * pressures: exact and simple (CALCULIX.md: *RESTART chains were no faster
  * and grew the disk by ~46 MB per restart). The model deck does not change
- * between calls, so it is rendered once into memory at create time; only the
- * loads file is new each call. */
+ * between calls, so it is rendered once into memory at create time; the step
+ * and the loads file are new each call.
+ *
+ * Increment adaptation: a large-deflection run started at the full load
+ * fails, is cut back, fails again... (at 70 % span deflection 1.0 -> 0.5 ->
+ * 0.125, ~30 wasted Newton iterations). The outer loop calls with similar
+ * loads each time, so the next run starts with the first increment that
+ * converged in this one; it grows back (x2) after a run without cut-backs
+ * that converged easily (at most 6 iterations per increment). */
 #include "fvccx.h"
 
 #include <math.h>
@@ -19,7 +26,8 @@ typedef struct {
     double gravity;          /* m/s^2 along -z at ramp 1 */
     char *ccx_path, *work_base;
     double timeout_s, max_pressure;
-    int keep_jobs, threads;
+    int keep_jobs, threads, nlgeom, adapt;
+    double initial_increment;  /* the option: upper bound of next_increment */
     fvccx_stats stats;
 } ccx_ctx;
 
@@ -55,17 +63,45 @@ static int join(char *path, size_t n, const char *dir, const char *name, fv_erro
     return w < 0 || (size_t)w >= n ? fv_fail(err, FV_ERR_INVALID, "calculix job: path too long: %s", dir) : FV_OK;
 }
 
-static int write_text(const char *dir, const char *name, const char *text, size_t len, fv_error *err)
+/* The fixed model text followed by this run's step. */
+static int write_deck(const ccx_ctx *c, const char *dir, fv_error *err)
 {
     char path[4096];
-    if (join(path, sizeof path, dir, name, err))
+    if (join(path, sizeof path, dir, "job.inp", err))
         return err ? err->code : FV_ERR_INVALID;
-    FILE *f = fopen(path, "wb");
+    FILE *f = fopen(path, "w");
     if (!f)
         return fv_fail(err, FV_ERR_IO, "calculix job: cannot write %s", path);
-    size_t w = fwrite(text, 1, len, f);
-    int bad = fclose(f) != 0 || w != len;
-    return bad ? fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path) : FV_OK;
+    int rc = fwrite(c->model, 1, c->model_len, f) == c->model_len
+                 ? fvccx_write_step(f, c->nlgeom, c->stats.next_increment, LOADS_NAME, err)
+                 : fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
+    if (fclose(f) != 0 && rc == FV_OK)
+        rc = fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
+    return rc;
+}
+
+/* Learns from the .sta file of a successful run (see the top comment). */
+static void learn_from_sta(ccx_ctx *c, const char *dir)
+{
+    char path[4096];
+    char *text = NULL;
+    fv_error ignore;
+    fvccx_sta sta;
+    if (join(path, sizeof path, dir, "job.sta", &ignore) || fvccx_read_file(path, &text, &ignore) ||
+        fvccx_parse_sta(text, &sta, &ignore)) {
+        free(text);
+        return;
+    }
+    free(text);
+    c->stats.last_sta = sta;
+    c->stats.ccx_iterations += sta.iterations;
+    c->stats.ccx_cutbacks += sta.failed_attempts;
+    if (!c->adapt || sta.increments < 1 || !(sta.first_increment > 0.0))
+        return;
+    double next = sta.first_increment;
+    if (sta.failed_attempts == 0 && sta.max_iterations <= 6)
+        next *= 2.0;
+    c->stats.next_increment = next < c->initial_increment ? next : c->initial_increment;
 }
 
 static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, double gravity, fv_error *err)
@@ -106,7 +142,7 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
     rc = fvccx_job_create(c->work_base, dir, sizeof dir, err);
     if (rc)
         return rc;
-    rc = write_text(dir, "job.inp", c->model, c->model_len, err);
+    rc = write_deck(c, dir, err);
     if (!rc)
         rc = write_loads(c, dir, loads->panel_dp, gravity, err);
     fvccx_run_info info;
@@ -123,6 +159,7 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
         rc = fvccx_parse_displacements(dat, c->n_nodes, c->u, err);
     free(dat);
     if (!rc) {
+        learn_from_sta(c, dir);
         for (int k = 0; k < 3 * c->n_nodes; k++)
             xyz_out[k] = c->xyz0[k] + c->u[k];
         c->stats.runs++;
@@ -161,6 +198,9 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     int rc = fvccx_check_model(cs, m, err);
     if (rc)
         return rc;
+    if (!(o->initial_increment > 0.0 && o->initial_increment <= 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "calculix.initial_increment: must be in (0, 1] (got %g)",
+                       o->initial_increment);
     if (!(o->timeout_s > 0.0))
         return fv_fail(err, FV_ERR_INVALID, "calculix.timeout: must be > 0 s (got %g)", o->timeout_s);
     if (!(o->max_pressure > 0.0))
@@ -178,6 +218,10 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     c->max_pressure = o->max_pressure;
     c->keep_jobs = o->keep_jobs;
     c->threads = o->threads > 0 ? o->threads : 1;
+    c->nlgeom = o->nlgeom;
+    c->adapt = o->adapt_increment;
+    c->initial_increment = o->initial_increment;
+    c->stats.next_increment = o->initial_increment;
     c->xyz0 = malloc(3 * (size_t)m->n_nodes * sizeof *c->xyz0);
     c->u = malloc(3 * (size_t)m->n_nodes * sizeof *c->u);
     c->ccx_path = dup_or_null(o->ccx_path ? o->ccx_path : "ccx");
@@ -193,7 +237,7 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         ctx_destroy(c);
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver: model buffer");
     }
-    rc = fvccx_write_model(f, cs, m, o, LOADS_NAME, err);
+    rc = fvccx_write_model_data(f, cs, m, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_NOMEM, "calculix solver: model buffer");
     if (rc) {

@@ -32,6 +32,8 @@ typedef struct {
     double initial_increment; /* first *STATIC increment as a step fraction, (0, 1]; default 1 */
     double max_pressure;      /* |panel dp| above this [Pa] is rejected before running; default 1e6 */
     double gravity_scale;     /* multiplies case gravity (structure.gravity, -z); default 1 */
+    int adapt_increment;      /* 1 (default): start each run with the first increment that
+                               * converged in the previous one (see ccx_structure.c) */
 } fvccx_options;
 
 void fvccx_options_init(fvccx_options *o);
@@ -49,6 +51,11 @@ int fvccx_check_model(const fv_case *c, const fv_mesh *m, fv_error *err);
  * displacement output. */
 int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
                       const char *loads_name, fv_error *err);
+/* The two halves of fvccx_write_model: the model data (nodes to sections),
+ * fixed for a solver, and the step (its first increment may change from run
+ * to run). */
+int fvccx_write_model_data(FILE *f, const fv_case *c, const fv_mesh *m, fv_error *err);
+int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *loads_name, fv_error *err);
 
 /* The loads file: one follower *DLOAD per panel with a non-zero pressure
  * jump (panel_dp[p], n_panels entries, +dp = net force along the upward
@@ -105,6 +112,19 @@ int fvccx_parse_displacements(const char *text, int n_nodes, double *u, fv_error
  * it fails). */
 int fvccx_read_file(const char *path, char **text, fv_error *err);
 
+/* ---- .sta reader ---- */
+
+typedef struct {
+    int attempts;          /* increment attempts (lines) */
+    int failed_attempts;   /* marked 'U': cut back */
+    int increments;        /* converged increments */
+    int iterations;        /* Newton iterations, all attempts */
+    int max_iterations;    /* of one converged increment */
+    double first_increment;/* size of the first converged increment (step fraction) */
+} fvccx_sta;
+
+int fvccx_parse_sta(const char *text, fvccx_sta *out, fv_error *err);
+
 /* ---- the structural solver ---- */
 
 /* An fv_structure_solver named "calculix". Copies what it needs from case,
@@ -120,6 +140,10 @@ typedef struct {
     int runs;              /* completed solve() calls */
     double last_seconds;   /* wall-clock of the last ccx run */
     double total_seconds;  /* of all runs */
+    int ccx_iterations;    /* Newton iterations of all runs (from the .sta files) */
+    int ccx_cutbacks;      /* failed increment attempts of all runs */
+    double next_increment; /* first increment the next run will try */
+    fvccx_sta last_sta;    /* of the last run */
     char last_job_dir[512];/* kept job directory of the last run ("" if removed) */
 } fvccx_stats;
 

@@ -144,8 +144,27 @@ static void test_dat(void)
     FVT_CHECK(fvccx_parse_displacements(dup_dat, 2, u, &err) == FV_ERR_PARSE);
 }
 
+static void test_sta(void)
+{
+    const char *sta = "SUMMARY OF JOB INFORMATION\n"
+                      "  STEP      INC     ATT  ITRS     TOT TIME     STEP TIME      INC TIME\n"
+                      "     1          1     1U   14  0.000000E+00  0.000000E+00  0.100000E+01\n"
+                      "     1          1     2U    6  0.000000E+00  0.000000E+00  0.500000E+00\n"
+                      "     1          1     3     8  0.125000E+00  0.125000E+00  0.125000E+00\n"
+                      "     1          2     1     9  0.250000E+00  0.250000E+00  0.125000E+00\n"
+                      "     1          3     1     7  0.500000E+00  0.500000E+00  0.250000E+00\n";
+    fvccx_sta st;
+    fv_error err;
+    FVT_CHECK(fvccx_parse_sta(sta, &st, &err) == FV_OK);
+    FVT_CHECK(st.attempts == 5 && st.failed_attempts == 2 && st.increments == 3);
+    FVT_CHECK(st.iterations == 44 && st.max_iterations == 9);
+    FVT_NEAR(st.first_increment, 0.125, 0.0);
+    FVT_CHECK(fvccx_parse_sta("SUMMARY OF JOB INFORMATION\n", &st, &err) == FV_ERR_PARSE);
+}
+
 int main(void)
 {
+    test_sta();
     test_model();
     test_loads();
     test_dat();

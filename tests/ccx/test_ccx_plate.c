@@ -110,6 +110,42 @@ int main(void)
            "linear %.7e\n", wa, t1, wb, t2, wlin);
     FVT_REL(wb, wa, 2e-6);
     FVT_CHECK(wa > 0.25 * PLATE_SPAN && wa < 0.97 * wlin);
+
+    /* Increment adaptation: at ~70 % span deflection the first run fails at
+     * the full load and cuts back; the second run of the same solver starts
+     * with the increment that worked, has no cut-back, fewer iterations and
+     * the same answer. */
+    {
+        fvccx_options o;
+        fvccx_options_init(&o);
+        fv_structure_solver s;
+        fv_error err;
+        FVT_CHECK(fvccx_structure_create(&p.c, &p.m, &o, &s, &err) == FV_OK);
+        double *dps = malloc((size_t)p.m.n_panels * sizeof *dps);
+        double *xyz = malloc(3 * (size_t)p.m.n_nodes * sizeof *xyz);
+        for (int k = 0; k < p.m.n_panels; k++)
+            dps[k] = 600.0;
+        fv_struct_loads L = {p.m.n_nodes, p.m.n_panels, p.m.xyz, NULL, dps, 1.0};
+        fvccx_stats s1, s2;
+        FVT_CHECK(s.solve(s.ctx, &L, xyz, &err) == FV_OK);
+        double w1 = plate_tip_w(&p, xyz);
+        fvccx_structure_stats(&s, &s1, &err);
+        FVT_CHECK(s.solve(s.ctx, &L, xyz, &err) == FV_OK);
+        double w2 = plate_tip_w(&p, xyz);
+        fvccx_structure_stats(&s, &s2, &err);
+        printf("4x10 nu=0.33 q=600 Pa: w_tip %.7e, run 1: %d iterations, %d cut-backs, %.3f s; run 2 (first "
+               "increment %.3g): %d iterations, %d cut-backs, %.3f s, w_tip %.7e\n",
+               w1, s1.last_sta.iterations, s1.last_sta.failed_attempts, s1.last_seconds, s1.next_increment,
+               s2.last_sta.iterations, s2.last_sta.failed_attempts, s2.last_seconds, w2);
+        FVT_CHECK(w1 > 0.6 * PLATE_SPAN);
+        FVT_CHECK(s1.last_sta.failed_attempts >= 1 && s2.last_sta.failed_attempts == 0);
+        FVT_CHECK(s2.last_sta.iterations < s1.last_sta.iterations);
+        FVT_CHECK(s2.runs == 2 && s2.ccx_iterations == s1.last_sta.iterations + s2.last_sta.iterations);
+        FVT_REL(w2, w1, 2e-6);
+        free(dps);
+        free(xyz);
+        s.destroy(s.ctx);
+    }
     plate_free(&p);
     return fvt_finish("test_ccx_plate");
 }
