@@ -8,18 +8,26 @@
  * divisions per side (right wing and image). Loops run over target points
  * in structure-of-arrays form so that GCC vectorises them; the hot functions
  * are cloned for AVX2/FMA with a portable default. */
+/* src/CMakeLists.txt compiles this file with -O3 -fno-math-errno
+ * -fno-trapping-math: without them GCC keeps a branch around sqrt and
+ * around the guarded divisions and does not vectorise the sweeps. */
 #include "biot_savart.h"
 
 #include <stddef.h>
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-math-errno")
-#endif
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 #define FV_HOT __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define FV_HOT
+#endif
+
+/* The target loops only read the target arrays and write arrays of their
+ * own (columns, accumulators, the 1/|r| of the previous line), which GCC
+ * cannot prove; without this it does not vectorise them. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define FV_IVDEP _Pragma("GCC ivdep")
+#else
+#define FV_IVDEP
 #endif
 
 void fv_bs_segment(const double p[3], const double a[3], const double b[3],
@@ -83,6 +91,10 @@ static void seg_dir(const fv_bs_row *row, int l, double t[3])
     t[0] = dx * s; t[1] = dy * s; t[2] = dz * s;
 }
 
+/* Both sweeps are written without branches in the target loop: the first
+ * node line has no segment before it (its direction is zero, which the
+ * kernel maps to zero) and the column after the last line goes to scratch,
+ * so that GCC vectorises the loops. */
 FV_HOT
 void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *tg,
                        double *first_col, long ld, double *work)
@@ -91,48 +103,50 @@ void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *tg,
     const double *X = tg->x, *Y = tg->y, *Z = tg->z;
     const double *NX = tg->nx, *NY = tg->ny, *NZ = tg->nz;
     const double ys2 = 2.0 * row->ysym, rc2 = row->rc2;
-    double *ip = work, *im = work + n; /* 1/|P - Q[l-1]|, direct and image */
+    double *ip = work, *im = work + n, *scratch = work + 2 * (long)n;
 
+    for (int m = 0; m < n; m++)
+        ip[m] = im[m] = 0.0;
     for (int l = 0; l < nq; l++) {
         const double qx = row->qx[l], qy = row->qy[l], qz = row->qz[l];
         double t[3] = {0.0, 0.0, 0.0};
-        double px0 = 0.0, py0 = 0.0, pz0 = 0.0;
-        if (l > 0) {
+        int lp = l > 0 ? l - 1 : 0;
+        if (l > 0)
             seg_dir(row, l - 1, t);
-            px0 = row->qx[l - 1]; py0 = row->qy[l - 1]; pz0 = row->qz[l - 1];
-        }
+        const double px0 = row->qx[lp], py0 = row->qy[lp], pz0 = row->qz[lp];
         const double tx = t[0], ty = t[1], tz = t[2];
-        double *cprev = l > 0 ? first_col + (long)(l - 1) * ld : NULL;
-        double *ccur = l < nq - 1 ? first_col + (long)l * ld : NULL;
+        double *restrict cprev = l > 0 ? first_col + (long)(l - 1) * ld : scratch;
+        double *restrict ccur = l < nq - 1 ? first_col + (long)l * ld : scratch;
+        if (l == 0 || l == nq - 1) /* scratch is both: keep the writes apart */
+            for (int m = 0; m < n; m++)
+                scratch[m] = 0.0;
+        FV_IVDEP
         for (int m = 0; m < n; m++) {
             double x = X[m], y = Y[m], z = Z[m], yi = ys2 - y;
-            /* direct */
+            /* legs from Q[l]: direct, and image (its y component negated) */
             double rx = x - qx, ry = y - qy, rz = z - qz;
             double inv = fv_bs_inv_norm(rx, ry, rz);
             double lx = 0.0, ly = 0.0, lz = 0.0;
             fv_bs_core(rx, ry, rz, 1.0, 0.0, 0.0, rx * inv, -1.0, rc2, &lx, &ly, &lz);
-            /* image (y component negated afterwards) */
-            double sx = x - qx, sy = yi - qy, sz = z - qz;
-            double invm = fv_bs_inv_norm(sx, sy, sz);
+            double sy = yi - qy;
+            double invm = fv_bs_inv_norm(rx, sy, rz);
             double mx = 0.0, my = 0.0, mz = 0.0;
-            fv_bs_core(sx, sy, sz, 1.0, 0.0, 0.0, sx * invm, -1.0, rc2, &mx, &my, &mz);
+            fv_bs_core(rx, sy, rz, 1.0, 0.0, 0.0, rx * invm, -1.0, rc2, &mx, &my, &mz);
             double leg = (lx + mx) * NX[m] + (ly - my) * NY[m] + (lz + mz) * NZ[m];
-            if (l > 0) {
-                double ax = x - px0, ay = y - py0, az = z - pz0;
-                double c1 = (tx * ax + ty * ay + tz * az) * ip[m];
-                double c2 = (tx * rx + ty * ry + tz * rz) * inv;
-                double bx = 0.0, by = 0.0, bz = 0.0;
-                fv_bs_core(ax, ay, az, tx, ty, tz, c1, c2, rc2, &bx, &by, &bz);
-                double ay2 = yi - py0;
-                double d1 = (tx * ax + ty * ay2 + tz * az) * im[m];
-                double d2 = (tx * sx + ty * sy + tz * sz) * invm;
-                double ex = 0.0, ey = 0.0, ez = 0.0;
-                fv_bs_core(ax, ay2, az, tx, ty, tz, d1, d2, rc2, &ex, &ey, &ez);
-                double seg = (bx + ex) * NX[m] + (by - ey) * NY[m] + (bz + ez) * NZ[m];
-                cprev[m] += seg + leg;
-            }
-            if (l < nq - 1)
-                ccur[m] = -leg;
+            /* bound segment Q[l-1] -> Q[l], direct and image */
+            double ax = x - px0, ay = y - py0, az = z - pz0;
+            double c1 = (tx * ax + ty * ay + tz * az) * ip[m];
+            double c2 = (tx * rx + ty * ry + tz * rz) * inv;
+            double bx = 0.0, by = 0.0, bz = 0.0;
+            fv_bs_core(ax, ay, az, tx, ty, tz, c1, c2, rc2, &bx, &by, &bz);
+            double ay2 = yi - py0;
+            double d1 = (tx * ax + ty * ay2 + tz * az) * im[m];
+            double d2 = (tx * rx + ty * sy + tz * rz) * invm;
+            double ex = 0.0, ey = 0.0, ez = 0.0;
+            fv_bs_core(ax, ay2, az, tx, ty, tz, d1, d2, rc2, &ex, &ey, &ez);
+            double seg = (bx + ex) * NX[m] + (by - ey) * NY[m] + (bz + ez) * NZ[m];
+            cprev[m] += seg + leg;
+            ccur[m] = -leg;
             ip[m] = inv;
             im[m] = invm;
         }
@@ -147,54 +161,53 @@ void fv_bs_row_field(const fv_bs_row *row, const fv_bs_targets *tg,
     const int n = tg->n, nq = row->nq;
     const double *X = tg->x, *Y = tg->y, *Z = tg->z;
     const double ys2 = 2.0 * row->ysym, rc2 = row->rc2;
-    const double rowd = (double)row->row;
+    /* A missing mask compares against NaN, which never matches. */
+    const double *RM = tg->row ? tg->row : tg->x, *LM = tg->line ? tg->line : tg->x;
+    const double rowd = tg->row ? (double)row->row : NAN;
     double *ip = work, *im = work + n;
-    double *u0x = u, *u0y = u + n, *u0z = u + 2 * (long)n;
-    double *u1x = u + 3 * (long)n, *u1y = u + 4 * (long)n, *u1z = u + 5 * (long)n;
+    double *restrict u0x = u, *restrict u0y = u + n, *restrict u0z = u + 2 * (long)n;
+    double *restrict u1x = u + 3 * (long)n, *restrict u1y = u + 4 * (long)n, *restrict u1z = u + 5 * (long)n;
 
+    for (int m = 0; m < n; m++)
+        ip[m] = im[m] = 0.0;
     for (int l = 0; l < nq; l++) {
         const double qx = row->qx[l], qy = row->qy[l], qz = row->qz[l];
         /* leg at line l: +gamma of panel l-1 (its B leg), -gamma of panel l */
         const double g0 = (l > 0 ? gam0[l - 1] : 0.0) - (l < nq - 1 ? gam0[l] : 0.0);
         const double g1 = (l > 0 ? gam1[l - 1] : 0.0) - (l < nq - 1 ? gam1[l] : 0.0);
         const double b0 = l > 0 ? gam0[l - 1] : 0.0, b1 = l > 0 ? gam1[l - 1] : 0.0;
-        const double lined = (double)l;
+        const double lined = tg->line ? (double)l : NAN;
         double t[3] = {0.0, 0.0, 0.0};
-        double px0 = 0.0, py0 = 0.0, pz0 = 0.0;
-        if (l > 0) {
+        int lp = l > 0 ? l - 1 : 0;
+        if (l > 0)
             seg_dir(row, l - 1, t);
-            px0 = row->qx[l - 1]; py0 = row->qy[l - 1]; pz0 = row->qz[l - 1];
-        }
+        const double px0 = row->qx[lp], py0 = row->qy[lp], pz0 = row->qz[lp];
         const double tx = t[0], ty = t[1], tz = t[2];
-        const double *RM = tg->row, *LM = tg->line;
+        FV_IVDEP
         for (int m = 0; m < n; m++) {
             double x = X[m], y = Y[m], z = Z[m], yi = ys2 - y;
-            double legon = LM ? (LM[m] != lined ? 1.0 : 0.0) : 1.0;
+            double legon = LM[m] != lined ? 1.0 : 0.0;
+            double bon = RM[m] != rowd ? 1.0 : 0.0;
             double rx = x - qx, ry = y - qy, rz = z - qz;
             double inv = fv_bs_inv_norm(rx, ry, rz);
             double vx = 0.0, vy = 0.0, vz = 0.0;
             fv_bs_core(rx, ry, rz, 1.0, 0.0, 0.0, rx * inv, -1.0, rc2, &vx, &vy, &vz);
-            double sx = x - qx, sy = yi - qy, sz = z - qz;
-            double invm = fv_bs_inv_norm(sx, sy, sz);
+            double sy = yi - qy;
+            double invm = fv_bs_inv_norm(rx, sy, rz);
             double wx = 0.0, wy = 0.0, wz = 0.0;
-            fv_bs_core(sx, sy, sz, 1.0, 0.0, 0.0, sx * invm, -1.0, rc2, &wx, &wy, &wz);
-            /* leg, image folded in; bound segment added below */
+            fv_bs_core(rx, sy, rz, 1.0, 0.0, 0.0, rx * invm, -1.0, rc2, &wx, &wy, &wz);
             double lgx = legon * (vx + wx), lgy = legon * (vy - wy), lgz = legon * (vz + wz);
-            double sgx = 0.0, sgy = 0.0, sgz = 0.0;
-            if (l > 0) {
-                double bon = RM ? (RM[m] != rowd ? 1.0 : 0.0) : 1.0;
-                double ax = x - px0, ay = y - py0, az = z - pz0;
-                double c1 = (tx * ax + ty * ay + tz * az) * ip[m];
-                double c2 = (tx * rx + ty * ry + tz * rz) * inv;
-                double bx = 0.0, by = 0.0, bz = 0.0;
-                fv_bs_core(ax, ay, az, tx, ty, tz, c1, c2, rc2, &bx, &by, &bz);
-                double ay2 = yi - py0;
-                double d1 = (tx * ax + ty * ay2 + tz * az) * im[m];
-                double d2 = (tx * sx + ty * sy + tz * sz) * invm;
-                double ex = 0.0, ey = 0.0, ez = 0.0;
-                fv_bs_core(ax, ay2, az, tx, ty, tz, d1, d2, rc2, &ex, &ey, &ez);
-                sgx = bon * (bx + ex); sgy = bon * (by - ey); sgz = bon * (bz + ez);
-            }
+            double ax = x - px0, ay = y - py0, az = z - pz0;
+            double c1 = (tx * ax + ty * ay + tz * az) * ip[m];
+            double c2 = (tx * rx + ty * ry + tz * rz) * inv;
+            double bx = 0.0, by = 0.0, bz = 0.0;
+            fv_bs_core(ax, ay, az, tx, ty, tz, c1, c2, rc2, &bx, &by, &bz);
+            double ay2 = yi - py0;
+            double d1 = (tx * ax + ty * ay2 + tz * az) * im[m];
+            double d2 = (tx * rx + ty * sy + tz * rz) * invm;
+            double ex = 0.0, ey = 0.0, ez = 0.0;
+            fv_bs_core(ax, ay2, az, tx, ty, tz, d1, d2, rc2, &ex, &ey, &ez);
+            double sgx = bon * (bx + ex), sgy = bon * (by - ey), sgz = bon * (bz + ez);
             u0x[m] += g0 * lgx + b0 * sgx;
             u0y[m] += g0 * lgy + b0 * sgy;
             u0z[m] += g0 * lgz + b0 * sgz;

@@ -87,7 +87,7 @@ typedef struct {
 
 /* Influence matrix columns of one row: col[l] (l = 0..nq-2, each a column of
  * n doubles, stride ld) = normal velocity at every target due to the unit
- * horseshoe of panel l of the row, image included. */
+ * horseshoe of panel l of the row, image included. work: 3 n doubles. */
 void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *t,
                        double *first_col, long ld, double *work);
 

@@ -8,7 +8,7 @@
 
 /* a: n_sys x n_sys, column-major (LAPACK), a[m + n n_sys] = normal velocity
  * at control point m due to the unit horseshoe n, image included.
- * work: 2 n_sys doubles. */
+ * work: 3 n_sys doubles. */
 void fv_influence_assemble(const fv_panels *g, double *a, double *work);
 
 /* Which target set a field is evaluated on. */

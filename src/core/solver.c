@@ -5,9 +5,11 @@
  * everything, a flow change only recombines the bases, changed nodes
  * rebuild the geometry, reassemble and refactorise, and the previous
  * factorisation stays reachable for a later stale-factor preconditioner. */
+#define _DEFAULT_SOURCE /* madvise */
 #include "solver_internal.h"
 
 #include <lapacke.h>
+#include <sys/mman.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +20,21 @@ static double now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The N x N buffers: first touching 8 N^2 bytes of fresh 4 KiB pages costs
+ * as much as the whole assembly here, so ask for transparent huge pages
+ * (Linux; elsewhere, or if refused, this is a plain aligned allocation). */
+static double *alloc_matrix(size_t n)
+{
+    void *p = NULL;
+    size_t bytes = n * n * sizeof(double);
+    if (posix_memalign(&p, (size_t)2 << 20, bytes) != 0)
+        return NULL;
+#ifdef MADV_HUGEPAGE
+    madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+    return p;
 }
 
 static void free_factors(fv_solver *s)
@@ -109,7 +126,7 @@ static int ensure_basis_arrays(fv_solver *s, fv_error *err)
     const fv_panels *g = &s->g;
     size_t na = (size_t)g->n_wing;
     size_t nb = s->c.solver.loads == FV_LOADS_KJ ? (size_t)g->n_piece : (size_t)g->n_wing;
-    size_t nw = 2 * (size_t)(g->n_sys > g->n_piece ? g->n_sys : g->n_piece);
+    size_t nw = 3 * (size_t)(g->n_sys > g->n_piece ? g->n_sys : g->n_piece);
     s->g_basis = malloc(sizeof(double) * 2 * (size_t)g->n_sys);
     s->field_a = malloc(sizeof(double) * 6 * na);
     s->field_b = malloc(sizeof(double) * 6 * nb);
@@ -128,7 +145,7 @@ static int refactorise(fv_solver *s, fv_error *err)
     const int n = s->g.n_sys;
     int k = s->cur < 0 ? 0 : 1 - s->cur;
     if (!s->lu[k]) {
-        s->lu[k] = malloc(sizeof(double) * (size_t)n * (size_t)n);
+        s->lu[k] = alloc_matrix((size_t)n);
         s->ipiv[k] = malloc(sizeof(int) * (size_t)n);
         if (!s->lu[k] || !s->ipiv[k]) {
             free(s->lu[k]);

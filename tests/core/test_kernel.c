@@ -123,7 +123,7 @@ static void sweep_vs_direct(fv_root_gap gap)
     memset(&g, 0, sizeof g);
     FVT_CHECK(fv_panels_build(&g, &c, &m, m.xyz, &err) == FV_OK);
     int n = g.n_sys;
-    double *a = calloc((size_t)n * n, sizeof *a), *work = calloc(2 * (size_t)n, sizeof *work);
+    double *a = calloc((size_t)n * n, sizeof *a), *work = calloc(3 * (size_t)n, sizeof *work);
     fv_influence_assemble(&g, a, work);
     double maxdiff = 0.0, maxval = 0.0;
     for (int col = 0; col < n; col++) {
