@@ -18,7 +18,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define FILTER_REL 1e-6
+#ifndef FILTER_REL
+#define FILTER_REL 1e-2
+#endif
 #define MAX_COLUMNS 100
 
 typedef struct {
