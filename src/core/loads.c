@@ -149,10 +149,12 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
         din.s_ref = c->s_ref;
         din.chord = r->strip_chord;
         fv_drag_output dout = {0.0, 0.0, ai, r->strip_cdi};
-        int rc = fv_induced_drag(&din, &dout, err);
+        fv_error derr = {0, ""};
+        int rc = fv_induced_drag(&din, &dout, &derr);
         if (rc) {
             free(buf);
-            return rc;
+            return fv_fail(err, rc, "induced drag (solver.tip_correction %d, %d strips): %s",
+                           din.tip_correction, nb, derr.msg);
         }
         r->CDi = dout.CDi;
         r->CDi_uncorrected = dout.CDi_uncorrected;
