@@ -8,3 +8,12 @@ if(TARGET flexvlm_ccx)
   fv_add_test(test_ccx_fail test_ccx_fail.c LIBS flexvlm_ccx fvccx_plate LABELS ccx TIMEOUT 120)
   fv_add_test(test_ccx_vs_beam test_ccx_vs_beam.c LIBS flexvlm_ccx fvccx_plate LABELS ccx TIMEOUT 120)
 endif()
+
+# flexvlm-ccx through a real flexvlm-server (DDS, loopback) against the
+# in-process `flexvlm coupled`; uses the process helpers of tests/server.
+if(TARGET flexvlm_ccx AND FLEXVLM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../server/driver.c)
+  fv_add_test(test_ccx_client test_ccx_client.c LIBS fvs_test_driver PkgConfig::CJSON LABELS "ccx;server" TIMEOUT 300)
+  target_compile_definitions(test_ccx_client PRIVATE
+    FVCCX_CLIENT_EXE="$<TARGET_FILE:flexvlm_ccx_client>" FLEXVLM_CLI_EXE="$<TARGET_FILE:flexvlm_cli>")
+  add_dependencies(test_ccx_client flexvlm-server flexvlm_ccx_client flexvlm_cli)
+endif()
