@@ -1,4 +1,6 @@
-/* gnuplot drives the drawing; we write the data blocks (one per run, with an
+/* The span-load plot shows cl c / c_ref (the normalised load times the CL of
+ * its iteration) so that rigid and flexible curves compare in magnitude.
+ * gnuplot drives the drawing; we write the data blocks (one per run, with an
  * index gnuplot selects) and a script per plot, then run gnuplot on it. A
  * missing gnuplot is reported, not fatal for the monitor. */
 #include "monitor_plot.h"
@@ -49,10 +51,20 @@ static int write_span_data(const mon_runs *runs, const char *path)
         return -1;
     for (int i = 0; i < runs->n_runs; i++) {
         const mon_run *r = &runs->runs[i];
-        fprintf(f, "# run %d: %s/%s\n# y load\n", i, r->case_name, r->client_name);
+        fprintf(f, "# run %d: %s/%s\n# y cl*c/c_ref\n", i, r->case_name, r->client_name);
         for (int s = 0; s < r->n_strips; s++)
-            fprintf(f, "%.9e %.9e\n", r->strip_y[s], r->strip_load[s]);
+            fprintf(f, "%.9e %.9e\n", r->strip_y[s], r->strip_load[s] * r->span_CL);
         if (r->n_strips == 0)
+            fprintf(f, "NaN NaN\n");
+        fprintf(f, "\n\n");
+    }
+    /* Blocks n_runs.. hold the rigid span loading of each run. */
+    for (int i = 0; i < runs->n_runs; i++) {
+        const mon_run *r = &runs->runs[i];
+        fprintf(f, "# run %d rigid\n", i);
+        for (int s = 0; s < r->n_rigid; s++)
+            fprintf(f, "%.9e %.9e\n", r->rigid_y[s], r->rigid_load[s] * r->CL_rigid);
+        if (r->n_rigid == 0)
             fprintf(f, "NaN NaN\n");
         fprintf(f, "\n\n");
     }
@@ -60,7 +72,7 @@ static int write_span_data(const mon_runs *runs, const char *path)
 }
 
 static int write_script(const mon_runs *runs, const char *dir, const char *stem, const char *title,
-                        const char *xlabel, const char *ylabel, int logy, const char *columns)
+                        const char *xlabel, const char *ylabel, int logy, const char *columns, int with_rigid)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s.gp", dir, stem);
@@ -69,9 +81,9 @@ static int write_script(const mon_runs *runs, const char *dir, const char *stem,
         return -1;
     for (int t = 0; t < 2; t++) {
         if (t == 0)
-            fprintf(f, "set terminal pngcairo size 900,600\nset output '%s/%s.png'\n", dir, stem);
+            fprintf(f, "set terminal pngcairo noenhanced size 1000,600\nset output '%s/%s.png'\n", dir, stem);
         else
-            fprintf(f, "set terminal svg size 900,600\nset output '%s/%s.svg'\n", dir, stem);
+            fprintf(f, "set terminal svg noenhanced size 1000,600\nset output '%s/%s.svg'\n", dir, stem);
         fprintf(f, "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\nset grid\nset key outside right\n", title,
                 xlabel, ylabel);
         fprintf(f, logy ? "set logscale y\nset format y '%%.0e'\n" : "unset logscale y\n");
@@ -80,6 +92,9 @@ static int write_script(const mon_runs *runs, const char *dir, const char *stem,
             char buf[256];
             fprintf(f, "%s'%s/%s.dat' index %d using %s with linespoints title \"%s\"", i ? ", \\\n     " : "",
                     dir, stem, i, columns, run_title(&runs->runs[i], buf, sizeof buf));
+            if (with_rigid && runs->runs[i].n_rigid > 0)
+                fprintf(f, ", \\\n     '%s/%s.dat' index %d using %s with lines dashtype 2 title \"%s (rigid)\"", dir,
+                        stem, runs->n_runs + i, columns, run_title(&runs->runs[i], buf, sizeof buf));
         }
         fprintf(f, "\n");
     }
@@ -119,9 +134,9 @@ int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, 
         return -1;
     }
     if (write_script(runs, dir, "convergence", "Coupling residual", "iteration (all increments)",
-                     "displacement residual [m]", 1, "1:4") != 0 ||
+                     "displacement residual [m]", 1, "1:4", 0) != 0 ||
         write_script(runs, dir, "span_load", "Span loading (latest iteration)", "y [m]",
-                     "cl c / (CL c_ref)", 0, "1:2") != 0) {
+                     "cl c / c_ref", 0, "1:2", 1) != 0) {
         snprintf(msg, n, "cannot write gnuplot scripts in %s", dir);
         return -1;
     }

@@ -12,9 +12,27 @@ void mon_runs_free(mon_runs *r)
         free(r->runs[i].points);
         free(r->runs[i].strip_y);
         free(r->runs[i].strip_load);
+        free(r->runs[i].rigid_y);
+        free(r->runs[i].rigid_load);
     }
     free(r->runs);
     memset(r, 0, sizeof *r);
+}
+
+/* Keeps a copy of n values of y and load in *py, *pl (sizes in *pn). */
+static void keep_span(int n, const double *y, const double *l, int *pn, double **py, double **pl)
+{
+    double *ny = realloc(*py, (size_t)n * sizeof *ny);
+    if (!ny)
+        return;
+    *py = ny;
+    double *nl = realloc(*pl, (size_t)n * sizeof *nl);
+    if (!nl)
+        return;
+    *pl = nl;
+    memcpy(ny, y, (size_t)n * sizeof *ny);
+    memcpy(nl, l, (size_t)n * sizeof *nl);
+    *pn = n;
 }
 
 static mon_run *find_or_create(mon_runs *r, const fvc_iteration_sample *s)
@@ -65,16 +83,10 @@ mon_run *mon_runs_add(mon_runs *r, const fvc_iteration_sample *s, int *is_new)
     if (s->converged && s->n_increments > 0 && s->increment == s->n_increments)
         run->converged = 1;
     if (s->n_strips > 0) {
-        double *y = realloc(run->strip_y, (size_t)s->n_strips * sizeof *y);
-        if (y)
-            run->strip_y = y;
-        double *l = y ? realloc(run->strip_load, (size_t)s->n_strips * sizeof *l) : NULL;
-        if (l) {
-            run->strip_load = l;
-            run->n_strips = s->n_strips;
-            memcpy(run->strip_y, s->strip_y, (size_t)s->n_strips * sizeof *y);
-            memcpy(run->strip_load, s->strip_load, (size_t)s->n_strips * sizeof *l);
-        }
+        keep_span(s->n_strips, s->strip_y, s->strip_load, &run->n_strips, &run->strip_y, &run->strip_load);
+        run->span_CL = s->CL;
+        if (s->increment == 0)
+            keep_span(s->n_strips, s->strip_y, s->strip_load, &run->n_rigid, &run->rigid_y, &run->rigid_load);
     }
     return run;
 }

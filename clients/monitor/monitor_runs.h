@@ -22,7 +22,10 @@ typedef struct {
     int converged;              /* the final increment converged */
     double CL_rigid;            /* increment 0 (rigid solve), NaN if not seen */
     int n_strips;
-    double *strip_y, *strip_load;
+    double *strip_y, *strip_load;     /* latest span loading, cl c/(CL c_ref) */
+    double span_CL;                   /* CL of that iteration */
+    int n_rigid;
+    double *rigid_y, *rigid_load;     /* span loading of the rigid solve */
 } mon_run;
 
 typedef struct {

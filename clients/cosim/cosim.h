@@ -1,0 +1,49 @@
+/* The structural client programs (flexvlm-beam, flexvlm-ccx) are one program
+ * with a different structure solver: read the case, mesh it, connect to the
+ * server, open the case, check the server's mesh is ours, run the shared
+ * coupling loop with the DDS aero adapter, publish every iteration on the
+ * monitor topic, write the JSON summary and the VTK series. This library is
+ * that program; each client supplies only how to build its structure and
+ * its own command-line options. */
+#ifndef FLEXVLM_COSIM_H
+#define FLEXVLM_COSIM_H
+
+#include "flexvlm/flexvlm.h"
+#include "flexvlm/coupling.h"
+
+typedef struct {
+    const char *case_path, *json_path, *out_dir;
+    const char *name;           /* client name shown by the server and monitor */
+    const char *acceleration;   /* override of coupling.acceleration, NULL = the case's */
+    double relaxation;          /* > 0 overrides */
+    double tolerance;           /* > 0 overrides */
+    int increments, max_iterations;   /* > 0 override */
+    double call_timeout;        /* s per server request attempt, > 0 overrides */
+    double connect_timeout;     /* s to find the server, > 0 overrides */
+    int domain_id;              /* -1 = FLEXVLM_DOMAIN_ID or the DDS default */
+    int quiet;
+} fvcosim_args;
+
+/* What a structural client plugs in. */
+typedef struct {
+    const char *program;        /* "flexvlm-beam" (messages, default name) */
+    fv_struct_model model;      /* the structure.model the case must have */
+    const char *model_name;     /* "beam", "calculix" */
+    void *ctx;
+    int (*create)(void *ctx, const fv_case *c, const fv_mesh *m, fv_structure_solver *out, fv_error *err);
+    /* Extra summary lines after the run (may be NULL). */
+    void (*summary)(void *ctx, const fv_structure_solver *st);
+} fvcosim_structure;
+
+/* Parses the options shared by every structural client; returns how many
+ * argv entries it consumed at i (0 = not a shared option, -1 = bad value,
+ * message printed). The case path is a non-option argument. */
+int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvcosim_args *a);
+void fvcosim_args_init(fvcosim_args *a);
+/* Usage text of the shared options. */
+const char *fvcosim_usage(void);
+
+/* Exit status: 0 converged, 1 failed (message on stderr), 2 bad case. */
+int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s);
+
+#endif

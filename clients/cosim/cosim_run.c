@@ -1,0 +1,359 @@
+/* One run of a structural client (see cosim.h). The aerodynamics go through
+ * a wrapper around the client library's adapter that (a) remembers the last
+ * loads so each published iteration carries its span loading for the
+ * monitor and (b) survives a server restart: when a request times out and
+ * the server's liveliness is gone, it reconnects, re-opens the case on the
+ * new server and repeats the request. The solver is deterministic, so the
+ * run ends with the result an uninterrupted run would have given. */
+#include "cosim.h"
+#include "flexvlm_client.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+/* How long a client waits for a server to come back before it gives up. */
+#define RECONNECT_SECONDS 60.0
+
+typedef struct {
+    fvc_client *client;
+    fvc_options copts;
+    fvc_case_info ci;
+    const char *case_json;
+    const fv_mesh *mesh;
+    fvc_call call;
+    fvc_aero_ctx aero;
+    const fv_results *last;      /* loads of the latest aero call */
+    int reconnects;
+    const char *program;
+} aero_link;
+
+typedef struct {
+    fv_iteration_log log;
+    fv_vtk_series *vtk;
+    aero_link *link;
+    const char *case_name;
+    int quiet;
+    int publish_failed;          /* reported once; the run goes on without the monitor */
+    const char *program;
+} run_ctx;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The server meshes the same JSON with the same library: anything but an
+ * identical node set means the two sides disagree about the wing. */
+static int check_server_mesh(const fvc_case_info *ci, const fv_mesh *m, fv_error *err)
+{
+    if (ci->n_nodes != m->n_nodes || ci->n_panels != m->n_panels || ci->nb != m->nb || ci->npc != m->npc)
+        return fv_fail(err, FV_ERR_INVALID,
+                       "server mesh %d x %d (%d nodes) differs from the local mesh %d x %d (%d nodes)", ci->npc,
+                       ci->nb, ci->n_nodes, m->npc, m->nb, m->n_nodes);
+    for (int k = 0; k < 3 * m->n_nodes; k++)
+        if (ci->nodes[k] != m->xyz[k])
+            return fv_fail(err, FV_ERR_INVALID,
+                           "server node %d differs from the local mesh (%.17g vs %.17g): different flexvlm builds?",
+                           k / 3 + 1, ci->nodes[k], m->xyz[k]);
+    return FV_OK;
+}
+
+static int link_open(aero_link *l, fv_error *err)
+{
+    fvc_case_info_free(&l->ci);
+    memset(&l->ci, 0, sizeof l->ci);
+    int rc = fvc_open_case(l->client, l->case_json, &l->call, &l->ci, err);
+    if (!rc)
+        rc = check_server_mesh(&l->ci, l->mesh, err);
+    if (!rc)
+        l->aero = (fvc_aero_ctx){.client = l->client, .handle = l->ci.handle, .n_nodes = l->mesh->n_nodes,
+                                 .call = l->call};
+    return rc;
+}
+
+/* A new server (or the old one back): connect, re-open the case. */
+static int link_reconnect(aero_link *l, fv_error *err)
+{
+    double deadline = now_s() + RECONNECT_SECONDS;
+    fvc_disconnect(l->client);
+    l->client = NULL;
+    fprintf(stderr, "%s: server lost; waiting up to %.0f s for a server\n", l->program, RECONNECT_SECONDS);
+    int rc = FV_ERR_IO;
+    while (now_s() < deadline) {
+        fvc_options o = l->copts;
+        o.connect_timeout = 5.0;
+        rc = fvc_connect(&o, &l->client, err);
+        if (!rc)
+            break;
+    }
+    if (rc)
+        return fv_fail(err, FV_ERR_IO, "server gone and none came back within %.0f s", RECONNECT_SECONDS);
+    rc = link_open(l, err);
+    if (!rc) {
+        l->reconnects++;
+        fprintf(stderr, "%s: reconnected to %s, case re-opened (handle %llu)\n", l->program,
+                fvc_server_id(l->client), (unsigned long long)l->ci.handle);
+    }
+    return rc;
+}
+
+static int resilient_aero(void *ctx, const double *xyz, const fv_flow *flow, int increment, int iteration,
+                          fv_results *res, fv_error *err)
+{
+    aero_link *l = ctx;
+    for (int attempt = 0;; attempt++) {
+        int rc = fvc_aero_eval(&l->aero, xyz, flow, increment, iteration, res, err);
+        if (rc == FV_OK)
+            l->last = res;
+        /* Only a transport failure with the server's liveliness gone means
+         * "server restarted"; an error reply is the answer and stands. */
+        if (rc != FV_ERR_IO || attempt >= 3 || fvc_server_alive(l->client))
+            return rc;
+        fv_error rerr;
+        if (link_reconnect(l, &rerr) != FV_OK) {
+            *err = rerr;
+            return rerr.code;
+        }
+    }
+}
+
+static void on_iteration(void *ctx, const fv_iteration_info *it)
+{
+    run_ctx *r = ctx;
+    fv_iteration_log_append(&r->log, it);
+    const fv_results *res = r->link->last;
+    fvc_iteration m = {.case_handle = r->link->ci.handle,
+                       .case_name = r->case_name,
+                       .increment = it->increment,
+                       .n_increments = it->n_increments,
+                       .iteration = it->iteration,
+                       .residual = it->increment == 0 ? NAN : it->residual,
+                       .CL = it->CL,
+                       .CDi = it->CDi,
+                       .tip_deflection = it->tip[2],
+                       .solve_time = it->t_aero + it->t_struct,
+                       .refactorised = it->refactorised,
+                       .converged = it->converged,
+                       .n_strips = res ? res->n_strips : 0,
+                       .strip_y = res ? res->strip_y : NULL,
+                       .strip_load = res ? res->strip_load : NULL};
+    fv_error err;
+    if (fvc_publish_iteration(r->link->client, &m, &err) != FV_OK && !r->publish_failed) {
+        r->publish_failed = 1;
+        fprintf(stderr, "%s: warning: monitor topic: %s\n", r->program, err.msg);
+    }
+    if (r->quiet)
+        return;
+    if (it->increment == 0)
+        printf("rigid          CL %.6f  lift %.5g N  CDi %.6f  (aero %.1f ms)\n", it->CL, it->lift, it->CDi,
+               1e3 * it->t_aero);
+    else
+        printf("inc %d/%d it %3d  residual %.3e m (rel %.2e)  CL %.6f  tip dz %+.6f m  aero %.1f ms  "
+               "structure %.1f ms%s%s\n",
+               it->increment, it->n_increments, it->iteration, it->residual, it->rel_residual, it->CL, it->tip[2],
+               1e3 * it->t_aero, 1e3 * it->t_struct, it->refactorised ? "  refactorised" : "",
+               it->converged ? "  converged" : "");
+    fflush(stdout);
+}
+
+static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
+{
+    run_ctx *r = ctx;
+    return r->vtk ? fv_vtk_series_hook(r->vtk, inc, err) : FV_OK;
+}
+
+static int apply_overrides(const fvcosim_args *a, fv_case *c, fv_error *err)
+{
+    fv_coupling *k = &c->coupling;
+    if (a->acceleration) {
+        if (!strcmp(a->acceleration, "constant")) k->acceleration = FV_ACCEL_CONSTANT;
+        else if (!strcmp(a->acceleration, "aitken")) k->acceleration = FV_ACCEL_AITKEN;
+        else if (!strcmp(a->acceleration, "iqn-ils")) k->acceleration = FV_ACCEL_IQN_ILS;
+        else
+            return fv_fail(err, FV_ERR_INVALID, "--acceleration: unknown method '%s'", a->acceleration);
+    }
+    if (a->relaxation > 0) k->relaxation = a->relaxation;
+    if (a->increments > 0) k->increments = a->increments;
+    if (a->max_iterations > 0) k->max_iterations = a->max_iterations;
+    if (a->tolerance > 0) k->tolerance = a->tolerance;
+    if (k->min_iterations > k->max_iterations) k->min_iterations = k->max_iterations;
+    return FV_OK;
+}
+
+static int make_dir(const char *dir)
+{
+    char buf[1024];
+    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
+        return -1;
+    for (char *p = buf + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+                return -1;
+            *p = '/';
+        }
+    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+static int read_file(const char *path, char **out, fv_error *err)
+{
+    *out = NULL;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return fv_fail(err, FV_ERR_IO, "%s: %s", path, strerror(errno));
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t got = fread(buf + n, 1, cap - n - 1, f);
+        n += got;
+        if (got == 0)
+            break;
+        if (n + 1 == cap) {
+            if (cap >= (64u << 20)) {
+                free(buf);
+                fclose(f);
+                return fv_fail(err, FV_ERR_LIMIT, "%s: larger than 64 MiB", path);
+            }
+            char *nb = realloc(buf, cap *= 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+            } else {
+                buf = nb;
+            }
+        }
+    }
+    fclose(f);
+    if (!buf)
+        return fv_fail(err, FV_ERR_NOMEM, "%s: out of memory", path);
+    buf[n] = '\0';
+    *out = buf;
+    return FV_OK;
+}
+
+static void print_summary(const char *program, const fv_case *c, const char *model, const fv_coupled_result *res,
+                          int reconnects)
+{
+    printf("\ncase %s (%s, %s, via flexvlm-server): %s, %d increment(s), %d iterations\n", c->name, model,
+           fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
+           res->n_increments, res->total_iterations);
+    double d = res->CL_rigid != 0 ? 100.0 * (res->CL / res->CL_rigid - 1.0) : 0.0;
+    printf("  CL_rigid %.6f   CL %.6f   (%+.2f %%)   lift %.6g N\n", res->CL_rigid, res->CL, d, res->lift);
+    printf("  tip displacement [m]  x %+.6f  y %+.6f  z %+.6f\n", res->tip_displacement[0],
+           res->tip_displacement[1], res->tip_displacement[2]);
+    printf("  final residual %.3e m (rel %.2e)\n", res->residual, res->rel_residual);
+    if (reconnects)
+        printf("  %s reconnected %d time(s) after the server went away\n", program, reconnects);
+}
+
+int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
+{
+    fv_error err;
+    fv_error_clear(&err);
+    fv_case c;
+    fv_case_init(&c);
+    fv_mesh m;
+    memset(&m, 0, sizeof m);
+    fv_structure_solver st;
+    memset(&st, 0, sizeof st);
+    fv_coupled_result res;
+    memset(&res, 0, sizeof res);
+    aero_link link;
+    memset(&link, 0, sizeof link);
+    link.program = s->program;
+    run_ctx ctx;
+    memset(&ctx, 0, sizeof ctx);
+    ctx.quiet = a->quiet;
+    ctx.link = &link;
+    ctx.program = s->program;
+    char *text = NULL, json_buf[1024];
+    const char *json_path = a->json_path;
+    int ran = 0, bad_case = 0;
+
+    int rc = read_file(a->case_path, &text, &err);
+    if (!rc) {
+        rc = fv_case_parse_json(text, &c, &err);
+        bad_case = rc != FV_OK;
+    }
+    if (!rc)
+        rc = apply_overrides(a, &c, &err);
+    if (!rc && (!c.has_structure || c.structure.model != s->model)) {
+        rc = fv_fail(&err, FV_ERR_INVALID, "structure.model: %s needs \"%s\"", s->program, s->model_name);
+        bad_case = 1;
+    }
+    if (!rc)
+        rc = fv_mesh_build(&c, &m, &err);
+    if (!rc)
+        rc = s->create(s->ctx, &c, &m, &st, &err);
+    if (!rc) {
+        fvc_options_init(&link.copts);
+        link.copts.name = a->name ? a->name : s->program;
+        link.copts.domain_id = a->domain_id;
+        if (a->connect_timeout > 0)
+            link.copts.connect_timeout = a->connect_timeout;
+        rc = fvc_connect(&link.copts, &link.client, &err);
+    }
+    link.call = (fvc_call){.timeout = a->call_timeout > 0 ? a->call_timeout : 30.0, .retries = 2};
+    link.case_json = text;
+    link.mesh = &m;
+    if (!rc)
+        rc = link_open(&link, &err);
+    if (!rc && a->out_dir) {
+        if (make_dir(a->out_dir) != 0)
+            rc = fv_fail(&err, FV_ERR_IO, "%s: cannot create directory (%s)", a->out_dir, strerror(errno));
+        else
+            rc = fv_vtk_series_create(a->out_dir, c.name, &ctx.vtk, &err);
+        if (!rc && !json_path) {
+            snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", a->out_dir, c.name);
+            json_path = json_buf;
+        }
+    }
+    if (!rc) {
+        ctx.case_name = c.name;
+        fv_coupled_hooks hooks = {on_iteration, &ctx, on_increment, &ctx};
+        rc = fv_coupled_run(&c, &m, resilient_aero, &link, &st, &hooks, &res, &err);
+        ran = 1;
+        print_summary(s->program, &c, s->model_name, &res, link.reconnects);
+        if (s->summary)
+            s->summary(s->ctx, &st);
+    }
+    int status = rc == FV_OK ? 0 : bad_case ? 2 : 1;
+    if (rc)
+        fprintf(stderr, "%s: %s: %s\n", s->program, a->case_path, err.msg);
+    if (ran && json_path) {
+        fv_error werr;
+        if (fv_coupled_write_json(json_path, &c, &m, &res, &ctx.log, rc ? err.msg : NULL, &werr) != FV_OK) {
+            fprintf(stderr, "%s: %s\n", s->program, werr.msg);
+            status = 1;
+        } else if (!a->quiet) {
+            printf("  wrote %s\n", json_path);
+        }
+    }
+    if (ran && ctx.vtk && !a->quiet)
+        printf("  wrote %s/%s.pvd (%d files)\n", a->out_dir, c.name, fv_vtk_series_count(ctx.vtk));
+    if (link.client && link.ci.handle) {
+        /* Short and without retries: a server gone by now must not make the
+         * exit wait, and it frees the case of a vanished client anyway. */
+        fvc_call quick = {.timeout = 2.0, .retries = 0};
+        fv_error cerr;
+        fvc_close_case(link.client, link.ci.handle, &quick, &cerr);
+    }
+    fvc_disconnect(link.client);
+    fvc_case_info_free(&link.ci);
+    fv_coupled_result_free(&res);
+    fv_iteration_log_free(&ctx.log);
+    fv_vtk_series_destroy(ctx.vtk);
+    if (st.destroy)
+        st.destroy(st.ctx);
+    fv_mesh_free(&m);
+    fv_case_free(&c);
+    free(text);
+    return status;
+}
