@@ -6,6 +6,8 @@
 #include "flexvlm/io.h"
 #include "file_out.h"
 
+#include <math.h>
+
 int fv_write_nodes(const char *path, int n_nodes, const double *xyz, fv_error *err)
 {
     if (!xyz || n_nodes < 1)
@@ -44,6 +46,13 @@ int fv_write_bc(const char *path, const fv_mesh *m, fv_error *err)
     return fvio_close(f, path, err);
 }
 
+/* A coordinate in a 16-column field: magnitudes below 1e-99 would need a
+ * three-digit exponent and overflow the field; they are zero for a mesh. */
+static double field16(double v)
+{
+    return fabs(v) < 1e-99 ? 0.0 : v;
+}
+
 /* Large-field GRID* keeps 10 significant digits in 16 columns; the small
  * field (8 columns) that VLM4FW used keeps only 4 decimals. */
 int fv_write_nastran(const char *path, const fv_mesh *m, const double *xyz, fv_error *err)
@@ -58,8 +67,8 @@ int fv_write_nastran(const char *path, const fv_mesh *m, const double *xyz, fv_e
             m->n_nodes, m->n_panels, m->n_root);
     fprintf(f, "$ connectivity LE_A, TE_A, TE_B, LE_B: normals point to +z\n");
     for (int n = 0; n < m->n_nodes; n++)
-        fprintf(f, "GRID*   %16d%16s%16.9E%16.9E\n*       %16.9E\n", n + 1, "", xyz[3 * n], xyz[3 * n + 1],
-                xyz[3 * n + 2]);
+        fprintf(f, "GRID*   %16d%16s%16.9E%16.9E\n*       %16.9E\n", n + 1, "", field16(xyz[3 * n]),
+                field16(xyz[3 * n + 1]), field16(xyz[3 * n + 2]));
     for (int p = 0; p < m->n_panels; p++) {
         int c[4];
         fv_mesh_panel_corners(m, p, c);
