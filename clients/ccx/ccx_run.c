@@ -170,6 +170,7 @@ int fvccx_run(const char *ccx_path, const char *dir, const char *job, double tim
             break;
         if (w < 0 && errno != EINTR) {
             int e = errno;
+            kill(-pid, SIGKILL); /* never leave a ccx running behind us */
             return fv_fail(err, FV_ERR_EXTERNAL, "calculix run: waitpid failed: %s", strerror(e));
         }
         if (now_s() - t0 > timeout_s) {

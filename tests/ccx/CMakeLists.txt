@@ -7,6 +7,7 @@ if(TARGET flexvlm_ccx)
   fv_add_test(test_ccx_plate test_ccx_plate.c LIBS flexvlm_ccx fvccx_plate LABELS ccx TIMEOUT 120)
   fv_add_test(test_ccx_fail test_ccx_fail.c LIBS flexvlm_ccx fvccx_plate LABELS ccx TIMEOUT 120)
   fv_add_test(test_ccx_vs_beam test_ccx_vs_beam.c LIBS flexvlm_ccx fvccx_plate LABELS ccx TIMEOUT 120)
+  fv_add_test(bench_ccx bench_ccx.c LIBS flexvlm_ccx fvccx_plate LABELS "ccx;slow;bench" TIMEOUT 600)
 endif()
 
 # flexvlm-ccx through a real flexvlm-server (DDS, loopback) against the
