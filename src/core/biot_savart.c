@@ -4,8 +4,8 @@
  * row of horseshoes along its quarter-chord points Q[0..nq-1]: the bound
  * segments Q[l] -> Q[l+1] and the legs from Q[l] share |P - Q[l]|, and
  * each leg is evaluated once for the two horseshoes that meet at it, so the
- * cost per (target, horseshoe) pair is about one square root and three
- * divisions per side (right wing and image). Loops run over target points
+ * cost per (target, horseshoe) pair is one square root and one division
+ * per side (right wing and image), see fv_bs_node. Loops run over target points
  * in structure-of-arrays form so that GCC vectorises them; the hot functions
  * are cloned for AVX2/FMA with a portable default. */
 /* src/CMakeLists.txt compiles this file with -O3 -fno-math-errno
@@ -40,17 +40,13 @@ void fv_bs_segment(const double p[3], const double a[3], const double b[3],
     t[0] /= len; t[1] /= len; t[2] /= len;
     for (int side = 0; side <= (mirror ? 1 : 0); side++) {
         double py = side ? 2.0 * ysym - p[1] : p[1];
-        double r1[3] = {p[0] - a[0], py - a[1], p[2] - a[2]};
-        double r2[3] = {p[0] - b[0], py - b[1], p[2] - b[2]};
-        double i1 = fv_bs_inv_norm(r1[0], r1[1], r1[2]);
-        double i2 = fv_bs_inv_norm(r2[0], r2[1], r2[2]);
-        double c1 = (t[0] * r1[0] + t[1] * r1[1] + t[2] * r1[2]) * i1;
-        double c2 = (t[0] * r2[0] + t[1] * r2[1] + t[2] * r2[2]) * i2;
-        double w[3] = {0.0, 0.0, 0.0};
-        fv_bs_core(r1[0], r1[1], r1[2], t[0], t[1], t[2], c1, c2, rc2, &w[0], &w[1], &w[2]);
-        v[0] += w[0];
-        v[1] += side ? -w[1] : w[1];
-        v[2] += w[2];
+        double ax = p[0] - a[0], ay = py - a[1], az = p[2] - a[2];
+        double vl[3], vs[3], ir;
+        fv_bs_node(ax, ay, az, fv_bs_inv_norm(ax, ay, az), p[0] - b[0], py - b[1], p[2] - b[2],
+                   t[0], t[1], t[2], rc2, vl, vs, &ir);
+        v[0] += vs[0];
+        v[1] += side ? -vs[1] : vs[1];
+        v[2] += vs[2];
     }
 }
 
@@ -59,13 +55,12 @@ void fv_bs_leg(const double p[3], const double a[3],
 {
     for (int side = 0; side <= (mirror ? 1 : 0); side++) {
         double py = side ? 2.0 * ysym - p[1] : p[1];
-        double r[3] = {p[0] - a[0], py - a[1], p[2] - a[2]};
-        double c1 = r[0] * fv_bs_inv_norm(r[0], r[1], r[2]);
-        double w[3] = {0.0, 0.0, 0.0};
-        fv_bs_core(r[0], r[1], r[2], 1.0, 0.0, 0.0, c1, -1.0, rc2, &w[0], &w[1], &w[2]);
-        v[0] += w[0];
-        v[1] += side ? -w[1] : w[1];
-        v[2] += w[2];
+        double vl[3], vs[3], ir;
+        fv_bs_node(0.0, 0.0, 0.0, 0.0, p[0] - a[0], py - a[1], p[2] - a[2], 0.0, 0.0, 0.0, rc2,
+                   vl, vs, &ir);
+        v[0] += vl[0];
+        v[1] += side ? -vl[1] : vl[1];
+        v[2] += vl[2];
     }
 }
 
@@ -123,28 +118,14 @@ void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *tg,
         FV_IVDEP
         for (int m = 0; m < n; m++) {
             double x = X[m], y = Y[m], z = Z[m], yi = ys2 - y;
-            /* legs from Q[l]: direct, and image (its y component negated) */
-            double rx = x - qx, ry = y - qy, rz = z - qz;
-            double inv = fv_bs_inv_norm(rx, ry, rz);
-            double lx = 0.0, ly = 0.0, lz = 0.0;
-            fv_bs_core(rx, ry, rz, 1.0, 0.0, 0.0, rx * inv, -1.0, rc2, &lx, &ly, &lz);
-            double sy = yi - qy;
-            double invm = fv_bs_inv_norm(rx, sy, rz);
-            double mx = 0.0, my = 0.0, mz = 0.0;
-            fv_bs_core(rx, sy, rz, 1.0, 0.0, 0.0, rx * invm, -1.0, rc2, &mx, &my, &mz);
-            double leg = (lx + mx) * NX[m] + (ly - my) * NY[m] + (lz + mz) * NZ[m];
-            /* bound segment Q[l-1] -> Q[l], direct and image */
-            double ax = x - px0, ay = y - py0, az = z - pz0;
-            double c1 = (tx * ax + ty * ay + tz * az) * ip[m];
-            double c2 = (tx * rx + ty * ry + tz * rz) * inv;
-            double bx = 0.0, by = 0.0, bz = 0.0;
-            fv_bs_core(ax, ay, az, tx, ty, tz, c1, c2, rc2, &bx, &by, &bz);
-            double ay2 = yi - py0;
-            double d1 = (tx * ax + ty * ay2 + tz * az) * im[m];
-            double d2 = (tx * rx + ty * sy + tz * rz) * invm;
-            double ex = 0.0, ey = 0.0, ez = 0.0;
-            fv_bs_core(ax, ay2, az, tx, ty, tz, d1, d2, rc2, &ex, &ey, &ez);
-            double seg = (bx + ex) * NX[m] + (by - ey) * NY[m] + (bz + ez) * NZ[m];
+            double vl[3], vs[3], wl[3], ws[3], inv, invm;
+            /* direct, and image (its y components negated) */
+            fv_bs_node(x - px0, y - py0, z - pz0, ip[m], x - qx, y - qy, z - qz, tx, ty, tz, rc2,
+                       vl, vs, &inv);
+            fv_bs_node(x - px0, yi - py0, z - pz0, im[m], x - qx, yi - qy, z - qz, tx, ty, tz, rc2,
+                       wl, ws, &invm);
+            double leg = (vl[0] + wl[0]) * NX[m] + (vl[1] - wl[1]) * NY[m] + (vl[2] + wl[2]) * NZ[m];
+            double seg = (vs[0] + ws[0]) * NX[m] + (vs[1] - ws[1]) * NY[m] + (vs[2] + ws[2]) * NZ[m];
             cprev[m] += seg + leg;
             ccur[m] = -leg;
             ip[m] = inv;
@@ -156,7 +137,7 @@ void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *tg,
 FV_HOT
 void fv_bs_row_field(const fv_bs_row *row, const fv_bs_targets *tg,
                      const double *gam0, const double *gam1,
-                     double *u, double *work)
+                     double *u, long us, double *work)
 {
     const int n = tg->n, nq = row->nq;
     const double *X = tg->x, *Y = tg->y, *Z = tg->z;
@@ -165,8 +146,8 @@ void fv_bs_row_field(const fv_bs_row *row, const fv_bs_targets *tg,
     const double *RM = tg->row ? tg->row : tg->x, *LM = tg->line ? tg->line : tg->x;
     const double rowd = tg->row ? (double)row->row : NAN;
     double *ip = work, *im = work + n;
-    double *restrict u0x = u, *restrict u0y = u + n, *restrict u0z = u + 2 * (long)n;
-    double *restrict u1x = u + 3 * (long)n, *restrict u1y = u + 4 * (long)n, *restrict u1z = u + 5 * (long)n;
+    double *restrict u0x = u, *restrict u0y = u + us, *restrict u0z = u + 2 * us;
+    double *restrict u1x = u + 3 * us, *restrict u1y = u + 4 * us, *restrict u1z = u + 5 * us;
 
     for (int m = 0; m < n; m++)
         ip[m] = im[m] = 0.0;
@@ -188,26 +169,13 @@ void fv_bs_row_field(const fv_bs_row *row, const fv_bs_targets *tg,
             double x = X[m], y = Y[m], z = Z[m], yi = ys2 - y;
             double legon = LM[m] != lined ? 1.0 : 0.0;
             double bon = RM[m] != rowd ? 1.0 : 0.0;
-            double rx = x - qx, ry = y - qy, rz = z - qz;
-            double inv = fv_bs_inv_norm(rx, ry, rz);
-            double vx = 0.0, vy = 0.0, vz = 0.0;
-            fv_bs_core(rx, ry, rz, 1.0, 0.0, 0.0, rx * inv, -1.0, rc2, &vx, &vy, &vz);
-            double sy = yi - qy;
-            double invm = fv_bs_inv_norm(rx, sy, rz);
-            double wx = 0.0, wy = 0.0, wz = 0.0;
-            fv_bs_core(rx, sy, rz, 1.0, 0.0, 0.0, rx * invm, -1.0, rc2, &wx, &wy, &wz);
-            double lgx = legon * (vx + wx), lgy = legon * (vy - wy), lgz = legon * (vz + wz);
-            double ax = x - px0, ay = y - py0, az = z - pz0;
-            double c1 = (tx * ax + ty * ay + tz * az) * ip[m];
-            double c2 = (tx * rx + ty * ry + tz * rz) * inv;
-            double bx = 0.0, by = 0.0, bz = 0.0;
-            fv_bs_core(ax, ay, az, tx, ty, tz, c1, c2, rc2, &bx, &by, &bz);
-            double ay2 = yi - py0;
-            double d1 = (tx * ax + ty * ay2 + tz * az) * im[m];
-            double d2 = (tx * rx + ty * sy + tz * rz) * invm;
-            double ex = 0.0, ey = 0.0, ez = 0.0;
-            fv_bs_core(ax, ay2, az, tx, ty, tz, d1, d2, rc2, &ex, &ey, &ez);
-            double sgx = bon * (bx + ex), sgy = bon * (by - ey), sgz = bon * (bz + ez);
+            double vl[3], vs[3], wl[3], ws[3], inv, invm;
+            fv_bs_node(x - px0, y - py0, z - pz0, ip[m], x - qx, y - qy, z - qz, tx, ty, tz, rc2,
+                       vl, vs, &inv);
+            fv_bs_node(x - px0, yi - py0, z - pz0, im[m], x - qx, yi - qy, z - qz, tx, ty, tz, rc2,
+                       wl, ws, &invm);
+            double lgx = legon * (vl[0] + wl[0]), lgy = legon * (vl[1] - wl[1]), lgz = legon * (vl[2] + wl[2]);
+            double sgx = bon * (vs[0] + ws[0]), sgy = bon * (vs[1] - ws[1]), sgz = bon * (vs[2] + ws[2]);
             u0x[m] += g0 * lgx + b0 * sgx;
             u0y[m] += g0 * lgy + b0 * sgy;
             u0z[m] += g0 * lgz + b0 * sgz;

@@ -27,25 +27,46 @@
 #define FV_BS_ON_LINE 1e-12
 #define FV_BS_INV4PI 0.07957747154594767 /* 1 / (4 pi) */
 
-/* The kernel. r = P - A, t unit direction, cos1 = t.r/|r| (0 if r = 0),
- * cos2 as above; adds the velocity of unit circulation to v. Callers pass
- * the cosines so that sweeps can share |P - Q| between the segment and the
- * leg that meet at a quarter-chord point. Branch-free (selects only) so
- * that loops over target points vectorise. */
-static inline void fv_bs_core(double rx, double ry, double rz,
-                              double tx, double ty, double tz,
-                              double cos1, double cos2, double rc2,
-                              double *vx, double *vy, double *vz)
+/* The kernel, evaluated per quarter-chord point Q of a row: the leg that
+ * leaves Q along +x and the bound segment Q0 -> Q that ends at Q, both of
+ * unit circulation, at one point P. This is the unit of work of the row
+ * sweeps (every Q carries one leg and ends one segment), and writing the
+ * pair with one common denominator r dl ds costs one division instead of
+ * three. A lone segment or leg is the same call with the other part unused
+ * (t = 0 switches the segment off).
+ *   a = P - Q0, ia = 1/|a| (0 if a = 0), r = P - Q, t = unit (Q - Q0).
+ * Outputs: leg velocity vl, segment velocity vs, and 1/|r| (reused as ia of
+ * the next segment). Branch-free (selects only) so that loops over target
+ * points vectorise. */
+static inline void fv_bs_node(double ax, double ay, double az, double ia,
+                              double rx, double ry, double rz,
+                              double tx, double ty, double tz, double rc2,
+                              double vl[3], double vs[3], double *ir)
 {
-    double cx = ty * rz - tz * ry;
-    double cy = tz * rx - tx * rz;
-    double cz = tx * ry - ty * rx;
-    double d2 = cx * cx + cy * cy + cz * cz;
-    double on = d2 > FV_BS_ON_LINE * rc2 ? 1.0 : 0.0;
-    double f = on * FV_BS_INV4PI * (cos1 - cos2) / (d2 > rc2 ? d2 : rc2);
-    *vx += f * cx;
-    *vy += f * cy;
-    *vz += f * cz;
+    double r = sqrt(rx * rx + ry * ry + rz * rz);
+    double ok = r > 0.0 ? 1.0 : 0.0;
+    double rs = r > 0.0 ? r : 1.0;
+    /* leg along +x from Q: t x r = (0, -rz, ry), cos2 = -1 */
+    double dl2 = ry * ry + rz * rz;
+    double onl = dl2 > FV_BS_ON_LINE * rc2 ? 1.0 : 0.0;
+    double dl = dl2 > rc2 ? dl2 : rc2;
+    double nl = onl * FV_BS_INV4PI * (rx + rs);          /* (cos1 + 1) |r| */
+    /* segment Q0 -> Q: t x a, cos1 = t.a/|a|, cos2 = t.r/|r| */
+    double cx = ty * az - tz * ay, cy = tz * ax - tx * az, cz = tx * ay - ty * ax;
+    double ds2 = cx * cx + cy * cy + cz * cz;
+    double ons = ds2 > FV_BS_ON_LINE * rc2 ? 1.0 : 0.0;
+    double ds = ds2 > rc2 ? ds2 : rc2;
+    double c1 = (tx * ax + ty * ay + tz * az) * ia;
+    double ns = ons * FV_BS_INV4PI * (c1 * rs - (tx * rx + ty * ry + tz * rz)); /* (cos1 - cos2) |r| */
+    double R = ok / (rs * dl * ds);
+    double fl = nl * ds * R, fs = ns * dl * R;
+    vl[0] = 0.0;
+    vl[1] = -rz * fl;
+    vl[2] = ry * fl;
+    vs[0] = cx * fs;
+    vs[1] = cy * fs;
+    vs[2] = cz * fs;
+    *ir = dl * ds * R;
 }
 
 /* 1 / |r|, or 0 for r = 0 (a point on a filament end). */
@@ -92,10 +113,10 @@ void fv_bs_row_columns(const fv_bs_row *row, const fv_bs_targets *t,
                        double *first_col, long ld, double *work);
 
 /* Induced velocity of the row's horseshoes with k = 0, 1 circulation sets
- * gam[k][l] (panel l of the row) added to u[k][3][n] (component-major):
- * u[k*3*n + c*n + m]. Masks of t are honoured. work: 4 n doubles. */
+ * gam[k][l] (panel l of the row) added to u (component-major with stride
+ * us: u[(k*3 + c) us + m]). Masks of t are honoured. work: 2 n doubles. */
 void fv_bs_row_field(const fv_bs_row *row, const fv_bs_targets *t,
                      const double *gam0, const double *gam1,
-                     double *u, double *work);
+                     double *u, long us, double *work);
 
 #endif

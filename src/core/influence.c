@@ -20,12 +20,32 @@ static fv_bs_row row_of(const fv_panels *g, int j)
     return r;
 }
 
+/* Targets are swept in blocks so that the target arrays, the columns or
+ * accumulators and the 1/|r| of the previous line stay in the L1/L2 cache
+ * while a block meets every horseshoe. */
+#define FV_TARGET_BLOCK 512
+
+static fv_bs_targets block_of(const fv_bs_targets *t, int m0, int n)
+{
+    fv_bs_targets b = *t;
+    b.n = n;
+    b.x += m0; b.y += m0; b.z += m0;
+    if (b.nx) { b.nx += m0; b.ny += m0; b.nz += m0; }
+    if (b.row) b.row += m0;
+    if (b.line) b.line += m0;
+    return b;
+}
+
 void fv_influence_assemble(const fv_panels *g, double *a, double *work)
 {
     fv_bs_targets t = {g->n_sys, g->cx, g->cy, g->cz, g->nx, g->ny, g->nz, NULL, NULL};
-    for (int j = 0; j < g->npc; j++) {
-        fv_bs_row r = row_of(g, j);
-        fv_bs_row_columns(&r, &t, a + (size_t)j * g->ns * g->n_sys, g->n_sys, work);
+    for (int m0 = 0; m0 < t.n; m0 += FV_TARGET_BLOCK) {
+        int nbk = t.n - m0 < FV_TARGET_BLOCK ? t.n - m0 : FV_TARGET_BLOCK;
+        fv_bs_targets b = block_of(&t, m0, nbk);
+        for (int j = 0; j < g->npc; j++) {
+            fv_bs_row r = row_of(g, j);
+            fv_bs_row_columns(&r, &b, a + (size_t)j * g->ns * g->n_sys + m0, g->n_sys, work);
+        }
     }
 }
 
@@ -54,9 +74,13 @@ void fv_influence_field(const fv_panels *g, fv_field_kind kind, const double *ga
         break;
     }
     memset(u, 0, sizeof(double) * 6 * (size_t)t.n);
-    for (int j = 0; j < g->npc; j++) {
-        fv_bs_row r = row_of(g, j);
-        size_t o = (size_t)j * g->ns;
-        fv_bs_row_field(&r, &t, gam0 + o, gam1 + o, u, work);
+    for (int m0 = 0; m0 < t.n; m0 += FV_TARGET_BLOCK) {
+        int nbk = t.n - m0 < FV_TARGET_BLOCK ? t.n - m0 : FV_TARGET_BLOCK;
+        fv_bs_targets b = block_of(&t, m0, nbk);
+        for (int j = 0; j < g->npc; j++) {
+            fv_bs_row r = row_of(g, j);
+            size_t o = (size_t)j * g->ns;
+            fv_bs_row_field(&r, &b, gam0 + o, gam1 + o, u + m0, t.n, work);
+        }
     }
 }
