@@ -170,12 +170,12 @@ int fv_beam_solve(fv_beam *b, const fv_beam_loads *loads, fv_error *err)
         if (++rep->cutbacks > b->opt.max_cutbacks) {
             /* keep the loads of the state we stay in, for the next warm start */
             path_at(b, lam);
+            double sc;
+            rep->residual = assemble(b, 0, &sc);
             fvb_nodal_set tmp = b->applied;
             b->applied = b->path;
             b->path = tmp;
             rep->load_reached = lam;
-            double sc;
-            rep->residual = assemble(b, 0, &sc);
             return fv_fail(err, FV_ERR_CONVERGENCE,
                            "beam: Newton failed after %d step halvings; load level reached %.6g of this "
                            "load change (residual %.3g at the failed step)",

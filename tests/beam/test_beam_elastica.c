@@ -82,6 +82,9 @@ static void run(double alpha, int plane, double L, double EI)
     FVT_REL(gt, th, 5e-3);
     if (alpha >= 10)
         FVT_CHECK(rep->cutbacks > 0 || rep->steps > 1);
+    /* a consistent tangent: the moderate load converges in one step, quickly */
+    if (alpha == 1)
+        FVT_CHECK(rep->steps == 1 && rep->iterations <= 8);
     fv_beam_destroy(b);
 }
 
