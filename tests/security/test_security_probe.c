@@ -26,10 +26,11 @@
 #include "secproc.h"
 
 #define N_REQ 50
-#define DOMAIN_SECURE "71"
-#define DOMAIN_PLAIN "72"
+#define DOMAIN_SECURE "211"
+#define DOMAIN_PLAIN "212"
 #define ROGUE_ID "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
 #define FORGER_ID "bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb"
+#define PLAIN_ID "eeeeeeeeeeeeeeeeeeeeeeeeeeeeeeee"
 
 static char work[1024], pki[1200];
 
@@ -55,6 +56,9 @@ static double zero_if_nan(double v) { return isnan(v) ? 0.0 : v; }
 
 int main(void)
 {
+    /* one BLAS thread everywhere: 2 shared cores, and a server and an
+     * in-process solve must use the same arithmetic to agree bit for bit */
+    setenv("OPENBLAS_NUM_THREADS", "1", 1);
     const char *bin = getenv("FLEXVLM_BINARY_DIR");
     snprintf(work, sizeof work, "%.900s/tests/security/probe-work", bin ? bin : ".");
     sp_mkdirs(work);
@@ -108,7 +112,7 @@ int main(void)
     char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, FORGER_ID, "4", NULL };
     char *a_c2[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, c2, "4", "30", NULL };
     char *a_c1[] = { FV_SECPROBE, "client", DOMAIN_SECURE, c1, "50", "20", NULL };
-    char *a_plain[] = { FV_SECPROBE, "client", DOMAIN_SECURE, ROGUE_ID, "1", "3", NULL };
+    char *a_plain[] = { FV_SECPROBE, "client", DOMAIN_SECURE, PLAIN_ID, "1", "3", NULL };
     pid_t p_rogue = sp_spawn(cfg(b1, "rogue"), f_rogue, a_rogue);
     pid_t p_forger = sp_spawn(cfg(b1, "forger"), f_forger, a_forger);
     pid_t p_c2 = sp_spawn(cfg(b1, "client2"), f_c2, a_c2);
@@ -174,9 +178,13 @@ int main(void)
     FVT_CHECK(word_is(f_mon, "request_writer", "refused"));
     FVT_CHECK(word_is(f_mon, "status_writer", "refused"));
     FVT_CHECK(word_is(f_mon, "reply_reader", "refused"));
-    /* a participant without security never matches the secure server */
-    FVT_CHECK(rc_plain == 5);
-    FVT_NEAR(sp_value(f_plain, "matched"), 0, 0);
+    /* a participant without security never reaches the secure server (it
+     * may meet unsecured participants of other tests, so only the server's
+     * count and the absence of a reply are asserted) */
+    FVT_CHECK(rc_plain != 0);
+    FVT_NEAR(zero_if_nan(sp_value(f_plain, "replies")), 0, 0);
+    snprintf(key, sizeof key, "requests %s", PLAIN_ID);
+    FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
 
     /* Baseline without security (printed, not asserted). */
     char *a_psrv[] = { FV_SECPROBE, "server", DOMAIN_PLAIN, "60", NULL };

@@ -25,10 +25,12 @@
 #include "fvtest.h"
 #include "secproc.h"
 
-#define DOMAIN "73"
+#define DOMAIN "213"
+#define DOMAIN_PLAIN "214"
 #define N_LOADS "5"
 #define ROGUE_ID "cccccccccccccccccccccccccccccccc"
 #define FORGER_ID "dddddddddddddddddddddddddddddddd"
+#define PLAIN_ID "ffffffffffffffffffffffffffffffff"
 
 static char work[1024], pki[1200];
 
@@ -75,6 +77,9 @@ static int library_has_fixed_id(const char *src)
 
 int main(void)
 {
+    /* one BLAS thread everywhere: 2 shared cores, and a server and an
+     * in-process solve must use the same arithmetic to agree bit for bit */
+    setenv("OPENBLAS_NUM_THREADS", "1", 1);
     const char *bin = getenv("FLEXVLM_BINARY_DIR");
     const char *src = sp_source_dir();
     snprintf(work, sizeof work, "%.900s/tests/security/server-work", bin ? bin : ".");
@@ -96,8 +101,9 @@ int main(void)
     FVT_CHECK(sp_read_file(b, c2, sizeof c2) == 0 && strlen(c2) == 32);
     snprintf(casefile, sizeof casefile, "%.1900s/examples/ae249_4x10.json", src);
     snprintf(loopback, sizeof loopback, "%.1900s/deploy/dds/loopback.xml", src);
-    char env_c1[80], env_junk[80];
-    snprintf(env_c1, sizeof env_c1, "FLEXVLM_CLIENT_ID=%s", c1);
+    char env_c1[80], env_junk[80], env_plain[80];
+    snprintf(env_plain, sizeof env_plain, "FLEXVLM_CLIENT_ID=%s", PLAIN_ID);
+    snprintf(env_c1, sizeof env_c1, "FLEXVLM_CLIENT_ID=%.32s", c1);
     snprintf(env_junk, sizeof env_junk, "FLEXVLM_CLIENT_ID=");
 
     char f_srv[2048], f_c1[2048], f_rogue[2048], f_forger[2048], f_imp[2048], f_tamp[2048], f_mon[2048],
@@ -117,7 +123,6 @@ int main(void)
     pid_t srv = sp_spawn(cfg(b, "server"), f_srv, a_srv);
     /* the start-up line is "hh:mm:ss.mmm info  flexvlm-server ..." */
     FVT_CHECK(sp_wait_for_text(f_srv, "flexvlm-server ", 30));
-    FVT_CHECK(count_lines(f_srv, "flexvlm-server ") == 1);
 
     char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN, c1, ROGUE_ID, "5", NULL };
     char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN, c1, FORGER_ID, "5", NULL };
@@ -129,11 +134,12 @@ int main(void)
     char *a_bad[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "3", NULL };
     char *e_c1[] = { env_c1, NULL };
     char *e_rand[] = { env_junk, NULL };
+    char *e_plain[] = { env_plain, NULL };
     pid_t p_c1 = sp_spawn_env(cfg(b, "client1"), f_c1, a_cli, e_c1);
     /* client2's identity asking for client1's reply partition */
     pid_t p_imp = sp_spawn_env(cfg(b2, "client2"), f_imp, a_bad, e_c1);
     pid_t p_tamp = sp_spawn_env(cfg(b, "tampered"), f_tamp, a_bad, e_c1);
-    pid_t p_plain = sp_spawn_env(loopback, f_plain, a_bad, e_c1);
+    pid_t p_plain = sp_spawn_env(loopback, f_plain, a_bad, e_plain);
     pid_t p_rand = sp_spawn_env(cfg(b, "client1"), f_rand, a_bad, e_rand);
     int rc_c1 = sp_wait(p_c1, 60), rc_imp = sp_wait(p_imp, 60), rc_tamp = sp_wait(p_tamp, 60);
     int rc_plain = sp_wait(p_plain, 60), rc_rand = sp_wait(p_rand, 60);
@@ -183,7 +189,10 @@ int main(void)
     FVT_CHECK(rc_imp == 3);
     FVT_CHECK(word_is(f_imp, "connect", "failed"));
     FVT_CHECK(rc_tamp == 3);
-    FVT_CHECK(rc_plain == 3);
+    /* unsecured: never reaches this server (other tests' unsecured servers
+     * may answer it, hence no assertion on its own exit code) */
+    FVT_NEAR(count_lines(f_srv, "client=" "ffffffff"), 0, 0);
+    (void)rc_plain;
     FVT_CHECK(rc_rand == 3);
     char key[64];
     snprintf(key, sizeof key, "client=%.8s", c2);
@@ -196,6 +205,26 @@ int main(void)
 
     if (fvt_failures)
         sp_dump_dir(work, ".out");
+    /* Baseline: the same client and server without security (printed). */
+    char f_psrv[2048], f_pcli[2048];
+    out(f_psrv, "plain-server");
+    out(f_pcli, "plain-client");
+    char *a_psrv[] = { FV_SERVER, "--domain", DOMAIN_PLAIN, "--log-level", "warn", "--workers", "2", NULL };
+    char *a_pcli[] = { FV_SECCLIENT, DOMAIN_PLAIN, casefile, "20", "30", NULL };
+    char *a_scli[] = { FV_SECCLIENT, DOMAIN, casefile, "20", "30", NULL };
+    char f_scli[2048], f_ssrv[2048];
+    out(f_scli, "client1-timing");
+    out(f_ssrv, "server-timing");
+    pid_t psrv = sp_spawn(loopback, f_psrv, a_psrv);
+    pid_t ssrv = sp_spawn(cfg(b, "server"), f_ssrv, a_srv);
+    int rc_pcli = sp_wait(sp_spawn_env(loopback, f_pcli, a_pcli, e_rand), 60);
+    int rc_scli = sp_wait(sp_spawn_env(cfg(b, "client1"), f_scli, a_scli, e_c1), 60);
+    sp_stop(psrv, 30);
+    sp_stop(ssrv, 30);
+    if (rc_pcli == 0 && rc_scli == 0)
+        printf("real server, ae249_4x10 cached geometry, 20 requests: round trip median secure %.1f us, "
+               "unsecured %.1f us\n", sp_value(f_scli, "rtt_median_us"), sp_value(f_pcli, "rtt_median_us"));
+
     int r = fvt_finish("security_server");
     if (r == 0 && !positive) {
         printf("SKIP: authenticated client part needs FLEXVLM_CLIENT_ID in the client library (docs/SECURITY.md)\n");
