@@ -3,5 +3,6 @@
 # accelerator benchmark (slow: skipped under ASan by scripts/test.sh).
 fv_add_test(test_coupling_accel test_accel.c LABELS coupling TIMEOUT 60)
 fv_add_test(test_coupling_stub test_coupled_stub.c LABELS coupling TIMEOUT 60)
+fv_add_test(test_coupling_io test_coupled_io.c LABELS coupling TIMEOUT 120)
 fv_add_test(test_coupling_ae249 test_coupled_ae249.c LABELS coupling TIMEOUT 300)
 fv_add_test(bench_coupling_accel bench_accel.c LABELS "coupling;slow;bench" TIMEOUT 600)
