@@ -40,6 +40,7 @@ void fvb_nodal_set_zero(fvb_nodal_set *s, int n)
     memset(s->F, 0, sizeof(double) * 3 * (size_t)n);
     memset(s->M, 0, sizeof(double) * 3 * (size_t)n);
     memset(s->B, 0, sizeof(double) * 9 * (size_t)n);
+    s->g = 0.0;
 }
 
 static int check_options(const fv_beam_options *o, fv_error *err)
@@ -101,6 +102,7 @@ static void lump_mass(fv_beam *b, const fv_beam_def *d)
     for (int e = 0; e < b->n - 1; e++) {
         const fv_section *s = &d->sections[d->element_section ? d->element_section[e] : 0];
         double m = 0.5 * s->mass_per_length * b->el[e].l0;
+        b->emass[e] = s->mass_per_length;
         double c[3] = {b->el[e].E0[1], b->el[e].E0[4], b->el[e].E0[7]};
         for (int k = e; k <= e + 1; k++) {
             b->gmass[k] += m;
@@ -136,13 +138,14 @@ int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt, fv_beam *
     b->el = calloc((size_t)(n - 1), sizeof(fvb_element));
     b->gmass = calloc((size_t)n, sizeof(double));
     b->gmarm = calloc((size_t)3 * n, sizeof(double));
+    b->emass = calloc((size_t)(n - 1), sizeof(double));
     b->ab = malloc(sizeof(double) * 34 * (size_t)ndof);
     b->rhs = malloc(sizeof(double) * (size_t)ndof);
     b->fint = malloc(sizeof(double) * 6 * (size_t)n);
     b->u_save = malloc(sizeof(double) * 3 * (size_t)n);
     b->q_save = malloc(sizeof(double) * 4 * (size_t)n);
     b->ipiv = malloc(sizeof(int) * (size_t)ndof);
-    int bad = !b->X || !b->u || !b->q || !b->el || !b->gmass || !b->gmarm || !b->ab || !b->rhs || !b->fint ||
+    int bad = !b->X || !b->u || !b->q || !b->el || !b->gmass || !b->gmarm || !b->emass || !b->ab || !b->rhs || !b->fint ||
               !b->u_save || !b->q_save || !b->ipiv;
     bad = bad || fvb_nodal_set_alloc(&b->applied, n) || fvb_nodal_set_alloc(&b->target, n) ||
           fvb_nodal_set_alloc(&b->path, n);
@@ -191,6 +194,7 @@ void fv_beam_destroy(fv_beam *b)
     free(b->el);
     free(b->gmass);
     free(b->gmarm);
+    free(b->emass);
     free(b->ab);
     free(b->rhs);
     free(b->fint);

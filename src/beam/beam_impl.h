@@ -13,6 +13,7 @@
  * loads, so a load path is a straight line between two such sets. */
 typedef struct {
     double *F, *M, *B; /* 3n, 3n, 9n */
+    double g;          /* effective gravity [m/s^2] of the element end moments */
 } fvb_nodal_set;
 
 struct fv_beam {
@@ -23,6 +24,7 @@ struct fv_beam {
     fvb_element *el;       /* n - 1 */
     double *gmass;         /* n lumped mass [kg] */
     double *gmarm;         /* 3n lumped first moment of mass about the node [kg m] */
+    double *emass;         /* n - 1 mass per length of each element [kg/m] */
     double gravity;
     double length;         /* sum of element lengths, the scale of translations */
     double k_axial_max;    /* max EA / l0: sets the round-off floor of the residual */
@@ -42,5 +44,11 @@ void fvb_nodal_set_zero(fvb_nodal_set *s, int n);
 int fvb_loads_reduce(const fv_beam *b, const fv_beam_loads *loads, fvb_nodal_set *out, fv_error *err);
 /* Current external moment at node k of a set: M + axial(R_k B). */
 void fvb_set_moment(const fv_beam *b, const fvb_nodal_set *s, int k, double m[3]);
+/* Consistent end moments of the weight of element e (q = -m g e_z per
+ * length): +-(l0^2 / 12) e1 x q with the current chord e1; ma = -mb. They
+ * complete the lumped end forces to the consistent load of the cubic
+ * element (no effect on the resultant). dm (9, row-major, may be NULL) =
+ * d ma / d ub = -d ma / d ua. */
+void fvb_gravity_end_moment(const fv_beam *b, const fvb_nodal_set *s, int e, double ma[3], double dm[9]);
 
 #endif

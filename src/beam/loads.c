@@ -42,6 +42,7 @@ int fvb_loads_reduce(const fv_beam *b, const fv_beam_loads *loads, fvb_nodal_set
     double g = b->gravity * loads->gravity_scale;
     if (!isfinite(g))
         return fv_fail(err, FV_ERR_INVALID, "beam loads gravity_scale: not finite");
+    out->g = g;
     if (g != 0.0)
         for (int k = 0; k < n; k++) {
             out->F[3 * k + 2] -= b->gmass[k] * g;
@@ -61,6 +62,31 @@ void fvb_set_moment(const fv_beam *b, const fvb_nodal_set *s, int k, double m[3]
     m[2] = s->M[3 * k + 2] + C[1] - C[3];
 }
 
+void fvb_gravity_end_moment(const fv_beam *b, const fvb_nodal_set *s, int e, double ma[3], double dm[9])
+{
+    const fvb_element *el = &b->el[e];
+    double d[3], qz = -b->emass[e] * s->g, c = el->l0 * el->l0 / 12.0;
+    for (int i = 0; i < 3; i++)
+        d[i] = el->D0[i] + b->u[3 * e + 3 + i] - b->u[3 * e + i];
+    double l = fvb_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
+    /* e1 x (0, 0, qz) */
+    ma[0] = c * e1[1] * qz;
+    ma[1] = -c * e1[0] * qz;
+    ma[2] = 0.0;
+    if (dm) {
+        /* d(e1 x q) = -[q]x (I - e1 e1^T) dd / l, [q]x rows (0 -qz 0; qz 0 0; 0 0 0) */
+        double P[9];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                P[3 * i + j] = ((i == j) - e1[i] * e1[j]) / l;
+        for (int j = 0; j < 3; j++) {
+            dm[j] = c * qz * P[3 + j];
+            dm[3 + j] = -c * qz * P[j];
+            dm[6 + j] = 0.0;
+        }
+    }
+}
+
 int fv_beam_nodal_loads(const fv_beam *b, const fv_beam_loads *loads, double *force, double *moment, fv_error *err)
 {
     fvb_nodal_set s;
@@ -69,12 +95,22 @@ int fv_beam_nodal_loads(const fv_beam *b, const fv_beam_loads *loads, double *fo
         return fv_fail(err, FV_ERR_NOMEM, "beam nodal loads");
     }
     int rc = fvb_loads_reduce(b, loads, &s, err);
-    if (!rc)
+    if (!rc) {
         for (int k = 0; k < b->n; k++) {
             for (int i = 0; i < 3; i++)
                 force[3 * k + i] = s.F[3 * k + i];
             fvb_set_moment(b, &s, k, &moment[3 * k]);
         }
+        if (s.g != 0.0)
+            for (int e = 0; e < b->n - 1; e++) {
+                double ma[3];
+                fvb_gravity_end_moment(b, &s, e, ma, NULL);
+                for (int i = 0; i < 3; i++) {
+                    moment[3 * e + i] += ma[i];
+                    moment[3 * e + 3 + i] -= ma[i];
+                }
+            }
+    }
     fvb_nodal_set_free(&s);
     return rc;
 }

@@ -29,6 +29,7 @@ static void path_at(fv_beam *b, double lam)
     }
     for (int i = 0; i < 9 * n; i++)
         b->path.B[i] = b->applied.B[i] + lam * (b->target.B[i] - b->applied.B[i]);
+    b->path.g = b->applied.g + lam * (b->target.g - b->applied.g);
 }
 
 static void band_add(double *ab, int i, int j, double v)
@@ -66,6 +67,33 @@ static double assemble(fv_beam *b, int want_k, double *scale)
             }
         }
     }
+    /* consistent end moments of the weight: external, so they enter f_int
+     * with a minus sign (r = f_int - f_ext) */
+    if (b->path.g != 0.0)
+        for (int e = 0; e < n - 1; e++) {
+            double ma[3], dm[9];
+            fvb_gravity_end_moment(b, &b->path, e, ma, want_k ? dm : NULL);
+            for (int i = 0; i < 3; i++) {
+                b->fint[6 * e + 3 + i] -= ma[i];
+                b->fint[6 * e + 9 + i] += ma[i];
+            }
+            if (!want_k)
+                continue;
+            /* d r_wa / d ub = -dm, d r_wa / d ua = +dm; node b the opposite */
+            int wa = 6 * e + 3 - 6, wb = 6 * e + 9 - 6, xa = 6 * e - 6, xb = 6 * e;
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++) {
+                    double v = dm[3 * i + j];
+                    if (wa >= 0) {
+                        band_add(b->ab, wa + i, xb + j, -v);
+                        if (xa >= 0)
+                            band_add(b->ab, wa + i, xa + j, v);
+                    }
+                    band_add(b->ab, wb + i, xb + j, v);
+                    if (xa >= 0)
+                        band_add(b->ab, wb + i, xa + j, -v);
+                }
+        }
     double res = 0, sc = 0;
     for (int k = 1; k < n; k++) {
         double m[3];

@@ -2,7 +2,7 @@
  * file written here, the command run, its JSON read back. Small tip load at
  * the beam tip: P L^3 / 3 EI_flap of the two-region cantilever (closed form
  * by the unit-load method) within 0.5 %; own weight alone: the two-region
- * uniform-load closed form within 0.5 %; a bad loads file: exit status 1 and
+ * uniform-load closed form within 0.1 % (consistent weight loads); a bad loads file: exit status 1 and
  * a message naming the key. */
 #include "fvtest.h"
 
@@ -116,7 +116,7 @@ int main(void)
     wz *= L / n / 3.0;
     got = tip_z(j);
     printf("cli own weight: w %.9e closed form %.9e\n", got, wz);
-    FVT_REL(got, wz, 5e-3);
+    FVT_REL(got, wz, 1e-3); /* w/L ~ 1 %: the nonlinear effect is ~1e-4 */
     cJSON_Delete(j);
 
     /* bad key: status 1, message names it */
