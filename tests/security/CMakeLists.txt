@@ -14,13 +14,14 @@ target_compile_definitions(security_probe PRIVATE FV_SECPROBE="$<TARGET_FILE:fv_
 add_dependencies(security_probe fv_secprobe)
 set_tests_properties(security_probe PROPERTIES SKIP_RETURN_CODE 77 LABELS "security")
 
-if(TARGET flexvlm_client AND TARGET flexvlm-server)
+if(TARGET flexvlm_client AND TARGET flexvlm-server AND TARGET flexvlm_monitor)
   add_executable(fv_secclient secclient.c)
   target_link_libraries(fv_secclient PRIVATE flexvlm_client flexvlm)
   fv_add_test(security_server test_security_server.c secproc.c TIMEOUT 180)
   target_compile_definitions(security_server PRIVATE FV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_definitions(security_server PRIVATE FV_SECPROBE="$<TARGET_FILE:fv_secprobe>"
-    FV_SECCLIENT="$<TARGET_FILE:fv_secclient>" FV_SERVER="$<TARGET_FILE:flexvlm-server>")
-  add_dependencies(security_server fv_secprobe fv_secclient flexvlm-server)
+    FV_SECCLIENT="$<TARGET_FILE:fv_secclient>" FV_SERVER="$<TARGET_FILE:flexvlm-server>"
+    FV_MONITOR="$<TARGET_FILE:flexvlm_monitor>")
+  add_dependencies(security_server fv_secprobe fv_secclient flexvlm-server flexvlm_monitor)
   set_tests_properties(security_server PROPERTIES SKIP_RETURN_CODE 77 LABELS "security")
 endif()

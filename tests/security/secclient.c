@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "flexvlm_client.h"
 #include "flexvlm/flexvlm.h"
@@ -74,7 +75,7 @@ static int local_solve(const char *json, double *cl, double *cdi)
 int main(int argc, char **argv)
 {
     if (argc < 4) {
-        fprintf(stderr, "usage: secclient DOMAIN CASE.json N [CONNECT_TIMEOUT_S]\n");
+        fprintf(stderr, "usage: secclient DOMAIN CASE.json N [CONNECT_TIMEOUT_S [LINGER_S]]\n");
         return 2;
     }
     setvbuf(stdout, NULL, _IOLBF, 0);
@@ -111,7 +112,7 @@ int main(int argc, char **argv)
     }
     printf("open ok\npanels %d\n", ci.n_panels);
     double *rtt = calloc((size_t)(n > 0 ? n : 1), sizeof *rtt);
-    int got = 0;
+    int got = 0, published = 0;
     double cl = NAN, cdi = NAN;
     for (int i = 0; i < n; i++) {
         fv_results res;
@@ -122,6 +123,22 @@ int main(int argc, char **argv)
             rtt[got++] = info.t_round_trip;
             cl = res.CL;
             cdi = res.CDi;
+            /* what a coupled client reports to monitors once per iteration */
+            fvc_iteration it;
+            memset(&it, 0, sizeof it);
+            it.case_handle = ci.handle;
+            it.case_name = ci.name;
+            it.increment = 1;
+            it.n_increments = 1;
+            it.iteration = i + 1;
+            it.residual = NAN;
+            it.CL = res.CL;
+            it.CDi = res.CDi;
+            it.solve_time = info.t_solve;
+            it.refactorised = info.refactorised;
+            it.converged = i == n - 1;
+            if (fvc_publish_iteration(c, &it, &err) == 0)
+                published++;
         } else {
             printf("loads failed %s\n", err.msg);
         }
@@ -129,7 +146,7 @@ int main(int argc, char **argv)
         if (rc)
             break;
     }
-    printf("replies %d\n", got);
+    printf("replies %d\niterations_published %d\n", got, published);
     if (got > 0) {
         qsort(rtt, (size_t)got, sizeof *rtt, cmp_double);
         printf("rtt_median_us %.1f\n", 1e6 * rtt[got / 2]);
@@ -137,6 +154,13 @@ int main(int argc, char **argv)
     double cl_ref = NAN, cdi_ref = NAN;
     if (local_solve(json, &cl_ref, &cdi_ref) == 0)
         printf("CL_server %.17g\nCL_local %.17g\nCDi_server %.17g\nCDi_local %.17g\n", cl, cl_ref, cdi, cdi_ref);
+    /* Iteration status is TRANSIENT_LOCAL in the writer: staying a little
+     * lets a monitor still finishing its handshake get this run's history. */
+    double linger = argc > 5 ? atof(argv[5]) : 0.0;
+    if (linger > 0) {
+        struct timespec ts = { (time_t)linger, (long)((linger - (double)(time_t)linger) * 1e9) };
+        nanosleep(&ts, NULL);
+    }
     rc = fvc_close_case(c, ci.handle, &call, &err);
     printf("close %s\n", rc ? "failed" : "ok");
     fvc_case_info_free(&ci);

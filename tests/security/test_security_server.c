@@ -124,12 +124,22 @@ int main(void)
     /* the start-up line is "hh:mm:ss.mmm info  flexvlm-server ..." */
     FVT_CHECK(sp_wait_for_text(f_srv, "flexvlm-server ", 30));
 
+    /* the real flexvlm-monitor with the monitor identity, before client1 */
+    char f_rmon[2048], f_csv[2048], env_dom[64];
+    out(f_rmon, "flexvlm-monitor");
+    snprintf(f_csv, sizeof f_csv, "%.1024s/monitor.csv", work);
+    remove(f_csv);
+    snprintf(env_dom, sizeof env_dom, "FLEXVLM_DOMAIN_ID=%s", DOMAIN);
+    char *a_rmon[] = { FV_MONITOR, "--csv", f_csv, "--runs", "1", "--duration", "40", "--quiet", NULL };
+    char *e_rmon[] = { env_dom, NULL };
+    pid_t p_rmon = sp_spawn_env(cfg(b, "monitor"), f_rmon, a_rmon, e_rmon);
+
     char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN, c1, ROGUE_ID, "5", NULL };
     char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN, c1, FORGER_ID, "5", NULL };
     pid_t p_rogue = sp_spawn(cfg(b, "rogue"), f_rogue, a_rogue);
     pid_t p_forger = sp_spawn(cfg(b, "forger"), f_forger, a_forger);
 
-    char *a_cli[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "30", NULL };
+    char *a_cli[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "30", "4", NULL };
     /* the refused ones are expected to fail: a short connect timeout */
     char *a_bad[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "3", NULL };
     char *e_c1[] = { env_c1, NULL };
@@ -146,6 +156,7 @@ int main(void)
     char *a_mon[] = { FV_SECPROBE, "monitor", DOMAIN, "20", NULL };
     int rc_mon = sp_run(cfg(b, "monitor"), f_mon, a_mon, 30);
     int rc_rogue = sp_wait(p_rogue, 30), rc_forger = sp_wait(p_forger, 30);
+    int rc_rmon = sp_wait(p_rmon, 45);
     int rc_srv = sp_stop(srv, 30);
     FVT_CHECK(rc_srv == 0);
 
@@ -166,6 +177,16 @@ int main(void)
         FVT_NEAR(count_lines(f_srv, key), atoi(N_LOADS), 0);
         snprintf(key, sizeof key, "hello client=%.8s", c1);
         FVT_NEAR(count_lines(f_srv, key), 1, 0);
+        FVT_NEAR(sp_value(f_c1, "iterations_published"), atoi(N_LOADS), 0);
+        /* the real monitor, with status-only permissions, saw client1's run
+         * converge (at least the last iteration: the writer keeps one
+         * sample per instance for late joiners, whatever the security) */
+        FVT_CHECK(rc_rmon == 0);
+        FVT_CHECK(count_lines(f_csv, c1) >= 1);
+        char conv[128];
+        snprintf(conv, sizeof conv, "%.32s,secclient,", c1);
+        FVT_CHECK(count_lines(f_csv, conv) >= 1);
+        FVT_CHECK(count_lines(f_rmon, "1 converged") == 1);
         printf("secure client library: %s requests, round trip median %.1f us (ae249_4x10, cached geometry)\n",
                N_LOADS, sp_value(f_c1, "rtt_median_us"));
     } else {
