@@ -4,7 +4,13 @@
  * LAPACK dgetrf alone on a random N x N matrix in the same run, so that the
  * figures to judge are ratios (total / dgetrf, flow re-solve / total) that
  * carry over between machines. Memory is the solver's own accounting of
- * what it holds (peak_bytes) and the process high-water mark (max_rss). */
+ * what it holds (peak_bytes) and the process high-water mark (max_rss).
+ *
+ * The handle solves three node sets in turn (each a small deformation of
+ * the last): the first two each touch a fresh N x N buffer, whose page
+ * faults cost here as much as the assembly (first_solve_s reports the
+ * first), the third reuses a buffer, as every later step of a coupling
+ * loop does; its phases are the table's figures. */
 #include "commands.h"
 #include "flexvlm/flexvlm.h"
 
@@ -18,7 +24,7 @@
 typedef struct {
     int n_panels, nb, npc;
     double geometry, assembly, factorisation, solve, loads, drag, total;
-    double flow_resolve, dgetrf;
+    double flow_resolve, dgetrf, first_solve;
     double CL;
     size_t peak_bytes;
     long max_rss;
@@ -116,9 +122,24 @@ static int bench_one(int n_panels, bench_row *row)
         fv_solver_destroy(s);
         return 1;
     }
-    rc = fv_solver_solve(s, NULL, NULL, &r, &err);
+    size_t nx = 3 * (size_t)fv_solver_mesh(s)->n_nodes;
+    double *x = malloc(nx * sizeof *x);
+    if (!x) {
+        fv_results_free(&r);
+        fv_solver_destroy(s);
+        return 1;
+    }
+    memcpy(x, fv_solver_mesh(s)->xyz, nx * sizeof *x);
     fv_solver_stats st;
-    fv_solver_get_stats(s, &st);
+    memset(&st, 0, sizeof st);
+    for (int step = 0; step < 3 && !rc; step++) {
+        for (size_t k = 2; k < nx; k += 3) /* bend the wing a little more */
+            x[k] += 1e-4 * x[k - 1] * x[k - 1];
+        rc = fv_solver_solve(s, x, NULL, &r, &err);
+        fv_solver_get_stats(s, &st);
+        if (step == 0)
+            row->first_solve = st.t_total;
+    }
     row->geometry = st.t_geometry;
     row->assembly = st.t_assemble;
     row->factorisation = st.t_factorise;
@@ -133,9 +154,10 @@ static int bench_one(int n_panels, bench_row *row)
         f.alpha_deg = 4.0;
         f.speed = 12.0;
         double t0 = now_s();
-        rc = fv_solver_solve(s, NULL, &f, &r, &err);
+        rc = fv_solver_solve(s, x, &f, &r, &err); /* same nodes: no refactorisation */
         row->flow_resolve = now_s() - t0;
     }
+    free(x);
     row->max_rss = max_rss_bytes();
     if (rc)
         fprintf(stderr, "bench: %s\n", err.msg);
@@ -154,11 +176,11 @@ static void write_json(FILE *f, const bench_row *rows, int n)
                 "\"assembly_s\": %.6f, \"factorisation_s\": %.6f, \"solve_s\": %.6f, "
                 "\"loads_s\": %.6f, \"drag_s\": %.6f, \"total_s\": %.6f, \"dgetrf_s\": %.6f, "
                 "\"total_over_dgetrf\": %.4f, \"flow_resolve_s\": %.6f, "
-                "\"flow_resolve_over_total\": %.6f, \"peak_bytes\": %zu, "
+                "\"flow_resolve_over_total\": %.6f, \"first_solve_s\": %.6f, \"peak_bytes\": %zu, "
                 "\"peak_over_n2_doubles\": %.4f, \"max_rss_bytes\": %ld, \"CL\": %.8f}%s\n",
                 b->n_panels, b->nb, b->npc, b->geometry, b->assembly, b->factorisation, b->solve,
                 b->loads, b->drag, b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve,
-                b->flow_resolve / b->total, b->peak_bytes,
+                b->flow_resolve / b->total, b->first_solve, b->peak_bytes,
                 (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels), b->max_rss, b->CL,
                 k + 1 < n ? "," : "");
     }
@@ -185,17 +207,17 @@ int fv_cmd_bench(int argc, char **argv)
         }
     }
     bench_row rows[6];
-    printf("%7s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s %8s\n", "panels", "geom_s", "asm_s",
+    printf("%7s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "panels", "geom_s", "asm_s",
            "fact_s", "solve_s", "loads_s", "drag_s", "total_s", "dgetrf_s", "tot/getrf",
-           "flow_s", "flow/tot", "mem/N2");
+           "flow_s", "flow/tot", "mem/N2", "first_s");
     for (int k = 0; k < n_sizes; k++) {
         if (bench_one(sizes[k], &rows[k]))
             return 1;
         const bench_row *b = &rows[k];
-        printf("%7d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.5f %9.5f %8.3f\n",
+        printf("%7d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.5f %9.5f %8.3f %8.4f\n",
                b->n_panels, b->geometry, b->assembly, b->factorisation, b->solve, b->loads, b->drag,
                b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve, b->flow_resolve / b->total,
-               (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels));
+               (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels), b->first_solve);
         fflush(stdout);
     }
     if (json) {

@@ -4,3 +4,8 @@ fv_add_test(core_kernel test_kernel.c LIBS fv_wing_cases)
 target_include_directories(core_kernel PRIVATE ${FV_CORE_INTERNAL})
 fv_add_test(core_solver_cache test_solver_cache.c LIBS fv_wing_cases)
 fv_add_test(core_loads test_loads.c LIBS fv_wing_cases)
+# `flexvlm bench` runs end to end on a small wing (a smoke test, no timing).
+if(TARGET flexvlm_cli)
+  add_test(NAME core_bench_smoke COMMAND flexvlm_cli bench --panels 64 --json ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke.json)
+  set_tests_properties(core_bench_smoke PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 60)
+endif()
