@@ -1,8 +1,8 @@
 /* The coupled loop with the real vortex-lattice solver and the built-in beam
  * on the flexible AE-249/B case (examples/ae249_flexible.json):
  * - rigid-wing limit: with every stiffness x 1e6 the coupled CL equals the
- *   rigid CL within 1e-6 relative, and CL_rigid is exactly the solve on the
- *   undeformed mesh;
+ *   rigid CL within 1e-6 relative, the rest shrinks as 1/stiffness (x 1e8),
+ *   and CL_rigid is exactly the solve on the undeformed mesh;
  * - aeroelastic equilibrium: the final shape, checked by fresh solver and
  *   beam objects (nothing carried over from the run), maps onto itself within
  *   the coupling tolerance, and the reported loads are those of that shape;
@@ -60,42 +60,59 @@ static int run(const fv_case *c, const fv_mesh *m, fv_coupled_result *r, fv_erro
     return rc;
 }
 
-static void test_rigid_limit(const fv_case *c0, const fv_mesh *m)
+/* CL of the coupled run with every stiffness scaled by f. */
+static double stiff_run(const fv_case *c0, const fv_mesh *m, double f, double *tip_dz, double *cl_rigid)
 {
     fv_case c;
     fv_error err;
     FVT_CHECK(fv_case_copy(&c, c0, &err) == FV_OK);
     for (int r = 0; r < c.n_regions; r++) {
         fv_section *s = &c.structure.sections[r];
-        s->EA *= 1e6;
-        s->GJ *= 1e6;
-        s->EI_flap *= 1e6;
-        s->EI_chord *= 1e6;
+        s->EA *= f;
+        s->GJ *= f;
+        s->EI_flap *= f;
+        s->EI_chord *= f;
     }
     c.coupling.acceleration = FV_ACCEL_AITKEN;
     fv_coupled_result r;
     int rc = run(&c, m, &r, &err);
     FVT_CHECK(rc == FV_OK);
     if (rc != FV_OK)
-        fprintf(stderr, "rigid limit: %s\n", err.msg);
+        fprintf(stderr, "stiffness x %g: %s\n", f, err.msg);
+    double cl = r.CL;
+    *tip_dz = r.tip_displacement[2];
+    *cl_rigid = r.CL_rigid;
+    fv_coupled_result_free(&r);
+    fv_case_free(&c);
+    return cl;
+}
 
-    /* the rigid reference, solved directly */
+static void test_rigid_limit(const fv_case *c, const fv_mesh *m)
+{
+    fv_error err;
     fv_solver *s = NULL;
     fv_results res;
     memset(&res, 0, sizeof res);
-    FVT_CHECK(fv_solver_create(&c, m, &s, &err) == FV_OK);
+    FVT_CHECK(fv_solver_create(c, m, &s, &err) == FV_OK);
     FVT_CHECK(fv_solver_results_alloc(s, &res, &err) == FV_OK);
     FVT_CHECK(fv_solver_solve(s, NULL, NULL, &res, &err) == FV_OK);
-    FVT_REL(r.CL_rigid, res.CL, 1e-14);
-    FVT_REL(r.CL, res.CL, 1e-6);
-    FVT_REL(r.lift, res.lift, 1e-6);
-    FVT_CHECK(fabs(r.tip_displacement[2]) < 1e-5);
-    printf("rigid limit (stiffness x 1e6): CL %.9f vs rigid %.9f (rel %.2e), tip dz %.3e m, %d iterations\n",
-           r.CL, res.CL, fabs(r.CL / res.CL - 1.0), r.tip_displacement[2], r.total_iterations);
+
+    double tip6, tip8, rig6, rig8;
+    double cl6 = stiff_run(c, m, 1e6, &tip6, &rig6);
+    double cl8 = stiff_run(c, m, 1e8, &tip8, &rig8);
+    FVT_REL(rig6, res.CL, 1e-14);
+    FVT_REL(rig8, res.CL, 1e-14);
+    FVT_REL(cl6, res.CL, 1e-6);
+    FVT_CHECK(fabs(tip6) < 1e-5);
+    /* the remaining difference is the physical 1/stiffness effect: 100 x
+     * stiffer, ~100 x smaller (the bound leaves room for round-off) */
+    double d6 = fabs(cl6 / res.CL - 1.0), d8 = fabs(cl8 / res.CL - 1.0);
+    FVT_CHECK(d8 < d6 / 30.0);
+    FVT_REL(tip6 / tip8, 100.0, 0.01);
+    printf("rigid limit: stiffness x 1e6: CL %.9f vs rigid %.9f (rel %.2e), tip dz %.3e m; "
+           "x 1e8: rel %.2e, tip dz %.3e m\n", cl6, res.CL, d6, tip6, d8, tip8);
     fv_results_free(&res);
     fv_solver_destroy(s);
-    fv_coupled_result_free(&r);
-    fv_case_free(&c);
 }
 
 /* S(x) by fresh objects: a new solver and a new beam loaded from scratch. */
