@@ -1,0 +1,30 @@
+# Reliability tests (issue 5): faults, load, limits and hostile geometry with
+# a real flexvlm-server and real client processes over DDS on loopback. Each
+# test has its own DDS domain id (101..) so parallel ctest runs never meet.
+# The long versions run from scripts/reliability.sh (label `reliability`
+# tests are registered only with -DFLEXVLM_RELIABILITY_FULL=ON).
+if(NOT FLEXVLM_WITH_DDS OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../server/driver.c)
+  return()
+endif()
+option(FLEXVLM_RELIABILITY_FULL "Register the full-size reliability tests (scripts/reliability.sh)" OFF)
+
+add_library(fvrel_common STATIC relcommon.c)
+target_link_libraries(fvrel_common PUBLIC flexvlm)
+target_include_directories(fvrel_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(fvrel_client relclient.c)
+target_link_libraries(fvrel_client PRIVATE fvrel_common flexvlm_client)
+
+add_library(fvrel_driver STATIC reldriver.c)
+target_link_libraries(fvrel_driver PUBLIC fvs_test_driver fvrel_common)
+target_compile_definitions(fvrel_driver PRIVATE FVREL_CLIENT_EXE="$<TARGET_FILE:fvrel_client>")
+
+function(fv_rel_test name)
+  cmake_parse_arguments(R "" "TIMEOUT" "LABELS;DEPENDS;LIBS" ${ARGN})
+  fv_add_test(${name} ${name}.c LIBS fvrel_driver ${R_LIBS} LABELS "reliability-fast;${R_LABELS}"
+              TIMEOUT ${R_TIMEOUT})
+  add_dependencies(${name} flexvlm-server fvrel_client fvs_test_client ${R_DEPENDS})
+endfunction()
+
+fv_rel_test(test_rel_kill_client TIMEOUT 180)
+fv_rel_test(test_rel_duplicates TIMEOUT 120)

@@ -1,0 +1,45 @@
+/* Driver-side helpers of the reliability tests (reldriver.h). */
+#include "reldriver.h"
+#include "relcommon.h"
+
+#include <stdio.h>
+#include <string.h>
+
+const char *rel_client_exe(void) { return FVREL_CLIENT_EXE; }
+
+int rel_spawn_load(fvp_child *c, const char *tag, int seed, int nc, int ns, int n, int check)
+{
+    char a[5][24];
+    snprintf(a[0], sizeof a[0], "%d", seed);
+    snprintf(a[1], sizeof a[1], "%d", nc);
+    snprintf(a[2], sizeof a[2], "%d", ns);
+    snprintf(a[3], sizeof a[3], "%d", n);
+    snprintf(a[4], sizeof a[4], "%d", check);
+    const char *argv[] = { rel_client_exe(), "load", tag, a[0], a[1], a[2], a[3], a[4], NULL };
+    return fvp_spawn(c, (char *const *)argv, 1);
+}
+
+int rel_wait_line(fvp_child *c, const char *want, double timeout)
+{
+    double deadline = rel_now() + timeout;
+    char line[512];
+    while (rel_now() < deadline)
+        if (fvp_read_line(c, line, sizeof line, deadline - rel_now()) && strcmp(line, want) == 0)
+            return 1;
+    return 0;
+}
+
+int rel_read_done(fvp_child *c, rel_done *d, double timeout)
+{
+    double deadline = rel_now() + timeout;
+    char line[512];
+    memset(d, 0, sizeof *d);
+    while (rel_now() < deadline) {
+        if (!fvp_read_line(c, line, sizeof line, deadline - rel_now()))
+            return 0;
+        if (sscanf(line, "done %d %d %lf %lf %lf %lf %lf", &d->n, &d->bad, &d->p50, &d->p90, &d->p99, &d->max,
+                   &d->wall) == 7)
+            return 1;
+    }
+    return 0;
+}
