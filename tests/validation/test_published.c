@@ -45,6 +45,16 @@ int main(void)
     fv_case c;
     wc_ae249(&c, 4, 10);
     double cl_t = 0, cl_j = 0;
+    fv_results r;
+    c.solver.loads = FV_LOADS_TND6142;
+    FVT_CHECK(wc_solve(&c, &r) == FV_OK);
+    /* Table 5.7, VLM4FW rigid: CDi 0.01173 and nz 0.98888 (weight 1.3036 N).
+     * The published CDi is fv_induced_drag's value before corraitip. */
+    printf("ae249 4x10: CDi before corraitip %.6f, after %.6f (published 0.01173)\n",
+           r.CDi_uncorrected, r.CDi);
+    FVT_REL(r.CDi_uncorrected, 0.01173, 0.005);
+    FVT_REL(r.lift / 1.3036, 0.98888, 0.005);
+    fv_results_free(&r);
     solve_cla(&c, FV_LOADS_TND6142, &cl_t);
     solve_cla(&c, FV_LOADS_KJ, &cl_j);
     printf("ae249 4x10: CL tnd6142 %.5f kj %.5f (published 0.75167)\n", cl_t, cl_j);
