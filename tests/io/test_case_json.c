@@ -167,6 +167,11 @@ static void test_rejections(void)
     reject("\"area\": 10", "\"area\": [10]", FV_ERR_INVALID, "reference.area: expected a number");
     reject("\"tip_correction\": false", "\"tip_correction\": 0", FV_ERR_INVALID, "solver.tip_correction: expected true or false");
     reject("\"name\": \"base\"", "\"name\": 3", FV_ERR_INVALID, "name: expected a string");
+    reject("\"name\": \"base\"", "\"name\": \"\"", FV_ERR_INVALID, "name: must be a non-empty file-name-safe string");
+    reject("\"name\": \"base\"", "\"name\": \"../x\"", FV_ERR_INVALID, "name: must be a non-empty file-name-safe string");
+    reject("\"name\": \"base\"",
+           "\"name\": \"xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx\"",
+           FV_ERR_LIMIT, "name: string longer than 127 characters");
     reject("\"description\": \"test case\"", "\"description\": null", FV_ERR_INVALID, "description: expected a string");
     reject("\"GJ\": [1e4, 2e4]", "\"GJ\": [1e4]", FV_ERR_INVALID, "structure.GJ: expected a number or an array of 2 numbers");
     reject("\"root_gap\": \"dummy\"", "\"root_gap\": true", FV_ERR_INVALID, "wing.root_gap: expected");
