@@ -171,7 +171,7 @@ static void test_mesh_files(const fv_mesh *m)
     fv_error e;
     FVT_CHECK(fv_write_conn(tmp("a.conn"), m, &e) == FV_OK);
     char *t = read_text(tmp("a.conn"));
-    int id, c[4];
+    int id = 0, c[4] = { 0, 0, 0, 0 };
     /* Panel 1 = (0, 0): LE_A 1, TE_A 5, TE_B 6, LE_B 2 with nb = 3. */
     FVT_CHECK(t && sscanf(t, "%d, %d, %d, %d, %d", &id, &c[0], &c[1], &c[2], &c[3]) == 5);
     FVT_CHECK(id == 1 && c[0] == 1 && c[1] == 5 && c[2] == 6 && c[3] == 2);
@@ -181,8 +181,8 @@ static void test_mesh_files(const fv_mesh *m)
     FVT_CHECK(fv_write_bc(tmp("a.bc"), m, &e) == FV_OK);
     t = read_text(tmp("a.bc"));
     FVT_CHECK(t && count_lines(t, "") == 3);
-    int a, b, d;
-    double v;
+    int a = 0, b = 0, d = 0;
+    double v = 1.0;
     FVT_CHECK(sscanf(strchr(t, '\n') + 1, "%d, %d,%d, %lf", &a, &b, &d, &v) == 4 && a == 5 && b == 1 && d == 6 && v == 0.0);
     free(t);
 
@@ -212,7 +212,7 @@ static void test_load_files(const fv_mesh *m, const fv_results *r)
     char *t = read_text(tmp("a.paout"));
     FVT_CHECK(count_lines(t, "") == m->n_panels);
     int id;
-    double v;
+    double v = 1.0;
     FVT_CHECK(sscanf(t, "%d, %lf", &id, &v) == 2 && id == 1 && v == r->panel_dp[0]);
     free(t);
 
