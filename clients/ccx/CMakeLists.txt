@@ -15,8 +15,8 @@ target_link_libraries(flexvlm_ccx PUBLIC flexvlm m)
 # clients/common is added after this folder (alphabetical), so test for its
 # folder rather than its target; the target is resolved at generate time.
 if(FLEXVLM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../common/CMakeLists.txt)
-  add_executable(flexvlm_ccx_client ccx_main.c ccx_client_run.c)
+  add_executable(flexvlm_ccx_client ccx_main.c)
   set_target_properties(flexvlm_ccx_client PROPERTIES OUTPUT_NAME flexvlm-ccx)
-  target_link_libraries(flexvlm_ccx_client PRIVATE flexvlm_ccx flexvlm_client)
+  target_link_libraries(flexvlm_ccx_client PRIVATE flexvlm_ccx flexvlm_cosim)
   install(TARGETS flexvlm_ccx_client RUNTIME DESTINATION bin)
 endif()

@@ -21,6 +21,7 @@ typedef struct {
     double call_timeout;        /* s per server request attempt, > 0 overrides */
     double connect_timeout;     /* s to find the server, > 0 overrides */
     int domain_id;              /* -1 = FLEXVLM_DOMAIN_ID or the DDS default */
+    double reconnect_timeout;   /* s to wait for a restarted server; 0 = give up at once */
     int quiet;
 } fvcosim_args;
 

@@ -10,6 +10,7 @@ void fvcosim_args_init(fvcosim_args *a)
 {
     memset(a, 0, sizeof *a);
     a->domain_id = -1;
+    a->reconnect_timeout = 60.0;
 }
 
 const char *fvcosim_usage(void)
@@ -20,6 +21,7 @@ const char *fvcosim_usage(void)
            "  --domain N              DDS domain id\n"
            "  --connect-timeout S     to find the server (default 10)\n"
            "  --call-timeout S        per loads request attempt (default 30)\n"
+           "  --reconnect-timeout S   wait this long for a restarted server (default 60, 0 = fail)\n"
            "  --acceleration constant|aitken|iqn-ils  --relaxation W  --increments N\n"
            "  --max-iterations N  --tolerance T       override the case's coupling\n"
            "  --quiet                 no per-iteration lines\n"
@@ -46,7 +48,7 @@ int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvco
         return 1;
     }
     static const char *with_value[] = {"--json", "--out", "--name", "--acceleration", "--relaxation",
-                                       "--tolerance", "--call-timeout", "--connect-timeout", "--increments",
+                                       "--tolerance", "--call-timeout", "--connect-timeout", "--reconnect-timeout", "--increments",
                                        "--max-iterations", "--domain"};
     int known = 0;
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
@@ -68,6 +70,7 @@ int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvco
     else if (!strcmp(o, "--tolerance")) rc = number(program, o, v, &a->tolerance);
     else if (!strcmp(o, "--call-timeout")) rc = number(program, o, v, &a->call_timeout);
     else if (!strcmp(o, "--connect-timeout")) rc = number(program, o, v, &a->connect_timeout);
+    else if (!strcmp(o, "--reconnect-timeout")) rc = number(program, o, v, &a->reconnect_timeout);
     else {
         rc = number(program, o, v, &x);
         if (!rc && (x != (int)x || x < 0)) {

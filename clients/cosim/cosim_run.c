@@ -16,9 +16,6 @@
 #include <sys/stat.h>
 #include <time.h>
 
-/* How long a client waits for a server to come back before it gives up. */
-#define RECONNECT_SECONDS 60.0
-
 typedef struct {
     fvc_client *client;
     fvc_options copts;
@@ -29,6 +26,7 @@ typedef struct {
     fvc_aero_ctx aero;
     const fv_results *last;      /* loads of the latest aero call */
     int reconnects;
+    double reconnect_timeout;    /* s; 0 = no reconnection */
     const char *program;
 } aero_link;
 
@@ -81,10 +79,10 @@ static int link_open(aero_link *l, fv_error *err)
 /* A new server (or the old one back): connect, re-open the case. */
 static int link_reconnect(aero_link *l, fv_error *err)
 {
-    double deadline = now_s() + RECONNECT_SECONDS;
+    double deadline = now_s() + l->reconnect_timeout;
     fvc_disconnect(l->client);
     l->client = NULL;
-    fprintf(stderr, "%s: server lost; waiting up to %.0f s for a server\n", l->program, RECONNECT_SECONDS);
+    fprintf(stderr, "%s: server lost; waiting up to %.0f s for a server\n", l->program, l->reconnect_timeout);
     int rc = FV_ERR_IO;
     while (now_s() < deadline) {
         fvc_options o = l->copts;
@@ -94,7 +92,7 @@ static int link_reconnect(aero_link *l, fv_error *err)
             break;
     }
     if (rc)
-        return fv_fail(err, FV_ERR_IO, "server gone and none came back within %.0f s", RECONNECT_SECONDS);
+        return fv_fail(err, FV_ERR_IO, "server gone and none came back within %.0f s", l->reconnect_timeout);
     rc = link_open(l, err);
     if (!rc) {
         l->reconnects++;
@@ -114,12 +112,12 @@ static int resilient_aero(void *ctx, const double *xyz, const fv_flow *flow, int
             l->last = res;
         /* Only a transport failure with the server's liveliness gone means
          * "server restarted"; an error reply is the answer and stands. */
-        if (rc != FV_ERR_IO || attempt >= 3 || fvc_server_alive(l->client))
+        if (rc != FV_ERR_IO || attempt >= 3 || l->reconnect_timeout <= 0 || fvc_server_alive(l->client))
             return rc;
         fv_error rerr;
         if (link_reconnect(l, &rerr) != FV_OK) {
-            *err = rerr;
-            return rerr.code;
+            fv_error first = *err;
+            return fv_fail(err, rerr.code, "%.200s; %.200s", first.msg, rerr.msg);
         }
     }
 }
@@ -268,6 +266,7 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     aero_link link;
     memset(&link, 0, sizeof link);
     link.program = s->program;
+    link.reconnect_timeout = a->reconnect_timeout;
     run_ctx ctx;
     memset(&ctx, 0, sizeof ctx);
     ctx.quiet = a->quiet;

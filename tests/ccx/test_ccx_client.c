@@ -132,10 +132,12 @@ int main(void)
     cJSON_Delete(a);
     cJSON_Delete(b);
 
-    /* Server killed mid-run: the client gives up after its call timeout
-     * (1 s x 3 attempts), exits 1 and keeps the partial results. */
+    /* Server killed mid-run, reconnection disabled: the client gives up
+     * after its call timeout (1 s x 3 attempts), exits 1 and keeps the
+     * partial results. (Reconnection to a restarted server is tested in
+     * tests/reliability.) */
     const char *gone[] = {FVCCX_CLIENT_EXE, case_path, "--json", out_fail, "--call-timeout", "1",
-                          "--connect-timeout", "30", NULL};
+                          "--connect-timeout", "30", "--reconnect-timeout", "0", NULL};
     fvp_child cl;
     FVT_CHECK(fvp_spawn(&cl, (char *const *)gone, 1));
     char line[512] = "";
