@@ -28,3 +28,10 @@ endfunction()
 
 fv_rel_test(test_rel_kill_client TIMEOUT 180)
 fv_rel_test(test_rel_duplicates TIMEOUT 120)
+fv_rel_test(test_rel_server_restart TIMEOUT 240 LIBS PkgConfig::CJSON DEPENDS flexvlm_beam_client)
+target_compile_definitions(test_rel_server_restart PRIVATE FVREL_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>")
+if(FLEXVLM_RELIABILITY_FULL)
+  add_test(NAME test_rel_quick_restart COMMAND test_rel_server_restart 1.0)
+  set_tests_properties(test_rel_quick_restart PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 240
+                       LABELS "reliability")
+endif()

@@ -1,0 +1,156 @@
+/* Fault (b): the server killed (SIGKILL) in the middle of a flexvlm-beam
+ * co-simulation and a new server started on the same domain. The client must
+ * notice (request timeout, server liveliness gone), reconnect, re-open its
+ * case and finish; its summary JSON must hold exactly the numbers of an
+ * uninterrupted run (every number except the t_* timings: CL, tip
+ * displacement, nodes, iteration counts and every iteration's residual). The
+ * case is tests/reliability/ae249_flexible_4x10.json, the flexible AE-249
+ * example on a coarser mesh with two increments.
+ *
+ * argv[1]: seconds between the kill and the new server (default 5: longer
+ * than the client's 3 x 1 s request attempts, so it sees the server gone and
+ * reconnects). With 1 s the retried request reaches the NEW server, which
+ * answers "unknown case" and the run fails: a known issue of the
+ * co-simulation client (clients/cosim treats that reply as final), run by
+ * scripts/reliability.sh as test_rel_quick_restart until it is fixed. */
+#include "reldriver.h"
+#include "relcommon.h"
+#include "fvtest.h"
+
+#include <cjson/cJSON.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+/* 1 if a and b are equal, numbers bitwise, skipping keys "t_*"; *where
+ * names the first difference. */
+static int same_json(const cJSON *a, const cJSON *b, char *where, size_t n)
+{
+    if (!a || !b || a->type != b->type) {
+        snprintf(where, n, "%s (type)", a && a->string ? a->string : "?");
+        return 0;
+    }
+    if (cJSON_IsNumber(a)) {
+        if (memcmp(&a->valuedouble, &b->valuedouble, sizeof(double))) {
+            snprintf(where, n, "%s: %.17g vs %.17g", a->string ? a->string : "[]", a->valuedouble, b->valuedouble);
+            return 0;
+        }
+        return 1;
+    }
+    if (cJSON_IsString(a))
+        return strcmp(a->valuestring, b->valuestring) == 0 || (snprintf(where, n, "%s", a->string), 0);
+    if (cJSON_IsArray(a) || cJSON_IsObject(a)) {
+        const cJSON *x = a->child, *y = b->child;
+        for (; x && y; x = x->next, y = y->next) {
+            if (x->string && strncmp(x->string, "t_", 2) == 0)
+                continue;
+            if ((x->string || y->string) && (!x->string || !y->string || strcmp(x->string, y->string))) {
+                snprintf(where, n, "key %s vs %s", x->string ? x->string : "-", y->string ? y->string : "-");
+                return 0;
+            }
+            if (!same_json(x, y, where, n))
+                return 0;
+        }
+        if (x || y) {
+            snprintf(where, n, "%s: lengths", a->string ? a->string : "[]");
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static cJSON *load_json(const char *path)
+{
+    char *t = rel_read_file(path);
+    cJSON *j = t ? cJSON_Parse(t) : NULL;
+    free(t);
+    return j;
+}
+
+static double num(const cJSON *o, const char *k)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, k);
+    return cJSON_IsNumber(v) ? v->valuedouble : -1;
+}
+
+int main(int argc, char **argv)
+{
+    double delay = argc > 1 ? atof(argv[1]) : 5.0;
+    fvp_test_env(102);
+    char case_path[1024], dir[256], out1[320], out2[320], line[512];
+    fvt_source_path("tests/reliability/ae249_flexible_4x10.json", case_path, sizeof case_path);
+    const char *tmp = getenv("TMPDIR");
+    snprintf(dir, sizeof dir, "%s/fvrel-restart-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    FVT_CHECK(mkdtemp(dir) != NULL);
+    snprintf(out1, sizeof out1, "%s/plain.json", dir);
+    snprintf(out2, sizeof out2, "%s/restarted.json", dir);
+
+    /* Uninterrupted reference run. */
+    fvp_child srv, cl;
+    FVT_CHECK(fvd_start_server(&srv, "rel-restart-1", NULL));
+    const char *plain[] = { FVREL_BEAM_EXE, case_path, "--json", out1, "--connect-timeout", "30", NULL };
+    double t0 = rel_now();
+    FVT_CHECK(fvp_spawn(&cl, (char *const *)plain, 1));
+    while (fvp_read_line(&cl, line, sizeof line, 120.0)) {
+    }
+    int st = fvp_wait(&cl, 60.0);
+    printf("uninterrupted run: exit %d in %.2f s\n", st, rel_now() - t0);
+    FVT_CHECK(st == 0);
+    FVT_CHECK(fvd_stop_server(&srv) == 0);
+
+    /* The same run with the server killed at the third iteration of the
+     * first increment and a new one started `delay` s later. */
+    FVT_CHECK(fvd_start_server(&srv, "rel-restart-2", NULL));
+    const char *again[] = { FVREL_BEAM_EXE, case_path, "--json", out2, "--connect-timeout", "30",
+                            "--call-timeout", "1", NULL };
+    FVT_CHECK(fvp_spawn(&cl, (char *const *)again, 1));
+    int seen = 0;
+    while (seen < 3 && fvp_read_line(&cl, line, sizeof line, 120.0))
+        seen += strncmp(line, "inc 1/", 6) == 0;
+    FVT_CHECK(seen == 3);
+    fvp_signal(&srv, SIGKILL);
+    double t_kill = rel_now();
+    FVT_CHECK(fvp_wait(&srv, 10.0) == 128 + SIGKILL);
+    struct timespec pause = { (time_t)delay, (long)(1e9 * (delay - (double)(time_t)delay)) };
+    nanosleep(&pause, NULL);
+    FVT_CHECK(fvd_start_server(&srv, "rel-restart-3", NULL));
+    double t_restart = rel_now() - t_kill, t_next = -1;
+    int reconnected = 0;
+    while (fvp_read_line(&cl, line, sizeof line, 120.0)) {
+        if (t_next < 0 && strncmp(line, "inc ", 4) == 0)
+            t_next = rel_now() - t_kill;
+        if (strstr(line, "reconnected 1 time"))
+            reconnected = 1;
+    }
+    st = fvp_wait(&cl, 60.0);
+    printf("killed run: server killed at inc 1 it 3, new server %.2f s later, next iteration %.2f s after the "
+           "kill, client exit %d after %.2f s, reconnect reported %d\n",
+           t_restart, t_next, st, rel_now() - t_kill, reconnected);
+    FVT_CHECK(st == 0);
+    FVT_CHECK(reconnected);
+    FVT_CHECK(fvd_stop_server(&srv) == 0);
+
+    cJSON *a = load_json(out1), *b = load_json(out2);
+    FVT_CHECK(a && b);
+    if (a && b) {
+        char where[256] = "";
+        int same = same_json(a, b, where, sizeof where);
+        const cJSON *tip = cJSON_GetObjectItemCaseSensitive(b, "tip_displacement");
+        printf("CL %.17g / %.17g, iterations %g / %g, tip dz %.6f m: %s%s\n", num(a, "CL"), num(b, "CL"),
+               num(a, "iterations"), num(b, "iterations"),
+               cJSON_GetArraySize(tip) == 3 ? cJSON_GetArrayItem(tip, 2)->valuedouble : 0.0,
+               same ? "identical" : "DIFFER at ", same ? "" : where);
+        FVT_CHECK(same);
+        FVT_CHECK(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(b, "converged")));
+        FVT_CHECK(num(b, "iterations") > 3);
+    }
+    cJSON_Delete(a);
+    cJSON_Delete(b);
+    unlink(out1);
+    unlink(out2);
+    FVT_CHECK(rmdir(dir) == 0);
+    return fvt_finish("server restart");
+}
