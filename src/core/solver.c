@@ -68,6 +68,9 @@ int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_err
     if (m->nb < 1 || m->npc < 1 || m->n_nodes != (m->nb + 1) * (m->npc + 1) || !m->xyz)
         return fv_fail(err, FV_ERR_INVALID, "mesh: inconsistent sizes (nb %d, npc %d, n_nodes %d)",
                        m->nb, m->npc, m->n_nodes);
+    int rc0 = fv_case_validate(c, err);
+    if (rc0)
+        return rc0;
     if (!(c->s_ref > 0.0) || !(c->c_ref > 0.0) || !(c->b_ref > 0.0))
         return fv_fail(err, FV_ERR_INVALID, "reference: area, chord and span must be > 0");
     fv_solver *s = calloc(1, sizeof *s);
