@@ -35,3 +35,4 @@ if(FLEXVLM_RELIABILITY_FULL)
   set_tests_properties(test_rel_quick_restart PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 240
                        LABELS "reliability")
 endif()
+fv_rel_test(test_rel_stalled_reader TIMEOUT 240)
