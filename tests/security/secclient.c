@@ -93,13 +93,17 @@ int main(int argc, char **argv)
     fv_error err;
     fv_error_clear(&err);
     fvc_client *c = NULL;
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
     int rc = fvc_connect(&o, &c, &err);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
     if (rc) {
         printf("connect failed %s\n", err.msg);
         free(json);
         return 3;
     }
-    printf("connect ok\nclient_id %s\n", fvc_client_id_hex(c));
+    printf("connect ok\nclient_id %s\nconnect_ms %.1f\n", fvc_client_id_hex(c),
+           1e3 * ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)));
     fvc_call call = { 10.0, 1 };
     fvc_case_info ci;
     memset(&ci, 0, sizeof ci);

@@ -71,6 +71,15 @@ int main(void)
     FVT_CHECK(rc == 0);
     if (rc != 0)
         return fvt_finish("security_probe");
+    /* idempotent: a second run keeps the CA and the identities */
+    char before[2][8192], after[2][8192], p_ca[2048], p_id[2048];
+    snprintf(p_ca, sizeof p_ca, "%.1200s/ca/identity_ca.pem", pki);
+    snprintf(p_id, sizeof p_id, "%.1200s/client1/identity.pem", pki);
+    FVT_CHECK(sp_read_file(p_ca, before[0], sizeof before[0]) == 0);
+    FVT_CHECK(sp_read_file(p_id, before[1], sizeof before[1]) == 0);
+    FVT_CHECK(sp_make_pki(pki, NULL) == 0);
+    FVT_CHECK(sp_read_file(p_ca, after[0], sizeof after[0]) == 0 && strcmp(before[0], after[0]) == 0);
+    FVT_CHECK(sp_read_file(p_id, after[1], sizeof after[1]) == 0 && strcmp(before[1], after[1]) == 0);
 
     char c1[64], c2[64], b1[2048], b2[2048], f_srv[2048], f_c1[2048], f_rogue[2048], f_forger[2048],
         f_c2[2048], f_tamp[2048], f_mon[2048], f_plain[2048], f_psrv[2048], f_pcli[2048];

@@ -226,25 +226,51 @@ int main(void)
 
     if (fvt_failures)
         sp_dump_dir(work, ".out");
-    /* Baseline: the same client and server without security (printed). */
-    char f_psrv[2048], f_pcli[2048];
-    out(f_psrv, "plain-server");
-    out(f_pcli, "plain-client");
-    char *a_psrv[] = { FV_SERVER, "--domain", DOMAIN_PLAIN, "--log-level", "warn", "--workers", "2", NULL };
-    char *a_pcli[] = { FV_SECCLIENT, DOMAIN_PLAIN, casefile, "20", "30", NULL };
-    char *a_scli[] = { FV_SECCLIENT, DOMAIN, casefile, "20", "30", NULL };
-    char f_scli[2048], f_ssrv[2048];
-    out(f_scli, "client1-timing");
-    out(f_ssrv, "server-timing");
-    pid_t psrv = sp_spawn(loopback, f_psrv, a_psrv);
-    pid_t ssrv = sp_spawn(cfg(b, "server"), f_ssrv, a_srv);
-    int rc_pcli = sp_wait(sp_spawn_env(loopback, f_pcli, a_pcli, e_rand), 60);
-    int rc_scli = sp_wait(sp_spawn_env(cfg(b, "client1"), f_scli, a_scli, e_c1), 60);
-    sp_stop(psrv, 30);
-    sp_stop(ssrv, 30);
-    if (rc_pcli == 0 && rc_scli == 0)
-        printf("real server, ae249_4x10 cached geometry, 20 requests: round trip median secure %.1f us, "
-               "unsecured %.1f us\n", sp_value(f_scli, "rtt_median_us"), sp_value(f_pcli, "rtt_median_us"));
+    /* Cost of security, printed: the same client and server with and
+     * without it, for the small case and a 1000-panel one (50 x 20, made
+     * from the small case's file), cached geometry. */
+    char big[2048];
+    snprintf(big, sizeof big, "%.1024s/ae249_50x20.json", work);
+    int have_big = 0;
+    {
+        char text[16384];
+        if (sp_read_file(casefile, text, sizeof text) == 0) {
+            char *a = strstr(text, "\"n_span\": 10,"), *c = strstr(text, "\"n_chord\": 4");
+            FILE *f = a && c && a < c ? fopen(big, "w") : NULL;
+            if (f) {
+                fprintf(f, "%.*s\"n_span\": 50,%.*s\"n_chord\": 20%s", (int)(a - text), text,
+                        (int)(c - (a + 13)), a + 13, c + 12);
+                have_big = fclose(f) == 0;
+            }
+        }
+    }
+    const char *cases[2] = { casefile, big };
+    const char *labels[2] = { "ae249_4x10 (40 panels)", "ae249_50x20 (1000 panels)" };
+    for (int k = 0; k < 1 + have_big; k++) {
+        char f_psrv[2048], f_pcli[2048], f_scli[2048], f_ssrv[2048], nm[64];
+        snprintf(nm, sizeof nm, "plain-server-%d", k);
+        out(f_psrv, nm);
+        snprintf(nm, sizeof nm, "plain-client-%d", k);
+        out(f_pcli, nm);
+        snprintf(nm, sizeof nm, "client1-timing-%d", k);
+        out(f_scli, nm);
+        snprintf(nm, sizeof nm, "server-timing-%d", k);
+        out(f_ssrv, nm);
+        char *a_psrv[] = { FV_SERVER, "--domain", DOMAIN_PLAIN, "--log-level", "warn", "--workers", "2", NULL };
+        char *a_pcli[] = { FV_SECCLIENT, DOMAIN_PLAIN, (char *)cases[k], "20", "30", NULL };
+        char *a_scli[] = { FV_SECCLIENT, DOMAIN, (char *)cases[k], "20", "30", NULL };
+        pid_t psrv = sp_spawn(loopback, f_psrv, a_psrv);
+        pid_t ssrv = sp_spawn(cfg(b, "server"), f_ssrv, a_srv);
+        int rc_pcli = sp_wait(sp_spawn_env(loopback, f_pcli, a_pcli, e_rand), 60);
+        int rc_scli = sp_wait(sp_spawn_env(cfg(b, "client1"), f_scli, a_scli, e_c1), 60);
+        sp_stop(psrv, 30);
+        sp_stop(ssrv, 30);
+        if (rc_pcli == 0 && rc_scli == 0)
+            printf("real server, %s, 20 requests: connect secure %.1f ms / unsecured %.1f ms; "
+                   "round trip median secure %.1f us / unsecured %.1f us\n", labels[k],
+                   sp_value(f_scli, "connect_ms"), sp_value(f_pcli, "connect_ms"),
+                   sp_value(f_scli, "rtt_median_us"), sp_value(f_pcli, "rtt_median_us"));
+    }
 
     int r = fvt_finish("security_server");
     if (r == 0 && !positive) {
