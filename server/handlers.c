@@ -50,17 +50,19 @@ void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t se
 {
     /* Every reply type starts with the client id; set it here once. */
     memcpy(reply, c->id, 16);
+    /* Write, cache and leave the in-flight set in one step under the lock: a
+     * client that resends seq right after this reply arrived must find it
+     * in the cache (not in flight, which would drop the resend). Writes are
+     * KEEP_LAST, so dds_write never blocks here. */
     pthread_mutex_lock(&s->lock);
-    int gone = c->gone;
-    pthread_mutex_unlock(&s->lock);
-    if (!gone) {
+    if (!c->gone) {
         dds_return_t r = dds_write(writer_for(c, kind), reply);
         if (r < 0)
             fvs_log(FVS_LOG_WARN, "client %.8s seq %llu: reply write failed: %s", c->hex,
                     (unsigned long long)seq, dds_strretcode(r));
     }
-    pthread_mutex_lock(&s->lock);
     fvs_client_cache_put(s, c, seq, kind, reply);
+    fvs_client_inflight_remove(c, seq);
     pthread_mutex_unlock(&s->lock);
 }
 

@@ -91,6 +91,22 @@ static int wait_matched(dds_entity_t w, double deadline)
     }
 }
 
+/* Our reply readers see the server's per-client writers (created when it
+ * got our hello): without this the first reply of each kind would wait for
+ * that discovery (~0.3 s on loopback). Replies are TRANSIENT_LOCAL, so this
+ * is about latency, not correctness. */
+static int wait_reader_matched(dds_entity_t r, double deadline)
+{
+    for (;;) {
+        dds_subscription_matched_status_t st;
+        if (dds_get_subscription_matched_status(r, &st) >= 0 && st.current_count > 0)
+            return 1;
+        if (fvc_now() > deadline)
+            return 0;
+        dds_sleepfor(DDS_MSECS(2));
+    }
+}
+
 static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
 {
     c->participant = dds_create_participant(dom, NULL, NULL);
@@ -233,7 +249,8 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     }
     dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
     if (!wait_matched(c->w_open, deadline) || !wait_matched(c->w_loads, deadline) ||
-        !wait_matched(c->w_close, deadline)) {
+        !wait_matched(c->w_close, deadline) || !wait_reader_matched(c->r_open_reply, deadline) ||
+        !wait_reader_matched(c->r_loads_reply, deadline) || !wait_reader_matched(c->r_close_reply, deadline)) {
         fvc_disconnect(c);
         return fv_fail(err, FV_ERR_IO, "server %s did not match the request writers within %.1f s",
                        c->server_id, timeout);

@@ -215,6 +215,7 @@ static int run_interleave(const char *path, const char *tag, int n_iter)
         FVT_CHECK(diff == NULL);
         FVT_CHECK(info.refactorised == expect_refact);
         FVT_CHECK(info.from_cache == 0);
+        FVT_CHECK(info.attempts == 1);  /* no reply was lost */
         if (k > 0) {
             FVT_CHECK(info.n_factorise == prev.n_factorise + expect_refact);
             FVT_CHECK(info.n_geometry == prev.n_geometry + expect_refact);
@@ -224,7 +225,20 @@ static int run_interleave(const char *path, const char *tag, int n_iter)
         if (k == 2)
             FVT_CHECK(r.CL != prev_CL);  /* the flow change did change the answer */
         prev_CL = r.CL;
-        fvc_iteration it = { ci.handle, ci.name, 1, k, NAN, r.CL, r.CDi, 0, info.t_solve, info.refactorised, 0 };
+        fvc_iteration it;
+        memset(&it, 0, sizeof it);
+        it.case_handle = ci.handle;
+        it.case_name = ci.name;
+        it.increment = 1;
+        it.iteration = k;
+        it.residual = NAN;
+        it.CL = r.CL;
+        it.CDi = r.CDi;
+        it.solve_time = info.t_solve;
+        it.refactorised = info.refactorised;
+        it.n_strips = r.n_strips;
+        it.strip_y = r.strip_y;
+        it.strip_load = r.strip_load;
         FVT_CHECK(fvc_publish_iteration(c, &it, &err) == 0);
         prev = info;
     }
@@ -237,6 +251,7 @@ static int run_interleave(const char *path, const char *tag, int n_iter)
         FVT_CHECK(rc == 0);
         if (!rc) {
             FVT_CHECK(ai.from_cache == 1);
+            FVT_CHECK(ai.attempts == 1);
             FVT_CHECK(ai.seq == prev.seq);
             FVT_CHECK(ai.n_solve == prev.n_solve && ai.n_factorise == prev.n_factorise);
             FVT_CHECK(results_differ(&again, &r) == NULL);
