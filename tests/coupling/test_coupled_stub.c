@@ -239,8 +239,29 @@ static void test_failures(void)
     fv_case_free(&c);
 }
 
+/* Tip: the elastic-axis node of the tip chord if there is an axis row,
+ * else the mean of the tip chord nodes. */
+static void test_tip(void)
+{
+    double xyz0[3 * NN], xyz[3 * NN], tip[3];
+    int root[2], region[2];
+    fv_mesh m;
+    make_mesh(&m, xyz0, root, region);
+    for (int k = 0; k < 3 * NN; k++)
+        xyz[k] = xyz0[k] + 0.001 * k;
+    /* tip chord nodes: (NB, 0) = 2 and (NB, 1) = 5 */
+    fv_coupled_tip_displacement(&m, xyz0, xyz, tip);
+    for (int d = 0; d < 3; d++)
+        FVT_NEAR(tip[d], 0.5 * (0.001 * (3 * 2 + d) + 0.001 * (3 * 5 + d)), 1e-15);
+    m.ea_row = 1;
+    fv_coupled_tip_displacement(&m, xyz0, xyz, tip);
+    for (int d = 0; d < 3; d++)
+        FVT_NEAR(tip[d], 0.001 * (3 * 5 + d), 1e-15);
+}
+
 int main(void)
 {
+    test_tip();
     test_converges(FV_ACCEL_CONSTANT, 0.5, 0.6, 150);
     test_converges(FV_ACCEL_AITKEN, 0.5, 0.6, 6);
     test_converges(FV_ACCEL_IQN_ILS, 0.5, 0.6, 4);
