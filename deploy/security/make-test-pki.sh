@@ -13,6 +13,8 @@
 # It also creates identities the security tests use as attackers:
 #   rogue    self-contained PKI of its own (identity and permissions CA not
 #            ours); its participant starts but must never be authenticated.
+#   selfsigned a self-signed identity certificate (it is its own identity
+#            and permissions CA); like rogue, it must never be authenticated.
 #   forger   identity signed by OUR identity CA, but its permissions document
 #            (granting everything) is signed by its own CA; peers must refuse
 #            its permissions.
@@ -322,6 +324,21 @@ governance_doc "$r/governance.xml"; sign "$r/governance.xml" "$rca" permissions_
 permissions_doc "$r/permissions.xml" rogue "$grant_all"
 sign "$r/permissions.xml" "$rca" permissions_ca
 config_doc "$r" "$rca/identity_ca.pem" "$rca/permissions_ca.pem" "$r/governance.p7s"
+
+# selfsigned: one key and a self-signed certificate acting as identity,
+# identity CA and permissions CA at once
+ss="$out/selfsigned"; mkdir -p "$ss"
+newkey "$ss/identity.key"
+if [[ ! -s "$ss/identity.pem" ]]; then
+  openssl req -new -x509 -key "$ss/identity.key" -out "$ss/identity.pem" -days "$DAYS" \
+    -subj "/O=$ORG/CN=selfsigned" -addext "basicConstraints=critical,CA:TRUE" \
+    -addext "keyUsage=critical,keyCertSign,digitalSignature,keyAgreement" 2>/dev/null
+fi
+mkdir -p "$ss/ca"; cp "$ss/identity.key" "$ss/ca/self.key"; cp "$ss/identity.pem" "$ss/ca/self.pem"
+governance_doc "$ss/governance.xml"; sign "$ss/governance.xml" "$ss/ca" self
+permissions_doc "$ss/permissions.xml" selfsigned "$grant_all"
+sign "$ss/permissions.xml" "$ss/ca" self
+config_doc "$ss" "$ss/identity.pem" "$ss/identity.pem" "$ss/governance.p7s"
 
 # forger: a genuine identity, but permissions signed by its own permissions CA
 f="$out/forger"

@@ -3,7 +3,7 @@
  * its own process (tests/security/secprobe.c) with its own identity's
  * CYCLONEDDS_URI, against an echo server that counts requests per client id:
  *  - client1 (valid identity and permissions) completes N round trips;
- *  - rogue (its own CA) and forger (our CA, permissions signed by its own CA)
+ *  - rogue (its own CA), selfsigned (a self-signed certificate) and forger (our CA, permissions signed by its own CA)
  *    do create participants and try to read client1's replies and send
  *    requests: they receive nothing, nobody matches their writers, and the
  *    server counts no request from them, while client1 is served;
@@ -31,6 +31,7 @@
 #define ROGUE_ID "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa"
 #define FORGER_ID "bbbbbbbbbbbbbbbbbbbbbbbbbbbbbbbb"
 #define PLAIN_ID "eeeeeeeeeeeeeeeeeeeeeeeeeeeeeeee"
+#define SELF_ID "abababababababababababababababab"
 
 static char work[1024], pki[1200];
 
@@ -82,7 +83,7 @@ int main(void)
     FVT_CHECK(sp_read_file(p_id, after[1], sizeof after[1]) == 0 && strcmp(before[1], after[1]) == 0);
 
     char c1[64], c2[64], b1[2048], b2[2048], f_srv[2048], f_c1[2048], f_rogue[2048], f_forger[2048],
-        f_c2[2048], f_tamp[2048], f_mon[2048], f_plain[2048], f_psrv[2048], f_pcli[2048];
+        f_c2[2048], f_tamp[2048], f_self[2048], f_mon[2048], f_plain[2048], f_psrv[2048], f_pcli[2048];
     snprintf(b1, sizeof b1, "%s/client1/client_id", pki);
     snprintf(b2, sizeof b2, "%s/client2/client_id", pki);
     FVT_CHECK(sp_read_file(b1, c1, sizeof c1) == 0 && strlen(c1) == 32);
@@ -91,6 +92,7 @@ int main(void)
     path(f_c1, "client1.out", NULL);
     path(f_rogue, "rogue.out", NULL);
     path(f_forger, "forger.out", NULL);
+    path(f_self, "selfsigned.out", NULL);
     path(f_c2, "client2.out", NULL);
     path(f_tamp, "tampered.out", NULL);
     path(f_mon, "monitor.out", NULL);
@@ -119,11 +121,13 @@ int main(void)
 
     char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, ROGUE_ID, "4", NULL };
     char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, FORGER_ID, "4", NULL };
+    char *a_self[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, SELF_ID, "4", NULL };
     char *a_c2[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, c1, c2, "4", "30", NULL };
     char *a_c1[] = { FV_SECPROBE, "client", DOMAIN_SECURE, c1, "50", "20", NULL };
     char *a_plain[] = { FV_SECPROBE, "client", DOMAIN_SECURE, PLAIN_ID, "1", "3", NULL };
     pid_t p_rogue = sp_spawn(cfg(b1, "rogue"), f_rogue, a_rogue);
     pid_t p_forger = sp_spawn(cfg(b1, "forger"), f_forger, a_forger);
+    pid_t p_self = sp_spawn(cfg(b1, "selfsigned"), f_self, a_self);
     pid_t p_c2 = sp_spawn(cfg(b1, "client2"), f_c2, a_c2);
     char loopback[2048];
     snprintf(loopback, sizeof loopback, "%.1900s/deploy/dds/loopback.xml", sp_source_dir());
@@ -131,6 +135,7 @@ int main(void)
     /* client1 runs while the attackers are active */
     int rc_c1 = sp_run(cfg(b1, "client1"), f_c1, a_c1, 40);
     int rc_rogue = sp_wait(p_rogue, 30), rc_forger = sp_wait(p_forger, 30), rc_c2 = sp_wait(p_c2, 30);
+    int rc_self = sp_wait(p_self, 30);
     int rc_plain = sp_wait(p_plain, 30);
 
     char *a_tamp[] = { FV_SECPROBE, "participant", DOMAIN_SECURE, NULL };
@@ -152,12 +157,14 @@ int main(void)
     FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
     snprintf(key, sizeof key, "requests %s", FORGER_ID);
     FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
+    snprintf(key, sizeof key, "requests %s", SELF_ID);
+    FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
     FVT_NEAR(sp_value(f_srv, "reply_errors"), 0, 0);
-    /* rogue and forger: their participant and endpoints exist (the attack
+    /* rogue, selfsigned and forger: their participant and endpoints exist (the attack
      * was made), yet nothing reaches them and nobody reads what they write */
-    const char *att[2] = { f_rogue, f_forger };
-    int att_rc[2] = { rc_rogue, rc_forger };
-    for (int i = 0; i < 2; i++) {
+    const char *att[3] = { f_rogue, f_forger, f_self };
+    int att_rc[3] = { rc_rogue, rc_forger, rc_self };
+    for (int i = 0; i < 3; i++) {
         FVT_CHECK(att_rc[i] == 0);
         FVT_CHECK(word_is(att[i], "participant", "ok"));
         FVT_CHECK(word_is(att[i], "snoop_reader", "ok"));
