@@ -9,8 +9,10 @@
  * The handle solves three node sets in turn (each a small deformation of
  * the last): the first two each touch a fresh N x N buffer, whose page
  * faults cost here as much as the assembly (first_solve_s reports the
- * first), the third reuses a buffer, as every later step of a coupling
- * loop does; its phases are the table's figures. */
+ * first), the third and fourth reuse a buffer, as every later step of a
+ * coupling loop does; the faster of them gives the table's figures. On a
+ * shared machine the minimum of repeats is the least noisy figure, so
+ * dgetrf alone is also timed twice and the minimum kept. */
 #include "commands.h"
 #include "flexvlm/flexvlm.h"
 
@@ -85,6 +87,11 @@ static int bench_one(int n_panels, bench_row *row)
         fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
         return 1;
     }
+    double again;
+    if (time_dgetrf(row->n_panels, &again)) {
+        fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
+        return 1;
+    }
 
     fv_case c;
     fv_case_init(&c);
@@ -115,6 +122,7 @@ static int bench_one(int n_panels, bench_row *row)
         fv_mesh_free(&m);
     }
     c.regions = NULL; /* reg is on the stack; the solver took a copy */
+    row->dgetrf = again < row->dgetrf ? again : row->dgetrf;
     if (!rc)
         rc = fv_solver_results_alloc(s, &r, &err);
     if (rc) {
@@ -132,14 +140,19 @@ static int bench_one(int n_panels, bench_row *row)
     memcpy(x, fv_solver_mesh(s)->xyz, nx * sizeof *x);
     fv_solver_stats st;
     memset(&st, 0, sizeof st);
-    for (int step = 0; step < 3 && !rc; step++) {
+    fv_solver_stats best;
+    memset(&best, 0, sizeof best);
+    for (int step = 0; step < 4 && !rc; step++) {
         for (size_t k = 2; k < nx; k += 3) /* bend the wing a little more */
             x[k] += 1e-4 * x[k - 1] * x[k - 1];
         rc = fv_solver_solve(s, x, NULL, &r, &err);
         fv_solver_get_stats(s, &st);
         if (step == 0)
             row->first_solve = st.t_total;
+        if (step >= 2 && (step == 2 || st.t_total < best.t_total))
+            best = st;
     }
+    st = best;
     row->geometry = st.t_geometry;
     row->assembly = st.t_assemble;
     row->factorisation = st.t_factorise;
