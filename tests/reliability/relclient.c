@@ -1,14 +1,15 @@
 /* fvrel_client: a client process of the reliability tests, driven by the
  * test drivers through its command line.
  *
- *   load TAG SEED NC NS N [CHECK]  open an NC x NS plate, N loads requests with
+ *   load TAG SEED NC NS N [CHECK [LATFILE]]  open an NC x NS plate, N loads requests with
  *       changing geometry (every 4th repeats the nodes, every 4th a flow-only
  *       change, the rest new deformations from rel_deform(k, SEED)); with
  *       CHECK (default 1) every reply is compared bit for bit with an
  *       in-process fv_solver given the same sequence. Prints "started" after
  *       the first reply, then one line
  *       "done N BAD p50 p90 p99 max wall_s" (latencies in ms, BAD = replies
- *       that failed or differed). Exit 0 when BAD is 0.
+ *       that failed or differed); LATFILE gets every round trip in ms, one
+ *       a line. Exit 0 when BAD is 0.
  *   stall NC NS N  open a plate, then write N loads requests straight to the
  *       request writer WITHOUT ever taking a reply (pipelined, seqs in order),
  *       print "sent" and stop itself with SIGSTOP (frozen: its DDS stack does
@@ -64,7 +65,17 @@ static void local_free(local_case *lc)
     fv_case_free(&lc->cs);
 }
 
-static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int check)
+static void write_latencies(const char *path, const double *lat, int n)
+{
+    FILE *f = path ? fopen(path, "w") : NULL;
+    if (!f)
+        return;
+    for (int i = 0; i < n; i++)
+        fprintf(f, "%.6f\n", 1e3 * lat[i]);
+    fclose(f);
+}
+
+static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int check, const char *lat_path)
 {
     char *json = rel_plate_json(tag, nc, ns);
     fv_error err;
@@ -148,6 +159,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
         (void)t;
     }
     double wall = rel_now() - t0;
+    write_latencies(lat_path, lat, done);
     double p50 = rel_percentile(lat, done, 50), p90 = rel_percentile(lat, done, 90),
            p99 = rel_percentile(lat, done, 99), pmax = rel_percentile(lat, done, 100);
     printf("done %d %d %.3f %.3f %.3f %.3f %.3f\n", done, bad, 1e3 * p50, 1e3 * p90, 1e3 * p99, 1e3 * pmax, wall);
@@ -207,9 +219,9 @@ int main(int argc, char **argv)
 {
     if (argc >= 7 && !strcmp(argv[1], "load"))
         return run_load(argv[2], atoi(argv[3]), atoi(argv[4]), atoi(argv[5]), atoi(argv[6]),
-                        argc >= 8 ? atoi(argv[7]) : 1);
+                        argc >= 8 ? atoi(argv[7]) : 1, argc >= 9 ? argv[8] : NULL);
     if (argc >= 5 && !strcmp(argv[1], "stall"))
         return run_stall(atoi(argv[2]), atoi(argv[3]), atoi(argv[4]));
-    fprintf(stderr, "usage: %s load TAG SEED NC NS N [CHECK] | stall NC NS N\n", argv[0]);
+    fprintf(stderr, "usage: %s load TAG SEED NC NS N [CHECK [LATFILE]] | stall NC NS N\n", argv[0]);
     return 2;
 }

@@ -3,11 +3,37 @@
 #include "relcommon.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 const char *rel_client_exe(void) { return FVREL_CLIENT_EXE; }
 
 int rel_spawn_load(fvp_child *c, const char *tag, int seed, int nc, int ns, int n, int check)
+{
+    return rel_spawn_load_lat(c, tag, seed, nc, ns, n, check, NULL);
+}
+
+int rel_read_latencies(const char *lat_path, double **v, int *n)
+{
+    FILE *f = fopen(lat_path, "r");
+    if (!f)
+        return 0;
+    double x;
+    int got = 0;
+    while (fscanf(f, "%lf", &x) == 1) {
+        double *w = realloc(*v, sizeof(double) * (size_t)(*n + 1));
+        if (!w)
+            break;
+        *v = w;
+        (*v)[(*n)++] = x;
+        got++;
+    }
+    fclose(f);
+    return got;
+}
+
+int rel_spawn_load_lat(fvp_child *c, const char *tag, int seed, int nc, int ns, int n, int check,
+                       const char *lat_path)
 {
     char a[5][24];
     snprintf(a[0], sizeof a[0], "%d", seed);
@@ -15,7 +41,7 @@ int rel_spawn_load(fvp_child *c, const char *tag, int seed, int nc, int ns, int 
     snprintf(a[2], sizeof a[2], "%d", ns);
     snprintf(a[3], sizeof a[3], "%d", n);
     snprintf(a[4], sizeof a[4], "%d", check);
-    const char *argv[] = { rel_client_exe(), "load", tag, a[0], a[1], a[2], a[3], a[4], NULL };
+    const char *argv[] = { rel_client_exe(), "load", tag, a[0], a[1], a[2], a[3], a[4], lat_path, NULL };
     return fvp_spawn(c, (char *const *)argv, 1);
 }
 

@@ -15,6 +15,11 @@ typedef struct {
 const char *rel_client_exe(void);
 /* fvrel_client load TAG SEED NC NS N CHECK, stdout captured. */
 int rel_spawn_load(fvp_child *c, const char *tag, int seed, int nc, int ns, int n, int check);
+/* The same with every latency written to lat_path (ms, one a line). */
+int rel_spawn_load_lat(fvp_child *c, const char *tag, int seed, int nc, int ns, int n, int check,
+                       const char *lat_path);
+/* Appends the latencies of lat_path to *v (grown, caller frees); count. */
+int rel_read_latencies(const char *lat_path, double **v, int *n);
 /* Reads lines until "done ..." (parsed into *d) or until timeout / EOF;
  * "started" lines are skipped. 1 when a summary was read. */
 int rel_read_done(fvp_child *c, rel_done *d, double timeout);
