@@ -3,6 +3,8 @@
 #include "flexvlm_wire.h"
 
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 static dds_qos_t *reliable_base(void)
 {
@@ -59,11 +61,18 @@ void fvw_id_hex(const uint8_t id[16], char hex[33])
     hex[32] = '\0';
 }
 
+const char *fvw_service(void)
+{
+    const char *s = getenv("FLEXVLM_SERVICE");
+    return s && *s && strlen(s) < 128 ? s : NULL;
+}
+
 void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN])
 {
     char hex[33];
     fvw_id_hex(id, hex);
-    snprintf(buf, FVW_PARTITION_LEN, "flexvlm.client.%s", hex);
+    const char *svc = fvw_service();
+    snprintf(buf, FVW_PARTITION_LEN, "%s.client.%s", svc ? svc : "flexvlm", hex);
 }
 
 dds_entity_t fvw_publisher(dds_entity_t participant, const char *partition)

@@ -25,8 +25,8 @@
 /* Lease of the client hello and server status writers: a process that dies is
  * noticed after about this long. */
 #define FVW_LEASE_SEC 3
-/* Partition name buffer size: "flexvlm.client." + 32 hex digits + NUL. */
-#define FVW_PARTITION_LEN 48
+/* Partition name buffer size: service (< 128 chars) + ".client." + 32 hex + NUL. */
+#define FVW_PARTITION_LEN 192
 /* Depth of the reply history per client (replies are TRANSIENT_LOCAL so that a
  * reply written before discovery completes still arrives). */
 #define FVW_REPLY_DEPTH 4
@@ -42,7 +42,12 @@ dds_qos_t *fvw_qos_presence(void);
 /* IterationStatus: TRANSIENT_LOCAL with a bounded history per (client, case). */
 dds_qos_t *fvw_qos_iteration(void);
 
-/* "flexvlm.client.<32 lowercase hex>" */
+/* The service partition: several independent flexvlm services (or parallel
+ * test runs) can share one DDS domain when each sets FLEXVLM_SERVICE to its
+ * own name. Unset = NULL: the shared topics use the default partition and
+ * replies "flexvlm.client.<hex>" (what docs/SECURITY.md's permissions name). */
+const char *fvw_service(void);
+/* "<service or flexvlm>.client.<32 lowercase hex>" */
 void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN]);
 void fvw_id_hex(const uint8_t id[16], char hex[33]);
 /* Publisher / subscriber restricted to one partition (NULL = default). */

@@ -158,6 +158,7 @@ int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err)
         const char *k = it->string;
         if (!strcmp(k, "server_id")) rc = json_str(it, k, c->server_id, sizeof c->server_id, err);
         else if (!strcmp(k, "domain_id")) rc = json_int(it, k, -1, 230, &c->domain_id, err);
+        else if (!strcmp(k, "service")) rc = json_str(it, k, c->service, sizeof c->service, err);
         else if (!strcmp(k, "dds_config")) rc = json_str(it, k, c->dds_config, sizeof c->dds_config, err);
         else if (!strcmp(k, "workers")) rc = json_int(it, k, 1, 256, &c->workers, err);
         else if (!strcmp(k, "cache_budget_mb")) rc = json_num(it, k, 0, &c->cache_budget_mb, err);
@@ -182,6 +183,7 @@ void fvs_config_usage(const char *prog)
             "  --id NAME                 server id shown to clients\n"
             "  --domain N                DDS domain id (default: FLEXVLM_DOMAIN_ID or DDS default)\n"
             "  --dds-config URI|XML      Cyclone DDS config (default: inherit CYCLONEDDS_URI)\n"
+            "  --service NAME            service partition (default: FLEXVLM_SERVICE or none)\n"
             "  --workers N               solver threads (default 2)\n"
             "  --cache-mb X              budget for all factorisations (default 1024)\n"
             "  --log-level L             error|warn|info|debug (default info)\n"
@@ -219,6 +221,7 @@ int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, f
         if (!strcmp(a, "--config")) ok = 1;
         else if (!strcmp(a, "--id")) ok = strlen(v) < sizeof c->server_id && (strcpy(c->server_id, v), 1);
         else if (!strcmp(a, "--domain")) ok = parse_int(v, -1, 230, &c->domain_id);
+        else if (!strcmp(a, "--service")) ok = strlen(v) < sizeof c->service && (strcpy(c->service, v), 1);
         else if (!strcmp(a, "--dds-config")) ok = strlen(v) < sizeof c->dds_config && (strcpy(c->dds_config, v), 1);
         else if (!strcmp(a, "--workers")) ok = parse_int(v, 1, 256, &c->workers);
         else if (!strcmp(a, "--cache-mb")) ok = parse_double(v, 0, &c->cache_budget_mb);

@@ -12,6 +12,7 @@ typedef struct {
     char server_id[128];        /* default: flexvlm@<host>:<pid> */
     int domain_id;              /* -1: DDS default (or FLEXVLM_DOMAIN_ID) */
     char dds_config[1024];      /* "" = inherit CYCLONEDDS_URI */
+    char service[128];          /* service partition; "" = FLEXVLM_SERVICE or none */
     int workers;
     double cache_budget_mb;     /* all case solvers together */
     fvs_log_level log_level;

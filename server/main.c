@@ -57,6 +57,8 @@ int main(int argc, char **argv)
         return 0;
     }
     fvs_log_set_level(srv.cfg.log_level);
+    if (srv.cfg.service[0])
+        setenv("FLEXVLM_SERVICE", srv.cfg.service, 1);  /* read by fvw_service() */
     pthread_mutex_init(&srv.lock, NULL);
     pthread_cond_init(&srv.wake, NULL);
     srv.t_start = fvs_now();
@@ -81,8 +83,9 @@ int main(int argc, char **argv)
     } else {
         const char *uri = getenv("CYCLONEDDS_URI");
         fvs_log(FVS_LOG_INFO,
-                "flexvlm-server %s (protocol %u) id=%s domain=%d workers=%d cache=%.0fMB dds=%s",
-                FLEXVLM_VERSION_STRING, flexvlm_PROTOCOL_VERSION, srv.cfg.server_id, srv.cfg.domain_id,
+                "flexvlm-server %s (protocol %u) id=%s domain=%u service=%s workers=%d cache=%.0fMB dds=%s",
+                FLEXVLM_VERSION_STRING, flexvlm_PROTOCOL_VERSION, srv.cfg.server_id, (unsigned)srv.domain_id,
+                fvw_service() ? fvw_service() : "(default partition)",
                 srv.cfg.workers, srv.cfg.cache_budget_mb,
                 srv.cfg.dds_config[0] ? srv.cfg.dds_config : uri ? uri : "(cyclone default)");
         fvs_publish_status(&srv);

@@ -102,6 +102,7 @@ typedef struct fvs_server {
     int n_threads;
 
     dds_entity_t participant, domain;
+    dds_domainid_t domain_id;    /* effective */
     dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
     dds_entity_t t_close, t_close_reply, t_status;
     dds_entity_t r_hello, r_open, r_loads, r_close, w_status;

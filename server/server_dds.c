@@ -45,6 +45,7 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     s->participant = dds_create_participant(dom, NULL, NULL);
     if (dds_check(s->participant, "create_participant", err))
         return err->code;
+    dds_get_domainid(s->participant, &s->domain_id);
     dds_entity_t p = s->participant;
     struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {
         { &s->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence() },
@@ -68,12 +69,15 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     if (rc)
         return rc;
 
+    dds_entity_t sub = fvw_subscriber(p, fvw_service()), pub = fvw_publisher(p, fvw_service());
+    if (dds_check(sub, "subscriber (service partition)", err) || dds_check(pub, "publisher (service partition)", err))
+        return err->code;
     dds_qos_t *qreq = fvw_qos_request(), *qpres = fvw_qos_presence();
-    s->r_open = dds_create_reader(p, s->t_open, qreq, NULL);
-    s->r_loads = dds_create_reader(p, s->t_loads, qreq, NULL);
-    s->r_close = dds_create_reader(p, s->t_close, qreq, NULL);
-    s->r_hello = dds_create_reader(p, s->t_hello, qpres, NULL);
-    s->w_status = dds_create_writer(p, s->t_status, qpres, NULL);
+    s->r_open = dds_create_reader(sub, s->t_open, qreq, NULL);
+    s->r_loads = dds_create_reader(sub, s->t_loads, qreq, NULL);
+    s->r_close = dds_create_reader(sub, s->t_close, qreq, NULL);
+    s->r_hello = dds_create_reader(sub, s->t_hello, qpres, NULL);
+    s->w_status = dds_create_writer(pub, s->t_status, qpres, NULL);
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
     if (dds_check(s->r_open, "reader OpenCaseRequest", err) || dds_check(s->r_loads, "reader LoadsRequest", err) ||

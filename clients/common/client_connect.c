@@ -148,14 +148,16 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
     c->r_open_reply = dds_create_reader(sub_mine, c->t_open_reply, qrep, NULL);
     c->r_loads_reply = dds_create_reader(sub_mine, c->t_loads_reply, qrep, NULL);
     c->r_close_reply = dds_create_reader(sub_mine, c->t_close_reply, qrep, NULL);
-    c->r_status = dds_create_reader(p, c->t_status, qpres, NULL);
-    c->w_open = dds_create_writer(p, c->t_open, qreq, NULL);
-    c->w_loads = dds_create_writer(p, c->t_loads, qreq, NULL);
-    c->w_close = dds_create_writer(p, c->t_close, qreq, NULL);
-    c->w_iteration = dds_create_writer(p, c->t_iteration, qit, NULL);
+    /* Shared topics live in the service partition (default: none). */
+    dds_entity_t sub = fvw_subscriber(p, fvw_service()), pub = fvw_publisher(p, fvw_service());
+    c->r_status = dds_create_reader(sub, c->t_status, qpres, NULL);
+    c->w_open = dds_create_writer(pub, c->t_open, qreq, NULL);
+    c->w_loads = dds_create_writer(pub, c->t_loads, qreq, NULL);
+    c->w_close = dds_create_writer(pub, c->t_close, qreq, NULL);
+    c->w_iteration = dds_create_writer(pub, c->t_iteration, qit, NULL);
     /* Keep the hello alive only as long as this process: no autodispose on
      * a crash is needed, the lease runs out by itself. */
-    c->w_hello = dds_create_writer(p, c->t_hello, qpres, NULL);
+    c->w_hello = dds_create_writer(pub, c->t_hello, qpres, NULL);
     dds_delete_qos(qrep);
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);

@@ -44,8 +44,10 @@ int fvc_monitor_create(int domain_id, fvc_monitor **out, fv_error *err)
     if (m->t_iteration < 0 || m->t_status < 0)
         rc = dds_err(err, m->t_iteration < 0 ? m->t_iteration : m->t_status, "monitor topics");
     if (!rc) {
-        m->r_iteration = dds_create_reader(m->participant, m->t_iteration, qit, NULL);
-        m->r_status = dds_create_reader(m->participant, m->t_status, qpres, NULL);
+        /* Shared topics live in the service partition (FLEXVLM_SERVICE). */
+        dds_entity_t sub = fvw_subscriber(m->participant, fvw_service());
+        m->r_iteration = dds_create_reader(sub, m->t_iteration, qit, NULL);
+        m->r_status = dds_create_reader(sub, m->t_status, qpres, NULL);
         if (m->r_iteration < 0 || m->r_status < 0)
             rc = dds_err(err, m->r_iteration < 0 ? m->r_iteration : m->r_status, "monitor readers");
     }

@@ -112,6 +112,11 @@ void fvp_test_env(int domain_id)
     snprintf(d, sizeof d, "%d", domain_id);
     setenv("FLEXVLM_DOMAIN_ID", d, 1);
     setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    /* Own service partition as well: the same test run from another build
+     * tree at the same time (same domain) must not meet this one. */
+    char svc[64];
+    snprintf(svc, sizeof svc, "flexvlm.test.%ld", (long)getpid());
+    setenv("FLEXVLM_SERVICE", svc, 1);
     if (!getenv("CYCLONEDDS_URI")) {
         fprintf(stderr, "CYCLONEDDS_URI is not set: refusing to run DDS processes\n");
         exit(1);
