@@ -18,6 +18,9 @@
 #   forger   identity signed by OUR identity CA, but its permissions document
 #            (granting everything) is signed by its own CA; peers must refuse
 #            its permissions.
+#   revoked  a genuine client identity and permissions, but its certificate
+#            is on the identity CA's CRL (ca/identity_ca.crl), which every
+#            genuine configuration names; it must never be authenticated.
 #   tampered client1's identity with a copy of client1's signed permissions
 #            document in which one byte was changed after signing; creating
 #            its participant must fail.
@@ -210,9 +213,11 @@ governance_doc() {
 XML
 }
 
-# config_doc DIR IDCA PERMCA GOV: DIR/cyclonedds.xml (loopback only + Security)
+# config_doc DIR IDCA PERMCA GOV [CRL]: DIR/cyclonedds.xml (loopback only + Security)
 config_doc() {
-  local dir=$1 idca=$2 permca=$3 gov=$4
+  local dir=$1 idca=$2 permca=$3 gov=$4 crl=${5:-}
+  local crl_xml=""
+  [[ -n "$crl" ]] && crl_xml="<CRL>file:$crl</CRL>"
   cat > "$dir/cyclonedds.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Loopback-only Cyclone DDS configuration with DDS Security for one
@@ -239,6 +244,7 @@ config_doc() {
         <IdentityCA>file:$idca</IdentityCA>
         <IdentityCertificate>file:$dir/identity.pem</IdentityCertificate>
         <PrivateKey>file:$dir/identity.key</PrivateKey>
+        $crl_xml
       </Authentication>
       <AccessControl>
         <Library path="$PLUGIN_DIR/libdds_security_ac.so" initFunction="init_access_control" finalizeFunction="finalize_access_control"/>
@@ -274,6 +280,27 @@ governance_doc "$out/governance.xml"
 sign "$out/governance.xml" "$ca" permissions_ca
 IDCA="$ca/identity_ca.pem"; PERMCA="$ca/permissions_ca.pem"; GOV="$out/governance.p7s"
 
+# revoked: a client whose certificate the identity CA has revoked. The CRL
+# is regenerated on every run from scratch (a fresh CA database that only
+# knows this one revocation); every genuine configuration below names it.
+make_identity "$out/revoked" revoked "$ca" identity_ca
+cadb="$out/.ca-db"; rm -rf "$cadb"; mkdir -p "$cadb"; : > "$cadb/index.txt"; echo 01 > "$cadb/crlnumber"
+cat > "$cadb/ca.cnf" <<CNF
+[ ca ]
+default_ca = test_ca
+[ test_ca ]
+database = $cadb/index.txt
+crlnumber = $cadb/crlnumber
+default_md = sha256
+default_crl_days = $DAYS
+CNF
+openssl ca -config "$cadb/ca.cnf" -keyfile "$ca/identity_ca.key" -cert "$IDCA" \
+  -revoke "$out/revoked/identity.pem" -crl_reason keyCompromise 2>/dev/null
+openssl ca -config "$cadb/ca.cnf" -keyfile "$ca/identity_ca.key" -cert "$IDCA" \
+  -gencrl -out "$ca/identity_ca.crl" 2>/dev/null
+rm -rf "$cadb"
+CRL="$ca/identity_ca.crl"
+
 all_status=($SERVER_STATUS_TOPICS $ITER_STATUS_TOPICS)
 
 # server: reads requests, writes replies in every client partition and its status
@@ -283,7 +310,7 @@ rules=$(rule subscribe $REQUEST_TOPICS -- "${shared_parts[@]}"
         rule publish $SERVER_STATUS_TOPICS -- "${shared_parts[@]}")
 permissions_doc "$d/permissions.xml" server "$rules"
 sign "$d/permissions.xml" "$ca" permissions_ca
-config_doc "$d" "$IDCA" "$PERMCA" "$GOV"
+config_doc "$d" "$IDCA" "$PERMCA" "$GOV" "$CRL"
 
 # clients: write requests and iteration status, read server status and the
 # replies in their own partition only
@@ -300,7 +327,7 @@ for spec in "${clients[@]}"; do
           rule subscribe $REPLY_TOPICS -- "${CLIENT_PARTITION_PREFIX}${id}")
   permissions_doc "$d/permissions.xml" "$name" "$rules"
   sign "$d/permissions.xml" "$ca" permissions_ca
-  config_doc "$d" "$IDCA" "$PERMCA" "$GOV"
+  config_doc "$d" "$IDCA" "$PERMCA" "$GOV" "$CRL"
 done
 
 # monitor: reads status topics only
@@ -308,9 +335,20 @@ d="$out/monitor"; make_identity "$d" monitor "$ca" identity_ca
 rules=$(rule subscribe "${all_status[@]}" -- "${shared_parts[@]}")
 permissions_doc "$d/permissions.xml" monitor "$rules"
 sign "$d/permissions.xml" "$ca" permissions_ca
-config_doc "$d" "$IDCA" "$PERMCA" "$GOV"
+config_doc "$d" "$IDCA" "$PERMCA" "$GOV" "$CRL"
 
 # --- attackers ------------------------------------------------------------------
+# revoked: genuine permissions as a client, but a revoked certificate; its own
+# configuration has no CRL so that its participant starts and tries.
+rid=$(client_id_of revoked)
+echo "$rid" > "$out/revoked/client_id"
+rules=$(rule publish $REQUEST_TOPICS $ITER_STATUS_TOPICS -- "${shared_parts[@]}"
+        rule subscribe $SERVER_STATUS_TOPICS -- "${shared_parts[@]}"
+        rule subscribe $REPLY_TOPICS -- "${CLIENT_PARTITION_PREFIX}${rid}")
+permissions_doc "$out/revoked/permissions.xml" revoked "$rules"
+sign "$out/revoked/permissions.xml" "$ca" permissions_ca
+config_doc "$out/revoked" "$IDCA" "$PERMCA" "$GOV"
+
 first=${clients[0]%%=*}
 grant_all=$(rule publish '*' -- '*'
             rule subscribe '*' -- '*')

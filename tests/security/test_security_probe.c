@@ -3,7 +3,8 @@
  * its own process (tests/security/secprobe.c) with its own identity's
  * CYCLONEDDS_URI, against an echo server that counts requests per client id:
  *  - client1 (valid identity and permissions) completes N round trips;
- *  - rogue (its own CA), selfsigned (a self-signed certificate) and forger (our CA, permissions signed by its own CA)
+ *  - rogue (its own CA), selfsigned (a self-signed certificate), revoked
+ *    (genuine permissions, certificate on the CA's CRL) and forger (our CA, permissions signed by its own CA)
  *    do create participants and try to read client1's replies and send
  *    requests: they receive nothing, nobody matches their writers, and the
  *    server counts no request from them, while client1 is served;
@@ -93,6 +94,10 @@ int main(void)
     path(f_rogue, "rogue.out", NULL);
     path(f_forger, "forger.out", NULL);
     path(f_self, "selfsigned.out", NULL);
+    char f_rev[2048], rv[64], b3[2048];
+    path(f_rev, "revoked.out", NULL);
+    snprintf(b3, sizeof b3, "%.1200s/revoked/client_id", pki);
+    FVT_CHECK(sp_read_file(b3, rv, sizeof rv) == 0 && strlen(rv) == 32);
     path(f_c2, "client2.out", NULL);
     path(f_tamp, "tampered.out", NULL);
     path(f_mon, "monitor.out", NULL);
@@ -128,6 +133,9 @@ int main(void)
     pid_t p_rogue = sp_spawn(cfg(b1, "rogue"), f_rogue, a_rogue);
     pid_t p_forger = sp_spawn(cfg(b1, "forger"), f_forger, a_forger);
     pid_t p_self = sp_spawn(cfg(b1, "selfsigned"), f_self, a_self);
+    /* revoked: genuine permissions for its own partition, revoked certificate */
+    char *a_rev[] = { FV_SECPROBE, "snoop", DOMAIN_SECURE, rv, rv, "4", NULL };
+    pid_t p_rev = sp_spawn(cfg(b1, "revoked"), f_rev, a_rev);
     pid_t p_c2 = sp_spawn(cfg(b1, "client2"), f_c2, a_c2);
     char loopback[2048];
     snprintf(loopback, sizeof loopback, "%.1900s/deploy/dds/loopback.xml", sp_source_dir());
@@ -135,7 +143,7 @@ int main(void)
     /* client1 runs while the attackers are active */
     int rc_c1 = sp_run(cfg(b1, "client1"), f_c1, a_c1, 40);
     int rc_rogue = sp_wait(p_rogue, 30), rc_forger = sp_wait(p_forger, 30), rc_c2 = sp_wait(p_c2, 30);
-    int rc_self = sp_wait(p_self, 30);
+    int rc_self = sp_wait(p_self, 30), rc_rev = sp_wait(p_rev, 30);
     int rc_plain = sp_wait(p_plain, 30);
 
     char *a_tamp[] = { FV_SECPROBE, "participant", DOMAIN_SECURE, NULL };
@@ -159,12 +167,14 @@ int main(void)
     FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
     snprintf(key, sizeof key, "requests %s", SELF_ID);
     FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
+    snprintf(key, sizeof key, "requests %s", rv);
+    FVT_NEAR(zero_if_nan(sp_value(f_srv, key)), 0, 0);
     FVT_NEAR(sp_value(f_srv, "reply_errors"), 0, 0);
     /* rogue, selfsigned and forger: their participant and endpoints exist (the attack
      * was made), yet nothing reaches them and nobody reads what they write */
-    const char *att[3] = { f_rogue, f_forger, f_self };
-    int att_rc[3] = { rc_rogue, rc_forger, rc_self };
-    for (int i = 0; i < 3; i++) {
+    const char *att[4] = { f_rogue, f_forger, f_self, f_rev };
+    int att_rc[4] = { rc_rogue, rc_forger, rc_self, rc_rev };
+    for (int i = 0; i < 4; i++) {
         FVT_CHECK(att_rc[i] == 0);
         FVT_CHECK(word_is(att[i], "participant", "ok"));
         FVT_CHECK(word_is(att[i], "snoop_reader", "ok"));

@@ -4,7 +4,8 @@
  *  - client1 (FLEXVLM_CLIENT_ID = the id its permissions name) connects,
  *    opens a case, gets N loads replies whose CL and CDi equal an in-process
  *    solve exactly, and closes it;
- *  - meanwhile rogue (foreign CA), selfsigned (self-signed certificate) and forger (our identity CA, permissions
+ *  - meanwhile rogue (foreign CA), selfsigned (self-signed certificate),
+ *    revoked (certificate on the CA's CRL) and forger (our identity CA, permissions
  *    signed by its own CA) try to read client1's replies and send requests:
  *    they receive nothing, their writers never match, and the server log
  *    names no request from them;
@@ -107,8 +108,11 @@ int main(void)
     snprintf(env_c1, sizeof env_c1, "FLEXVLM_CLIENT_ID=%.32s", c1);
     snprintf(env_junk, sizeof env_junk, "FLEXVLM_CLIENT_ID=");
 
-    char f_self[2048];
+    char f_self[2048], f_rev[2048], rv[64], b3[2048];
     out(f_self, "selfsigned");
+    out(f_rev, "revoked");
+    snprintf(b3, sizeof b3, "%.1200s/revoked/client_id", pki);
+    FVT_CHECK(sp_read_file(b3, rv, sizeof rv) == 0 && strlen(rv) == 32);
     char f_srv[2048], f_c1[2048], f_rogue[2048], f_forger[2048], f_imp[2048], f_tamp[2048], f_mon[2048],
         f_plain[2048], f_rand[2048];
     out(f_srv, "server");
@@ -143,6 +147,8 @@ int main(void)
     pid_t p_forger = sp_spawn(cfg(b, "forger"), f_forger, a_forger);
     char *a_self[] = { FV_SECPROBE, "snoop", DOMAIN, c1, SELF_ID, "5", NULL };
     pid_t p_self = sp_spawn(cfg(b, "selfsigned"), f_self, a_self);
+    char *a_rev[] = { FV_SECPROBE, "snoop", DOMAIN, rv, rv, "5", NULL };
+    pid_t p_rev = sp_spawn(cfg(b, "revoked"), f_rev, a_rev);
 
     char *a_cli[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "30", "4", NULL };
     /* the refused ones are expected to fail: a short connect timeout */
@@ -161,6 +167,7 @@ int main(void)
     char *a_mon[] = { FV_SECPROBE, "monitor", DOMAIN, "20", NULL };
     int rc_mon = sp_run(cfg(b, "monitor"), f_mon, a_mon, 30);
     int rc_rogue = sp_wait(p_rogue, 30), rc_forger = sp_wait(p_forger, 30), rc_self = sp_wait(p_self, 30);
+    int rc_rev = sp_wait(p_rev, 30);
     int rc_rmon = sp_wait(p_rmon, 45);
     int rc_srv = sp_stop(srv, 30);
     FVT_CHECK(rc_srv == 0);
@@ -198,9 +205,9 @@ int main(void)
         printf("NOTE: clients/common ignores FLEXVLM_CLIENT_ID: the authenticated-client part cannot run\n");
     }
     /* attackers: created everything, got nothing, reached nobody */
-    const char *att[3] = { f_rogue, f_forger, f_self };
-    int att_rc[3] = { rc_rogue, rc_forger, rc_self };
-    for (int i = 0; i < 3; i++) {
+    const char *att[4] = { f_rogue, f_forger, f_self, f_rev };
+    int att_rc[4] = { rc_rogue, rc_forger, rc_self, rc_rev };
+    for (int i = 0; i < 4; i++) {
         FVT_CHECK(att_rc[i] == 0);
         FVT_CHECK(word_is(att[i], "participant", "ok"));
         FVT_CHECK(word_is(att[i], "snoop_reader", "ok"));
@@ -212,6 +219,9 @@ int main(void)
     FVT_NEAR(count_lines(f_srv, "client=" "cccccccc"), 0, 0);
     FVT_NEAR(count_lines(f_srv, "client=" "dddddddd"), 0, 0);
     FVT_NEAR(count_lines(f_srv, "client=" "cdcdcdcd"), 0, 0);
+    char krv[64];
+    snprintf(krv, sizeof krv, "client=%.8s", rv);
+    FVT_NEAR(count_lines(f_srv, krv), 0, 0);
     FVT_NEAR(count_lines(f_srv, "unknown client"), 0, 0);
     /* refused identities and configurations */
     FVT_CHECK(rc_imp == 3);
