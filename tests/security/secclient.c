@@ -118,7 +118,15 @@ int main(int argc, char **argv)
     double *rtt = calloc((size_t)(n > 0 ? n : 1), sizeof *rtt);
     int got = 0, published = 0;
     double cl = NAN, cdi = NAN;
+    /* SECCLIENT_PAUSE_MS: think time between requests, like a structural
+     * solve (used by the id-spoofing experiment of docs/SECURITY.md) */
+    const char *pause = getenv("SECCLIENT_PAUSE_MS");
+    long pause_ms = pause && *pause ? atol(pause) : 0;
     for (int i = 0; i < n; i++) {
+        if (pause_ms > 0) {
+            struct timespec ts = { pause_ms / 1000, (pause_ms % 1000) * 1000000L };
+            nanosleep(&ts, NULL);
+        }
         fv_results res;
         memset(&res, 0, sizeof res);
         fvc_loads_info info;

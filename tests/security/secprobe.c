@@ -297,7 +297,10 @@ static int run_snoop(int domain, const char *read_hex, const char *write_hex, do
     dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, NULL, fvw_qos_presence(), "status_reader");
     long received = 0, status_seen = 0, written = 0, wmatched = 0;
     double t0 = now_s();
-    uint64_t seq = 1000;
+    /* SECPROBE_SEQ0: first sequence number written (the id-spoofing
+     * experiment of docs/SECURITY.md pre-empts a victim's future seqs) */
+    const char *seq0 = getenv("SECPROBE_SEQ0");
+    uint64_t seq = seq0 && *seq0 ? strtoull(seq0, NULL, 10) : 1000;
     for (;;) {
         double t = now_s() - t0;
         if (stop_flag || t >= max_secs)
