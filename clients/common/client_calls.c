@@ -311,6 +311,15 @@ int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, doubl
     memset(&st, 0, sizeof st);
     int rc;
     if (wait_newer) {
+        /* Drop what is already here: only a sample published from now on. */
+        for (;;) {
+            void *buf[1] = { NULL };
+            dds_sample_info_t info;
+            dds_return_t n = dds_take(c->r_status, buf, &info, 1, 1);
+            if (n <= 0)
+                break;
+            dds_return_loan(c->r_status, buf, n);
+        }
         rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_newer, NULL, timeout);
     } else {
         /* read (not take) the latest: KEEP_LAST 1 per server. */

@@ -1,6 +1,8 @@
 /* fvs_test_client: a real client process for the server integration tests,
  * driven by the test drivers (test_server_*.c) through its command line.
  *
+ *   generated NC NS TAG N       the same on a generated NC x NS panel wing
+ *   evict CASE.json             LRU eviction under a tiny cache budget
  *   interleave CASE.json TAG N  open CASE, N loads requests (undeformed, same
  *                               nodes, flow-only change, deformed shapes that
  *                               depend on TAG), a repeated seq, close; every
@@ -134,18 +136,28 @@ static void deform(const double *x0, int n, double amp, double span, double *x)
     }
 }
 
-static int run_interleave(const char *path, const char *tag, int n_iter)
+/* A rectangular wing of n_chord x n_span panels (sizes the large-reply
+ * test needs; the geometry is the AE-249 plate stretched). */
+static char *gen_case_json(int n_chord, int n_span)
 {
-    char *json = read_file(path);
-    if (!json) {
-        fprintf(stderr, "%s: cannot read\n", path);
-        return 2;
-    }
+    char *t = malloc(1024);
+    if (t)
+        snprintf(t, 1024,
+                 "{\"name\": \"rect_%dx%d\", \"wing\": {\"regions\": [{\"root_le\": [0, 0, 0], "
+                 "\"root_te\": [1, 0, 0], \"tip_le\": [0, 8, 0], \"tip_te\": [1, 8, 0], \"n_span\": %d}], "
+                 "\"n_chord\": %d}, \"reference\": {\"area\": 16, \"chord\": 1, \"span\": 16}, "
+                 "\"flow\": {\"speed\": 30, \"density\": 1.225, \"alpha_deg\": 4}}",
+                 n_chord, n_span, n_span, n_chord);
+    return t;
+}
+
+static int run_interleave(char *json, const char *tag, int n_iter)
+{
     fv_error err;
     fv_error_clear(&err);
     local_case lc;
     if (local_open(json, &lc, &err)) {
-        fprintf(stderr, "in-process open of %s: %s\n", path, err.msg);
+        fprintf(stderr, "[%s] in-process open: %s\n", tag, err.msg);
         return 2;
     }
     fvc_options o;
@@ -416,6 +428,63 @@ static int run_bad(const char *path)
     return fvt_finish("bad requests") ? 1 : 0;
 }
 
+/* With a cache budget smaller than one factorisation (server started with
+ * --cache-mb 0.01), alternating between two cases evicts the idle one: a
+ * repeat of unchanged nodes then refactorises, and the answer stays exact. */
+static int run_evict(const char *path)
+{
+    char *json = read_file(path);
+    fv_error err;
+    local_case la, lb;
+    if (!json || local_open(json, &la, &err) || local_open(json, &lb, &err))
+        return 2;
+    fvc_options o;
+    fvc_options_init(&o);
+    o.name = "evict";
+    fvc_client *c = NULL;
+    if (fvc_connect(&o, &c, &err)) {
+        fprintf(stderr, "[evict] %s\n", err.msg);
+        return 2;
+    }
+    fvc_case_info a, b;
+    FVT_CHECK(fvc_open_case(c, json, NULL, &a, &err) == 0);
+    FVT_CHECK(fvc_open_case(c, json, NULL, &b, &err) == 0);
+    fv_results r;
+    memset(&r, 0, sizeof r);
+    fvc_loads_info ia, ib;
+    long fa = 0;
+    for (int k = 0; k < 3 && !fvt_failures; k++) {
+        FVT_CHECK(fvc_request_loads(c, a.handle, 1, k, a.nodes, 3 * a.n_nodes, NULL, NULL, &r, &ia, &err) == 0);
+        fv_solver_release(la.solver);  /* the server dropped it too */
+        fv_solver_solve(la.solver, a.nodes, NULL, &la.res, &err);
+        FVT_CHECK(results_differ(&r, &la.res) == NULL);
+        FVT_CHECK(ia.refactorised == 1);       /* evicted since the last request */
+        FVT_CHECK(ia.n_factorise == fa + 1);
+        fa = ia.n_factorise;
+        FVT_CHECK(fvc_request_loads(c, b.handle, 1, k, b.nodes, 3 * b.n_nodes, NULL, NULL, &r, &ib, &err) == 0);
+        fv_solver_release(lb.solver);
+        fv_solver_solve(lb.solver, b.nodes, NULL, &lb.res, &err);
+        FVT_CHECK(results_differ(&r, &lb.res) == NULL);
+        FVT_CHECK(ib.refactorised == 1);
+    }
+    fvc_server_info st;
+    /* Status samples are periodic: poll until one shows the evictions. */
+    for (int tries = 0; tries < 20; tries++)
+        if (fvc_server_status(c, &st, 1, 1.0, &err) == 0 && st.evictions >= 5)
+            break;
+    printf("evictions %llu cache_bytes %llu budget %llu\n", (unsigned long long)st.evictions,
+           (unsigned long long)st.cache_bytes, (unsigned long long)st.cache_budget);
+    FVT_CHECK(st.evictions >= 5);
+    fv_results_free(&r);
+    fvc_case_info_free(&a);
+    fvc_case_info_free(&b);
+    fvc_disconnect(c);
+    local_free(&la);
+    local_free(&lb);
+    free(json);
+    return fvt_finish("evict") ? 1 : 0;
+}
+
 static int run_version(void)
 {
     fvc_options o;
@@ -469,8 +538,20 @@ static int run_hold(const char *path, int k)
 
 int main(int argc, char **argv)
 {
-    if (argc >= 5 && !strcmp(argv[1], "interleave"))
-        return run_interleave(argv[2], argv[3], atoi(argv[4]));
+    if (argc >= 5 && !strcmp(argv[1], "interleave")) {
+        char *json = read_file(argv[2]);
+        if (!json) {
+            fprintf(stderr, "%s: cannot read\n", argv[2]);
+            return 2;
+        }
+        return run_interleave(json, argv[3], atoi(argv[4]));
+    }
+    if (argc >= 6 && !strcmp(argv[1], "generated")) {
+        char *json = gen_case_json(atoi(argv[2]), atoi(argv[3]));
+        return json ? run_interleave(json, argv[4], atoi(argv[5])) : 2;
+    }
+    if (argc >= 3 && !strcmp(argv[1], "evict"))
+        return run_evict(argv[2]);
     if (argc >= 3 && !strcmp(argv[1], "bad"))
         return run_bad(argv[2]);
     if (argc >= 2 && !strcmp(argv[1], "version"))
