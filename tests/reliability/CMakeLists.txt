@@ -43,3 +43,9 @@ if(FLEXVLM_RELIABILITY_FULL)
   set_tests_properties(test_rel_load_full PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 3600
                        LABELS "reliability")
 endif()
+fv_rel_test(test_rel_hostile TIMEOUT 180)
+if(FLEXVLM_RELIABILITY_FULL)
+  add_test(NAME test_rel_hostile_known COMMAND test_rel_hostile known)
+  set_tests_properties(test_rel_hostile_known PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 180
+                       LABELS "reliability")
+endif()

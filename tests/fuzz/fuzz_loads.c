@@ -1,0 +1,114 @@
+/* libFuzzer harness: the path of a loads request once the server has taken
+ * it (server/handlers.c run_loads): the node array and flow override of a
+ * LoadsRequest built from fuzz bytes, the server's own admission checks
+ * (node count, finite values, |alpha| < 90, speed and density > 0) applied
+ * as the server applies them, then fv_solver_solve on a 4 x 6 plate.
+ * Invariant: a request that passes is either refused with a named error
+ * (collapsed or inverted panels, singular system, huge coordinates) or
+ * answered with finite numbers only, never a NaN.
+ *
+ * Layout: byte 0 flags (bit 0 flow override, bit 1 send no nodes); with a
+ * flow override, 24 bytes = alpha, speed, density (raw doubles); then
+ * 10-byte edits of the undeformed node set: node (u8 mod n), op (u8: low 2
+ * bits coordinate, bits 2-3: 0 set, 1 add, 2 copy the node from node
+ * `value mod n`, 3 scale), a raw double value. The server's in-process
+ * equivalent is exercised without DDS; the DDS-level checks have their own
+ * test (tests/reliability/test_rel_hostile). */
+#include "flexvlm/flexvlm.h"
+#include "fuzz_check.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static const char *plate =
+    "{\"name\": \"fuzz\", \"wing\": {\"regions\": [{\"root_le\": [0,0,0], \"root_te\": [0.04,0,0],"
+    " \"tip_le\": [0,0.35,0], \"tip_te\": [0.04,0.35,0], \"n_span\": 6}], \"n_chord\": 4},"
+    " \"reference\": {\"area\": 0.028, \"chord\": 0.04, \"span\": 0.7},"
+    " \"flow\": {\"speed\": 10, \"density\": 1.225, \"alpha_deg\": 5}, \"weight\": 1.3}";
+
+static double get_double(const uint8_t *p)
+{
+    double v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+/* The server's admission of the request (handlers.c check_loads). */
+static int server_admits(const double *xyz, int n_values, int n_nodes, const fv_flow *flow)
+{
+    if (n_values != 0 && n_values != 3 * n_nodes)
+        return 0;
+    for (int i = 0; i < n_values; i++)
+        if (!isfinite(xyz[i]))
+            return 0;
+    if (flow && (!isfinite(flow->alpha_deg) || fabs(flow->alpha_deg) >= 90 || !(flow->speed > 0) ||
+                 !isfinite(flow->speed) || !(flow->density > 0) || !isfinite(flow->density)))
+        return 0;
+    return 1;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    if (size < 1)
+        return 0;
+    fv_case c;
+    fv_mesh m;
+    fv_error err;
+    fv_case_init(&c);
+    memset(&m, 0, sizeof m);
+    FUZZ_CHECK(fv_case_parse_json(plate, &c, &err) == 0 && fv_mesh_build(&c, &m, &err) == 0);
+    int flags = data[0];
+    size_t at = 1;
+    fv_flow flow = c.flow, *fl = NULL;
+    if ((flags & 1) && size >= at + 24) {
+        flow.alpha_deg = get_double(data + at);
+        flow.speed = get_double(data + at + 8);
+        flow.density = get_double(data + at + 16);
+        fl = &flow;
+        at += 24;
+    }
+    int n = m.n_nodes;
+    double *x = malloc(sizeof(double) * 3 * (size_t)n);
+    memcpy(x, m.xyz, sizeof(double) * 3 * (size_t)n);
+    for (; at + 10 <= size; at += 10) {
+        int node = data[at] % n, op = data[at + 1], k = op & 3;
+        double v = get_double(data + at + 2);
+        if (k == 3)
+            k = 2;
+        switch ((op >> 2) & 3) {
+        case 0: x[3 * node + k] = v; break;
+        case 1: x[3 * node + k] += v; break;
+        case 2: {
+            int from = isfinite(v) ? (int)fmod(fabs(v), (double)n) : 0;
+            memcpy(x + 3 * node, x + 3 * from, 3 * sizeof(double));
+            break;
+        }
+        case 3: x[3 * node + k] *= v; break;
+        }
+    }
+    int n_values = (flags & 2) ? 0 : 3 * n;
+    if (server_admits(x, n_values, n, fl)) {
+        fv_solver *s = NULL;
+        fv_results r;
+        memset(&r, 0, sizeof r);
+        FUZZ_CHECK(fv_solver_create(&c, &m, &s, &err) == 0 && fv_solver_results_alloc(s, &r, &err) == 0);
+        fv_error_clear(&err);
+        int rc = fv_solver_solve(s, n_values ? x : NULL, fl, &r, &err);
+        if (rc) {
+            FUZZ_CHECK(err.msg[0] != '\0');
+        } else if (!fuzz_results_finite(&r)) {
+            fprintf(stderr, "accepted request gave a non-finite result (CL %g)\n", r.CL);
+            FUZZ_CHECK(!"finite results");
+        }
+        fv_results_free(&r);
+        fv_solver_destroy(s);
+    }
+    free(x);
+    fv_mesh_free(&m);
+    fv_case_free(&c);
+    return 0;
+}
