@@ -17,3 +17,8 @@ foreach(t interleaved errors liveliness cache)
 endforeach()
 fv_add_test(test_server_large test_server_large.c LIBS fvs_test_driver LABELS "server;slow" TIMEOUT 900)
 add_dependencies(test_server_large flexvlm-server fvs_test_client)
+
+# Multi-host: network namespaces (root); exits 77 = skipped where not permitted.
+fv_add_test(test_server_multihost test_server_multihost.c LIBS fvs_test_driver LABELS server TIMEOUT 300)
+add_dependencies(test_server_multihost flexvlm-server fvs_test_client)
+set_tests_properties(test_server_multihost PROPERTIES SKIP_RETURN_CODE 77)
