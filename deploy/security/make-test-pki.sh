@@ -66,7 +66,7 @@ if [[ -z "$PLUGIN_DIR" ]]; then
     if [[ -e "$d/libdds_security_auth.so" ]]; then PLUGIN_DIR=$d; break; fi
   done
 fi
-[[ -n "$PLUGIN_DIR" ]] || { echo "make-test-pki: DDS Security plugins (libdds_security_auth.so) not found; set FLEXVLM_SEC_PLUGIN_DIR" >&2; exit 3; }
+[[ -n "$PLUGIN_DIR" && -e "$PLUGIN_DIR/libdds_security_auth.so" ]] || { echo "make-test-pki: DDS Security plugins (libdds_security_auth.so) not found${PLUGIN_DIR:+ in $PLUGIN_DIR}; set FLEXVLM_SEC_PLUGIN_DIR" >&2; exit 3; }
 
 log() { :; }
 [[ -n "${FLEXVLM_SEC_VERBOSE:-}" ]] && log() { echo "make-test-pki: $*" >&2; }

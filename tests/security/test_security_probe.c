@@ -113,7 +113,7 @@ int main(void)
     if (rc != 0 && sp_wait_for_line(f_part, "participant", 0.1) && !word_is(f_part, "participant", "ok")) {
         char msg[4096];
         sp_read_file(f_part, msg, sizeof msg);
-        if (strstr(msg, "oad") && strstr(msg, "ibrary")) {
+        if (strstr(msg, "Could not load")) {
             printf("SKIP: DDS Security plugins cannot be loaded:\n%s\n", msg);
             return 77;
         }
