@@ -14,7 +14,7 @@
  * (a long factorisation of one case does not hold up cheap requests of
  * others). The budget then also covers the big case.
  *
- *   test_rel_load [C R NC NS [BIG_NC BIG_NS BIG_R]]
+ *   test_rel_load [C R NC NS [BIG_NC BIG_NS BIG_R [WORKERS]]]
  * Default (ctest, fast): 4 clients x 30 requests x 200 panels, big case
  * 8 x 128 = 1024 panels x 4 requests. scripts/reliability.sh runs
  * 8 x 300 x 1000 panels and an 8192-panel case. */
@@ -151,8 +151,9 @@ int main(int argc, char **argv)
     int C = argc > 4 ? atoi(argv[1]) : 4, R = argc > 4 ? atoi(argv[2]) : 30;
     int NC = argc > 4 ? atoi(argv[3]) : 4, NS = argc > 4 ? atoi(argv[4]) : 50;
     int BNC = argc > 7 ? atoi(argv[5]) : 8, BNS = argc > 7 ? atoi(argv[6]) : 128, BR = argc > 7 ? atoi(argv[7]) : 4;
+    const char *workers = argc > 8 ? argv[8] : "2";
     if (C < 1 || C > MAX_CLIENTS || R < 1 || NC < 1 || NS < 1) {
-        fprintf(stderr, "usage: %s [C R NC NS [BIG_NC BIG_NS BIG_R]]\n", argv[0]);
+        fprintf(stderr, "usage: %s [C R NC NS [BIG_NC BIG_NS BIG_R [WORKERS]]]\n", argv[0]);
         return 2;
     }
     fvp_test_env(105);
@@ -173,10 +174,10 @@ int main(int argc, char **argv)
     char mb[32];
     snprintf(mb, sizeof mb, "%.6f", budget / 1048576.0);
     printf("load: %d clients x %d requests x %d panels (case %.2f MB after a deformed solve); "
-           "cache budget %.2f MB = half of what the %d cases need\n",
-           C, R, NC * NS, small / 1048576.0, budget / 1048576.0, C);
+           "cache budget %.2f MB = half of what the %d cases need; %s server workers\n",
+           C, R, NC * NS, small / 1048576.0, budget / 1048576.0, C, workers);
     fvp_child srv;
-    const char *extra[] = { "--cache-mb", mb, "--max-clients", "128", "--log-level", "warn", NULL };
+    const char *extra[] = { "--cache-mb", mb, "--max-clients", "128", "--log-level", "warn", "--workers", workers, NULL };
     FVT_CHECK(fvd_start_server(&srv, "rel-load", extra));
     fvc_client *w = fvd_connect("watch", 60.0);
     FVT_CHECK(w != NULL);
