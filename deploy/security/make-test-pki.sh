@@ -72,10 +72,8 @@ log() { :; }
 [[ -n "${FLEXVLM_SEC_VERBOSE:-}" ]] && log() { echo "make-test-pki: $*" >&2; }
 
 # --- helpers ----------------------------------------------------------------
-ext_ca="$out/.ext-ca.cnf"
+# identity certificates: end entities, for signing (handshake) and ECDH
 ext_leaf="$out/.ext-leaf.cnf"
-printf '%s\n' "basicConstraints=critical,CA:TRUE" "keyUsage=critical,keyCertSign,cRLSign,digitalSignature" \
-  "subjectKeyIdentifier=hash" > "$ext_ca"
 printf '%s\n' "basicConstraints=critical,CA:FALSE" "keyUsage=critical,digitalSignature,keyAgreement" \
   "subjectKeyIdentifier=hash" "authorityKeyIdentifier=keyid" > "$ext_leaf"
 
@@ -399,8 +397,8 @@ cmp -s "$t/permissions.p7s" "$out/$first/permissions.p7s" && { echo "make-test-p
 cp "$out/$first/client_id" "$t/client_id"
 config_doc "$t" "$IDCA" "$PERMCA" "$GOV"
 
-rm -f "$ext_ca" "$ext_leaf"
+rm -f "$ext_leaf"
 # Public material readable by the group (keys stay 0600 through umask).
-find "$out" -name '*.pem' -o -name '*.p7s' -o -name '*.xml' -o -name client_id -o -name clients.txt | xargs chmod 0644
+find "$out" -name '*.pem' -o -name '*.crl' -o -name '*.p7s' -o -name '*.xml' -o -name client_id -o -name clients.txt | xargs chmod 0644
 chmod 0755 "$out" "$out"/*/ 2>/dev/null || true
 log "done: $out"
