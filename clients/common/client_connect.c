@@ -197,6 +197,19 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     fvw_id_hex(c->id, c->hex);
     snprintf(c->name, sizeof c->name, "%s", opts->name ? opts->name : "client");
     c->next_seq = 1;
+    if (fixed && *fixed) {
+        /* A fixed id outlives this process: a restart within the server's
+         * lease would otherwise reuse seq 1, 2, ... and be handed the previous
+         * session's replies (reply cache, transient-local reply history).
+         * Start each session at a random 48-bit offset instead. */
+        uint8_t r[16];
+        if (random_id(r)) {
+            uint64_t s48 = 0;
+            for (int i = 0; i < 6; i++)
+                s48 = (s48 << 8) | r[i];
+            c->next_seq = s48 | 1;
+        }
+    }
     dds_domainid_t dom = DDS_DOMAIN_DEFAULT;
     const char *env = getenv("FLEXVLM_DOMAIN_ID");
     if (opts->domain_id >= 0)
