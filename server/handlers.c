@@ -214,7 +214,7 @@ static int fill_loads(flexvlm_LoadsReply *rep, const fv_results *r)
     rep->CL_chordwise = r->CL_chordwise;
     rep->CDi = r->CDi;
     rep->CDi_CL2 = r->CDi_CL2;
-    rep->CDi_uncorrected = r->CDi_uncorrected;
+    rep->CDi_tip_corrected = r->CDi_tip_corrected;
     rep->lift = r->lift;
     rep->induced_drag = r->induced_drag;
     rep->nz = r->nz;

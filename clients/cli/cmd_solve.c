@@ -127,7 +127,7 @@ static void print_summary(const fv_case *c, const fv_mesh *m, const fv_results *
     printf("  loads     %s, tip correction %s\n", loads_name(c->solver.loads), c->solver.tip_correction ? "on" : "off");
     printf("  CL        %.6f\n", r->CL);
     printf("  CL_alpha  %.6f /rad\n", r->CL_alpha);
-    printf("  CDi       %.6f  (uncorrected %.6f)\n", r->CDi, r->CDi_uncorrected);
+    printf("  CDi       %.6f  (re-integrated after the tip correction %.6f)\n", r->CDi, r->CDi_tip_corrected);
     printf("  CDi/CL^2  %.6f  (elliptic 1/(pi AR) = %.6f)\n", r->CDi_CL2,
            c->s_ref / (3.14159265358979323846 * c->b_ref * c->b_ref));
     printf("  lift      %.6g N (both semi-wings)\n", r->lift);

@@ -34,7 +34,7 @@ int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error 
     res->CL_chordwise = r->CL_chordwise;
     res->CDi = r->CDi;
     res->CDi_CL2 = r->CDi_CL2;
-    res->CDi_uncorrected = r->CDi_uncorrected;
+    res->CDi_tip_corrected = r->CDi_tip_corrected;
     res->lift = r->lift;
     res->induced_drag = r->induced_drag;
     res->nz = r->nz;

@@ -132,7 +132,7 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
 
     /* Induced drag (Kalman, Giesing & Rodden). */
     double t0 = now_s();
-    r->CDi = r->CDi_uncorrected = r->CDi_CL2 = 0.0;
+    r->CDi = r->CDi_tip_corrected = r->CDi_CL2 = 0.0;
     memset(ai, 0, sizeof(double) * (size_t)nb);
     memset(r->strip_cdi, 0, sizeof(double) * (size_t)nb);
     if (r->CL != 0.0) {
@@ -156,8 +156,13 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
             return fv_fail(err, rc, "induced drag (solver.tip_correction %d, %d strips): %s",
                            din.tip_correction, nb, derr.msg);
         }
-        r->CDi = dout.CDi;
-        r->CDi_uncorrected = dout.CDi_uncorrected;
+        /* VLM4FW integrates CDi (Eq. 3.45) before its tip correction, and
+         * that is the value the dissertation publishes (Garner 0.16017,
+         * AE-249 0.01173); the correction only reshapes the induced angles
+         * per strip. The re-integrated value is kept as a diagnostic: on
+         * rectangular wings it falls below the elliptic limit. */
+        r->CDi = dout.CDi_uncorrected;
+        r->CDi_tip_corrected = dout.CDi;
         r->CDi_CL2 = r->CDi / (r->CL * r->CL);
     }
     *t_drag = now_s() - t0;

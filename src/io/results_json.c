@@ -72,7 +72,7 @@ static int build(cJSON *root, const fv_case *c, const fv_results *r)
            add_num(root, "n_nodes", r->n_nodes) && add_num(root, "CL", r->CL) &&
            add_num(root, "CL_alpha", r->CL_alpha) && add_num(root, "CL_spanwise", r->CL_spanwise) &&
            add_num(root, "CL_chordwise", r->CL_chordwise) && add_num(root, "CDi", r->CDi) &&
-           add_num(root, "CDi_CL2", r->CDi_CL2) && add_num(root, "CDi_uncorrected", r->CDi_uncorrected) &&
+           add_num(root, "CDi_CL2", r->CDi_CL2) && add_num(root, "CDi_tip_corrected", r->CDi_tip_corrected) &&
            add_num(root, "lift", r->lift) && add_num(root, "induced_drag", r->induced_drag) &&
            add_num(root, "nz", r->nz) && add_num(root, "q", r->q) && add_vec3(root, "force", r->force) &&
            add_vec3(root, "moment", r->moment) && build_strips(root, r) && build_panels(root, r);

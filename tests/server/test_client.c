@@ -60,7 +60,7 @@ static const char *results_differ(const fv_results *a, const fv_results *b)
     if (a->refactorised != b->refactorised)
         return "refactorised";
 #define S(f) if (!same_doubles(&a->f, &b->f, 1)) return #f;
-    S(CL) S(CL_alpha) S(CL_spanwise) S(CL_chordwise) S(CDi) S(CDi_CL2) S(CDi_uncorrected)
+    S(CL) S(CL_alpha) S(CL_spanwise) S(CL_chordwise) S(CDi) S(CDi_CL2) S(CDi_tip_corrected)
     S(lift) S(induced_drag) S(nz) S(q)
 #undef S
     if (!same_doubles(a->force, b->force, 3)) return "force";

@@ -49,10 +49,10 @@ int main(void)
     c.solver.loads = FV_LOADS_TND6142;
     FVT_CHECK(wc_solve(&c, &r) == FV_OK);
     /* Table 5.7, VLM4FW rigid: CDi 0.01173 and nz 0.98888 (weight 1.3036 N).
-     * The published CDi is fv_induced_drag's value before corraitip. */
-    printf("ae249 4x10: CDi before corraitip %.6f, after %.6f (published 0.01173)\n",
-           r.CDi_uncorrected, r.CDi);
-    FVT_REL(r.CDi_uncorrected, 0.01173, 0.005);
+     * The published CDi is integrated before corraitip (results CDi). */
+    printf("ae249 4x10: CDi %.6f, re-integrated after corraitip %.6f (published 0.01173)\n",
+           r.CDi, r.CDi_tip_corrected);
+    FVT_REL(r.CDi, 0.01173, 0.005);
     FVT_REL(r.lift / 1.3036, 0.98888, 0.005);
     fv_results_free(&r);
     solve_cla(&c, FV_LOADS_TND6142, &cl_t);

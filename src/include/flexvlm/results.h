@@ -13,7 +13,8 @@ typedef struct {
     /* Whole wing (both semi-wings), wind axes unless said otherwise. */
     double CL, CL_alpha;    /* CL_alpha = CL / alpha [1/rad] */
     double CL_spanwise, CL_chordwise; /* parts of CL from the two TN D-6142 terms */
-    double CDi, CDi_CL2, CDi_uncorrected;
+    double CDi, CDi_CL2;    /* KGR Eq. 3.45, as published by VLM4FW */
+    double CDi_tip_corrected; /* re-integrated with the tip-corrected angles (diagnostic) */
     double lift;            /* N, both semi-wings */
     double induced_drag;    /* N, both semi-wings */
     double nz;              /* lift / weight, 0 if no weight */
