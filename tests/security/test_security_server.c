@@ -13,15 +13,19 @@
  *    is refused: the client library cannot create its reply reader;
  *  - the tampered permissions, an unsecured participant and client1
  *    without its fixed id cannot connect at all;
- *  - the monitor reads the server's status and may not write requests.
+ *  - the monitor reads the server's status and may not write requests;
+ *  - a client killed and restarted at once with the same fixed id gets its
+ *    own new case, not its previous session's replies.
  * If the client library does not yet honour FLEXVLM_CLIENT_ID
  * (docs/SECURITY.md, "Needs from the client library"), the client1 part
  * cannot run: the other checks still run and the test then reports itself
  * skipped (exit 77) with that reason. */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "fvtest.h"
 #include "secproc.h"
@@ -141,16 +145,16 @@ int main(void)
     char *e_rmon[] = { env_dom, NULL };
     pid_t p_rmon = sp_spawn_env(cfg(b, "monitor"), f_rmon, a_rmon, e_rmon);
 
-    char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN, c1, ROGUE_ID, "5", NULL };
-    char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN, c1, FORGER_ID, "5", NULL };
+    char *a_rogue[] = { FV_SECPROBE, "snoop", DOMAIN, c1, ROGUE_ID, "4", NULL };
+    char *a_forger[] = { FV_SECPROBE, "snoop", DOMAIN, c1, FORGER_ID, "4", NULL };
     pid_t p_rogue = sp_spawn(cfg(b, "rogue"), f_rogue, a_rogue);
     pid_t p_forger = sp_spawn(cfg(b, "forger"), f_forger, a_forger);
-    char *a_self[] = { FV_SECPROBE, "snoop", DOMAIN, c1, SELF_ID, "5", NULL };
+    char *a_self[] = { FV_SECPROBE, "snoop", DOMAIN, c1, SELF_ID, "4", NULL };
     pid_t p_self = sp_spawn(cfg(b, "selfsigned"), f_self, a_self);
-    char *a_rev[] = { FV_SECPROBE, "snoop", DOMAIN, rv, rv, "5", NULL };
+    char *a_rev[] = { FV_SECPROBE, "snoop", DOMAIN, rv, rv, "4", NULL };
     pid_t p_rev = sp_spawn(cfg(b, "revoked"), f_rev, a_rev);
 
-    char *a_cli[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "30", "4", NULL };
+    char *a_cli[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "30", "3", NULL };
     /* the refused ones are expected to fail: a short connect timeout */
     char *a_bad[] = { FV_SECCLIENT, DOMAIN, casefile, N_LOADS, "3", NULL };
     char *e_c1[] = { env_c1, NULL };
@@ -263,7 +267,8 @@ int main(void)
     }
     const char *cases[2] = { casefile, big };
     const char *labels[2] = { "ae249_4x10 (40 panels)", "ae249_50x20 (1000 panels)" };
-    for (int k = 0; k < 1 + have_big; k++) {
+    /* the 40-panel secure round trip is printed above; compare at 1000 */
+    for (int k = 1; k < 1 + have_big; k++) {
         char f_psrv[2048], f_pcli[2048], f_scli[2048], f_ssrv[2048], nm[64];
         snprintf(nm, sizeof nm, "plain-server-%d", k);
         out(f_psrv, nm);
@@ -287,6 +292,34 @@ int main(void)
                    "round trip median secure %.1f us / unsecured %.1f us\n", labels[k],
                    sp_value(f_scli, "connect_ms"), sp_value(f_pcli, "connect_ms"),
                    sp_value(f_scli, "rtt_median_us"), sp_value(f_pcli, "rtt_median_us"));
+    }
+
+    /* A client restarted (after SIGKILL) with the same fixed id, within the
+     * server's lease, opening another case, must get its own replies, not
+     * the previous session's (client library: per-session seq offset). */
+    {
+        char f_rs[2048], f_ra[2048], f_rb[2048], env_c2[80], case_b[2048];
+        out(f_rs, "restart-server");
+        out(f_ra, "restart-first");
+        out(f_rb, "restart-second");
+        snprintf(env_c2, sizeof env_c2, "FLEXVLM_CLIENT_ID=%.32s", c2);
+        snprintf(case_b, sizeof case_b, "%.1900s/examples/ae249_6x20.json", src);
+        char *e_c2[] = { env_c2, "SECCLIENT_PAUSE_MS=100", NULL };
+        char *e_c2b[] = { env_c2, NULL };
+        char *a_ra[] = { FV_SECCLIENT, DOMAIN, casefile, "1000", "30", NULL };
+        char *a_rb[] = { FV_SECCLIENT, DOMAIN, case_b, "2", "30", NULL };
+        pid_t rs = sp_spawn(cfg(b, "server"), f_rs, a_srv);
+        pid_t ra = sp_spawn_env(cfg(b, "client2"), f_ra, a_ra, e_c2);
+        FVT_CHECK(sp_wait_for_line(f_ra, "open", 30));
+        struct timespec ts = { 0, 300000000L };
+        nanosleep(&ts, NULL);  /* a few loads in flight; the run needs 100 s */
+        kill(ra, SIGKILL);
+        sp_wait(ra, 10);
+        int rc_rb = sp_wait(sp_spawn_env(cfg(b, "client2"), f_rb, a_rb, e_c2b), 60);
+        sp_stop(rs, 30);
+        FVT_CHECK(rc_rb == 0);
+        FVT_NEAR(sp_value(f_rb, "panels"), 120, 0);
+        FVT_CHECK(sp_value(f_rb, "CL_server") == sp_value(f_rb, "CL_local"));
     }
 
     int r = fvt_finish("security_server");
