@@ -25,6 +25,9 @@
 #            document in which one byte was changed after signing; creating
 #            its participant must fail.
 #
+# Set FLEXVLM_SERVICE to make the documents for a named service partition
+# (flexvlm-server --service / FLEXVLM_SERVICE), as the processes will use.
+#
 # Clients default to client1 client2. Each client's replies travel on the
 # partition flexvlm.client.<32 hex id>, so its id is fixed here and written
 # to OUTDIR/<name>/client_id (give NAME=HEXID to choose it; otherwise it is
@@ -55,9 +58,12 @@ REPLY_TOPICS=${FLEXVLM_SEC_REPLY_TOPICS:-"flexvlm_HelloReply flexvlm_OpenCaseRep
 # Status topics: the server's and the clients' iteration status.
 SERVER_STATUS_TOPICS=${FLEXVLM_SEC_SERVER_STATUS_TOPICS:-"flexvlm_ServerStatus"}
 ITER_STATUS_TOPICS=${FLEXVLM_SEC_ITER_STATUS_TOPICS:-"flexvlm_IterationStatus"}
-# Partition of the shared (request and status) topics: "" is the default one.
-SHARED_PARTITIONS=${FLEXVLM_SEC_SHARED_PARTITIONS:-""}
-CLIENT_PARTITION_PREFIX=${FLEXVLM_SEC_CLIENT_PARTITION_PREFIX:-"flexvlm.client."}
+# Partition of the shared (request and status) topics: "" is the default one,
+# or the service partition when FLEXVLM_SERVICE names one (fvw_service()),
+# whose replies then go to "<service>.client.<id>".
+SVC=${FLEXVLM_SERVICE:-}
+SHARED_PARTITIONS=${FLEXVLM_SEC_SHARED_PARTITIONS:-"$SVC"}
+CLIENT_PARTITION_PREFIX=${FLEXVLM_SEC_CLIENT_PARTITION_PREFIX:-"${SVC:-flexvlm}.client."}
 ORG=flexvlm-test
 DAYS=3650
 PLUGIN_DIR=${FLEXVLM_SEC_PLUGIN_DIR:-}

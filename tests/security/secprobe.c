@@ -6,7 +6,9 @@
  * LoadsReply in the requester's partition (CL = 2 seq) and counts requests
  * per client id, which is how the tests prove that a request from an
  * unauthorised participant never arrived. Each role prints "key value"
- * lines on stdout for the test driver to parse. The security configuration
+ * lines on stdout for the test driver to parse. Shared topics are in the
+ * service partition (FLEXVLM_SERVICE, default partition if unset), as for
+ * the server. The security configuration
  * comes only from CYCLONEDDS_URI: this program has no security code at all,
  * as the real server and clients have none. */
 #include <errno.h>
@@ -98,8 +100,8 @@ static int run_server(int domain, double secs)
     dds_entity_t pp = make_participant(domain);
     if (pp < 0)
         return 3;
-    dds_entity_t rd = make_reader(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, NULL, fvw_qos_request(), "request_reader");
-    dds_entity_t st = make_writer(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, NULL, fvw_qos_presence(), "status_writer");
+    dds_entity_t rd = make_reader(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_reader");
+    dds_entity_t st = make_writer(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_writer");
     dds_entity_t reply_topic = dds_create_topic(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, NULL, NULL);
     if (rd < 0 || st < 0 || reply_topic < 0) {
         dds_delete(pp);
@@ -213,7 +215,7 @@ static int run_client(int domain, const char *hex, int n, double timeout)
     dds_entity_t pp = make_participant(domain);
     if (pp < 0)
         return 3;
-    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, NULL, fvw_qos_request(), "request_writer");
+    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_writer");
     dds_entity_t rd = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, part, fvw_qos_reply(), "reply_reader");
     if (wr < 0 || rd < 0) {
         dds_delete(pp);
@@ -292,9 +294,11 @@ static int run_snoop(int domain, const char *read_hex, const char *write_hex, do
     if (pp < 0)
         return 3;
     dds_entity_t rd = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, part, fvw_qos_reply(), "snoop_reader");
-    dds_entity_t rd_all = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, "flexvlm.client.*", fvw_qos_reply(), "wildcard_reader");
-    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, NULL, fvw_qos_request(), "request_writer");
-    dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, NULL, fvw_qos_presence(), "status_reader");
+    char wild[FVW_PARTITION_LEN];
+    snprintf(wild, sizeof wild, "%s.client.*", fvw_service() ? fvw_service() : "flexvlm");
+    dds_entity_t rd_all = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, wild, fvw_qos_reply(), "wildcard_reader");
+    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_writer");
+    dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_reader");
     long received = 0, status_seen = 0, written = 0, wmatched = 0;
     double t0 = now_s();
     /* SECPROBE_SEQ0: first sequence number written (the id-spoofing
@@ -345,10 +349,10 @@ static int run_monitor(int domain, double secs)
     dds_entity_t pp = make_participant(domain);
     if (pp < 0)
         return 3;
-    dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, NULL, fvw_qos_presence(), "status_reader");
-    dds_entity_t it = make_reader(pp, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, NULL, fvw_qos_iteration(), "iteration_reader");
-    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, NULL, fvw_qos_request(), "request_writer");
-    dds_entity_t sw = make_writer(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, NULL, fvw_qos_presence(), "status_writer");
+    dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_reader");
+    dds_entity_t it = make_reader(pp, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, fvw_service(), fvw_qos_iteration(), "iteration_reader");
+    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_writer");
+    dds_entity_t sw = make_writer(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_writer");
     char part[FVW_PARTITION_LEN];
     uint8_t zero[16] = { 0 };
     fvw_client_partition(zero, part);

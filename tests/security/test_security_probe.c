@@ -61,6 +61,7 @@ int main(void)
     /* one BLAS thread everywhere: 2 shared cores, and a server and an
      * in-process solve must use the same arithmetic to agree bit for bit */
     setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    unsetenv("FLEXVLM_SERVICE");  /* this test covers the default partition */
     const char *bin = getenv("FLEXVLM_BINARY_DIR");
     snprintf(work, sizeof work, "%.900s/tests/security/probe-work", bin ? bin : ".");
     sp_mkdirs(work);

@@ -86,6 +86,9 @@ int main(void)
     /* one BLAS thread everywhere: 2 shared cores, and a server and an
      * in-process solve must use the same arithmetic to agree bit for bit */
     setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    /* a named service partition: permissions and every process use it (the
+     * probe test covers the default partition) */
+    setenv("FLEXVLM_SERVICE", "flexvlm-sec", 1);
     const char *bin = getenv("FLEXVLM_BINARY_DIR");
     const char *src = sp_source_dir();
     snprintf(work, sizeof work, "%.900s/tests/security/server-work", bin ? bin : ".");
