@@ -1,10 +1,13 @@
 /* The JSON summary of a coupled run (fv_coupled_write_json). Built with
- * cJSON, whose number printing round-trips doubles, so two runs that agree
- * to round-off can be compared from their files (client-server against
- * in-process). Keys are documented in docs/COUPLING.md. */
+ * cJSON, but every double is written by us with 17 significant digits (as a
+ * raw item): cJSON's own printing keeps 15 digits whenever they read back
+ * within an epsilon, which loses the last bit, and two runs that agree
+ * bitwise (client-server against in-process) must compare equal from their
+ * files. Non-finite values become null. Keys: docs/COUPLING.md. */
 #include "flexvlm/coupling.h"
 
 #include <cjson/cJSON.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -15,14 +18,55 @@ static const char *model_name(const fv_case *c)
     return c->structure.model == FV_STRUCT_CALCULIX ? "calculix" : "beam";
 }
 
-static cJSON *vec3(const double v[3])
+static cJSON *dnum(double v)
 {
-    return cJSON_CreateDoubleArray(v, 3);
+    char buf[40];
+    if (!isfinite(v))
+        return cJSON_CreateNull();
+    snprintf(buf, sizeof buf, "%.17g", v);
+    return cJSON_CreateRaw(buf);
 }
 
+static cJSON *darray(const double *v, int n)
+{
+    cJSON *a = cJSON_CreateArray();
+    for (int i = 0; a && i < n; i++)
+        if (!cJSON_AddItemToArray(a, dnum(v[i]))) {
+            cJSON_Delete(a);
+            return NULL;
+        }
+    return a;
+}
+
+static cJSON *vec3(const double v[3])
+{
+    return darray(v, 3);
+}
+
+/* Attaches v to o, or frees it: on failure nothing leaks. */
 static int add(cJSON *o, const char *k, cJSON *v)
 {
-    return v && cJSON_AddItemToObject(o, k, v);
+    if (!v)
+        return 0;
+    if (!cJSON_AddItemToObject(o, k, v)) {
+        cJSON_Delete(v);
+        return 0;
+    }
+    return 1;
+}
+
+/* A double; an allocation failure drops the key, as cJSON's Add helpers do
+ * for the integers next to it. */
+static void put(cJSON *o, const char *k, double v)
+{
+    add(o, k, dnum(v));
+}
+
+/* A new array attached to o under k (NULL on failure). */
+static cJSON *add_array(cJSON *o, const char *k)
+{
+    cJSON *a = cJSON_CreateArray();
+    return add(o, k, a) ? a : NULL;
 }
 
 static cJSON *increment_entry(const fv_increment_summary *s)
@@ -31,14 +75,14 @@ static cJSON *increment_entry(const fv_increment_summary *s)
     if (!e)
         return NULL;
     cJSON_AddNumberToObject(e, "increment", s->increment);
-    cJSON_AddNumberToObject(e, "ramp", s->ramp);
+    put(e, "ramp", s->ramp);
     cJSON_AddNumberToObject(e, "iterations", s->iterations);
     cJSON_AddBoolToObject(e, "converged", s->converged);
-    cJSON_AddNumberToObject(e, "residual", s->residual);
-    cJSON_AddNumberToObject(e, "rel_residual", s->rel_residual);
-    cJSON_AddNumberToObject(e, "CL", s->CL);
-    cJSON_AddNumberToObject(e, "CDi", s->CDi);
-    cJSON_AddNumberToObject(e, "lift", s->lift);
+    put(e, "residual", s->residual);
+    put(e, "rel_residual", s->rel_residual);
+    put(e, "CL", s->CL);
+    put(e, "CDi", s->CDi);
+    put(e, "lift", s->lift);
     if (!add(e, "tip_displacement", vec3(s->tip_displacement))) {
         cJSON_Delete(e);
         return NULL;
@@ -53,14 +97,14 @@ static cJSON *history_entry(const fv_iteration_info *it)
         return NULL;
     cJSON_AddNumberToObject(e, "increment", it->increment);
     cJSON_AddNumberToObject(e, "iteration", it->iteration);
-    cJSON_AddNumberToObject(e, "residual", it->residual);
-    cJSON_AddNumberToObject(e, "rel_residual", it->rel_residual);
-    cJSON_AddNumberToObject(e, "CL", it->CL);
-    cJSON_AddNumberToObject(e, "lift", it->lift);
-    cJSON_AddNumberToObject(e, "omega", it->omega);
+    put(e, "residual", it->residual);
+    put(e, "rel_residual", it->rel_residual);
+    put(e, "CL", it->CL);
+    put(e, "lift", it->lift);
+    put(e, "omega", it->omega);
     cJSON_AddBoolToObject(e, "refactorised", it->refactorised);
-    cJSON_AddNumberToObject(e, "t_aero", it->t_aero);
-    cJSON_AddNumberToObject(e, "t_struct", it->t_struct);
+    put(e, "t_aero", it->t_aero);
+    put(e, "t_struct", it->t_struct);
     if (!add(e, "tip_displacement", vec3(it->tip))) {
         cJSON_Delete(e);
         return NULL;
@@ -75,16 +119,14 @@ static int add_span(cJSON *root, const fv_coupled_result *r)
     if (!f->strip_y || !f->strip_cl || !g->strip_cl || n < 1)
         return 1;
     cJSON *s = cJSON_CreateObject();
-    if (!s || !add(root, "span", s)) {
-        cJSON_Delete(s);
+    if (!add(root, "span", s))
         return 0;
-    }
-    return add(s, "y", cJSON_CreateDoubleArray(g->strip_y, n)) &&
-           add(s, "cl_rigid", cJSON_CreateDoubleArray(g->strip_cl, n)) &&
-           add(s, "cl", cJSON_CreateDoubleArray(f->strip_cl, n)) &&
+    return add(s, "y", darray(g->strip_y, n)) &&
+           add(s, "cl_rigid", darray(g->strip_cl, n)) &&
+           add(s, "cl", darray(f->strip_cl, n)) &&
            (!f->strip_load || !g->strip_load ||
-            (add(s, "load_rigid", cJSON_CreateDoubleArray(g->strip_load, n)) &&
-             add(s, "load", cJSON_CreateDoubleArray(f->strip_load, n))));
+            (add(s, "load_rigid", darray(g->strip_load, n)) &&
+             add(s, "load", darray(f->strip_load, n))));
 }
 
 static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result *r,
@@ -106,31 +148,31 @@ static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result 
         cJSON_AddNumberToObject(root, "failed_increment", r->failed_increment);
         cJSON_AddNumberToObject(root, "failed_iteration", r->failed_iteration);
     }
-    cJSON_AddNumberToObject(root, "CL", r->CL);
-    cJSON_AddNumberToObject(root, "CL_rigid", r->CL_rigid);
-    cJSON_AddNumberToObject(root, "lift", r->lift);
-    cJSON_AddNumberToObject(root, "lift_rigid", r->has_results ? r->rigid.lift : 0.0);
-    cJSON_AddNumberToObject(root, "CDi", r->CDi);
-    cJSON_AddNumberToObject(root, "CDi_rigid", r->has_results ? r->rigid.CDi : 0.0);
+    put(root, "CL", r->CL);
+    put(root, "CL_rigid", r->CL_rigid);
+    put(root, "lift", r->lift);
+    put(root, "lift_rigid", r->has_results ? r->rigid.lift : 0.0);
+    put(root, "CDi", r->CDi);
+    put(root, "CDi_rigid", r->has_results ? r->rigid.CDi : 0.0);
     ok = ok && add(root, "tip_displacement", vec3(r->tip_displacement));
-    cJSON_AddNumberToObject(root, "residual", r->residual);
-    cJSON_AddNumberToObject(root, "rel_residual", r->rel_residual);
+    put(root, "residual", r->residual);
+    put(root, "rel_residual", r->rel_residual);
 
-    cJSON *incs = cJSON_CreateArray();
-    ok = ok && add(root, "per_increment", incs);
+    cJSON *incs = ok ? add_array(root, "per_increment") : NULL;
+    ok = incs != NULL;
     for (int i = 0; ok && i < r->n_increments; i++)
         ok = cJSON_AddItemToArray(incs, increment_entry(&r->increments[i]));
     if (ok && r->has_results)
         ok = add_span(root, r);
     if (ok && r->xyz && m && r->n_nodes == m->n_nodes) {
-        cJSON *nodes = cJSON_CreateArray();
-        ok = add(root, "nodes", nodes);
+        cJSON *nodes = add_array(root, "nodes");
+        ok = nodes != NULL;
         for (int k = 0; ok && k < r->n_nodes; k++)
             ok = cJSON_AddItemToArray(nodes, vec3(r->xyz + 3 * k));
     }
     if (ok && h) {
-        cJSON *hist = cJSON_CreateArray();
-        ok = add(root, "history", hist);
+        cJSON *hist = add_array(root, "history");
+        ok = hist != NULL;
         for (int i = 0; ok && i < h->n; i++)
             ok = cJSON_AddItemToArray(hist, history_entry(&h->items[i]));
     }
