@@ -22,10 +22,17 @@ void fvc_call_defaults(const fvc_call *in, fvc_call *out)
 int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
                     int (*accept)(const void *sample, void *arg), void *arg, double timeout)
 {
-    dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
-    if (cond < 0)
-        return FV_ERR_EXTERNAL;
-    dds_waitset_attach(c->ws, cond, 0);
+    dds_entity_t ws = 0, cond = 0;
+    for (int i = 0; i < c->n_wait; i++)
+        if (c->wait_rd[i] == rd)
+            ws = c->wait_ws[i];
+    if (!ws) {
+        cond = dds_create_readcondition(rd, DDS_ANY_STATE);
+        if (cond < 0)
+            return FV_ERR_EXTERNAL;
+        ws = c->ws;
+        dds_waitset_attach(ws, cond, 0);
+    }
     double deadline = fvc_now() + timeout;
     int rc = FV_ERR_IO;
     for (;;) {
@@ -44,10 +51,12 @@ int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t
         double left = deadline - fvc_now();
         if (left <= 0)
             break;
-        dds_waitset_wait(c->ws, NULL, 0, (dds_duration_t)(left * 1e9));
+        dds_waitset_wait(ws, NULL, 0, (dds_duration_t)(left * 1e9));
     }
-    dds_waitset_detach(c->ws, cond);
-    dds_delete(cond);
+    if (cond) {
+        dds_waitset_detach(ws, cond);
+        dds_delete(cond);
+    }
     return rc;
 }
 

@@ -170,6 +170,16 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
     c->ws = dds_create_waitset(p);
     if (c->ws < 0)
         return fvc_dds_fail(err, c->ws, "waitset");
+    dds_entity_t waited[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_status };
+    for (size_t i = 0; i < sizeof waited / sizeof waited[0]; i++) {
+        dds_entity_t ws = dds_create_waitset(p);
+        dds_entity_t cond = ws < 0 ? ws : dds_create_readcondition(waited[i], DDS_ANY_STATE);
+        dds_return_t r = cond < 0 ? cond : dds_waitset_attach(ws, cond, 0);
+        if (r < 0)
+            return fvc_dds_fail(err, r, "reply waitset");
+        c->wait_rd[c->n_wait] = waited[i];
+        c->wait_ws[c->n_wait++] = ws;
+    }
     return FV_OK;
 }
 

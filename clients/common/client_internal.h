@@ -17,7 +17,11 @@ struct fvc_client {
     dds_entity_t t_close, t_close_reply, t_iteration, t_status;
     dds_entity_t w_hello, w_open, w_loads, w_close, w_iteration;
     dds_entity_t r_hello_reply, r_open_reply, r_loads_reply, r_close_reply, r_status;
-    dds_entity_t ws;                     /* one waitset per reply reader kind */
+    dds_entity_t ws;                     /* spare waitset (readers without their own) */
+    /* One waitset with a read condition per reader we wait on, made once at
+     * connect: creating them per call costs more than a cached solve. */
+    dds_entity_t wait_rd[8], wait_ws[8];
+    int n_wait;
     flexvlm_LoadsRequest *last_loads;    /* for fvc_resend_last_loads, owned */
     uint64_t status_seen;                /* source timestamp of the last status read */
 };
