@@ -10,8 +10,10 @@
 
 fvs_client *fvs_client_find(fvs_server *s, const uint8_t id[16])
 {
+    /* A gone record may linger while its last job finishes; a client with
+     * the same id after it is a different record. */
     for (fvs_client *c = s->clients; c; c = c->next)
-        if (memcmp(c->id, id, 16) == 0)
+        if (!c->gone && memcmp(c->id, id, 16) == 0)
             return c;
     return NULL;
 }

@@ -27,10 +27,23 @@ static void send_hello_reply(fvs_client *c, int status, const char *msg, const c
         fvs_log(FVS_LOG_WARN, "client %.8s: HelloReply write failed: %s", c->hex, dds_strretcode(rc));
 }
 
+static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_t *id);
+
 static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_handle_t ih)
 {
     pthread_mutex_lock(&s->lock);
     fvs_client *c = fvs_client_find(s, h->client_id);
+    int restarted = c && c->session != h->session;
+    pthread_mutex_unlock(&s->lock);
+    if (restarted) {
+        /* Same id, new connection (a restarted client with a fixed id): the
+         * old one is gone even though the hello instance never lost its
+         * writer. */
+        fvs_log(FVS_LOG_INFO, "client %.8s reconnected with a new session", c->hex);
+        on_client_gone(s, 0, h->client_id);
+        c = NULL;
+    }
+    pthread_mutex_lock(&s->lock);
     int n_clients = s->n_clients;
     pthread_mutex_unlock(&s->lock);
     if (!c) {
@@ -41,6 +54,7 @@ static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_h
             return;
         }
         c->hello_ih = ih;
+        c->session = h->session;
         pthread_mutex_lock(&s->lock);
         c->next = s->clients;
         s->clients = c;
@@ -79,7 +93,7 @@ static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_
     pthread_mutex_lock(&s->lock);
     fvs_client *c = NULL;
     for (fvs_client *k = s->clients; k; k = k->next)
-        if ((ih && k->hello_ih == ih) || (id && memcmp(k->id, id, 16) == 0)) {
+        if (!k->gone && ((ih && k->hello_ih == ih) || (id && memcmp(k->id, id, 16) == 0))) {
             c = k;
             break;
         }

@@ -48,6 +48,7 @@ struct fvs_client {
     int accepted;                /* handshake succeeded */
     int gone;                    /* liveliness lost or disposed */
     dds_instance_handle_t hello_ih;
+    uint64_t session;            /* of the ClientHello that created the record */
     dds_entity_t publisher;      /* in the client's partition */
     dds_entity_t w_hello, w_open, w_loads, w_close;
     int n_cases;

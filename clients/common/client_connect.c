@@ -206,7 +206,15 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     }
     fvw_id_hex(c->id, c->hex);
     snprintf(c->name, sizeof c->name, "%s", opts->name ? opts->name : "client");
-    c->next_seq = 1;
+    /* A random session and seq base: replies meant for an earlier process
+     * with the same (fixed) id can never match this one's requests. */
+    uint64_t rnd[2] = { 0, 0 };
+    if (getrandom(rnd, sizeof rnd, 0) != (ssize_t)sizeof rnd) {
+        rnd[0] = (uint64_t)getpid() ^ (uint64_t)(fvc_now() * 1e9);
+        rnd[1] = rnd[0] * 0x9e3779b97f4a7c15ULL;
+    }
+    c->session = rnd[0] | 1;
+    c->next_seq = ((rnd[1] & 0x7fffffffULL) << 20) + 1;
     if (fixed && *fixed) {
         /* A fixed id outlives this process: a restart within the server's
          * lease would otherwise reuse seq 1, 2, ... and be handed the previous
@@ -250,6 +258,7 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     h.protocol_version = opts->protocol_version ? opts->protocol_version : flexvlm_PROTOCOL_VERSION;
     h.name = c->name;
     h.pid = (long long)getpid();
+    h.session = c->session;
     dds_return_t w = dds_write(c->w_hello, &h);
     if (w < 0) {
         fvc_disconnect(c);

@@ -11,7 +11,8 @@ struct fvc_client {
     char hex[33];
     char name[64];
     char server_id[128];
-    uint64_t next_seq;
+    uint64_t next_seq;                   /* starts at a random base (see connect) */
+    uint64_t session;
     dds_entity_t participant;
     dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
     dds_entity_t t_close, t_close_reply, t_iteration, t_status;

@@ -7,6 +7,7 @@
 
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
 
 static double now_s(void)
@@ -44,6 +45,25 @@ int main(void)
     printf("after SIGKILL: cases %d clients %d, freed after %.2f s (lease %d s)\n", st.cases, st.clients,
            now_s() - t0, FVW_LEASE_SEC);
     FVT_CHECK(ok);
+
+    /* A client with a fixed id (FLEXVLM_CLIENT_ID, as with DDS Security)
+     * killed and restarted at once: the new process is a new session, so the
+     * old cases go right away (no lease wait) and none of the old cached
+     * replies can answer the new process's requests. */
+    setenv("FLEXVLM_CLIENT_ID", "0123456789abcdef0123456789abcdef", 1);
+    FVT_CHECK(fvp_spawn(&h, (char *const *)argv, 1));
+    FVT_CHECK(fvp_read_line(&h, line, sizeof line, 60.0));
+    FVT_CHECK(fvd_wait_status(watch, 2, 2, 10.0, &st));
+    fvp_signal(&h, SIGKILL);
+    FVT_CHECK(fvp_wait(&h, 10.0) == 128 + SIGKILL);
+    const char *again[] = { fvp_client_exe(), "interleave", path, "R", "6", NULL };
+    fvp_child r;
+    FVT_CHECK(fvp_spawn(&r, (char *const *)again, 0));
+    int rr = fvp_wait(&r, 120.0);
+    unsetenv("FLEXVLM_CLIENT_ID");
+    printf("restarted client with the same id: exit %d\n", rr);
+    FVT_CHECK(rr == 0);
+    FVT_CHECK(fvd_wait_status(watch, 0, 1, 4.0 * FVW_LEASE_SEC + 5.0, &st));
     fvc_disconnect(watch);
     int rc = fvd_stop_server(&srv);
     printf("server exit status %d\n", rc);
