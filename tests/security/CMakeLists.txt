@@ -14,6 +14,13 @@ target_compile_definitions(security_probe PRIVATE FV_SECPROBE="$<TARGET_FILE:fv_
 add_dependencies(security_probe fv_secprobe)
 set_tests_properties(security_probe PROPERTIES SKIP_RETURN_CODE 77 LABELS "security")
 
+# What an eavesdropper sees on lo (needs CAP_NET_RAW, else skipped).
+fv_add_test(security_wire test_security_wire.c secproc.c TIMEOUT 120)
+target_compile_definitions(security_wire PRIVATE FV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FV_SECPROBE="$<TARGET_FILE:fv_secprobe>")
+add_dependencies(security_wire fv_secprobe)
+set_tests_properties(security_wire PROPERTIES SKIP_RETURN_CODE 77 LABELS "security")
+
 if(TARGET flexvlm_client AND TARGET flexvlm-server AND TARGET flexvlm_monitor)
   add_executable(fv_secclient secclient.c)
   target_link_libraries(fv_secclient PRIVATE flexvlm_client flexvlm)

@@ -112,7 +112,10 @@ static int run_server(int domain, double secs)
     long total = 0, unmatched_replies = 0;
     flexvlm_ServerStatus status;
     memset(&status, 0, sizeof status);
-    status.server_id = "secprobe";
+    /* SECPROBE_MARKER: a unique server id the wire test looks for in the
+     * captured packets (plaintext without security, absent with it) */
+    const char *marker = getenv("SECPROBE_MARKER");
+    status.server_id = marker && *marker ? (char *)marker : "secprobe";
     status.version = "secprobe";
     status.protocol_version = flexvlm_PROTOCOL_VERSION;
     dds_entity_t ws = dds_create_waitset(pp);
