@@ -291,6 +291,84 @@ static int run_client(int k, int m)
     return lost || wrong ? 1 : 0;
 }
 
+/* A client that keeps one worker busy with 4000-panel refactorisations. */
+static int run_hog(int n)
+{
+    char *json = case_json(10, 400);
+    fvc_options o;
+    fvc_options_init(&o);
+    o.name = "hog";
+    fvc_client *c = NULL;
+    fv_error err;
+    fvc_case_info ci;
+    if (fvc_connect(&o, &c, &err) || fvc_open_case(c, json, NULL, &ci, &err))
+        return 2;
+    double *x = malloc(sizeof(double) * 3 * (size_t)ci.n_nodes);
+    fv_results r;
+    memset(&r, 0, sizeof r);
+    fvc_call call = { 120.0, 0 };
+    printf("hog: started\n");
+    fflush(stdout);
+    for (int i = 0; i < n; i++) {
+        deform(ci.nodes, ci.n_nodes, 0.02 * (i + 1), x);
+        fvc_request_loads(c, ci.handle, 1, i, x, 3 * ci.n_nodes, NULL, &call, &r, NULL, &err);
+    }
+    fv_results_free(&r);
+    free(x);
+    fvc_case_info_free(&ci);
+    fvc_disconnect(c);
+    free(json);
+    return 0;
+}
+
+/* Cheap requests on a small case while the hog refactorises a big one: with
+ * two workers they must not wait for the big factorisation. */
+static void bench_head_of_line(fvc_client *c, char *self)
+{
+    char *json = case_json(4, 25);
+    fv_error err;
+    fvc_case_info ci;
+    if (fvc_open_case(c, json, NULL, &ci, &err)) {
+        free(json);
+        return;
+    }
+    fv_results r;
+    memset(&r, 0, sizeof r);
+    fvc_request_loads(c, ci.handle, 0, 0, NULL, 0, NULL, NULL, &r, NULL, &err);
+    char *a[] = { self, "--hog", "3", NULL };
+    fflush(NULL);
+    pid_t hog = fork();
+    if (hog == 0) {
+        execv(a[0], a);
+        _exit(127);
+    }
+    int cap = 200000, n = 0;
+    double *t = malloc(sizeof(double) * (size_t)cap), worst = 0;
+    double t_end = now_s() + 60;
+    int st = 0;
+    dds_sleepfor(DDS_MSECS(1500));  /* let the hog connect and start solving */
+    while (n < cap && now_s() < t_end) {
+        fvc_loads_info info;
+        double t0 = now_s();
+        fvc_request_loads(c, ci.handle, 1, n, NULL, 0, NULL, NULL, &r, &info, &err);
+        t[n] = now_s() - t0;
+        if (t[n] > worst)
+            worst = t[n];
+        n++;
+        if (waitpid(hog, &st, WNOHANG) == hog)
+            break;
+    }
+    printf("\nhead-of-line: %d cached 100-panel requests while another client refactorised 4000 panels "
+           "3 times: median %.3f ms, max %.3f ms\n", n, 1e3 * median(t, n), 1e3 * worst);
+    if (waitpid(hog, &st, WNOHANG) == 0)
+        waitpid(hog, &st, 0);
+    fvc_close_case(c, ci.handle, NULL, &err);
+    fvc_case_info_free(&ci);
+    fv_results_free(&r);
+    free(t);
+    free(json);
+}
+
 /* ---- Main --------------------------------------------------------------- */
 
 static pid_t spawn(char *const argv[])
@@ -382,6 +460,8 @@ int main(int argc, char **argv)
 {
     if (argc >= 2 && !strcmp(argv[1], "--echo"))
         return run_echo();
+    if (argc >= 3 && !strcmp(argv[1], "--hog"))
+        return run_hog(atoi(argv[2]));
     if (argc >= 4 && !strcmp(argv[1], "--client"))
         return run_client(atoi(argv[2]), atoi(argv[3]));
     int quick = argc >= 2 && !strcmp(argv[1], "--quick");
@@ -429,6 +509,7 @@ int main(int argc, char **argv)
     }
     printf("(target: server cached <= 2 x library cached + echo floor; reps %s)\n", quick ? "quick" : "full");
     echo_stop(&echo);
+    bench_head_of_line(c, argv[0]);
     fvc_disconnect(c);
 
     int n_clients = 8, m = quick ? 20 : 200;
