@@ -48,6 +48,11 @@ dds_qos_t *fvw_qos_iteration(void)
     dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, FVW_ITERATION_DEPTH);
     dds_qset_resource_limits(q, 256 * FVW_ITERATION_DEPTH, 256, FVW_ITERATION_DEPTH);
+    /* What a late-joining reader gets from a TRANSIENT_LOCAL writer is set
+     * by the durability service history (default KEEP_LAST 1), not by the
+     * history above: without this a late monitor sees one sample per run. */
+    dds_qset_durability_service(q, 0, DDS_HISTORY_KEEP_LAST, FVW_ITERATION_DEPTH, 256 * FVW_ITERATION_DEPTH, 256,
+                                FVW_ITERATION_DEPTH);
     return q;
 }
 
