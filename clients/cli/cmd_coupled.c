@@ -218,7 +218,7 @@ static int run(const options *o, fv_case *c)
     }
     int ran = 0;
     if (rc == FV_OK) {
-        fv_coupled_hooks hooks = { print_iteration, &ctx, on_increment, &ctx };
+        fv_coupled_hooks hooks = {.on_iteration = print_iteration, .iteration_ctx = &ctx, .on_increment = on_increment, .increment_ctx = &ctx};
         rc = fv_coupled_run(c, &m, fv_aero_solver_fn, solver, &st, &hooks, &res, &err);
         ran = 1;
         print_summary(c, &res, ctx.semi_span);

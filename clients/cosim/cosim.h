@@ -22,6 +22,8 @@ typedef struct {
     double connect_timeout;     /* s to find the server, > 0 overrides */
     int domain_id;              /* -1 = FLEXVLM_DOMAIN_ID or the DDS default */
     double reconnect_timeout;   /* s to wait for a restarted server; 0 = give up at once */
+    const char *checkpoint;     /* checkpoint file (default DIR/<case>.checkpoint.json with --out) */
+    int resume;                 /* continue from the checkpoint's converged increment */
     int quiet;
 } fvcosim_args;
 

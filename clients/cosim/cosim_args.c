@@ -22,6 +22,9 @@ const char *fvcosim_usage(void)
            "  --connect-timeout S     to find the server (default 10)\n"
            "  --call-timeout S        per loads request attempt (default 30)\n"
            "  --reconnect-timeout S   wait this long for a restarted server (default 60, 0 = fail)\n"
+           "  --checkpoint FILE       written after every converged increment\n"
+           "                          (default DIR/<case>.checkpoint.json with --out)\n"
+           "  --resume                continue from the checkpoint's last converged increment\n"
            "  --acceleration constant|aitken|iqn-ils  --relaxation W  --increments N\n"
            "  --max-iterations N  --tolerance T       override the case's coupling\n"
            "  --quiet                 no per-iteration lines\n"
@@ -43,11 +46,14 @@ static int number(const char *program, const char *opt, const char *v, double *o
 int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvcosim_args *a)
 {
     const char *o = argv[i];
-    if (!strcmp(o, "--quiet")) {
-        a->quiet = 1;
+    if (!strcmp(o, "--quiet") || !strcmp(o, "--resume")) {
+        if (o[2] == 'q')
+            a->quiet = 1;
+        else
+            a->resume = 1;
         return 1;
     }
-    static const char *with_value[] = {"--json", "--out", "--name", "--acceleration", "--relaxation",
+    static const char *with_value[] = {"--json", "--out", "--checkpoint", "--name", "--acceleration", "--relaxation",
                                        "--tolerance", "--call-timeout", "--connect-timeout", "--reconnect-timeout", "--increments",
                                        "--max-iterations", "--domain"};
     int known = 0;
@@ -64,6 +70,7 @@ int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvco
     int rc = 0;
     if (!strcmp(o, "--json")) a->json_path = v;
     else if (!strcmp(o, "--out")) a->out_dir = v;
+    else if (!strcmp(o, "--checkpoint")) a->checkpoint = v;
     else if (!strcmp(o, "--name")) a->name = v;
     else if (!strcmp(o, "--acceleration")) a->acceleration = v;
     else if (!strcmp(o, "--relaxation")) rc = number(program, o, v, &a->relaxation);

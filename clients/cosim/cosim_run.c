@@ -33,6 +33,7 @@ typedef struct {
 typedef struct {
     fv_iteration_log log;
     fv_vtk_series *vtk;
+    fv_checkpoint checkpoint;    /* path NULL = none */
     aero_link *link;
     const char *case_name;
     int quiet;
@@ -164,7 +165,10 @@ static void on_iteration(void *ctx, const fv_iteration_info *it)
 static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
 {
     run_ctx *r = ctx;
-    return r->vtk ? fv_vtk_series_hook(r->vtk, inc, err) : FV_OK;
+    int rc = r->vtk ? fv_vtk_series_hook(r->vtk, inc, err) : FV_OK;
+    if (rc == FV_OK && r->checkpoint.path)
+        rc = fv_coupled_checkpoint_hook(&r->checkpoint, inc, err);
+    return rc;
 }
 
 static int apply_overrides(const fvcosim_args *a, fv_case *c, fv_error *err)
@@ -272,7 +276,9 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     ctx.quiet = a->quiet;
     ctx.link = &link;
     ctx.program = s->program;
-    char *text = NULL, json_buf[1024];
+    char *text = NULL, json_buf[1024], cp_buf[1024];
+    double *start_xyz = NULL;
+    int start_increment = 0;
     const char *json_path = a->json_path;
     int ran = 0, bad_case = 0;
 
@@ -315,8 +321,31 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
         }
     }
     if (!rc) {
+        ctx.checkpoint.case_name = c.name;
+        ctx.checkpoint.path = a->checkpoint;
+        if (!a->checkpoint && a->out_dir) {
+            snprintf(cp_buf, sizeof cp_buf, "%s/%s.checkpoint.json", a->out_dir, c.name);
+            ctx.checkpoint.path = cp_buf;
+        }
+        if (a->resume && !ctx.checkpoint.path)
+            rc = fv_fail(&err, FV_ERR_INVALID, "--resume needs --checkpoint FILE or --out DIR");
+    }
+    if (!rc && a->resume) {
+        start_xyz = malloc(sizeof(double) * 3 * (size_t)m.n_nodes);
+        rc = start_xyz ? fv_coupled_checkpoint_read(ctx.checkpoint.path, c.name, c.coupling.increments, m.n_nodes,
+                                                    &start_increment, start_xyz, &err)
+                       : fv_fail(&err, FV_ERR_NOMEM, "resume: out of memory");
+        if (!rc && start_increment == c.coupling.increments)
+            rc = fv_fail(&err, FV_ERR_INVALID, "%s: all %d increments are done already", ctx.checkpoint.path,
+                         start_increment);
+        if (!rc)
+            printf("resuming after increment %d/%d from %s\n", start_increment, c.coupling.increments,
+                   ctx.checkpoint.path);
+    }
+    if (!rc) {
         ctx.case_name = c.name;
-        fv_coupled_hooks hooks = {on_iteration, &ctx, on_increment, &ctx};
+        fv_coupled_hooks hooks = {.on_iteration = on_iteration, .iteration_ctx = &ctx, .on_increment = on_increment,
+                                  .increment_ctx = &ctx, .start_increment = start_increment, .start_xyz = start_xyz};
         rc = fv_coupled_run(&c, &m, resilient_aero, &link, &st, &hooks, &res, &err);
         ran = 1;
         print_summary(s->program, &c, s->model_name, &res, link.reconnects);
@@ -354,5 +383,6 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     fv_mesh_free(&m);
     fv_case_free(&c);
     free(text);
+    free(start_xyz);
     return status;
 }

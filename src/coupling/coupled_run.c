@@ -302,10 +302,25 @@ int fv_coupled_run(const fv_case *c, const fv_mesh *m,
         rc = fv_accel_create(&c->coupling, L.n, &L.acc, err);
     if (rc == FV_OK)
         rc = rigid_solve(&L, err);
+    int start = hooks ? hooks->start_increment : 0;
+    if (rc == FV_OK && (start < 0 || start >= c->coupling.increments || (start > 0 && !hooks->start_xyz)))
+        rc = fv_fail(err, FV_ERR_INVALID,
+                     "resume: start increment %d must be in 0..%d (coupling.increments - 1) with its nodes",
+                     start, c->coupling.increments - 1);
+    if (rc == FV_OK && start > 0) {
+        int bad = first_nonfinite(L.n, hooks->start_xyz);
+        if (bad >= 0)
+            rc = fv_fail(err, FV_ERR_INVALID, "resume: node %d of the start state is not finite", bad / 3);
+    }
     if (rc == FV_OK) {
-        memcpy(L.x, m->xyz, sizeof(double) * (size_t)L.n);
-        memcpy(out->xyz, m->xyz, sizeof(double) * (size_t)L.n);
-        for (int inc = 1; inc <= c->coupling.increments && rc == FV_OK; inc++)
+        const double *x0 = start > 0 ? hooks->start_xyz : m->xyz;
+        memcpy(L.x, x0, sizeof(double) * (size_t)L.n);
+        memcpy(out->xyz, x0, sizeof(double) * (size_t)L.n);
+        out->resumed_from = start;
+        for (int inc = 1; inc <= start; inc++)
+            out->increments[inc - 1] = (fv_increment_summary){.increment = inc, .converged = 1,
+                                                              .ramp = (double)inc / c->coupling.increments};
+        for (int inc = start + 1; inc <= c->coupling.increments && rc == FV_OK; inc++)
             rc = run_increment(&L, inc, err);
     }
     out->converged = rc == FV_OK;

@@ -67,7 +67,7 @@ static int run(const fv_case *c, const fv_mesh *m, hooks_ctx *h, fv_coupled_resu
     int rc = fv_solver_create(c, m, &s, err);
     if (rc == FV_OK)
         rc = fv_beam_structure_create(c, m, NULL, &st, err);
-    fv_coupled_hooks hooks = { fv_iteration_log_append, &h->log, on_inc, h };
+    fv_coupled_hooks hooks = {.on_iteration = fv_iteration_log_append, .iteration_ctx = &h->log, .on_increment = on_inc, .increment_ctx = h};
     if (rc == FV_OK)
         rc = fv_coupled_run(c, m, fv_aero_solver_fn, s, &st, &hooks, r, err);
     else

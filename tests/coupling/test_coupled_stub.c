@@ -132,7 +132,7 @@ static void test_converges(fv_accel acc, double w, double k, int max_per_inc)
     stub s = { .m = &m, .A = 0.0035, .c0 = 0.3, .c1 = 20.0, .S = 0.028 };
     s.K = spring_for(&s, q, k);
     fv_structure_solver st = { "spring", &s, stub_spring, NULL };
-    fv_coupled_hooks hooks = { on_iter, &s, on_inc, &s };
+    fv_coupled_hooks hooks = {.on_iteration = on_iter, .iteration_ctx = &s, .on_increment = on_inc, .increment_ctx = &s};
     fv_coupled_result r;
     fv_error err;
     int rc = fv_coupled_run(&c, &m, stub_aero, &s, &st, &hooks, &r, &err);
@@ -224,7 +224,7 @@ static void test_failures(void)
     s.fail_increment = 0;
 
     /* Increment hook failure stops the run. */
-    fv_coupled_hooks hooks = { NULL, NULL, on_inc, &s };
+    fv_coupled_hooks hooks = {.on_increment = on_inc, .increment_ctx = &s};
     s.hook_fail_increment = 3;
     rc = fv_coupled_run(&c, &m, stub_aero, &s, &st, &hooks, &r, &err);
     FVT_CHECK(rc == FV_ERR_IO && strstr(err.msg, "cannot write"));

@@ -76,6 +76,12 @@ typedef struct {
     void *iteration_ctx;
     fv_increment_fn on_increment;   /* may be NULL */
     void *increment_ctx;
+    /* Resume (e.g. from a checkpoint written by on_increment): increments
+     * 1..start_increment are taken as done and the run goes on from the
+     * converged node coordinates start_xyz (3 n_nodes). 0 = from the start.
+     * The rigid solve is always made (CL_rigid). */
+    int start_increment;
+    const double *start_xyz;
 } fv_coupled_hooks;
 
 /* ---- The result --------------------------------------------------------- */
@@ -101,6 +107,7 @@ typedef struct {
     int has_results;
     fv_results results;          /* loads on xyz, owned */
     fv_results rigid;            /* loads on the undeformed mesh, owned (has_results) */
+    int resumed_from;            /* hooks->start_increment (0: a run from the start) */
 } fv_coupled_result;
 
 /* c->coupling is used as given (fv_case_init sets its defaults); st produces
@@ -164,6 +171,25 @@ void fv_iteration_log_free(fv_iteration_log *l);
 int fv_coupled_write_json(const char *path, const fv_case *c, const fv_mesh *m,
                           const fv_coupled_result *r, const fv_iteration_log *history,
                           const char *error_msg, fv_error *err);
+
+/* Checkpoint of a converged increment: case name, increment k of n and the
+ * node coordinates (%.17g, so a resumed run starts from the same bits).
+ * Written to path.tmp and renamed, so a crash leaves the previous
+ * checkpoint whole. fv_coupled_checkpoint_hook is an fv_increment_fn
+ * (ctx = an fv_checkpoint) that writes one after every converged increment
+ * before the next one starts. */
+typedef struct {
+    const char *path;
+    const char *case_name;
+} fv_checkpoint;
+
+int fv_coupled_checkpoint_write(const char *path, const char *case_name, int increment, int n_increments,
+                                int n_nodes, const double *xyz, fv_error *err);
+int fv_coupled_checkpoint_hook(void *ctx, const fv_increment_info *inc, fv_error *err);
+/* Reads a checkpoint and checks it belongs to this case (name, increments,
+ * node count); xyz: 3 n_nodes, filled. */
+int fv_coupled_checkpoint_read(const char *path, const char *case_name, int n_increments, int n_nodes,
+                               int *increment, double *xyz, fv_error *err);
 
 /* A VTK time series that ParaView plays: one XML PolyData file per increment
  * (dir/base_NNNN.vtp: the deformed wing, displacement and nodal force per
