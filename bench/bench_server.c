@@ -410,9 +410,14 @@ static void bench_size(fvc_client *c, int n_chord, int n_span, int quick, row *o
     int reps_geo = quick ? 2 : (np <= 100 ? 50 : np <= 1000 ? 10 : 3);
     double *t = malloc(sizeof(double) * (size_t)(reps_fast + 1));
     fvc_call call = { 120.0, 1 };
-    /* Warm both sides up on the undeformed mesh. */
-    fv_solver_solve(sol, mesh.xyz, NULL, &lr, &err);
-    fvc_request_loads(c, ci.handle, 0, 0, ci.nodes, 3 * nn, NULL, &call, &r, NULL, &err);
+    /* Warm both sides up on the undeformed mesh: the first few round trips
+     * of a new size are measurably slower (buffers, caches), whichever mode
+     * comes first would pay for it. */
+    for (int i = 0; i < reps_fast; i++) {
+        fv_solver_solve(sol, mesh.xyz, NULL, &lr, &err);
+        fvc_request_loads(c, ci.handle, 0, 0, ci.nodes, 3 * nn, NULL, &call, &r, NULL, &err);
+        echo_once(echo, np, mesh.nb, nn, mesh.xyz);
+    }
     for (int mode = 0; mode < 3; mode++) {
         int reps = mode == 2 ? reps_geo : reps_fast;
         out->reps[mode] = reps;
