@@ -230,8 +230,13 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
         cs = fvs_case_find(s, h->handle);
         if (!cs || cs->owner != c) {
             status = flexvlm_STATUS_UNKNOWN_CASE;
-            snprintf(msg, sizeof msg, "case_handle %016llx: unknown case (never opened, closed, or not yours)",
-                     (unsigned long long)h->handle);
+            if ((h->handle >> 48) != (s->handle_epoch >> 48))
+                snprintf(msg, sizeof msg,
+                         "case_handle %016llx: unknown case, issued by another server instance "
+                         "(server restarted?): open the case again", (unsigned long long)h->handle);
+            else
+                snprintf(msg, sizeof msg, "case_handle %016llx: unknown case (never opened, closed, or not yours)",
+                         (unsigned long long)h->handle);
             cs = NULL;
         }
     }

@@ -368,6 +368,8 @@ static int run_bad(const char *path)
     rc = fvc_request_loads(c, ci.handle ^ 0x5a5aULL, 1, 1, NULL, 0, NULL, NULL, &r, &info, &err);
     expect_error(rc, &err, FV_ERR_INVALID, "unknown case", "unknown case");
     FVT_CHECK(info.status == flexvlm_STATUS_UNKNOWN_CASE);
+    rc = fvc_request_loads(c, ci.handle ^ (1ULL << 52), 1, 1, NULL, 0, NULL, NULL, &r, &info, &err);
+    expect_error(rc, &err, FV_ERR_INVALID, "another server instance", "handle of another server");
 
     memcpy(x, ci.nodes, sizeof(double) * nv);
     rc = fvc_request_loads(c, ci.handle, 1, 2, x, (int)nv - 3, NULL, NULL, &r, &info, &err);
