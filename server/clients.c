@@ -101,13 +101,73 @@ void fvs_client_unref(fvs_server *s, fvs_client *c, fvs_client **graveyard)
     *graveyard = c;
 }
 
-void fvs_client_bury(fvs_client *list)
+static void destroy_list(fvs_client *list)
 {
     while (list) {
         fvs_client *n = list->next;
         client_destroy(list);
         list = n;
     }
+}
+
+void fvs_client_bury(fvs_server *s, fvs_client *list)
+{
+    if (!list)
+        return;
+    pthread_mutex_lock(&s->lock);
+    if (s->reaper_running) {
+        fvs_client *tail = list;
+        while (tail->next)
+            tail = tail->next;
+        tail->next = s->reap_list;
+        s->reap_list = list;
+        pthread_cond_signal(&s->reap_wake);
+        list = NULL;
+    }
+    pthread_mutex_unlock(&s->lock);
+    destroy_list(list);
+}
+
+static void *reaper_main(void *arg)
+{
+    fvs_server *s = arg;
+    pthread_mutex_lock(&s->lock);
+    for (;;) {
+        while (!s->reap_list && !s->reaper_stop)
+            pthread_cond_wait(&s->reap_wake, &s->lock);
+        fvs_client *list = s->reap_list;
+        s->reap_list = NULL;
+        int stop = s->reaper_stop;
+        pthread_mutex_unlock(&s->lock);
+        destroy_list(list);
+        pthread_mutex_lock(&s->lock);
+        if (stop && !s->reap_list)
+            break;
+    }
+    pthread_mutex_unlock(&s->lock);
+    return NULL;
+}
+
+int fvs_reaper_start(fvs_server *s, fv_error *err)
+{
+    pthread_cond_init(&s->reap_wake, NULL);
+    if (pthread_create(&s->reaper, NULL, reaper_main, s) != 0)
+        return fv_fail(err, FV_ERR_EXTERNAL, "reaper thread could not be started");
+    s->reaper_running = 1;
+    return FV_OK;
+}
+
+void fvs_reaper_stop(fvs_server *s)
+{
+    if (!s->reaper_running)
+        return;
+    pthread_mutex_lock(&s->lock);
+    s->reaper_stop = 1;
+    pthread_cond_signal(&s->reap_wake);
+    pthread_mutex_unlock(&s->lock);
+    pthread_join(s->reaper, NULL);
+    s->reaper_running = 0;
+    pthread_cond_destroy(&s->reap_wake);
 }
 
 int fvs_client_inflight_has(const fvs_client *c, uint64_t seq)

@@ -18,6 +18,7 @@ static void send_hello_reply(fvs_client *c, int status, const char *msg, const c
     flexvlm_HelloReply r;
     memset(&r, 0, sizeof r);
     memcpy(r.client_id, c->id, 16);
+    r.session = c->session;  /* a restarted client must not take its predecessor's answer */
     r.status = status;
     r.message = (char *)msg;
     r.protocol_version = flexvlm_PROTOCOL_VERSION;
@@ -118,7 +119,7 @@ static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_
     fvs_log(FVS_LOG_INFO, "gone  client=%.8s name=%s cases freed=%d", c->hex, c->name, freed);
     fvs_client_unref(s, c, &graveyard);  /* the registry's reference */
     pthread_mutex_unlock(&s->lock);
-    fvs_client_bury(graveyard);
+    fvs_client_bury(s, graveyard);
 }
 
 static void take_hellos(fvs_server *s)
@@ -192,7 +193,7 @@ static void reject(fvs_server *s, fvs_client *c, fvs_job_kind kind, const reques
     s->count.errors++;
     fvs_client_unref(s, c, &graveyard);
     pthread_mutex_unlock(&s->lock);
-    fvs_client_bury(graveyard);
+    fvs_client_bury(s, graveyard);
 }
 
 static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const request_head *h)

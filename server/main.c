@@ -36,7 +36,7 @@ static void free_everything(fvs_server *s)
         fvs_client_unref(s, c, &graveyard);
     }
     pthread_mutex_unlock(&s->lock);
-    fvs_client_bury(graveyard);
+    fvs_client_bury(s, graveyard);
 }
 
 int main(int argc, char **argv)
@@ -77,6 +77,8 @@ int main(int argc, char **argv)
 
     int rc = fvs_dds_open(&srv, &err);
     if (!rc)
+        rc = fvs_reaper_start(&srv, &err);
+    if (!rc)
         rc = fvs_workers_start(&srv, &err);
     if (rc) {
         fvs_log(FVS_LOG_ERROR, "startup failed: %s", err.msg);
@@ -95,6 +97,7 @@ int main(int argc, char **argv)
                 (unsigned long long)srv.count.cache_hits);
     }
     fvs_workers_stop(&srv);
+    fvs_reaper_stop(&srv);
     free_everything(&srv);
     fvs_dds_close(&srv);
     pthread_cond_destroy(&srv.wake);

@@ -101,6 +101,10 @@ typedef struct fvs_server {
     double t_start;
     pthread_t *threads;
     int n_threads;
+    pthread_t reaper;
+    int reaper_running, reaper_stop;
+    pthread_cond_t reap_wake;
+    fvs_client *reap_list;
 
     dds_entity_t participant, domain;
     dds_domainid_t domain_id;    /* effective */
@@ -125,7 +129,13 @@ void fvs_client_ref(fvs_client *c);
 /* Drops one reference; a gone client with none left is unlinked and put on
  * *graveyard for fvs_client_bury outside the lock. */
 void fvs_client_unref(fvs_server *s, fvs_client *c, fvs_client **graveyard);
-void fvs_client_bury(fvs_client *list);
+/* Hands dead client records to the reaper thread (lock NOT held): deleting
+ * their reply writers can linger up to Cyclone's WriterLingerDuration while
+ * unacknowledged replies wait for a reader that is gone, and that must not
+ * stall the dispatcher or a worker. Without a reaper (shutdown) inline. */
+void fvs_client_bury(fvs_server *s, fvs_client *list);
+int fvs_reaper_start(fvs_server *s, fv_error *err);
+void fvs_reaper_stop(fvs_server *s);
 int fvs_client_inflight_has(const fvs_client *c, uint64_t seq);
 int fvs_client_inflight_add(fvs_server *s, fvs_client *c, uint64_t seq);
 void fvs_client_inflight_remove(fvs_client *c, uint64_t seq);

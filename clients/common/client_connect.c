@@ -76,7 +76,10 @@ static int accept_any(const void *sample, void *arg)
 static int accept_my_hello(const void *sample, void *arg)
 {
     const flexvlm_HelloReply *r = sample;
-    return memcmp(r->client_id, ((fvc_client *)arg)->id, 16) == 0;
+    const fvc_client *c = arg;
+    /* The session check matters with a fixed id: the previous process's
+     * reply writers may still hold its (TRANSIENT_LOCAL) HelloReply. */
+    return memcmp(r->client_id, c->id, 16) == 0 && r->session == c->session;
 }
 
 static int wait_matched(dds_entity_t w, double deadline)
