@@ -4,7 +4,9 @@
      traffic leaves this machine: interface lo, no multicast, one unicast peer.
      MaxAutoParticipantIndex bounds the unicast discovery probes; it is sized
      for the load tests (server + 8 clients + monitors, several participants
-     each). -->
+     each). MaxMessageSize 65500B (loopback MTU is 64 kB) and an 8 MB receive
+     buffer let a 4000-panel LoadsReply (~0.5 MB) through in one go
+     (tests/server/test_server_large; docs/SERVER.md). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>
@@ -19,6 +21,10 @@
     </Discovery>
     <Internal>
       <SocketReceiveBufferSize min="default" max="8MB"/>
+      <!-- Hard stop for absurd samples (dropped by DDS, no reply): above the
+           server's own max_message_kb (64 MB default), which answers anything
+           smaller with an error naming the limit. -->
+      <MaxSampleSize>128MB</MaxSampleSize>
     </Internal>
   </Domain>
 </CycloneDDS>

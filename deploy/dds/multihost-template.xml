@@ -39,6 +39,10 @@
     </Discovery>
     <Internal>
       <SocketReceiveBufferSize min="default" max="8MB"/>
+      <!-- Hard stop for absurd samples (dropped by DDS, no reply): above the
+           server's own max_message_kb (64 MB default), which answers anything
+           smaller with an error naming the limit. -->
+      <MaxSampleSize>128MB</MaxSampleSize>
       <Watermarks><WhcHigh>4MB</WhcHigh></Watermarks>
     </Internal>
   </Domain>
