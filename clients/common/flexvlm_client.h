@@ -69,9 +69,11 @@ typedef struct {
 
 void fvc_case_info_free(fvc_case_info *ci);
 
+/* Per-call timing; a NULL fvc_call means 30 s per attempt and 2 retries. A
+ * timeout <= 0 means 30 s; retries are taken as given (0 = one attempt). */
 typedef struct {
-    double timeout;              /* s per attempt (default 30) */
-    int retries;                 /* extra attempts with the same seq (default 2) */
+    double timeout;              /* s per attempt */
+    int retries;                 /* extra attempts with the same seq */
 } fvc_call;
 
 /* case_json: the same JSON as `flexvlm solve`. */
