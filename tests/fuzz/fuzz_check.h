@@ -29,7 +29,7 @@ static inline int fuzz_results_finite(const fv_results *r)
 {
     long p = r->n_panels, s = r->n_strips, n = r->n_nodes;
     double sc[] = { r->CL, r->CL_alpha, r->CL_spanwise, r->CL_chordwise, r->CDi, r->CDi_CL2,
-                    r->CDi_uncorrected, r->lift, r->induced_drag, r->nz, r->q };
+                    r->CDi_tip_corrected, r->lift, r->induced_drag, r->nz, r->q };
     return fuzz_all_finite(sc, (long)(sizeof sc / sizeof sc[0])) && fuzz_all_finite(r->force, 3) &&
            fuzz_all_finite(r->moment, 3) && fuzz_all_finite(r->gamma, p) && fuzz_all_finite(r->strip_y, s) &&
            fuzz_all_finite(r->strip_chord, s) && fuzz_all_finite(r->strip_cl, s) &&

@@ -102,7 +102,7 @@ static const array_field arrays[] = {
 
 #define SF(f) { #f, offsetof(fv_results, f), 0, 1 }
 static const array_field scalars[] = {
-    SF(CL), SF(CL_alpha), SF(CL_spanwise), SF(CL_chordwise), SF(CDi), SF(CDi_CL2), SF(CDi_uncorrected),
+    SF(CL), SF(CL_alpha), SF(CL_spanwise), SF(CL_chordwise), SF(CDi), SF(CDi_CL2), SF(CDi_tip_corrected),
     SF(lift), SF(induced_drag), SF(nz), SF(q), { "force", offsetof(fv_results, force), 0, 3 },
     { "moment", offsetof(fv_results, moment), 0, 3 },
 };
