@@ -30,7 +30,19 @@ static void send_hello_reply(fvs_client *c, int status, const char *msg, const c
 
 static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_t *id);
 
-static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_handle_t ih)
+/* The participant of the writer of a sample taken from rd. */
+static int writer_participant(dds_entity_t rd, dds_instance_handle_t pub, dds_guid_t *out)
+{
+    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, pub);
+    if (!ep)
+        return 0;
+    *out = ep->participant_key;
+    dds_builtintopic_free_endpoint(ep);
+    return 1;
+}
+
+static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_handle_t ih,
+                     dds_instance_handle_t pub)
 {
     pthread_mutex_lock(&s->lock);
     fvs_client *c = fvs_client_find(s, h->client_id);
@@ -62,6 +74,14 @@ static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_h
         s->n_clients++;
         pthread_mutex_unlock(&s->lock);
     }
+    dds_guid_t writer;
+    int known_writer = writer_participant(s->r_hello, pub, &writer);
+    pthread_mutex_lock(&s->lock);
+    c->has_participant = known_writer;
+    if (known_writer)
+        c->participant = writer;
+    memset(c->verified_pub, 0, sizeof c->verified_pub);
+    pthread_mutex_unlock(&s->lock);
     char msg[256];
     int status = FV_OK;
     if (h->protocol_version != flexvlm_PROTOCOL_VERSION) {
@@ -132,7 +152,7 @@ static void take_hellos(fvs_server *s)
             return;
         const flexvlm_ClientHello *h = buf[0];
         if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
-            on_hello(s, h, info.instance_handle);
+            on_hello(s, h, info.instance_handle, info.publication_handle);
         else if (info.instance_state != DDS_IST_ALIVE)
             on_client_gone(s, info.instance_handle, info.valid_data ? h->client_id : NULL);
         dds_return_loan(s->r_hello, buf, n);
@@ -145,7 +165,24 @@ typedef struct {
     const uint8_t *client_id;
     uint64_t seq, handle;
     size_t payload_bytes;
+    dds_entity_t reader;          /* the request came from here... */
+    dds_instance_handle_t pub;    /* ...written by this writer */
 } request_head;
+
+/* 1 if the request's writer belongs to the participant that made the
+ * client's handshake (lock held). */
+static int sender_is_client(fvs_client *c, fvs_job_kind kind, const request_head *h)
+{
+    if (!c->has_participant)
+        return 1;  /* discovery data not available: nothing to compare */
+    if (c->verified_pub[kind] == h->pub)
+        return 1;
+    dds_guid_t p;
+    if (!writer_participant(h->reader, h->pub, &p) || memcmp(&p, &c->participant, sizeof p) != 0)
+        return 0;
+    c->verified_pub[kind] = h->pub;
+    return 1;
+}
 
 /* Checks common to every request; on success returns the client with a
  * reference taken (lock held by caller), else replies and returns NULL. */
@@ -158,6 +195,12 @@ static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h
         fvw_id_hex(h->client_id, hex);
         fvs_log(FVS_LOG_WARN, "request from unknown client %.8s seq=%llu dropped (no ClientHello)", hex,
                 (unsigned long long)h->seq);
+        return NULL;
+    }
+    if (!sender_is_client(c, kind, h)) {
+        fvs_log(FVS_LOG_WARN, "request claiming client %.8s seq=%llu from another participant dropped", c->hex,
+                (unsigned long long)h->seq);
+        s->count.errors++;
         return NULL;
     }
     const fvs_cached_reply *hit = fvs_client_cache_find(c, h->seq);
@@ -300,17 +343,19 @@ static void take_requests(fvs_server *s, fvs_job_kind kind)
         switch (kind) {
         case FVS_JOB_OPEN: {
             flexvlm_OpenCaseRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, 0, r->case_json ? strlen(r->case_json) : 0 };
+            h = (request_head){ r->client_id, r->seq, 0, r->case_json ? strlen(r->case_json) : 0, rd,
+                                info.publication_handle };
             break;
         }
         case FVS_JOB_LOADS: {
             flexvlm_LoadsRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, r->case_handle, (size_t)r->nodes._length * sizeof(double) };
+            h = (request_head){ r->client_id, r->seq, r->case_handle, (size_t)r->nodes._length * sizeof(double), rd,
+                                info.publication_handle };
             break;
         }
         case FVS_JOB_CLOSE: {
             flexvlm_CloseCaseRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, r->case_handle, 0 };
+            h = (request_head){ r->client_id, r->seq, r->case_handle, 0, rd, info.publication_handle };
             break;
         }
         }

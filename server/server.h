@@ -49,6 +49,14 @@ struct fvs_client {
     int gone;                    /* liveliness lost or disposed */
     dds_instance_handle_t hello_ih;
     uint64_t session;            /* of the ClientHello that created the record */
+    /* The participant that wrote the hello: requests carrying this client's
+     * id from any other participant are dropped (an id in a sample is only a
+     * claim; the writer's participant is what DDS, and DDS Security,
+     * vouch for). verified_pub caches the last request writer checked per
+     * request kind. */
+    dds_guid_t participant;
+    int has_participant;
+    dds_instance_handle_t verified_pub[3];
     dds_entity_t publisher;      /* in the client's partition */
     dds_entity_t w_hello, w_open, w_loads, w_close;
     int n_cases;

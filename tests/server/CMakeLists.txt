@@ -22,3 +22,9 @@ add_dependencies(test_server_large flexvlm-server fvs_test_client)
 fv_add_test(test_server_multihost test_server_multihost.c LIBS fvs_test_driver LABELS server TIMEOUT 300)
 add_dependencies(test_server_multihost flexvlm-server fvs_test_client)
 set_tests_properties(test_server_multihost PROPERTIES SKIP_RETURN_CODE 77)
+
+# A participant claiming another client's id (the probe lives with the
+# security tests; no DDS Security is needed for this check).
+fv_add_test(test_server_spoof test_server_spoof.c LIBS fvs_test_driver LABELS server TIMEOUT 120)
+target_compile_definitions(test_server_spoof PRIVATE FV_SECPROBE="$<TARGET_FILE:fv_secprobe>")
+add_dependencies(test_server_spoof flexvlm-server fv_secprobe)
