@@ -7,6 +7,7 @@
  * run ends with the result an uninterrupted run would have given. */
 #include "cosim.h"
 #include "flexvlm_client.h"
+#include "flexvlm_types.h"
 
 #include <errno.h>
 #include <math.h>
@@ -111,6 +112,19 @@ static int resilient_aero(void *ctx, const double *xyz, const fv_flow *flow, int
         int rc = fvc_aero_eval(&l->aero, xyz, flow, increment, iteration, res, err);
         if (rc == FV_OK)
             l->last = res;
+        /* A server restarted faster than its lease runs out answers with
+         * "unknown case" (handles carry a per-start prefix): open it again
+         * on that server and repeat. */
+        if (rc == FV_ERR_INVALID && l->aero.last.status == flexvlm_STATUS_UNKNOWN_CASE && attempt < 3 &&
+            l->reconnect_timeout > 0) {
+            fv_error oerr;
+            if (link_open(l, &oerr) == FV_OK) {
+                l->reconnects++;
+                fprintf(stderr, "%s: server %s no longer knows the case: re-opened (handle %llu)\n", l->program,
+                        fvc_server_id(l->client), (unsigned long long)l->ci.handle);
+                continue;
+            }
+        }
         /* Only a transport failure with the server's liveliness gone means
          * "server restarted"; an error reply is the answer and stands. */
         if (rc != FV_ERR_IO || attempt >= 3 || l->reconnect_timeout <= 0 || fvc_server_alive(l->client))
