@@ -2,3 +2,8 @@
 fv_add_test(test_cosim_resume test_cosim_resume.c LIBS fvs_test_driver PkgConfig::CJSON LABELS "cosim;server" TIMEOUT 300)
 target_compile_definitions(test_cosim_resume PRIVATE FLEXVLM_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>")
 add_dependencies(test_cosim_resume flexvlm-server flexvlm_beam_client)
+
+fv_add_test(test_cosim_two_clients test_cosim_two_clients.c LIBS fvs_test_driver LABELS "cosim;server;ccx" TIMEOUT 300)
+target_compile_definitions(test_cosim_two_clients PRIVATE FLEXVLM_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>"
+  FLEXVLM_CCX_EXE="$<TARGET_FILE:flexvlm_ccx_client>" FLEXVLM_MONITOR_EXE="$<TARGET_FILE:flexvlm_monitor>")
+add_dependencies(test_cosim_two_clients flexvlm-server flexvlm_beam_client flexvlm_ccx_client flexvlm_monitor)
