@@ -4,12 +4,16 @@
  * client itself. The server's cache budget is set to half of what the C
  * cases' factorisations need, so least-recently-used eviction runs all the
  * time; ServerStatus.cache_bytes is sampled throughout and must stay within
- * the budget, and evictions must happen. Throughput and latency percentiles
+ * the budget plus one case per worker (the server enforces the budget after
+ * each solve, and while it releases a victim outside its lock the status
+ * still counts the victim: a transient overshoot of at most one case per
+ * worker, printed), and evictions must happen. Throughput and latency percentiles
  * (all requests of all clients) are printed.
  *
- * Phase 2 (BIG_NC BIG_NS > 0): one big case (its first request an undeformed
- * solve, then new shapes, BIG_R requests, no in-process copy so that the CPU
- * goes to the server) while the C small clients run again; their latency is
+ * Phase 2 (BIG_NC BIG_NS > 0): one big case (BIG_R requests with the same
+ * pattern, no in-process copy so that the CPU goes to the server); once its
+ * first factorisation runs, the C small clients run again with R/4 requests
+ * (at least 10) so that they overlap it; their latency is
  * printed beside phase 1's and must stay well below one big factorisation
  * (a long factorisation of one case does not hold up cheap requests of
  * others). The budget then also covers the big case.
@@ -27,11 +31,28 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #define MAX_CLIENTS 64
 
 static char lat_dir[256];
+static int server_died;
+
+/* 1 (and a message) if the server process is gone: the clients would only
+ * wait out their timeouts. */
+static int server_gone(fvp_child *srv)
+{
+    int st = 0;
+    if (server_died || waitpid(srv->pid, &st, WNOHANG) != srv->pid)
+        return server_died;
+    server_died = 1;
+    fprintf(stderr, "flexvlm-server DIED during the load (%s %d)\n", WIFSIGNALED(st) ? "signal" : "exit status",
+            WIFSIGNALED(st) ? WTERMSIG(st) : WEXITSTATUS(st));
+    printf("flexvlm-server died during the load (%s %d)\n", WIFSIGNALED(st) ? "signal" : "exit status",
+           WIFSIGNALED(st) ? WTERMSIG(st) : WEXITSTATUS(st));
+    return 1;
+}
 
 /* Memory one case's solver holds after a deformed solve (factors of the
  * current and of the previous geometry). */
@@ -92,7 +113,7 @@ typedef struct {
 
 /* Spawns n clients, samples the server status until all are done (or the
  * timeout), collects every latency into *all. */
-static int run_phase(const char *phase, int n, int r, int nc, int ns, int seed0, fvc_client *w, watch_state *ws,
+static int run_phase(fvp_child *srv, const char *phase, int n, int r, int nc, int ns, int seed0, fvc_client *w, watch_state *ws,
                      double budget, double **all, int *n_all, double *wall, double timeout)
 {
     run_client cl[MAX_CLIENTS];
@@ -106,7 +127,7 @@ static int run_phase(const char *phase, int n, int r, int nc, int ns, int seed0,
         ok &= rel_spawn_load_lat(&cl[i].ch, tag, seed0 + i, nc, ns, r, 1, cl[i].lat);
     }
     int left = n;
-    while (left > 0 && rel_now() - t0 < timeout) {
+    while (left > 0 && rel_now() - t0 < timeout && !server_gone(srv)) {
         sample(w, ws, budget);
         for (int i = 0; i < n; i++) {
             if (cl[i].finished)
@@ -126,7 +147,8 @@ static int run_phase(const char *phase, int n, int r, int nc, int ns, int seed0,
     *wall = rel_now() - t0;
     for (int i = 0; i < n; i++) {
         if (!cl[i].finished) {
-            fprintf(stderr, "%s client %d did not finish in %.0f s\n", phase, i, timeout);
+            if (!server_died)
+                fprintf(stderr, "%s client %d did not finish in %.0f s\n", phase, i, timeout);
             fvp_signal(&cl[i].ch, SIGKILL);
             fvp_wait(&cl[i].ch, 10.0);
         }
@@ -189,7 +211,12 @@ int main(int argc, char **argv)
     memset(&ws, 0, sizeof ws);
     double *lat = NULL, wall = 0;
     int n_lat = 0;
-    FVT_CHECK(run_phase("small", C, R, NC, NS, 10, w, &ws, budget, &lat, &n_lat, &wall, 1200.0));
+    FVT_CHECK(run_phase(&srv, "small", C, R, NC, NS, 10, w, &ws, budget, &lat, &n_lat, &wall, 1200.0));
+    FVT_CHECK(!server_died);
+    if (server_died) {
+        fvc_disconnect(w);
+        return fvt_finish("load");
+    }
     FVT_CHECK(n_lat == C * R);
     double p50_a = rel_percentile(lat, n_lat, 50), p99_a = rel_percentile(lat, n_lat, 99);
     print_latency("phase 1, small cases only:", lat, n_lat, wall);
@@ -198,7 +225,12 @@ int main(int argc, char **argv)
            "cache hits %llu\n",
            ws.max_bytes / 1048576.0, budget / 1048576.0, ws.samples, ws.over, (unsigned long long)ws.last.evictions,
            (unsigned long long)ws.last.solves, (unsigned long long)ws.last.cache_hits);
-    FVT_CHECK(ws.over == 0 && (double)ws.max_bytes <= budget);
+    int n_workers = atoi(workers);
+    double slack = n_workers * (double)small;
+    printf("cache_bytes over the budget in %d of %d samples, by at most %.2f MB (allowed: %d worker(s) x %.2f MB)\n",
+           ws.over, ws.samples, ws.max_bytes > budget ? (ws.max_bytes - budget) / 1048576.0 : 0.0, n_workers,
+           small / 1048576.0);
+    FVT_CHECK((double)ws.max_bytes <= budget + slack);
     FVT_CHECK(ws.max_bytes > 0);
     FVT_CHECK(ws.last.evictions > 0);
     FVT_CHECK(ws.last.solves >= (uint64_t)(C * R));
@@ -224,12 +256,24 @@ int main(int argc, char **argv)
         char blat[320];
         snprintf(blat, sizeof blat, "%s/big.lat", lat_dir);
         FVT_CHECK(rel_spawn_load_lat(&bigc, "big", 3, BNC, BNS, BR, 0, blat));
-        /* Let the big case's first factorisation get going. */
-        struct timespec ts = { 0, 500000000 };
-        nanosleep(&ts, NULL);
+        /* Small clients start once the big case's first factorisation is
+         * running, and make fewer requests, so that they overlap it. */
+        double tw = rel_now();
+        fvc_server_info st;
+        while (rel_now() - tw < 120.0)
+            if (fvc_server_status(w, &st, 1, 1.0, NULL) == 0 && st.cases >= 1 && (st.busy_workers >= 1 || st.solves > 0))
+                break;
+        int R2 = R / 4 > 10 ? R / 4 : 10;
         double *lat_b = NULL, wall_b = 0;
         int n_b = 0;
-        FVT_CHECK(run_phase("beside", C, R, NC, NS, 40, w, &ws, budget, &lat_b, &n_b, &wall_b, 1200.0));
+        FVT_CHECK(run_phase(&srv, "beside", C, R2, NC, NS, 40, w, &ws, budget, &lat_b, &n_b, &wall_b, 1200.0));
+        FVT_CHECK(!server_died);
+        if (server_died) {
+            fvp_signal(&bigc, SIGKILL);
+            fvp_wait(&bigc, 10.0);
+            fvc_disconnect(w);
+            return fvt_finish("load");
+        }
         FVT_CHECK(rel_read_done(&bigc, &bd, 3600.0));
         int rc = fvp_wait(&bigc, 60.0);
         FVT_CHECK(rc == 0 && bd.bad == 0 && bd.n == BR);
@@ -249,7 +293,7 @@ int main(int argc, char **argv)
         sample(w, &ws, budget);
         printf("cache_bytes max %.2f MB (budget %.2f MB, %d over), evictions %llu\n", ws.max_bytes / 1048576.0,
                budget / 1048576.0, ws.over, (unsigned long long)ws.last.evictions);
-        FVT_CHECK(ws.over == 0);
+        FVT_CHECK((double)ws.max_bytes <= budget + n_workers * (big > (double)small ? big : (double)small));
         free(lat_b);
         free(lat_big);
     }
