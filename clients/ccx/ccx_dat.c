@@ -4,6 +4,7 @@
  * drop the 'E' when the exponent has three digits (1.234567-100): the number
  * reader accepts that form, which a plain strtod would split in two. */
 #include "fvccx.h"
+#include "flexvlm/io.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -15,46 +16,17 @@
 
 int fvccx_read_file(const char *path, char **text, fv_error *err)
 {
-    *text = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        int e = errno;
-        return fv_fail(err, FV_ERR_EXTERNAL, "ccx output %s: cannot open: %s", path, strerror(e));
-    }
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap);
-    if (!buf) {
-        fclose(f);
-        return fv_fail(err, FV_ERR_NOMEM, "ccx output %s", path);
-    }
-    for (;;) {
-        if (len + 1 >= cap) {
-            char *nb = realloc(buf, cap * 2);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return fv_fail(err, FV_ERR_NOMEM, "ccx output %s", path);
-            }
-            buf = nb;
-            cap *= 2;
-        }
-        size_t got = fread(buf + len, 1, cap - 1 - len, f);
-        len += got;
-        if (got == 0)
-            break;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    buf[len] = '\0';
-    if (bad) {
-        free(buf);
-        return fv_fail(err, FV_ERR_IO, "ccx output %s: read error", path);
-    }
-    if (len == 0) {
-        free(buf);
+    fv_error rerr;
+    int rc = fv_read_text_file(path, 0, text, &rerr);
+    /* A missing output file means ccx failed, not that our disk did. */
+    if (rc)
+        return fv_fail(err, rc == FV_ERR_IO && strstr(rerr.msg, "cannot open") ? FV_ERR_EXTERNAL : rc,
+                       "ccx output %s", rerr.msg);
+    if ((*text)[0] == '\0') {
+        free(*text);
+        *text = NULL;
         return fv_fail(err, FV_ERR_EXTERNAL, "ccx output %s: empty (the analysis did not converge?)", path);
     }
-    *text = buf;
     return FV_OK;
 }
 

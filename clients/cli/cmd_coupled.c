@@ -148,21 +148,6 @@ static void print_summary(const fv_case *c, const fv_coupled_result *res, double
     printf("\n");
 }
 
-static int make_dir(const char *dir)
-{
-    char buf[1024];
-    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
-        return -1;
-    for (char *p = buf + 1; *p; p++)
-        if (*p == '/') {
-            *p = '\0';
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-                return -1;
-            *p = '/';
-        }
-    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
-}
-
 static int make_structure(const fv_case *c, const fv_mesh *m, const options *o,
                           fv_structure_solver *st, fv_error *err)
 {
@@ -207,9 +192,8 @@ static int run(const options *o, fv_case *c)
     if (rc == FV_OK)
         rc = make_structure(c, &m, o, &st, &err);
     if (rc == FV_OK && o->out_dir) {
-        if (make_dir(o->out_dir) != 0)
-            rc = fv_fail(&err, FV_ERR_IO, "%s: cannot create directory (%s)", o->out_dir, strerror(errno));
-        else
+        rc = fv_make_dirs(o->out_dir, &err);
+        if (rc == FV_OK)
             rc = fv_vtk_series_create(o->out_dir, c->name, &ctx.vtk, &err);
         if (rc == FV_OK && !json_path) {
             snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", o->out_dir, c->name);

@@ -203,57 +203,6 @@ static int apply_overrides(const fvcosim_args *a, fv_case *c, fv_error *err)
     return FV_OK;
 }
 
-static int make_dir(const char *dir)
-{
-    char buf[1024];
-    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
-        return -1;
-    for (char *p = buf + 1; *p; p++)
-        if (*p == '/') {
-            *p = '\0';
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-                return -1;
-            *p = '/';
-        }
-    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
-}
-
-static int read_file(const char *path, char **out, fv_error *err)
-{
-    *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return fv_fail(err, FV_ERR_IO, "%s: %s", path, strerror(errno));
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-        if (n + 1 == cap) {
-            if (cap >= (64u << 20)) {
-                free(buf);
-                fclose(f);
-                return fv_fail(err, FV_ERR_LIMIT, "%s: larger than 64 MiB", path);
-            }
-            char *nb = realloc(buf, cap *= 2);
-            if (!nb) {
-                free(buf);
-                buf = NULL;
-            } else {
-                buf = nb;
-            }
-        }
-    }
-    fclose(f);
-    if (!buf)
-        return fv_fail(err, FV_ERR_NOMEM, "%s: out of memory", path);
-    buf[n] = '\0';
-    *out = buf;
-    return FV_OK;
-}
-
 static void print_summary(const char *program, const fv_case *c, const char *model, const fv_coupled_result *res,
                           int reconnects)
 {
@@ -296,7 +245,7 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     const char *json_path = a->json_path;
     int ran = 0, bad_case = 0;
 
-    int rc = read_file(a->case_path, &text, &err);
+    int rc = fv_read_text_file(a->case_path, (size_t)64 << 20, &text, &err);
     if (!rc) {
         rc = fv_case_parse_json(text, &c, &err);
         bad_case = rc != FV_OK;
@@ -325,9 +274,8 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     if (!rc)
         rc = link_open(&link, &err);
     if (!rc && a->out_dir) {
-        if (make_dir(a->out_dir) != 0)
-            rc = fv_fail(&err, FV_ERR_IO, "%s: cannot create directory (%s)", a->out_dir, strerror(errno));
-        else
+        rc = fv_make_dirs(a->out_dir, &err);
+        if (!rc)
             rc = fv_vtk_series_create(a->out_dir, c.name, &ctx.vtk, &err);
         if (!rc && !json_path) {
             snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", a->out_dir, c.name);

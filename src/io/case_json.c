@@ -4,6 +4,7 @@
  * from fv_case_init; docs/CASE_FORMAT.md is the user-facing description of
  * every key and must follow this file. */
 #include "flexvlm/case.h"
+#include "flexvlm/io.h"
 #include "json_get.h"
 
 #include <errno.h>
@@ -333,44 +334,10 @@ int fv_case_load_file(const char *path, fv_case *out, fv_error *err)
 {
     if (!path || !out)
         return fv_fail(err, FV_ERR_INVALID, "case: NULL argument");
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return fv_fail(err, FV_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
     char *buf = NULL;
-    size_t len = 0, cap = 0;
-    int rc = FV_OK;
-    for (;;) {
-        if (len + 4096 + 1 > cap) {
-            cap = cap ? 2 * cap : 65536;
-            char *nb = realloc(buf, cap);
-            if (!nb) {
-                rc = fv_fail(err, FV_ERR_NOMEM, "%s: reading", path);
-                break;
-            }
-            buf = nb;
-        }
-        size_t got = fread(buf + len, 1, cap - len - 1, f);
-        len += got;
-        if (len > (size_t)FV_CASE_MAX_FILE_BYTES) {
-            rc = fv_fail(err, FV_ERR_LIMIT, "%s: larger than %ld bytes", path, FV_CASE_MAX_FILE_BYTES);
-            break;
-        }
-        if (got == 0) {
-            if (ferror(f))
-                rc = fv_fail(err, FV_ERR_IO, "%s: read error", path);
-            break;
-        }
-    }
-    fclose(f);
-    if (rc) {
-        free(buf);
+    int rc = fv_read_text_file(path, (size_t)FV_CASE_MAX_FILE_BYTES, &buf, err);
+    if (rc)
         return rc;
-    }
-    buf[len] = '\0';
-    if (strlen(buf) != len) {
-        free(buf);
-        return fv_fail(err, FV_ERR_PARSE, "%s: contains a NUL byte", path);
-    }
     char name[128] = "case";
     name_from_path(path, name, sizeof name);
     rc = parse_text(buf, name, out, err);

@@ -2,6 +2,7 @@
  * atomically (tmp + fsync + rename) so that whatever is on disk after a
  * crash is a complete, converged increment a run can resume from. */
 #include "flexvlm/coupling.h"
+#include "flexvlm/io.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -49,33 +50,6 @@ int fv_coupled_checkpoint_hook(void *ctx, const fv_increment_info *inc, fv_error
                                        inc->mesh->n_nodes, inc->xyz, err);
 }
 
-static char *slurp(const char *path, fv_error *err)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        fv_fail(err, FV_ERR_IO, "checkpoint %s: %s", path, strerror(errno));
-        return NULL;
-    }
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    if (n < 0 || n > (256L << 20)) {
-        fclose(f);
-        fv_fail(err, FV_ERR_LIMIT, "checkpoint %s: unreadable or larger than 256 MiB", path);
-        return NULL;
-    }
-    char *buf = malloc((size_t)n + 1);
-    if (!buf || fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        free(buf);
-        fclose(f);
-        fv_fail(err, FV_ERR_IO, "checkpoint %s: read failed", path);
-        return NULL;
-    }
-    fclose(f);
-    buf[n] = '\0';
-    return buf;
-}
-
 static int get_int(const cJSON *root, const char *key, const char *path, int *out, fv_error *err)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(root, key);
@@ -88,9 +62,10 @@ static int get_int(const cJSON *root, const char *key, const char *path, int *ou
 int fv_coupled_checkpoint_read(const char *path, const char *case_name, int n_increments, int n_nodes,
                                int *increment, double *xyz, fv_error *err)
 {
-    char *text = slurp(path, err);
-    if (!text)
-        return err ? err->code : FV_ERR_IO;
+    char *text = NULL;
+    int rc0 = fv_read_text_file(path, (size_t)256 << 20, &text, err);
+    if (rc0)
+        return rc0;
     cJSON *root = cJSON_Parse(text);
     free(text);
     int rc = FV_OK, inc = 0, n_inc = 0, nn = 0;

@@ -55,4 +55,10 @@ int fv_write_results_json(const char *path, const fv_case *c, const fv_results *
 int fv_write_all(const char *dir, const fv_case *c, const fv_mesh *m, const double *xyz,
                  const fv_results *r, fv_error *err);
 
+/* Reads a whole text file into *out (NUL-terminated, caller frees);
+ * max_bytes 0 = no limit. Rejects files with NUL bytes. */
+int fv_read_text_file(const char *path, size_t max_bytes, char **out, fv_error *err);
+/* mkdir -p. */
+int fv_make_dirs(const char *path, fv_error *err);
+
 #endif
