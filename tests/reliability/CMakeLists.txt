@@ -30,11 +30,11 @@ fv_rel_test(test_rel_kill_client TIMEOUT 180)
 fv_rel_test(test_rel_duplicates TIMEOUT 120)
 fv_rel_test(test_rel_server_restart TIMEOUT 240 LIBS PkgConfig::CJSON DEPENDS flexvlm_beam_client)
 target_compile_definitions(test_rel_server_restart PRIVATE FVREL_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>")
-if(FLEXVLM_RELIABILITY_FULL)
-  add_test(NAME test_rel_quick_restart COMMAND test_rel_server_restart 1.0)
-  set_tests_properties(test_rel_quick_restart PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 240
-                       LABELS "reliability")
-endif()
+# The same with the new server up 1 s after the kill: the client's retry of
+# the lost request reaches the NEW server (which answers "unknown case").
+add_test(NAME test_rel_quick_restart COMMAND test_rel_server_restart 1.0)
+set_tests_properties(test_rel_quick_restart PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 240
+                     LABELS "reliability-fast;cosim")
 fv_rel_test(test_rel_stalled_reader TIMEOUT 240)
 fv_rel_test(test_rel_load TIMEOUT 300)
 if(FLEXVLM_RELIABILITY_FULL)

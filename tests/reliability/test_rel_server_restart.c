@@ -9,10 +9,10 @@
  *
  * argv[1]: seconds between the kill and the new server (default 5: longer
  * than the client's 3 x 1 s request attempts, so it sees the server gone and
- * reconnects). With 1 s the retried request reaches the NEW server, which
- * answers "unknown case" and the run fails: a known issue of the
- * co-simulation client (clients/cosim treats that reply as final), run by
- * scripts/reliability.sh as test_rel_quick_restart until it is fixed. */
+ * reconnects). test_rel_quick_restart runs it with 1 s: then the retried
+ * request reaches the NEW server, which answers "unknown case", and the
+ * client must take that as a restart too (fixed in clients/cosim, 7d5cdbd,
+ * after this test first failed). */
 #include "reldriver.h"
 #include "relcommon.h"
 #include "fvtest.h"
