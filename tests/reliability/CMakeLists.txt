@@ -39,7 +39,7 @@ fv_rel_test(test_rel_stalled_reader TIMEOUT 240)
 fv_rel_test(test_rel_load TIMEOUT 300)
 if(FLEXVLM_RELIABILITY_FULL)
   # 8 clients x 300 requests x 1000 panels, then an 8192-panel case beside them.
-  add_test(NAME test_rel_load_full COMMAND test_rel_load 8 300 10 100 16 512 3)
+  add_test(NAME test_rel_load_full COMMAND test_rel_load 8 300 10 100 16 512 4 2)
   set_tests_properties(test_rel_load_full PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 3600
                        LABELS "reliability")
 endif()
