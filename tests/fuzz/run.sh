@@ -11,8 +11,10 @@ secs=${1:-20}
 dir=${2:-$root/build-fuzz}
 out=$dir/fuzz-out
 command -v clang >/dev/null || { echo "run.sh: clang is needed (apt-get install clang)"; exit 1; }
-# The library is instrumented for coverage too; DDS is not needed here.
-CC=clang cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXVLM_FUZZ=ON -DFLEXVLM_WITH_DDS=OFF \
+# The library is instrumented for coverage too. Only the three harnesses are
+# built (no DDS code is compiled), but the tree is configured with DDS on:
+# some test folders do not configure with FLEXVLM_WITH_DDS=OFF.
+CC=clang cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXVLM_FUZZ=ON \
   -DCMAKE_C_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" >/dev/null
 cmake --build "$dir" -j2 --target fuzz_case_json fuzz_nodes fuzz_loads >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
