@@ -49,3 +49,4 @@ if(FLEXVLM_RELIABILITY_FULL)
   set_tests_properties(test_rel_hostile_known PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 180
                        LABELS "reliability")
 endif()
+fv_rel_test(test_rel_request_mutations TIMEOUT 180)
