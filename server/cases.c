@@ -148,7 +148,10 @@ void fvs_cache_enforce(fvs_server *s, fvs_client **graveyard)
     while (s->cache_bytes > budget) {
         fvs_case *victim = NULL;
         for (fvs_case *c = s->cases; c; c = c->next)
-            if (!c->busy && !c->doomed && !c->released && c->solver &&
+            /* A case on the ready queue is about to be taken by a worker,
+             * which does not look at busy: releasing its solver under that
+             * worker crashed the server under load (tests/reliability). */
+            if (!c->busy && !c->in_ready && !c->doomed && !c->released && c->solver &&
                 (!victim || c->last_used < victim->last_used))
                 victim = c;
         if (!victim)
