@@ -25,7 +25,7 @@ file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOU
 foreach(_d ${_test_dirs})
   if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)
     get_filename_component(_n ${_d} NAME)
-    if(NOT FLEXVLM_WITH_DDS AND (_n STREQUAL "server" OR _n STREQUAL "service"))
+    if(NOT FLEXVLM_WITH_DDS AND (_n STREQUAL "server" OR _n STREQUAL "cosim" OR _n STREQUAL "monitor"))
       continue()
     endif()
     add_subdirectory(${_d})

@@ -135,7 +135,9 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
     r->CDi = r->CDi_tip_corrected = r->CDi_CL2 = 0.0;
     memset(ai, 0, sizeof(double) * (size_t)nb);
     memset(r->strip_cdi, 0, sizeof(double) * (size_t)nb);
-    if (r->CL != 0.0) {
+    /* A CL whose square underflows (alpha ~ 1e-190 deg) carries no drag
+     * and would make the normalised load overflow. */
+    if (isnormal(r->CL * r->CL)) {
         fv_drag_input din;
         memset(&din, 0, sizeof din);
         din.n = nb;
@@ -163,7 +165,7 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
          * rectangular wings it falls below the elliptic limit. */
         r->CDi = dout.CDi_uncorrected;
         r->CDi_tip_corrected = dout.CDi;
-        r->CDi_CL2 = r->CDi / (r->CL * r->CL);
+        r->CDi_CL2 = isnormal(r->CL * r->CL) ? r->CDi / (r->CL * r->CL) : 0.0;
     }
     *t_drag = now_s() - t0;
     for (int i = 0; i < nb; i++) {

@@ -2,6 +2,7 @@
  * caller can reuse one struct for many solves. */
 #include "flexvlm/results.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -71,5 +72,32 @@ int fv_results_copy(fv_results *dst, const fv_results *src, fv_error *err)
     memcpy(dst->name, src->name, LEN(src, a, b, c) * sizeof(double));
     RES_ARRAYS(COPY_ONE)
 #undef COPY_ONE
+    return FV_OK;
+}
+
+static int first_bad(const double *v, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(v[i]))
+            return (int)i;
+    return -1;
+}
+
+int fv_results_check_finite(const fv_results *r, fv_error *err)
+{
+    const double scalars[] = {r->CL, r->CL_alpha, r->CL_spanwise, r->CL_chordwise, r->CDi, r->CDi_CL2,
+                              r->CDi_tip_corrected, r->lift, r->induced_drag, r->nz, r->q,
+                              r->force[0], r->force[1], r->force[2], r->moment[0], r->moment[1], r->moment[2]};
+    int k = first_bad(scalars, sizeof scalars / sizeof scalars[0]);
+    if (k >= 0)
+        return fv_fail(err, FV_ERR_GEOMETRY, "results: a coefficient or total is not finite (item %d): "
+                       "degenerate geometry or flow", k);
+#define CHECK_ONE(name, a, b, c)                                                                       \
+    k = first_bad(r->name, LEN(r, a, b, c));                                                           \
+    if (k >= 0)                                                                                        \
+        return fv_fail(err, FV_ERR_GEOMETRY, "results: %s[%d] is not finite: degenerate geometry or flow", \
+                       #name, k);
+    RES_ARRAYS(CHECK_ONE)
+#undef CHECK_ONE
     return FV_OK;
 }

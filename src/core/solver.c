@@ -223,6 +223,14 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         return fv_fail(err, FV_ERR_INVALID, "flow.density: must be > 0");
     if (!isfinite(fl->alpha_deg) || !isfinite(fl->beta_deg) || !isfinite(fl->cd0))
         return fv_fail(err, FV_ERR_INVALID, "flow: alpha_deg, beta_deg and cd0 must be finite");
+    if (!(fabs(fl->alpha_deg) < 90.0))
+        return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: %g is not in (-90, 90)", fl->alpha_deg);
+    /* Pressures are forces / q and coefficients loads / q: q must be an
+     * ordinary positive number, not an overflow or an underflow. */
+    double q = 0.5 * fl->density * fl->speed * fl->speed;
+    if (!isnormal(q) || !isnormal(1.0 / q))
+        return fv_fail(err, FV_ERR_INVALID, "flow: dynamic pressure 0.5 density speed^2 = %g is out of range",
+                       q);
     const double *nodes = xyz ? xyz : s->m.xyz;
     double t_start = now_s();
     s->st.t_geometry = s->st.t_assemble = s->st.t_factorise = 0.0;
@@ -253,6 +261,9 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
     }
     double t_drag = 0.0, t0 = now_s();
     int rc = fv_loads_compute(s, fl, res, err, &t_drag);
+    if (rc)
+        return rc;
+    rc = fv_results_check_finite(res, err);
     if (rc)
         return rc;
     s->st.t_loads += now_s() - t0 - t_drag;

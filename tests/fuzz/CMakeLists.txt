@@ -25,11 +25,3 @@ if(FLEXVLM_FUZZ)
   endforeach()
 endif()
 
-# Inputs that still break an invariant in code outside this folder (see
-# docs/RELIABILITY.md, "known issues"): replayed only by the long suite
-# (scripts/reliability.sh) until fixed, then moved to regressions/.
-if(FLEXVLM_RELIABILITY_FULL)
-  add_test(NAME test_fuzz_known_issues_loads COMMAND test_fuzz_replay_loads ${_fz}/known_issues/loads)
-  set_tests_properties(test_fuzz_known_issues_loads PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 60
-                       LABELS "reliability")
-endif()

@@ -15,12 +15,10 @@
  * equivalent is exercised without DDS; the DDS-level checks have their own
  * test (tests/reliability/test_rel_hostile).
  *
- * Known issue (tests/fuzz/known_issues/loads, docs/RELIABILITY.md): flows the
- * server admits but that overflow or underflow q = rho V^2 / 2 or CL (speed
- * or density near 1e300 or 1e-300, alpha of 1e-190 deg) give inf/NaN. With
- * FVFUZZ_SKIP_KNOWN=1 (what run.sh sets) such flows are skipped so that the
- * fuzzer keeps looking for new failures; the replay of known_issues/ runs
- * without it and fails until the library or the server refuses them. */
+ * Flows that overflow or underflow q = rho V^2 / 2 or CL (speed or density
+ * near 1e300 or 1e-300, alpha of 1e-190 deg) once gave inf/NaN; the solver
+ * now refuses them or guards its results, and the inputs that showed it are
+ * in regressions/loads. */
 #include "flexvlm/flexvlm.h"
 #include "fuzz_check.h"
 
@@ -58,22 +56,10 @@ static int server_admits(const double *xyz, int n_values, int n_nodes, const fv_
     return 1;
 }
 
-/* Flows of the known issue: outside a physical range by many decades. */
-static int known_bad_flow(const fv_flow *f)
-{
-    double q = 0.5 * f->density * f->speed * f->speed;
-    return !(q > 1e-6 && q < 1e12) || (f->alpha_deg != 0 && fabs(f->alpha_deg) < 1e-6);
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1)
         return 0;
-    static int skip_known = -1;
-    if (skip_known < 0) {
-        const char *e = getenv("FVFUZZ_SKIP_KNOWN");
-        skip_known = e && e[0] == '1';
-    }
     fv_case c;
     fv_mesh m;
     fv_error err;
@@ -110,7 +96,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
     }
     int n_values = (flags & 2) ? 0 : 3 * n;
-    if (server_admits(x, n_values, n, fl) && !(skip_known && fl && known_bad_flow(fl))) {
+    if (server_admits(x, n_values, n, fl)) {
         fv_solver *s = NULL;
         fv_results r;
         memset(&r, 0, sizeof r);

@@ -19,9 +19,6 @@ CC=clang cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLEXVLM_
 cmake --build "$dir" -j2 --target fuzz_case_json fuzz_nodes fuzz_loads >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Skip the flows of the open known issue (fuzz_loads.c header) so that the
-# bounded run looks for new failures; the long suite replays known_issues/.
-export FVFUZZ_SKIP_KNOWN=${FVFUZZ_SKIP_KNOWN:-1}
 status=0
 for h in case_json nodes loads; do
   work=$out/corpus/$h

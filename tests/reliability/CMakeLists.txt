@@ -44,9 +44,9 @@ if(FLEXVLM_RELIABILITY_FULL)
                        LABELS "reliability")
 endif()
 fv_rel_test(test_rel_hostile TIMEOUT 180)
-if(FLEXVLM_RELIABILITY_FULL)
-  add_test(NAME test_rel_hostile_known COMMAND test_rel_hostile known)
-  set_tests_properties(test_rel_hostile_known PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 180
-                       LABELS "reliability")
-endif()
+# Flows the server accepted and the solver turned into inf/NaN (found by the
+# fuzzer; fixed in the solver's flow checks and its finiteness guard).
+add_test(NAME test_rel_hostile_known COMMAND test_rel_hostile known)
+set_tests_properties(test_rel_hostile_known PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 180
+                     LABELS "reliability-fast")
 fv_rel_test(test_rel_request_mutations TIMEOUT 180)

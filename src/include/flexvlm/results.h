@@ -48,6 +48,9 @@ typedef struct {
 
 int fv_results_alloc(fv_results *r, int n_panels, int n_strips, int n_nodes, fv_error *err);
 void fv_results_free(fv_results *r);
+/* FV_ERR_GEOMETRY naming the first non-finite value: the last guard so that
+ * no NaN or inf ever leaves the solver (or the server). */
+int fv_results_check_finite(const fv_results *r, fv_error *err);
 /* Deep copy into an already allocated dst of the same sizes. */
 int fv_results_copy(fv_results *dst, const fv_results *src, fv_error *err);
 
