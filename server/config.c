@@ -30,6 +30,7 @@ void fvs_config_defaults(fvs_config *c)
     c->max_message_kb = 64 * 1024;
     c->reply_cache = 4;
     c->max_inflight = 16;
+    c->max_request_rate = 10000;
 }
 
 const char *fvs_log_level_name(fvs_log_level l)
@@ -115,6 +116,7 @@ static int apply_limits(fvs_config *c, const cJSON *obj, fv_error *err)
         else if (!strcmp(k, "max_message_kb")) rc = json_num(it, "limits.max_message_kb", 1, &c->max_message_kb, err);
         else if (!strcmp(k, "reply_cache")) rc = json_int(it, "limits.reply_cache", 1, 1024, &c->reply_cache, err);
         else if (!strcmp(k, "max_inflight")) rc = json_int(it, "limits.max_inflight", 1, 1024, &c->max_inflight, err);
+        else if (!strcmp(k, "max_request_rate")) rc = json_num(it, "limits.max_request_rate", 0, &c->max_request_rate, err);
         else return fv_fail(err, FV_ERR_INVALID, "config.limits.%s: unknown key", k);
         if (rc)
             return rc;
@@ -193,7 +195,8 @@ void fvs_config_usage(const char *prog)
             "  --max-clients N           (default 64)\n"
             "  --max-message-kb X        largest case JSON / node array (default 65536)\n"
             "  --reply-cache N           replies kept per client (default 4)\n"
-            "  --max-inflight N          outstanding requests per client (default 16)\n",
+            "  --max-inflight N          outstanding requests per client (default 16)\n"
+            "  --max-request-rate R      requests/s per client, burst of one second (default 10000, 0 = none)\n",
             prog);
 }
 
@@ -233,6 +236,7 @@ int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, f
         else if (!strcmp(a, "--max-message-kb")) ok = parse_double(v, 1, &c->max_message_kb);
         else if (!strcmp(a, "--reply-cache")) ok = parse_int(v, 1, 1024, &c->reply_cache);
         else if (!strcmp(a, "--max-inflight")) ok = parse_int(v, 1, 1024, &c->max_inflight);
+        else if (!strcmp(a, "--max-request-rate")) ok = parse_double(v, 0, &c->max_request_rate);
         else return fv_fail(err, FV_ERR_INVALID, "%s: unknown option", a);
         if (!ok)
             return fv_fail(err, FV_ERR_INVALID, "%s: bad value '%s'", a, v);

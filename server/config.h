@@ -24,6 +24,7 @@ typedef struct {
     double max_message_kb;      /* case JSON or node array of one request */
     int reply_cache;            /* replies kept per client for repeated seqs */
     int max_inflight;           /* outstanding requests per client */
+    double max_request_rate;    /* requests per second per client (burst of one second), 0 = none */
 } fvs_config;
 
 void fvs_config_defaults(fvs_config *c);

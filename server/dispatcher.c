@@ -224,6 +224,27 @@ static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h
     return c;
 }
 
+/* Token bucket: max_request_rate tokens per second, at most one second's
+ * worth saved up (lock held). */
+static int within_rate(fvs_server *s, fvs_client *c, double now)
+{
+    double rate = s->cfg.max_request_rate;
+    if (rate <= 0)
+        return 1;
+    if (c->rate_time == 0) {
+        c->rate_tokens = rate;
+    } else {
+        c->rate_tokens += (now - c->rate_time) * rate;
+        if (c->rate_tokens > rate)
+            c->rate_tokens = rate;
+    }
+    c->rate_time = now;
+    if (c->rate_tokens < 1.0)
+        return 0;
+    c->rate_tokens -= 1.0;
+    return 1;
+}
+
 static void reject(fvs_server *s, fvs_client *c, fvs_job_kind kind, const request_head *h, int status,
                    const char *msg)
 {
@@ -257,6 +278,10 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     if (!c->accepted) {
         status = flexvlm_STATUS_HANDSHAKE;
         snprintf(msg, sizeof msg, "client %.8s: handshake was rejected (protocol version or client limit)", c->hex);
+    } else if (!within_rate(s, c, t_taken)) {
+        status = FV_ERR_LIMIT;
+        snprintf(msg, sizeof msg, "client %.8s exceeds max_request_rate = %g requests/s", c->hex,
+                 s->cfg.max_request_rate);
     } else if (h->payload_bytes > limit) {
         status = FV_ERR_LIMIT;
         snprintf(msg, sizeof msg, "%s: %zu bytes exceed the server limit max_message_kb = %g",

@@ -64,6 +64,7 @@ struct fvs_client {
     int cache_size;
     int cache_next;
     uint64_t *inflight;          /* seqs queued or running, cfg.max_inflight */
+    double rate_tokens, rate_time;  /* token bucket of cfg.max_request_rate */
     int n_inflight;
     fvs_client *next;
 };
