@@ -23,23 +23,6 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static cJSON *load_json(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *t = malloc((size_t)n + 1);
-    size_t got = fread(t, 1, (size_t)n, f);
-    t[got] = '\0';
-    fclose(f);
-    cJSON *j = cJSON_Parse(t);
-    free(t);
-    return j;
-}
-
 static double num(const cJSON *j, const char *key)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(j, key);
@@ -109,7 +92,7 @@ int main(void)
     printf("client-server exit %d (%.2f s), in-process exit %d (%.2f s)\n", st, t_dds, st2, now_s() - t0);
     FVT_CHECK(st == 0 && st2 == 0);
 
-    cJSON *a = load_json(out_dds), *b = load_json(out_inp);
+    cJSON *a = fvt_load_json(out_dds), *b = fvt_load_json(out_inp);
     FVT_CHECK(a && b);
     if (a && b) {
         FVT_CHECK(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(a, "converged")));
@@ -153,7 +136,7 @@ int main(void)
     fvp_wait(&srv, 10);
     printf("server killed: client exit %d after %.1f s\n", st, now_s() - t0);
     FVT_CHECK(st == 1);
-    cJSON *f = load_json(out_fail);
+    cJSON *f = fvt_load_json(out_fail);
     FVT_CHECK(f != NULL);
     if (f) {
         const cJSON *e = cJSON_GetObjectItemCaseSensitive(f, "error");

@@ -1,4 +1,7 @@
 #include "fvtest.h"
+#include "flexvlm/io.h"
+
+#include <cjson/cJSON.h>
 
 #include <math.h>
 #include <stdlib.h>
@@ -53,4 +56,19 @@ const char *fvt_source_path(const char *rel, char *buf, size_t n)
         root = ".";
     snprintf(buf, n, "%s/%s", root, rel);
     return buf;
+}
+
+char *fvt_read_file(const char *path)
+{
+    char *text = NULL;
+    fv_error err;
+    return fv_read_text_file(path, 0, &text, &err) == FV_OK ? text : NULL;
+}
+
+cJSON *fvt_load_json(const char *path)
+{
+    char *text = fvt_read_file(path);
+    cJSON *j = text ? cJSON_Parse(text) : NULL;
+    free(text);
+    return j;
 }

@@ -12,6 +12,10 @@ void fvt_check_(int ok, const char *file, int line, const char *what);
 void fvt_near_(double got, double want, double tol, const char *file, int line, const char *what);
 void fvt_rel_(double got, double want, double rtol, const char *file, int line, const char *what);
 int fvt_finish(const char *suite);
+/* Whole file as a NUL-terminated string (caller frees), NULL if unreadable. */
+char *fvt_read_file(const char *path);
+/* Parsed JSON file (cJSON_Delete it), NULL if unreadable or invalid. */
+struct cJSON *fvt_load_json(const char *path);
 /* Path below the source tree (FLEXVLM_SOURCE_DIR or the compile-time root). */
 const char *fvt_source_path(const char *rel, char *buf, size_t n);
 

@@ -15,18 +15,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static cJSON *load_json(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    static char buf[1 << 22];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    return cJSON_Parse(buf);
-}
-
 static double num(const cJSON *o, const char *key)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
@@ -83,7 +71,7 @@ int main(void)
     FVT_CHECK(seen);
     fvp_signal(&c, SIGKILL);
     FVT_CHECK(fvp_wait(&c, 20.0) == 128 + SIGKILL);
-    cJSON *ck = load_json(cp);
+    cJSON *ck = fvt_load_json(cp);
     FVT_CHECK(ck != NULL);
     printf("checkpoint after the kill: increment %g\n", ck ? num(ck, "increment") : -1.0);
     FVT_CHECK(ck && num(ck, "increment") >= 2 && num(ck, "increment") < 5);
@@ -93,7 +81,7 @@ int main(void)
     FVT_CHECK(run_client(a_resume, "resuming after increment", &hits) == 0);
     FVT_CHECK(hits == 1);
 
-    cJSON *f = load_json(full_json), *p = load_json(part_json);
+    cJSON *f = fvt_load_json(full_json), *p = fvt_load_json(part_json);
     FVT_CHECK(f && p);
     if (f && p) {
         printf("uninterrupted CL %.9f tip %.9f, resumed CL %.9f tip %.9f\n", num(f, "CL"), tip_z(f), num(p, "CL"),

@@ -16,25 +16,6 @@
 #include <string.h>
 #include <unistd.h>
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *t = malloc((size_t)n + 1);
-    if (t && fread(t, 1, (size_t)n, f) != (size_t)n) {
-        free(t);
-        t = NULL;
-    }
-    if (t)
-        t[n] = '\0';
-    fclose(f);
-    return t;
-}
-
 static int count(const char *hay, const char *needle)
 {
     int n = 0;
@@ -81,7 +62,7 @@ static int run(const fv_case *c, const fv_mesh *m, hooks_ctx *h, fv_coupled_resu
 
 static void check_json(const char *path, const fv_coupled_result *r, const fv_iteration_log *log)
 {
-    char *text = slurp(path);
+    char *text = fvt_read_file(path);
     FVT_CHECK(text != NULL);
     cJSON *j = text ? cJSON_Parse(text) : NULL;
     FVT_CHECK(j != NULL);
@@ -122,7 +103,7 @@ static void check_vtk(const char *dir, const fv_coupled_result *r, int n_inc)
 {
     char path[1200];
     snprintf(path, sizeof path, "%s/io.pvd", dir);
-    char *pvd = slurp(path);
+    char *pvd = fvt_read_file(path);
     FVT_CHECK(pvd != NULL);
     if (pvd) {
         FVT_CHECK(count(pvd, "<DataSet ") == n_inc + 1);
@@ -131,7 +112,7 @@ static void check_vtk(const char *dir, const fv_coupled_result *r, int n_inc)
         free(pvd);
     }
     snprintf(path, sizeof path, "%s/io_%04d.vtp", dir, n_inc);
-    char *vtp = slurp(path);
+    char *vtp = fvt_read_file(path);
     FVT_CHECK(vtp != NULL);
     if (vtp) {
         char want[96];

@@ -23,21 +23,6 @@ static uint32_t next(void)
     return (uint32_t)(rng >> 11);
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-    fclose(f);
-    return s;
-}
-
 static const char *TOKENS[] = { "1e999", "-", "\"", "[", "]", "{", "}", ",", ":", "0", "-1", "null", "true",
                                 "\"x\"", "[0,0,0]", "1e9", "0.5", "\"n_span\": 3", "," };
 
@@ -143,7 +128,7 @@ int main(void)
     for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
         char rel[128], path[1024];
         snprintf(rel, sizeof rel, "examples/%s.json", names[k]);
-        char *orig = slurp(fvt_source_path(rel, path, sizeof path));
+        char *orig = fvt_read_file(fvt_source_path(rel, path, sizeof path));
         FVT_CHECK(orig != NULL);
         if (!orig)
             continue;

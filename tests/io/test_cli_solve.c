@@ -23,29 +23,6 @@ static int run(const char *args, const char *errfile)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-    fclose(f);
-    return s;
-}
-
-static cJSON *load_json(const char *path)
-{
-    char *t = slurp(path);
-    cJSON *j = t ? cJSON_Parse(t) : NULL;
-    free(t);
-    return j;
-}
-
 static double num(const cJSON *j, const char *k)
 {
     const cJSON *v = cJSON_GetObjectItem(j, k);
@@ -54,7 +31,7 @@ static double num(const cJSON *j, const char *k)
 
 static int file_contains(const char *path, const char *what)
 {
-    char *t = slurp(path);
+    char *t = fvt_read_file(path);
     int ok = t && strstr(t, what);
     free(t);
     return ok;
@@ -84,9 +61,9 @@ int main(void)
         fvt_check_(stat(path, &st) == 0 && st.st_size > 0, __FILE__, __LINE__, files[k]);
     }
     snprintf(path, sizeof path, "%s/r.json", dir);
-    cJSON *j = load_json(path);
+    cJSON *j = fvt_load_json(path);
     snprintf(path, sizeof path, "%s/out/ae249_4x10_results.json", dir);
-    cJSON *j2 = load_json(path);
+    cJSON *j2 = fvt_load_json(path);
     FVT_CHECK(j != NULL && j2 != NULL);
     if (j && j2) {
         double CL = num(j, "CL"), lift = num(j, "lift"), nz = num(j, "nz");
@@ -106,7 +83,7 @@ int main(void)
                  example, dir, dir);
         FVT_CHECK(run(args, "err2.txt") == 0);
         snprintf(path, sizeof path, "%s/r2.json", dir);
-        cJSON *j3 = load_json(path);
+        cJSON *j3 = fvt_load_json(path);
         FVT_CHECK(j3 && num(j3, "CL") == CL && num(j3, "CDi") == num(j, "CDi"));
         cJSON_Delete(j3);
     }

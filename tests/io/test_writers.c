@@ -28,21 +28,6 @@ static void write_text(const char *path, const char *text)
     fclose(f);
 }
 
-static char *read_text(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-    fclose(f);
-    return s;
-}
-
 static int count_lines(const char *text, const char *prefix)
 {
     int n = 0;
@@ -170,7 +155,7 @@ static void test_mesh_files(const fv_mesh *m)
 {
     fv_error e;
     FVT_CHECK(fv_write_conn(tmp("a.conn"), m, &e) == FV_OK);
-    char *t = read_text(tmp("a.conn"));
+    char *t = fvt_read_file(tmp("a.conn"));
     int id = 0, c[4] = { 0, 0, 0, 0 };
     /* Panel 1 = (0, 0): LE_A 1, TE_A 5, TE_B 6, LE_B 2 with nb = 3. */
     FVT_CHECK(t && sscanf(t, "%d, %d, %d, %d, %d", &id, &c[0], &c[1], &c[2], &c[3]) == 5);
@@ -179,7 +164,7 @@ static void test_mesh_files(const fv_mesh *m)
     free(t);
 
     FVT_CHECK(fv_write_bc(tmp("a.bc"), m, &e) == FV_OK);
-    t = read_text(tmp("a.bc"));
+    t = fvt_read_file(tmp("a.bc"));
     FVT_CHECK(t && count_lines(t, "") == 3);
     int a = 0, b = 0, d = 0;
     double v = 1.0;
@@ -187,7 +172,7 @@ static void test_mesh_files(const fv_mesh *m)
     free(t);
 
     FVT_CHECK(fv_write_nastran(tmp("a.bdf"), m, NULL, &e) == FV_OK);
-    t = read_text(tmp("a.bdf"));
+    t = fvt_read_file(tmp("a.bdf"));
     FVT_CHECK(count_lines(t, "GRID*   ") == m->n_nodes && count_lines(t, "*       ") == m->n_nodes);
     FVT_CHECK(count_lines(t, "CQUAD4  ") == m->n_panels && count_lines(t, "SPC1    ") == 3);
     /* Node 12 = tip TE (0.9, 1.5, 0.1), fields of 16 columns. */
@@ -209,7 +194,7 @@ static void test_load_files(const fv_mesh *m, const fv_results *r)
 {
     fv_error e;
     FVT_CHECK(fv_write_paout(tmp("a.paout"), r, &e) == FV_OK);
-    char *t = read_text(tmp("a.paout"));
+    char *t = fvt_read_file(tmp("a.paout"));
     FVT_CHECK(count_lines(t, "") == m->n_panels);
     int id;
     double v = 1.0;
@@ -217,7 +202,7 @@ static void test_load_files(const fv_mesh *m, const fv_results *r)
     free(t);
 
     FVT_CHECK(fv_write_faout(tmp("a.faout"), r, &e) == FV_OK);
-    t = read_text(tmp("a.faout"));
+    t = fvt_read_file(tmp("a.faout"));
     FVT_CHECK(count_lines(t, "") == 3 * m->n_nodes);
     /* Line n_nodes + 2 is node 2, dof 2. */
     const char *p = t;
@@ -228,7 +213,7 @@ static void test_load_files(const fv_mesh *m, const fv_results *r)
     free(t);
 
     FVT_CHECK(fv_write_span_csv(tmp("a_span.csv"), r, &e) == FV_OK);
-    t = read_text(tmp("a_span.csv"));
+    t = fvt_read_file(tmp("a_span.csv"));
     FVT_CHECK(strncmp(t, "y,chord,cl,cl_span,cl_chord,load,cdi,alpha_i_deg,alpha_eff_deg\n", 63) == 0);
     FVT_CHECK(count_lines(t, "") == 1 + m->nb);
     double row[9];
@@ -241,16 +226,16 @@ static void test_load_files(const fv_mesh *m, const fv_results *r)
     free(t);
 
     FVT_CHECK(fv_write_panels_csv(tmp("a_panels.csv"), m, r, &e) == FV_OK);
-    t = read_text(tmp("a_panels.csv"));
+    t = fvt_read_file(tmp("a_panels.csv"));
     FVT_CHECK(count_lines(t, "") == 1 + m->n_panels && strstr(t, "\n4,1,2,") != NULL);
     free(t);
     FVT_CHECK(fv_write_nodes_csv(tmp("a_nodes.csv"), m, NULL, r, &e) == FV_OK);
-    t = read_text(tmp("a_nodes.csv"));
+    t = fvt_read_file(tmp("a_nodes.csv"));
     FVT_CHECK(count_lines(t, "") == 1 + m->n_nodes);
     free(t);
 
     FVT_CHECK(fv_write_vtk(tmp("a.vtk"), m, NULL, r, &e) == FV_OK);
-    t = read_text(tmp("a.vtk"));
+    t = fvt_read_file(tmp("a.vtk"));
     FVT_CHECK(strncmp(t, "# vtk DataFile Version 3.0\n", 27) == 0);
     FVT_CHECK(strstr(t, "POINTS 12 double\n") && strstr(t, "CELLS 6 30\n") && strstr(t, "CELL_TYPES 6\n"));
     FVT_CHECK(strstr(t, "\n4 0 4 5 1\n") != NULL);
@@ -265,7 +250,7 @@ static void test_results_json(const fv_case *c, const fv_mesh *m, const fv_resul
 {
     fv_error e;
     FVT_CHECK(fv_write_results_json(tmp("a.json"), c, r, &e) == FV_OK);
-    char *t = read_text(tmp("a.json"));
+    char *t = fvt_read_file(tmp("a.json"));
     cJSON *j = cJSON_Parse(t);
     FVT_CHECK(j != NULL);
     free(t);

@@ -62,14 +62,6 @@ static int same_json(const cJSON *a, const cJSON *b, char *where, size_t n)
     return 1;
 }
 
-static cJSON *load_json(const char *path)
-{
-    char *t = rel_read_file(path);
-    cJSON *j = t ? cJSON_Parse(t) : NULL;
-    free(t);
-    return j;
-}
-
 static double num(const cJSON *o, const char *k)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, k);
@@ -133,7 +125,7 @@ int main(int argc, char **argv)
     FVT_CHECK(reconnected);
     FVT_CHECK(fvd_stop_server(&srv) == 0);
 
-    cJSON *a = load_json(out1), *b = load_json(out2);
+    cJSON *a = fvt_load_json(out1), *b = fvt_load_json(out2);
     FVT_CHECK(a && b);
     if (a && b) {
         char where[256] = "";

@@ -27,25 +27,6 @@
 #include <string.h>
 #include <unistd.h>
 
-static char *read_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *t = malloc((size_t)n + 1);
-    if (t && fread(t, 1, (size_t)n, f) != (size_t)n) {
-        free(t);
-        t = NULL;
-    }
-    if (t)
-        t[n] = '\0';
-    fclose(f);
-    return t;
-}
-
 static int same_doubles(const double *a, const double *b, size_t n)
 {
     return n == 0 || memcmp(a, b, n * sizeof(double)) == 0;
@@ -295,7 +276,7 @@ static int expect_error(int rc, const fv_error *err, int want_rc, const char *wa
 
 static int run_bad(const char *path)
 {
-    char *json = read_file(path);
+    char *json = fvt_read_file(path);
     if (!json)
         return 2;
     fv_error err;
@@ -435,7 +416,7 @@ static int run_bad(const char *path)
  * repeat of unchanged nodes then refactorises, and the answer stays exact. */
 static int run_evict(const char *path)
 {
-    char *json = read_file(path);
+    char *json = fvt_read_file(path);
     fv_error err;
     local_case la, lb;
     if (!json || local_open(json, &la, &err) || local_open(json, &lb, &err))
@@ -507,7 +488,7 @@ static int run_version(void)
 
 static int run_hold(const char *path, int k)
 {
-    char *json = read_file(path);
+    char *json = fvt_read_file(path);
     if (!json)
         return 2;
     fvc_options o;
@@ -541,7 +522,7 @@ static int run_hold(const char *path, int k)
 int main(int argc, char **argv)
 {
     if (argc >= 5 && !strcmp(argv[1], "interleave")) {
-        char *json = read_file(argv[2]);
+        char *json = fvt_read_file(argv[2]);
         if (!json) {
             fprintf(stderr, "%s: cannot read\n", argv[2]);
             return 2;

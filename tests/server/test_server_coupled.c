@@ -14,25 +14,6 @@
 #include <string.h>
 #include <unistd.h>
 
-static char *read_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *t = malloc((size_t)n + 1);
-    if (t && fread(t, 1, (size_t)n, f) != (size_t)n) {
-        free(t);
-        t = NULL;
-    }
-    if (t)
-        t[n] = '\0';
-    fclose(f);
-    return t;
-}
-
 static int coupled(const fv_case *c, const fv_mesh *m, fv_aero_fn fn, void *ctx, fv_coupled_result *r,
                    fv_error *err)
 {
@@ -63,7 +44,7 @@ int main(int argc, char **argv)
     fvp_test_env(79);
     char path[1024];
     fvp_example("ae249_flexible.json", path, sizeof path);
-    char *json = read_file(path);
+    char *json = fvt_read_file(path);
     fv_case c;
     fv_mesh m;
     fv_error err;

@@ -10,18 +10,6 @@
 #include <string.h>
 #include <unistd.h>
 
-static char *read_text(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    static char buf[1 << 16];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    return buf;
-}
-
 /* Sends n quick requests; counts the answered and the rate-limited ones. */
 static void burst(fvc_client *c, uint64_t handle, int n, int *ok, int *limited)
 {
@@ -43,7 +31,7 @@ int main(void)
     fvp_test_env(78);
     char path[1024];
     fvp_example("ae249_4x10.json", path, sizeof path);
-    const char *json = read_text(path);
+    char *json = fvt_read_file(path);
     FVT_CHECK(json != NULL);
     const char *extra[] = {"--max-request-rate", "5", NULL};
     fvp_child srv;
@@ -75,5 +63,6 @@ int main(void)
     fvc_disconnect(a);
     fvc_disconnect(b);
     FVT_CHECK(fvd_stop_server(&srv) == 0);
+    free(json);
     return fvt_finish("test_server_rate");
 }

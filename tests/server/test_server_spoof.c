@@ -13,24 +13,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char *read_text(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    static char buf[1 << 16];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    return buf;
-}
-
 int main(void)
 {
     fvp_test_env(79);
     char path[1024];
     fvp_example("ae249_4x10.json", path, sizeof path);
-    const char *json = read_text(path);
+    char *json = fvt_read_file(path);
     FVT_CHECK(json != NULL);
     fv_case c;
     fv_mesh m;
@@ -97,5 +85,6 @@ int main(void)
     fv_solver_destroy(solver);
     fv_mesh_free(&m);
     fv_case_free(&c);
+    free(json);
     return fvt_finish("test_server_spoof");
 }
