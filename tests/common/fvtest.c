@@ -72,3 +72,25 @@ cJSON *fvt_load_json(const char *path)
     free(text);
     return j;
 }
+
+int fvt_local_open(const char *json, fvt_local_case *lc, fv_error *err)
+{
+    memset(lc, 0, sizeof *lc);
+    fv_case_init(&lc->cs);
+    int rc = fv_case_parse_json(json, &lc->cs, err);
+    if (!rc)
+        rc = fv_mesh_build(&lc->cs, &lc->mesh, err);
+    if (!rc)
+        rc = fv_solver_create(&lc->cs, &lc->mesh, &lc->solver, err);
+    if (!rc)
+        rc = fv_solver_results_alloc(lc->solver, &lc->res, err);
+    return rc;
+}
+
+void fvt_local_free(fvt_local_case *lc)
+{
+    fv_solver_destroy(lc->solver);
+    fv_results_free(&lc->res);
+    fv_mesh_free(&lc->mesh);
+    fv_case_free(&lc->cs);
+}

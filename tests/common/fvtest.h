@@ -16,6 +16,16 @@ int fvt_finish(const char *suite);
 char *fvt_read_file(const char *path);
 /* Parsed JSON file (cJSON_Delete it), NULL if unreadable or invalid. */
 struct cJSON *fvt_load_json(const char *path);
+/* A case solved in-process, for comparing the server's answers with. */
+#include "flexvlm/flexvlm.h"
+typedef struct {
+    fv_case cs;
+    fv_mesh mesh;
+    fv_solver *solver;
+    fv_results res;
+} fvt_local_case;
+int fvt_local_open(const char *json, fvt_local_case *lc, fv_error *err);
+void fvt_local_free(fvt_local_case *lc);
 /* Path below the source tree (FLEXVLM_SOURCE_DIR or the compile-time root). */
 const char *fvt_source_path(const char *rel, char *buf, size_t n);
 

@@ -13,7 +13,7 @@ target_link_libraries(fvrel_common PUBLIC flexvlm)
 target_include_directories(fvrel_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(fvrel_client relclient.c)
-target_link_libraries(fvrel_client PRIVATE fvrel_common flexvlm_client)
+target_link_libraries(fvrel_client PRIVATE fvrel_common flexvlm_client fvtest)
 
 add_library(fvrel_driver STATIC reldriver.c)
 target_link_libraries(fvrel_driver PUBLIC fvs_test_driver fvrel_common)

@@ -16,6 +16,7 @@
  *       not acknowledge either), until the driver kills it.
  * Exit status: 0 all checks passed, 1 a check failed, 2 could not run. */
 #include "client_internal.h"
+#include "fvtest.h"
 #include "relcommon.h"
 
 #include <signal.h>
@@ -39,32 +40,6 @@ static fvc_client *connect_as(const char *name)
     return c;
 }
 
-typedef struct {
-    fv_case cs;
-    fv_mesh mesh;
-    fv_solver *solver;
-    fv_results res;
-} local_case;
-
-static int local_open(const char *json, local_case *lc, fv_error *err)
-{
-    memset(lc, 0, sizeof *lc);
-    fv_case_init(&lc->cs);
-    int rc = fv_case_parse_json(json, &lc->cs, err);
-    if (!rc) rc = fv_mesh_build(&lc->cs, &lc->mesh, err);
-    if (!rc) rc = fv_solver_create(&lc->cs, &lc->mesh, &lc->solver, err);
-    if (!rc) rc = fv_solver_results_alloc(lc->solver, &lc->res, err);
-    return rc;
-}
-
-static void local_free(local_case *lc)
-{
-    fv_solver_destroy(lc->solver);
-    fv_results_free(&lc->res);
-    fv_mesh_free(&lc->mesh);
-    fv_case_free(&lc->cs);
-}
-
 static void write_latencies(const char *path, const double *lat, int n)
 {
     FILE *f = path ? fopen(path, "w") : NULL;
@@ -79,10 +54,10 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
 {
     char *json = rel_plate_json(tag, nc, ns);
     fv_error err;
-    local_case lc;
+    fvt_local_case lc;
     int have_local = 0;
     if (check) {
-        if (local_open(json, &lc, &err)) {
+        if (fvt_local_open(json, &lc, &err)) {
             fprintf(stderr, "[%s] in-process: %s\n", tag, err.msg);
             free(json);
             return 2;
@@ -92,7 +67,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
     fvc_client *c = connect_as(tag);
     if (!c) {
         if (have_local)
-            local_free(&lc);
+            fvt_local_free(&lc);
         free(json);
         return 2;
     }
@@ -102,7 +77,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
         fprintf(stderr, "[%s] open: %s\n", tag, err.msg);
         fvc_disconnect(c);
         if (have_local)
-            local_free(&lc);
+            fvt_local_free(&lc);
         free(json);
         return 2;
     }
@@ -169,7 +144,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
     fvc_case_info_free(&ci);
     fvc_disconnect(c);
     if (have_local)
-        local_free(&lc);
+        fvt_local_free(&lc);
     free(lat);
     free(x);
     free(json);

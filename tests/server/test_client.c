@@ -56,32 +56,6 @@ static const char *results_differ(const fv_results *a, const fv_results *b)
     return NULL;
 }
 
-typedef struct {
-    fv_case cs;
-    fv_mesh mesh;
-    fv_solver *solver;
-    fv_results res;
-} local_case;
-
-static int local_open(const char *json, local_case *lc, fv_error *err)
-{
-    memset(lc, 0, sizeof *lc);
-    fv_case_init(&lc->cs);
-    int rc = fv_case_parse_json(json, &lc->cs, err);
-    if (!rc) rc = fv_mesh_build(&lc->cs, &lc->mesh, err);
-    if (!rc) rc = fv_solver_create(&lc->cs, &lc->mesh, &lc->solver, err);
-    if (!rc) rc = fv_solver_results_alloc(lc->solver, &lc->res, err);
-    return rc;
-}
-
-static void local_free(local_case *lc)
-{
-    fv_solver_destroy(lc->solver);
-    fv_results_free(&lc->res);
-    fv_mesh_free(&lc->mesh);
-    fv_case_free(&lc->cs);
-}
-
 static void check_case_info(const fvc_case_info *ci, const fv_mesh *m)
 {
     FVT_CHECK(ci->n_nodes == m->n_nodes);
@@ -136,8 +110,8 @@ static int run_interleave(char *json, const char *tag, int n_iter)
 {
     fv_error err;
     fv_error_clear(&err);
-    local_case lc;
-    if (local_open(json, &lc, &err)) {
+    fvt_local_case lc;
+    if (fvt_local_open(json, &lc, &err)) {
         fprintf(stderr, "[%s] in-process open: %s\n", tag, err.msg);
         return 2;
     }
@@ -261,7 +235,7 @@ static int run_interleave(char *json, const char *tag, int n_iter)
     free(x);
     fvc_case_info_free(&ci);
     fvc_disconnect(c);
-    local_free(&lc);
+    fvt_local_free(&lc);
     free(json);
     return fvt_finish(tag) ? 1 : 0;
 }
@@ -280,8 +254,8 @@ static int run_bad(const char *path)
     if (!json)
         return 2;
     fv_error err;
-    local_case lc;
-    if (local_open(json, &lc, &err))
+    fvt_local_case lc;
+    if (fvt_local_open(json, &lc, &err))
         return 2;
     fvc_options o;
     fvc_options_init(&o);
@@ -406,7 +380,7 @@ static int run_bad(const char *path)
     free(x);
     fvc_case_info_free(&ci);
     fvc_disconnect(c);
-    local_free(&lc);
+    fvt_local_free(&lc);
     free(json);
     return fvt_finish("bad requests") ? 1 : 0;
 }
@@ -418,8 +392,8 @@ static int run_evict(const char *path)
 {
     char *json = fvt_read_file(path);
     fv_error err;
-    local_case la, lb;
-    if (!json || local_open(json, &la, &err) || local_open(json, &lb, &err))
+    fvt_local_case la, lb;
+    if (!json || fvt_local_open(json, &la, &err) || fvt_local_open(json, &lb, &err))
         return 2;
     fvc_options o;
     fvc_options_init(&o);
@@ -462,8 +436,8 @@ static int run_evict(const char *path)
     fvc_case_info_free(&a);
     fvc_case_info_free(&b);
     fvc_disconnect(c);
-    local_free(&la);
-    local_free(&lb);
+    fvt_local_free(&la);
+    fvt_local_free(&lb);
     free(json);
     return fvt_finish("evict") ? 1 : 0;
 }
