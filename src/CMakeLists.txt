@@ -1,11 +1,12 @@
 # libflexvlm: every .c file below src/ belongs to it; each subfolder is one
-# subsystem (core numerics, mesh, io at the edge, beam, coupling).
+# subsystem (core numerics, mesh, io at the edge, beam, coupling, dynamics).
 file(GLOB FLEXVLM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/beam/*.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.c)
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/*.c)
 add_library(flexvlm STATIC ${FLEXVLM_SOURCES})
 target_include_directories(flexvlm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flexvlm PUBLIC PkgConfig::CJSON ${LAPACKE_LIB} ${LAPACK_LIBRARIES} m)

@@ -17,5 +17,6 @@
 #include "beam.h"
 #include "io.h"
 #include "coupling.h"
+#include "dynamics.h"
 
 #endif
