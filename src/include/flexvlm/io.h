@@ -61,4 +61,10 @@ int fv_read_text_file(const char *path, size_t max_bytes, char **out, fv_error *
 /* mkdir -p. */
 int fv_make_dirs(const char *path, fv_error *err);
 
+/* Strict parsing of a number given as text (option values, environment,
+ * config): the whole text, finite, in range; name appears in the message,
+ * e.g. "--max-iterations: '1e3' is not an integer". */
+int fv_parse_double(const char *text, const char *name, double *out, fv_error *err);
+int fv_parse_int(const char *text, const char *name, long min, long max, int *out, fv_error *err);
+
 #endif
