@@ -31,7 +31,7 @@ find_package(Threads REQUIRED)
 
 enable_testing()
 
-# The numerical library (no DDS, no threads of its own).
+# The numerical library (no DDS; its hot loops may use threads, see src/core/parallel.h).
 add_subdirectory(src)
 
 if(FLEXVLM_WITH_DDS)

@@ -9,7 +9,7 @@ file(GLOB FLEXVLM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/*.c)
 add_library(flexvlm STATIC ${FLEXVLM_SOURCES})
 target_include_directories(flexvlm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(flexvlm PUBLIC PkgConfig::CJSON ${LAPACKE_LIB} ${LAPACK_LIBRARIES} m)
+target_link_libraries(flexvlm PUBLIC PkgConfig::CJSON ${LAPACKE_LIB} ${LAPACK_LIBRARIES} Threads::Threads m)
 # The Biot-Savart sweeps carry the O(N^2) work: they vectorise only without
 # errno on sqrt and with non-trapping floating point (selects, no branches).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/biot_savart.c PROPERTIES
