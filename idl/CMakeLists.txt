@@ -9,4 +9,4 @@ set_source_files_properties(${_gen} PROPERTIES GENERATED TRUE COMPILE_OPTIONS -w
 add_library(flexvlm_idl STATIC ${_gen} flexvlm_wire.c)
 add_dependencies(flexvlm_idl flexvlm_idl_gen_generate)
 target_include_directories(flexvlm_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flexvlm_idl PUBLIC CycloneDDS::ddsc)
+target_link_libraries(flexvlm_idl PUBLIC flexvlm CycloneDDS::ddsc)

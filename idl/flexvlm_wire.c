@@ -1,6 +1,7 @@
 /* Topic QoS and partition naming of the wire contract (see flexvlm_wire.h).
  * Kept next to the IDL because both sides must agree on them exactly. */
 #include "flexvlm_wire.h"
+#include "flexvlm/io.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -104,4 +105,45 @@ dds_entity_t fvw_subscriber(dds_entity_t participant, const char *partition)
     if (q)
         dds_delete_qos(q);
     return s;
+}
+
+int fvw_domain_id(int requested, const char *requested_name, dds_domainid_t *out, fv_error *err)
+{
+    if (requested >= 0) {
+        if (requested > FVW_DOMAIN_MAX)
+            return fv_fail(err, FV_ERR_INVALID,
+                           "%s: domain id %d is above %d (its RTPS ports would exceed 65535)",
+                           requested_name ? requested_name : "domain_id", requested, FVW_DOMAIN_MAX);
+        *out = (dds_domainid_t)requested;
+        return FV_OK;
+    }
+    const char *env = getenv("FLEXVLM_DOMAIN_ID");
+    if (!env || !*env) {
+        *out = DDS_DOMAIN_DEFAULT;
+        return FV_OK;
+    }
+    int d = 0;
+    int rc = fv_parse_int(env, "FLEXVLM_DOMAIN_ID", 0, 1L << 30, &d, err);
+    if (rc)
+        return rc;
+    if (d > FVW_DOMAIN_MAX)
+        return fv_fail(err, FV_ERR_INVALID,
+                       "FLEXVLM_DOMAIN_ID: domain id %d is above %d (its RTPS ports would exceed 65535)", d,
+                       FVW_DOMAIN_MAX);
+    *out = (dds_domainid_t)d;
+    return FV_OK;
+}
+
+int fvw_participant_error(dds_domainid_t dom, dds_return_t rc, fv_error *err)
+{
+    const char *uri = getenv("CYCLONEDDS_URI");
+    char d[32];
+    if (dom == DDS_DOMAIN_DEFAULT)
+        snprintf(d, sizeof d, "the default domain");
+    else
+        snprintf(d, sizeof d, "domain %u", (unsigned)dom);
+    return fv_fail(err, FV_ERR_EXTERNAL,
+                   "dds: cannot create a participant in %s: %s (CYCLONEDDS_URI %s%.200s%s: a missing file, "
+                   "invalid XML or a network interface that does not exist?)",
+                   d, dds_strretcode(rc), uri ? "= \"" : "is not set", uri ? uri : "", uri ? "\"" : "");
 }

@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <dds/dds.h>
 #include "flexvlm_types.h"
+#include "flexvlm/error.h"
 
 #define FVW_TOPIC_HELLO        "flexvlm_ClientHello"
 #define FVW_TOPIC_HELLO_REPLY  "flexvlm_HelloReply"
@@ -50,6 +51,19 @@ const char *fvw_service(void);
 /* "<service or flexvlm>.client.<32 lowercase hex>" */
 void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN]);
 void fvw_id_hex(const uint8_t id[16], char hex[33]);
+/* Highest usable DDS domain id: the RTPS port mapping (7400 + 250 d + ...)
+ * leaves the 16-bit port range above 232. */
+#define FVW_DOMAIN_MAX 232
+/* The DDS domain every flexvlm program uses: requested (>= 0, e.g. from
+ * --domain) if given, else FLEXVLM_DOMAIN_ID, else the DDS default. Both are
+ * checked strictly (whole text an integer in [0, FVW_DOMAIN_MAX]); the error
+ * names where the value came from. One function for server, clients and the
+ * monitor so that they cannot read the same variable differently. */
+int fvw_domain_id(int requested, const char *requested_name, dds_domainid_t *out, fv_error *err);
+/* A failed dds_create_participant explained: names the domain, the DDS
+ * error and CYCLONEDDS_URI (the usual cause once the domain id is valid). */
+int fvw_participant_error(dds_domainid_t dom, dds_return_t rc, fv_error *err);
+
 /* Publisher / subscriber restricted to one partition (NULL = default). */
 dds_entity_t fvw_publisher(dds_entity_t participant, const char *partition);
 dds_entity_t fvw_subscriber(dds_entity_t participant, const char *partition);

@@ -5,6 +5,9 @@
 #include "config.h"
 
 #include <cjson/cJSON.h>
+#include <math.h>
+#include "flexvlm/io.h"
+#include "flexvlm_wire.h"
 #include <errno.h>
 #include <limits.h>
 #include <stdio.h>
@@ -56,32 +59,43 @@ static int parse_level(const char *s, fvs_log_level *out)
 
 static int parse_int(const char *s, long lo, long hi, int *out)
 {
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (errno || end == s || *end || v < lo || v > hi)
-        return 0;
-    *out = (int)v;
-    return 1;
+    fv_error ignored;
+    return fv_parse_int(s, "", lo, hi, out, &ignored) == FV_OK;
 }
 
 static int parse_double(const char *s, double lo, double *out)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (errno || end == s || *end || !(v >= lo))
+    fv_error ignored;
+    double v;
+    if (fv_parse_double(s, "", &v, &ignored) != FV_OK || !(v >= lo))
         return 0;
     *out = v;
     return 1;
+}
+
+/* server_id and service become part of DDS partition names (the pool's
+ * per-server request partition, docs/SERVER.md): they must be non-empty and
+ * free of the partition wildcards '*' and '?', backslashes and control
+ * characters, which would make one name match several servers. */
+int fvs_config_check_name(const char *what, const char *v, int allow_empty, fv_error *err)
+{
+    if (!*v && !allow_empty)
+        return fv_fail(err, FV_ERR_INVALID, "%s: must not be empty", what);
+    for (const char *p = v; *p; p++)
+        if (*p == '*' || *p == '?' || *p == '\\' || (unsigned char)*p < 0x20 || *p == 0x7f)
+            return fv_fail(err, FV_ERR_INVALID, "%s: character %d ('%c') is not allowed (no *, ?, \\ or control characters)",
+                           what, (int)(p - v), (unsigned char)*p >= 0x20 ? *p : '?');
+    return FV_OK;
 }
 
 /* ---- JSON file ---------------------------------------------------------- */
 
 static int json_int(const cJSON *it, const char *key, long lo, long hi, int *out, fv_error *err)
 {
-    if (!cJSON_IsNumber(it) || it->valuedouble != (double)(long)it->valuedouble ||
-        it->valuedouble < lo || it->valuedouble > hi)
+    /* Range first: (long) of an out-of-range or infinite double (1e400 parses
+     * to inf) is undefined. */
+    if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble) || it->valuedouble < lo || it->valuedouble > hi ||
+        it->valuedouble != (double)(long)it->valuedouble)
         return fv_fail(err, FV_ERR_INVALID, "config.%s: must be an integer in [%ld, %ld]", key, lo, hi);
     *out = (int)it->valuedouble;
     return FV_OK;
@@ -89,8 +103,8 @@ static int json_int(const cJSON *it, const char *key, long lo, long hi, int *out
 
 static int json_num(const cJSON *it, const char *key, double lo, double *out, fv_error *err)
 {
-    if (!cJSON_IsNumber(it) || !(it->valuedouble >= lo))
-        return fv_fail(err, FV_ERR_INVALID, "config.%s: must be a number >= %g", key, lo);
+    if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble) || !(it->valuedouble >= lo))
+        return fv_fail(err, FV_ERR_INVALID, "config.%s: must be a finite number >= %g", key, lo);
     *out = it->valuedouble;
     return FV_OK;
 }
@@ -103,10 +117,23 @@ static int json_str(const cJSON *it, const char *key, char *dst, size_t n, fv_er
     return FV_OK;
 }
 
+/* JSON allows duplicate keys and cJSON keeps both; a config with two
+ * "workers" would silently take one of them. */
+static int no_duplicates(const cJSON *obj, const char *path, fv_error *err)
+{
+    for (const cJSON *it = obj->child; it; it = it->next)
+        for (const cJSON *prev = obj->child; prev != it; prev = prev->next)
+            if (strcmp(prev->string, it->string) == 0)
+                return fv_fail(err, FV_ERR_INVALID, "config.%s%s: duplicate key", path, it->string);
+    return FV_OK;
+}
+
 static int apply_limits(fvs_config *c, const cJSON *obj, fv_error *err)
 {
     if (!cJSON_IsObject(obj))
         return fv_fail(err, FV_ERR_INVALID, "config.limits: must be an object");
+    if (no_duplicates(obj, "limits.", err))
+        return err->code;
     for (const cJSON *it = obj->child; it; it = it->next) {
         const char *k = it->string;
         int rc;
@@ -124,43 +151,59 @@ static int apply_limits(fvs_config *c, const cJSON *obj, fv_error *err)
     return FV_OK;
 }
 
+static void line_col(const char *text, const char *at, int *line, int *col)
+{
+    *line = 1;
+    *col = 1;
+    for (const char *p = text; *p && p < at; p++) {
+        if (*p == '\n') {
+            (*line)++;
+            *col = 1;
+        } else {
+            (*col)++;
+        }
+    }
+}
+
 int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return fv_fail(err, FV_ERR_IO, "config file %s: %s", path, strerror(errno));
     char *text = NULL;
-    size_t len = 0, cap = 0;
-    for (;;) {
-        if (len + 4096 + 1 > cap) {
-            cap = cap ? 2 * cap : 8192;
-            char *t = realloc(text, cap);
-            if (!t) {
-                free(text);
-                fclose(f);
-                return fv_fail(err, FV_ERR_NOMEM, "config file %s: out of memory", path);
-            }
-            text = t;
-        }
-        size_t got = fread(text + len, 1, 4096, f);
-        len += got;
-        if (got < 4096)
-            break;
+    fv_error rerr;
+    if (fv_read_text_file(path, (size_t)1 << 20, &text, &rerr))
+        return fv_fail(err, rerr.code, "config file %s: %s", path, rerr.msg);
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithOpts(text, &end, 1);
+    if (!root) {
+        int line, col;
+        line_col(text, end ? end : text, &line, &col);
+        int at_end = end && !*end;
+        free(text);
+        return fv_fail(err, FV_ERR_PARSE, "config file %s: malformed JSON at line %d, column %d%s", path, line, col,
+                       at_end ? " (the file ends early: truncated?)" : "");
     }
-    fclose(f);
-    text[len] = '\0';
-    cJSON *root = cJSON_Parse(text);
     free(text);
     if (!cJSON_IsObject(root)) {
         cJSON_Delete(root);
-        return fv_fail(err, FV_ERR_PARSE, "config file %s: not a JSON object", path);
+        return fv_fail(err, FV_ERR_PARSE, "config file %s: the top level must be a JSON object", path);
+    }
+    if (no_duplicates(root, "", err)) {
+        cJSON_Delete(root);
+        return err->code;
     }
     int rc = FV_OK;
     for (const cJSON *it = root->child; it && !rc; it = it->next) {
         const char *k = it->string;
-        if (!strcmp(k, "server_id")) rc = json_str(it, k, c->server_id, sizeof c->server_id, err);
-        else if (!strcmp(k, "domain_id")) rc = json_int(it, k, -1, 230, &c->domain_id, err);
-        else if (!strcmp(k, "service")) rc = json_str(it, k, c->service, sizeof c->service, err);
+        if (!strcmp(k, "server_id")) {
+            rc = json_str(it, k, c->server_id, sizeof c->server_id, err);
+            if (!rc)
+                rc = fvs_config_check_name("config.server_id", c->server_id, 0, err);
+        }
+        else if (!strcmp(k, "domain_id")) rc = json_int(it, k, -1, FVW_DOMAIN_MAX, &c->domain_id, err);
+        else if (!strcmp(k, "service")) {
+            rc = json_str(it, k, c->service, sizeof c->service, err);
+            if (!rc)
+                rc = fvs_config_check_name("config.service", c->service, 1, err);
+        }
         else if (!strcmp(k, "dds_config")) rc = json_str(it, k, c->dds_config, sizeof c->dds_config, err);
         else if (!strcmp(k, "workers")) rc = json_int(it, k, 1, 256, &c->workers, err);
         else if (!strcmp(k, "cache_budget_mb")) rc = json_num(it, k, 0, &c->cache_budget_mb, err);
@@ -222,9 +265,21 @@ int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, f
         const char *v = argv[++i];
         int ok = 1;
         if (!strcmp(a, "--config")) ok = 1;
-        else if (!strcmp(a, "--id")) ok = strlen(v) < sizeof c->server_id && (strcpy(c->server_id, v), 1);
-        else if (!strcmp(a, "--domain")) ok = parse_int(v, -1, 230, &c->domain_id);
-        else if (!strcmp(a, "--service")) ok = strlen(v) < sizeof c->service && (strcpy(c->service, v), 1);
+        else if (!strcmp(a, "--id")) {
+            if (strlen(v) >= sizeof c->server_id)
+                return fv_fail(err, FV_ERR_INVALID, "--id: longer than %zu characters", sizeof c->server_id - 1);
+            if (fvs_config_check_name("--id", v, 0, err))
+                return err->code;
+            strcpy(c->server_id, v);
+        }
+        else if (!strcmp(a, "--domain")) ok = parse_int(v, -1, FVW_DOMAIN_MAX, &c->domain_id);
+        else if (!strcmp(a, "--service")) {
+            if (strlen(v) >= sizeof c->service)
+                return fv_fail(err, FV_ERR_INVALID, "--service: longer than %zu characters", sizeof c->service - 1);
+            if (fvs_config_check_name("--service", v, 1, err))
+                return err->code;
+            strcpy(c->service, v);
+        }
         else if (!strcmp(a, "--dds-config")) ok = strlen(v) < sizeof c->dds_config && (strcpy(c->dds_config, v), 1);
         else if (!strcmp(a, "--workers")) ok = parse_int(v, 1, 256, &c->workers);
         else if (!strcmp(a, "--cache-mb")) ok = parse_double(v, 0, &c->cache_budget_mb);

@@ -33,6 +33,9 @@ int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err);
  * Returns FV_OK, or FV_ERR_INVALID with a message; *show_help set for -h. */
 int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, fv_error *err);
 void fvs_config_usage(const char *prog);
+/* Non-empty (unless allow_empty), no partition wildcards or control
+ * characters: the names become DDS partition names. */
+int fvs_config_check_name(const char *what, const char *v, int allow_empty, fv_error *err);
 const char *fvs_log_level_name(fvs_log_level l);
 
 #endif

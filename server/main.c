@@ -56,6 +56,11 @@ int main(int argc, char **argv)
         fvs_config_usage(argv[0]);
         return 0;
     }
+    dds_domainid_t dom;
+    if (fvw_domain_id(srv.cfg.domain_id, "--domain", &dom, &err)) {
+        fprintf(stderr, "flexvlm-server: %s\n", err.msg);
+        return 2;
+    }
     fvs_log_set_level(srv.cfg.log_level);
     if (srv.cfg.service[0])
         setenv("FLEXVLM_SERVICE", srv.cfg.service, 1);  /* read by fvw_service() */

@@ -22,19 +22,11 @@ static int dds_check(dds_entity_t e, const char *what, fv_error *err)
     return FV_OK;
 }
 
-static dds_domainid_t domain_of(const fvs_config *c)
-{
-    if (c->domain_id >= 0)
-        return (dds_domainid_t)c->domain_id;
-    const char *env = getenv("FLEXVLM_DOMAIN_ID");
-    if (env && *env)
-        return (dds_domainid_t)atoi(env);
-    return DDS_DOMAIN_DEFAULT;
-}
-
 int fvs_dds_open(fvs_server *s, fv_error *err)
 {
-    dds_domainid_t dom = domain_of(&s->cfg);
+    dds_domainid_t dom;
+    if (fvw_domain_id(s->cfg.domain_id, "domain_id (--domain)", &dom, err))
+        return err->code;
     if (s->cfg.dds_config[0]) {
         if (dom == DDS_DOMAIN_DEFAULT)
             dom = 0;
@@ -43,8 +35,8 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
             return err->code;
     }
     s->participant = dds_create_participant(dom, NULL, NULL);
-    if (dds_check(s->participant, "create_participant", err))
-        return err->code;
+    if (s->participant < 0)
+        return fvw_participant_error(dom, s->participant, err);
     dds_get_domainid(s->participant, &s->domain_id);
     dds_entity_t p = s->participant;
     struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {

@@ -114,7 +114,7 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
 {
     c->participant = dds_create_participant(dom, NULL, NULL);
     if (c->participant < 0)
-        return fvc_dds_fail(err, c->participant, "create_participant (is CYCLONEDDS_URI set?)");
+        return fvw_participant_error(dom, c->participant, err);
     dds_entity_t p = c->participant;
     struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {
         { &c->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence() },
@@ -231,12 +231,12 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
             c->next_seq = s48 | 1;
         }
     }
-    dds_domainid_t dom = DDS_DOMAIN_DEFAULT;
-    const char *env = getenv("FLEXVLM_DOMAIN_ID");
-    if (opts->domain_id >= 0)
-        dom = (dds_domainid_t)opts->domain_id;
-    else if (env && *env)
-        dom = (dds_domainid_t)atoi(env);
+    dds_domainid_t dom;
+    int drc = fvw_domain_id(opts->domain_id, "domain_id", &dom, err);
+    if (drc) {
+        free(c);
+        return drc;
+    }
     double timeout = opts->connect_timeout > 0 ? opts->connect_timeout : 10.0;
     double deadline = fvc_now() + timeout;
 

@@ -25,16 +25,15 @@ int fvc_monitor_create(int domain_id, fvc_monitor **out, fv_error *err)
     fvc_monitor *m = calloc(1, sizeof *m);
     if (!m)
         return fv_fail(err, FV_ERR_NOMEM, "monitor: out of memory");
-    dds_domainid_t dom = DDS_DOMAIN_DEFAULT;
-    const char *env = getenv("FLEXVLM_DOMAIN_ID");
-    if (domain_id >= 0)
-        dom = (dds_domainid_t)domain_id;
-    else if (env && *env)
-        dom = (dds_domainid_t)atoi(env);
-    int rc = FV_OK;
+    dds_domainid_t dom;
+    int rc = fvw_domain_id(domain_id, "domain_id", &dom, err);
+    if (rc) {
+        free(m);
+        return rc;
+    }
     m->participant = dds_create_participant(dom, NULL, NULL);
     if (m->participant < 0) {
-        rc = dds_err(err, m->participant, "create_participant (is CYCLONEDDS_URI set?)");
+        rc = fvw_participant_error(dom, m->participant, err);
         free(m);
         return rc;
     }

@@ -2,11 +2,18 @@
  * key, out-of-range value) stops the server at start-up with exit status 2;
  * a good one is applied (server id seen by clients, limits.max_clients = 1
  * rejects a second client with a message naming the limit, workers and cache
- * budget reported in ServerStatus). */
+ * budget reported in ServerStatus). Strictness (issue 10): a number that
+ * overflows to inf, an empty or wildcard server_id, a duplicate key, a
+ * truncated file and a malformed FLEXVLM_DOMAIN_ID / a domain id above 232
+ * are each refused with exit status 2 and a message naming the key or
+ * variable; the client library and the monitor read FLEXVLM_DOMAIN_ID with
+ * the same strict function. */
 #include "driver.h"
+#include "flexvlm_monitor.h"
 #include "fvtest.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -17,6 +24,78 @@ static void write_text(const char *path, const char *text)
         fputs(text, f);
         fclose(f);
     }
+}
+
+/* Runs the server with a config file (NULL: none) and extra arguments,
+ * expects exit status 2 and a stderr line containing want. */
+static void expect_refused(const char *label, const char *cfg_text, const char *extra, const char *want)
+{
+    char path[128], cmd[1024];
+    snprintf(path, sizeof path, "/tmp/fvs_cfg_%ld_strict.json", (long)getpid());
+    if (cfg_text)
+        write_text(path, cfg_text);
+    snprintf(cmd, sizeof cmd, "exec %s %s%s %s 2>&1", fvp_server_exe(), cfg_text ? "--config " : "",
+             cfg_text ? path : "", extra ? extra : "");
+    const char *argv[] = { "/bin/sh", "-c", cmd, NULL };
+    fvp_child ch;
+    int found = 0;
+    char line[1024];
+    FVT_CHECK(fvp_spawn(&ch, (char *const *)argv, 1));
+    while (fvp_read_line(&ch, line, sizeof line, 20.0))
+        if (strstr(line, want)) {
+            found = 1;
+            printf("%-22s refused: %s\n", label, line);
+        }
+    int rc = fvp_wait(&ch, 20.0);
+    if (!found || rc != 2)
+        fprintf(stderr, "%s: exit %d, no line with \"%s\"\n", label, rc, want);
+    FVT_CHECK(rc == 2);
+    FVT_CHECK(found);
+    unlink(path);
+}
+
+static void strictness(void)
+{
+    expect_refused("1e400", "{ \"cache_budget_mb\": 1e400 }", NULL, "config.cache_budget_mb: must be a finite number");
+    expect_refused("1e400 (integer key)", "{ \"workers\": 1e400 }", NULL, "config.workers: must be an integer");
+    expect_refused("empty server_id", "{ \"server_id\": \"\" }", NULL, "config.server_id: must not be empty");
+    expect_refused("wildcard server_id", "{ \"server_id\": \"a*\" }", NULL, "config.server_id: character 1");
+    expect_refused("empty --id", NULL, "--id ''", "--id: must not be empty");
+    expect_refused("duplicate key", "{ \"workers\": 2, \"workers\": 3 }", NULL, "config.workers: duplicate key");
+    expect_refused("duplicate limit", "{ \"limits\": { \"max_panels\": 9, \"max_panels\": 9 } }", NULL,
+                   "config.limits.max_panels: duplicate key");
+    expect_refused("truncated file", "{ \"workers\": 2, \"limits\": { \"max_pan", NULL,
+                   "malformed JSON at line 1, column");
+    expect_refused("not an object", "[1, 2]", NULL, "the top level must be a JSON object");
+    expect_refused("--domain 233", NULL, "--domain 233", "--domain: bad value '233'");
+    expect_refused("domain_id 233", "{ \"domain_id\": 233 }", NULL, "config.domain_id: must be an integer in [-1, 232]");
+    char *saved = strdup(getenv("FLEXVLM_DOMAIN_ID"));
+    setenv("FLEXVLM_DOMAIN_ID", "156abc", 1);
+    expect_refused("FLEXVLM_DOMAIN_ID=156abc", NULL, NULL, "FLEXVLM_DOMAIN_ID: '156abc' is not an integer");
+    fvc_options o;
+    fvc_options_init(&o);
+    o.connect_timeout = 2.0;
+    fvc_client *c = NULL;
+    fv_error err;
+    int rc = fvc_connect(&o, &c, &err);
+    printf("client with FLEXVLM_DOMAIN_ID=156abc: rc %d: %s\n", rc, err.msg);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "FLEXVLM_DOMAIN_ID: '156abc' is not an integer"));
+    fvc_monitor *m = NULL;
+    rc = fvc_monitor_create(-1, &m, &err);
+    printf("monitor with FLEXVLM_DOMAIN_ID=156abc: rc %d: %s\n", rc, err.msg);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "FLEXVLM_DOMAIN_ID"));
+    fvc_monitor_destroy(m);
+    setenv("FLEXVLM_DOMAIN_ID", "233", 1);
+    expect_refused("FLEXVLM_DOMAIN_ID=233", NULL, NULL, "FLEXVLM_DOMAIN_ID: domain id 233 is above 232");
+    rc = fvc_connect(&o, &c, &err);
+    printf("client with FLEXVLM_DOMAIN_ID=233: rc %d: %s\n", rc, err.msg);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "above 232") && !strstr(err.msg, "create_participant"));
+    o.domain_id = 240;
+    rc = fvc_connect(&o, &c, &err);
+    printf("client with domain_id 240: rc %d: %s\n", rc, err.msg);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "domain id 240 is above 232"));
+    setenv("FLEXVLM_DOMAIN_ID", saved, 1);
+    free(saved);
 }
 
 int main(void)
@@ -37,6 +116,7 @@ int main(void)
     FVT_CHECK(fvp_spawn(&s1, (char *const *)a1, 0) && fvp_wait(&s1, 30.0) == 2);
     FVT_CHECK(fvp_spawn(&s2, (char *const *)a2, 0) && fvp_wait(&s2, 30.0) == 2);
     FVT_CHECK(fvp_spawn(&s3, (char *const *)a3, 0) && fvp_wait(&s3, 30.0) == 2);
+    strictness();
 
     const char *ag[] = { fvp_server_exe(), "--config", good, "--status-period-ms", "200", NULL };
     fvp_child srv;
