@@ -26,69 +26,28 @@ static void ccx_summary(void *ctx, const fv_structure_solver *st)
                stats.runs ? stats.total_seconds / stats.runs : 0.0);
 }
 
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: flexvlm-ccx CASE.json [--json FILE] [--out DIR] [options]\n"
-            "  Static aeroelastic equilibrium: CalculiX shells (this process, ccx runs)\n"
-            "  with the aerodynamic loads from flexvlm-server over DDS.\n"
-            "  --ccx PROGRAM           ccx executable (default: ccx from PATH)\n"
-            "  --work-dir DIR          where the ccx job directories go (default $TMPDIR or /tmp)\n"
-            "  --keep-jobs             keep every ccx job directory\n"
-            "  --ccx-timeout S         limit per ccx run (default 300)\n%s",
-            fvcosim_usage());
-}
-
 int main(int argc, char **argv)
 {
     fvcosim_args a;
     fvcosim_args_init(&a);
     fvccx_options co;
     fvccx_options_init(&co);
-    for (int i = 1; i < argc; i++) {
-        const char *o = argv[i];
-        if (!strcmp(o, "-h") || !strcmp(o, "--help")) {
-            usage(stdout);
-            return 0;
-        }
-        int used = fvcosim_parse_option("flexvlm-ccx", argc, argv, i, &a);
-        if (used < 0)
-            return 2;
-        if (used > 0) {
-            i += used - 1;
-            continue;
-        }
-        if (!strcmp(o, "--keep-jobs")) {
-            co.keep_jobs = 1;
-        } else if (!strcmp(o, "--ccx") || !strcmp(o, "--work-dir") || !strcmp(o, "--ccx-timeout")) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "flexvlm-ccx: %s needs a value\n", o);
-                return 2;
-            }
-            const char *v = argv[++i];
-            if (!strcmp(o, "--ccx")) {
-                co.ccx_path = v;
-            } else if (!strcmp(o, "--work-dir")) {
-                co.work_base = v;
-            } else {
-                char *end;
-                co.timeout_s = strtod(v, &end);
-                if (end == v || *end || !(co.timeout_s > 0)) {
-                    fprintf(stderr, "flexvlm-ccx: --ccx-timeout: '%s' is not a positive number of seconds\n", v);
-                    return 2;
-                }
-            }
-        } else if (o[0] == '-' || a.case_path) {
-            fprintf(stderr, "flexvlm-ccx: unexpected argument '%s' (see --help)\n", o);
-            return 2;
-        } else {
-            a.case_path = o;
-        }
-    }
-    if (!a.case_path) {
-        usage(stderr);
-        return 2;
-    }
+    const fva_option own[] = {
+        {.name = "--ccx", .kind = FVA_STRING, .target = &co.ccx_path, .metavar = "PROGRAM",
+         .help = "ccx executable (default: ccx from PATH)"},
+        {.name = "--work-dir", .kind = FVA_STRING, .target = &co.work_base, .metavar = "DIR",
+         .help = "where the ccx job directories go (default $TMPDIR or /tmp)"},
+        {.name = "--keep-jobs", .kind = FVA_FLAG, .target = &co.keep_jobs, .help = "keep every ccx job directory"},
+        {.name = "--ccx-timeout", .kind = FVA_DOUBLE, .target = &co.timeout_s, .metavar = "S", .lo = 0, .hi = 86400,
+         .flags = FVA_LO_OPEN, .help = "limit per ccx run (default 300)"},
+        {.kind = FVA_END},
+    };
+    fva_result pr = fvcosim_parse("flexvlm-ccx",
+                                  "  Static aeroelastic equilibrium: CalculiX shells (this process, ccx runs)\n"
+                                  "  with the aerodynamic loads from flexvlm-server over DDS.",
+                                  own, argc, argv, &a);
+    if (pr != FVA_PARSED)
+        return fva_exit_status(pr);
     fvcosim_structure s = {.program = "flexvlm-ccx", .model = FV_STRUCT_CALCULIX, .model_name = "calculix",
                            .ctx = &co, .create = make_ccx, .summary = ccx_summary};
     return fvcosim_run(&a, &s);

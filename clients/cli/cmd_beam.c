@@ -8,6 +8,7 @@
  * (message on stderr; the JSON, if asked for, still holds the state reached),
  * 2 usage. */
 #include "commands.h"
+#include "fvargs.h"
 
 #include "flexvlm/flexvlm.h"
 
@@ -30,54 +31,22 @@ typedef struct {
     int steps;
 } loads_in;
 
-static void usage(FILE *f)
-{
-    fputs("usage: flexvlm beam CASE.json --loads LOADS.json [--json FILE] [--quiet]\n"
-          "  Static solve of the case's nonlinear beam (structure.model \"beam\") under given loads.\n"
-          "  --loads FILE  forces at aerodynamic nodes and/or forces and moments at beam nodes (docs/BEAM.md)\n"
-          "  --json FILE   write displacements and rotations as JSON to FILE ('-' = standard output)\n"
-          "  --quiet       no summary on standard output\n", f);
-}
-
-static int parse_args(int argc, char **argv, options *o)
+static fva_result parse_args(int argc, char **argv, options *o)
 {
     memset(o, 0, sizeof *o);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char **slot = NULL;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return 1;
-        } else if (!strcmp(a, "--loads")) {
-            slot = &o->loads_path;
-        } else if (!strcmp(a, "--json")) {
-            slot = &o->json_path;
-        } else if (!strcmp(a, "--quiet")) {
-            o->quiet = 1;
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "flexvlm beam: unknown option '%s'\n", a);
-            usage(stderr);
-            return 2;
-        } else if (!o->case_path) {
-            o->case_path = a;
-        } else {
-            fprintf(stderr, "flexvlm beam: more than one case file ('%s', '%s')\n", o->case_path, a);
-            return 2;
-        }
-        if (slot) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "flexvlm beam: %s needs a value\n", a);
-                return 2;
-            }
-            *slot = argv[++i];
-        }
-    }
-    if (!o->case_path || !o->loads_path) {
-        fputs("flexvlm beam: a case file and --loads are required\n", stderr);
-        usage(stderr);
-        return 2;
-    }
-    return 0;
+    const fva_option opts[] = {
+        {.name = "--loads", .kind = FVA_STRING, .target = &o->loads_path, .metavar = "FILE", .flags = FVA_REQUIRED,
+         .help = "forces at aerodynamic nodes and/or forces and moments at beam nodes (docs/BEAM.md)"},
+        {.name = "--json", .kind = FVA_STRING, .target = &o->json_path, .metavar = "FILE",
+         .help = "write displacements and rotations as JSON to FILE ('-' = standard output)"},
+        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no summary on standard output"},
+        {.kind = FVA_END},
+    };
+    const fva_positional pos[] = {{"CASE.json", &o->case_path, 1}, {NULL, NULL, 0}};
+    const fva_spec spec = {.program = "flexvlm beam", .synopsis = "CASE.json --loads LOADS.json [options]",
+                           .about = "Static solve of the case's nonlinear beam (structure.model \"beam\") under given loads.",
+                           .positional = pos, .groups = {opts}};
+    return fva_parse(&spec, argc, argv);
 }
 
 static char *read_text(const char *path, fv_error *e)
@@ -294,9 +263,9 @@ static int write_json(const char *path, cJSON *j)
 int fv_cmd_beam(int argc, char **argv)
 {
     options o;
-    int a = parse_args(argc, argv, &o);
-    if (a)
-        return a == 1 ? 0 : 2;
+    fva_result a = parse_args(argc, argv, &o);
+    if (a != FVA_PARSED)
+        return fva_exit_status(a);
     if (o.json_path && !strcmp(o.json_path, "-"))
         o.quiet = 1;
     fv_error e;

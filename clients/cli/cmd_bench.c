@@ -14,6 +14,7 @@
  * shared machine the minimum of repeats is the least noisy figure, so
  * dgetrf alone is also timed twice and the minimum kept. */
 #include "commands.h"
+#include "fvargs.h"
 #include "flexvlm/flexvlm.h"
 
 #include <lapacke.h>
@@ -202,22 +203,23 @@ static void write_json(FILE *f, const bench_row *rows, int n)
 
 int fv_cmd_bench(int argc, char **argv)
 {
-    int sizes[6] = {256, 512, 1024, 2048, 4096, 8192}, n_sizes = 6;
+    int sizes[6] = {256, 512, 1024, 2048, 4096, 8192}, n_sizes = 6, panels = 0;
     const char *json = NULL;
-    for (int k = 1; k < argc; k++) {
-        if (!strcmp(argv[k], "--panels") && k + 1 < argc) {
-            sizes[0] = atoi(argv[++k]);
-            n_sizes = 1;
-            if (sizes[0] < 4 || sizes[0] > 20000) {
-                fprintf(stderr, "flexvlm bench: --panels must be in 4..20000\n");
-                return 2;
-            }
-        } else if (!strcmp(argv[k], "--json") && k + 1 < argc) {
-            json = argv[++k];
-        } else {
-            fprintf(stderr, "usage: flexvlm bench [--panels N] [--json FILE]\n");
-            return 2;
-        }
+    const fva_option opts[] = {
+        {.name = "--panels", .kind = FVA_INT, .target = &panels, .metavar = "N", .lo = 4, .hi = 20000,
+         .help = "only this size, 4..20000 panels (default 256 .. 8192)"},
+        {.name = "--json", .kind = FVA_STRING, .target = &json, .metavar = "FILE", .help = "also write the table as JSON"},
+        {.kind = FVA_END},
+    };
+    const fva_spec spec = {.program = "flexvlm bench", .synopsis = "[--panels N] [--json FILE]",
+                           .about = "Speed and memory of the solver on a rectangular wing, against LAPACK dgetrf alone.",
+                           .groups = {opts}};
+    fva_result pr = fva_parse(&spec, argc, argv);
+    if (pr != FVA_PARSED)
+        return fva_exit_status(pr);
+    if (panels) {
+        sizes[0] = panels;
+        n_sizes = 1;
     }
     bench_row rows[6];
     printf("%7s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "panels", "geom_s", "asm_s",

@@ -7,6 +7,7 @@
  * with the partial results) and, with --out, the VTK series.
  * Exit status: 0 converged, 1 failed (message on stderr), 2 usage. */
 #include "commands.h"
+#include "coupling_opts.h"
 
 #include "flexvlm/beam.h"
 #include "flexvlm/flexvlm.h"
@@ -22,10 +23,8 @@
 
 typedef struct {
     const char *case_path, *json_path, *out_dir;
-    const char *acceleration;   /* override, NULL = the case's */
-    double relaxation;          /* > 0 overrides */
-    int increments, max_iterations, quiet;
-    double tolerance;
+    fva_coupling overrides;
+    int quiet;
     const char *ccx;            /* ccx program */
 } options;
 
@@ -36,67 +35,28 @@ typedef struct {
     double semi_span;
 } run_ctx;
 
-static void usage(FILE *f)
-{
-    fputs("usage: flexvlm coupled CASE.json [--json FILE] [--out DIR]\n"
-          "         [--acceleration constant|aitken|iqn-ils] [--relaxation W]\n"
-          "         [--increments N] [--max-iterations N] [--tolerance T] [--ccx PROGRAM] [--quiet]\n"
-          "  Static aeroelastic equilibrium in one process (VLM + the case's structure).\n"
-          "  --json FILE  summary (default DIR/<case>_coupled.json with --out)\n"
-          "  --out DIR    VTK series DIR/<case>.pvd + DIR/<case>_NNNN.vtp (created if missing)\n", f);
-}
-
-static int parse_args(int argc, char **argv, options *o)
+static fva_result parse_args(int argc, char **argv, options *o)
 {
     memset(o, 0, sizeof *o);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        int takes = 1;
-        if (!strcmp(a, "--json") && v) o->json_path = v;
-        else if (!strcmp(a, "--out") && v) o->out_dir = v;
-        else if (!strcmp(a, "--acceleration") && v) o->acceleration = v;
-        else if (!strcmp(a, "--relaxation") && v) o->relaxation = atof(v);
-        else if (!strcmp(a, "--increments") && v) o->increments = atoi(v);
-        else if (!strcmp(a, "--max-iterations") && v) o->max_iterations = atoi(v);
-        else if (!strcmp(a, "--tolerance") && v) o->tolerance = atof(v);
-        else if (!strcmp(a, "--ccx") && v) o->ccx = v;
-        else {
-            takes = 0;
-            if (!strcmp(a, "--quiet")) o->quiet = 1;
-            else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(stdout); exit(0); }
-            else if (a[0] == '-' || o->case_path) {
-                fprintf(stderr, "flexvlm coupled: unexpected argument '%s'\n", a);
-                return 2;
-            } else o->case_path = a;
-        }
-        i += takes;
-    }
-    if (!o->case_path) {
-        usage(stderr);
-        return 2;
-    }
-    return 0;
-}
-
-static int apply_overrides(const options *o, fv_case *c)
-{
-    fv_coupling *k = &c->coupling;
-    if (o->acceleration) {
-        if (!strcmp(o->acceleration, "constant")) k->acceleration = FV_ACCEL_CONSTANT;
-        else if (!strcmp(o->acceleration, "aitken")) k->acceleration = FV_ACCEL_AITKEN;
-        else if (!strcmp(o->acceleration, "iqn-ils")) k->acceleration = FV_ACCEL_IQN_ILS;
-        else {
-            fprintf(stderr, "flexvlm coupled: --acceleration: unknown method '%s'\n", o->acceleration);
-            return 2;
-        }
-    }
-    if (o->relaxation > 0) k->relaxation = o->relaxation;
-    if (o->increments > 0) k->increments = o->increments;
-    if (o->max_iterations > 0) k->max_iterations = o->max_iterations;
-    if (o->tolerance > 0) k->tolerance = o->tolerance;
-    if (k->min_iterations > k->max_iterations) k->min_iterations = k->max_iterations;
-    return 0;
+    fva_coupling_init(&o->overrides);
+    fva_option coupling[FVA_COUPLING_TABLE_LEN];
+    fva_coupling_table(&o->overrides, coupling);
+    const fva_option opts[] = {
+        {.name = "--json", .kind = FVA_STRING, .target = &o->json_path, .metavar = "FILE",
+         .help = "summary JSON (default DIR/<case>_coupled.json with --out; '-' = standard output)"},
+        {.name = "--out", .kind = FVA_STRING, .target = &o->out_dir, .metavar = "DIR",
+         .help = "VTK series DIR/<case>.pvd + DIR/<case>_NNNN.vtp (created if missing)"},
+        {.name = "--ccx", .kind = FVA_STRING, .target = &o->ccx, .metavar = "PROGRAM",
+         .help = "ccx executable for structure.model \"calculix\" (default: ccx from PATH)"},
+        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no per-iteration lines"},
+        {.kind = FVA_END},
+    };
+    const fva_positional pos[] = {{"CASE.json", &o->case_path, 1}, {NULL, NULL, 0}};
+    const fva_spec spec = {.program = "flexvlm coupled", .synopsis = "CASE.json [options]",
+                           .about = "Static aeroelastic equilibrium in one process (VLM + the case's structure).",
+                           .positional = pos, .groups = {opts, coupling},
+                           .group_titles = {NULL, "coupling overrides"}};
+    return fva_parse(&spec, argc, argv);
 }
 
 static void print_iteration(void *ctx, const fv_iteration_info *it)
@@ -235,17 +195,22 @@ static int run(const options *o, fv_case *c)
 int fv_cmd_coupled(int argc, char **argv)
 {
     options o;
-    int rc = parse_args(argc, argv, &o);
-    if (rc)
-        return rc;
+    fva_result pr = parse_args(argc, argv, &o);
+    if (pr != FVA_PARSED)
+        return fva_exit_status(pr);
     fv_case c;
     fv_error err;
     if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
         fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
         return 1;
     }
-    rc = apply_overrides(&o, &c);
-    int status = rc ? rc : run(&o, &c);
+    int status;
+    if (fva_coupling_apply(&o.overrides, &c, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
+        status = 2;
+    } else {
+        status = run(&o, &c);
+    }
     fv_case_free(&c);
     return status;
 }

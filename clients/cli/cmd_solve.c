@@ -4,6 +4,7 @@
  * writes the files of docs/FILES.md into DIR (default: the current folder).
  * Exit status: 0 solved, 1 failed (message on stderr), 2 usage. */
 #include "commands.h"
+#include "fvargs.h"
 
 #include "flexvlm/flexvlm.h"
 
@@ -19,63 +20,28 @@ typedef struct {
     int quiet, no_files;
 } options;
 
-static void usage(FILE *f)
-{
-    fputs("usage: flexvlm solve CASE.json [--nodes FILE] [--out DIR] [--json FILE] [--no-files] [--quiet]\n"
-          "  Aerodynamic solve of a case file (docs/CASE_FORMAT.md) by the VLM4FW method.\n"
-          "  --nodes FILE  node coordinates in .nod format (e.g. a deformed wing) instead of the mesh\n"
-          "  --out DIR     folder for the output files (created if missing; default: current folder);\n"
-          "                files are named after the case: NAME.nod0 .nod .conn .bc .bdf .vtk .paout\n"
-          "                .faout NAME_span.csv _panels.csv _nodes.csv _results.json (docs/FILES.md)\n"
-          "  --json FILE   also write the results JSON to FILE ('-' = standard output)\n"
-          "  --no-files    write no files into DIR (only --json, if given)\n"
-          "  --quiet       no summary on standard output\n", f);
-}
-
-/* 0 ok, 1 help printed, 2 usage error. */
-static int parse_args(int argc, char **argv, options *o)
+static fva_result parse_args(int argc, char **argv, options *o)
 {
     memset(o, 0, sizeof *o);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char **slot = NULL;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return 1;
-        } else if (!strcmp(a, "--nodes")) {
-            slot = &o->nodes_path;
-        } else if (!strcmp(a, "--out")) {
-            slot = &o->out_dir;
-        } else if (!strcmp(a, "--json")) {
-            slot = &o->json_path;
-        } else if (!strcmp(a, "--quiet")) {
-            o->quiet = 1;
-        } else if (!strcmp(a, "--no-files")) {
-            o->no_files = 1;
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "flexvlm solve: unknown option '%s'\n", a);
-            usage(stderr);
-            return 2;
-        } else if (!o->case_path) {
-            o->case_path = a;
-        } else {
-            fprintf(stderr, "flexvlm solve: more than one case file ('%s', '%s')\n", o->case_path, a);
-            return 2;
-        }
-        if (slot) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "flexvlm solve: %s needs a value\n", a);
-                return 2;
-            }
-            *slot = argv[++i];
-        }
-    }
-    if (!o->case_path) {
-        fputs("flexvlm solve: no case file given\n", stderr);
-        usage(stderr);
-        return 2;
-    }
-    return 0;
+    const fva_option opts[] = {
+        {.name = "--nodes", .kind = FVA_STRING, .target = &o->nodes_path, .metavar = "FILE",
+         .help = "node coordinates in .nod format (e.g. a deformed wing) instead of the mesh"},
+        {.name = "--out", .kind = FVA_STRING, .target = &o->out_dir, .metavar = "DIR",
+         .help = "folder for the output files (created with its parents if missing;\n"
+                 "default: current folder); files are named after the case: NAME.nod0 .nod\n"
+                 ".conn .bc .bdf .vtk .paout .faout NAME_span.csv _panels.csv _nodes.csv\n"
+                 "_results.json (docs/FILES.md)"},
+        {.name = "--json", .kind = FVA_STRING, .target = &o->json_path, .metavar = "FILE",
+         .help = "also write the results JSON to FILE ('-' = standard output)"},
+        {.name = "--no-files", .kind = FVA_FLAG, .target = &o->no_files, .help = "write no files into DIR (only --json, if given)"},
+        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no summary on standard output"},
+        {.kind = FVA_END},
+    };
+    const fva_positional pos[] = {{"CASE.json", &o->case_path, 1}, {NULL, NULL, 0}};
+    const fva_spec spec = {.program = "flexvlm solve", .synopsis = "CASE.json [options]",
+                           .about = "Aerodynamic solve of a case file (docs/CASE_FORMAT.md) by the VLM4FW method.",
+                           .positional = pos, .groups = {opts}};
+    return fva_parse(&spec, argc, argv);
 }
 
 static double now(void)
@@ -177,9 +143,9 @@ static int write_outputs(const options *o, const fv_case *c, const fv_mesh *m, c
 int fv_cmd_solve(int argc, char **argv)
 {
     options o;
-    int a = parse_args(argc, argv, &o);
-    if (a)
-        return a == 1 ? 0 : 2;
+    fva_result a = parse_args(argc, argv, &o);
+    if (a != FVA_PARSED)
+        return fva_exit_status(a);
     if (o.json_path && !strcmp(o.json_path, "-"))
         o.quiet = 1; /* keep standard output valid JSON */
 

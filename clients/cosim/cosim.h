@@ -10,14 +10,12 @@
 
 #include "flexvlm/flexvlm.h"
 #include "flexvlm/coupling.h"
+#include "coupling_opts.h"
 
 typedef struct {
     const char *case_path, *json_path, *out_dir;
     const char *name;           /* client name shown by the server and monitor */
-    const char *acceleration;   /* override of coupling.acceleration, NULL = the case's */
-    double relaxation;          /* > 0 overrides */
-    double tolerance;           /* > 0 overrides */
-    int increments, max_iterations;   /* > 0 override */
+    fva_coupling overrides;     /* --acceleration ... --max-iterations */
     double call_timeout;        /* s per server request attempt, > 0 overrides */
     double connect_timeout;     /* s to find the server, > 0 overrides */
     int domain_id;              /* -1 = FLEXVLM_DOMAIN_ID or the DDS default */
@@ -38,13 +36,16 @@ typedef struct {
     void (*summary)(void *ctx, const fv_structure_solver *st);
 } fvcosim_structure;
 
-/* Parses the options shared by every structural client; returns how many
- * argv entries it consumed at i (0 = not a shared option, -1 = bad value,
- * message printed). The case path is a non-option argument. */
-int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvcosim_args *a);
+/* The options every structural client shares (--json, --out, --name,
+ * --domain, timeouts, --checkpoint, --resume, --quiet), targets in a; the
+ * coupling overrides are fva_coupling_table(&a->overrides, ...). */
+enum { FVCOSIM_TABLE_LEN = 11 };
 void fvcosim_args_init(fvcosim_args *a);
-/* Usage text of the shared options. */
-const char *fvcosim_usage(void);
+void fvcosim_option_table(fvcosim_args *a, fva_option out[FVCOSIM_TABLE_LEN]);
+/* Parses argv for a client: its own options (may be NULL), the shared ones
+ * and the coupling overrides; returns the fva_parse result. */
+fva_result fvcosim_parse(const char *program, const char *about, const fva_option *own, int argc, char **argv,
+                         fvcosim_args *a);
 
 /* Exit status: 0 converged, 1 failed (message on stderr), 2 bad case. */
 int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s);

@@ -1,9 +1,7 @@
-/* The command-line options every structural client shares, parsed in one
- * place so flexvlm-beam and flexvlm-ccx accept the same spelling. */
+/* The command-line options every structural client shares, one table so
+ * flexvlm-beam and flexvlm-ccx accept the same spelling and ranges. */
 #include "cosim.h"
 
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 void fvcosim_args_init(fvcosim_args *a)
@@ -11,82 +9,56 @@ void fvcosim_args_init(fvcosim_args *a)
     memset(a, 0, sizeof *a);
     a->domain_id = -1;
     a->reconnect_timeout = 60.0;
+    fva_coupling_init(&a->overrides);
 }
 
-const char *fvcosim_usage(void)
+void fvcosim_option_table(fvcosim_args *a, fva_option out[FVCOSIM_TABLE_LEN])
 {
-    return "  --json FILE             summary JSON (default DIR/<case>_coupled.json with --out)\n"
-           "  --out DIR               VTK series DIR/<case>.pvd + DIR/<case>_NNNN.vtp\n"
-           "  --name NAME             client name for the server and the monitor\n"
-           "  --domain N              DDS domain id\n"
-           "  --connect-timeout S     to find the server (default 10)\n"
-           "  --call-timeout S        per loads request attempt (default 30)\n"
-           "  --reconnect-timeout S   wait this long for a restarted server (default 60, 0 = fail)\n"
-           "  --checkpoint FILE       written after every converged increment\n"
-           "                          (default DIR/<case>.checkpoint.json with --out)\n"
-           "  --resume                continue from the checkpoint's last converged increment\n"
-           "  --acceleration constant|aitken|iqn-ils  --relaxation W  --increments N\n"
-           "  --max-iterations N  --tolerance T       override the case's coupling\n"
-           "  --quiet                 no per-iteration lines\n"
-           "  DDS: set CYCLONEDDS_URI (e.g. file://.../deploy/dds/loopback.xml).\n";
+    int k = 0;
+    out[k++] = (fva_option){.name = "--json", .kind = FVA_STRING, .target = &a->json_path, .metavar = "FILE",
+                            .help = "summary JSON (default DIR/<case>_coupled.json with --out)"};
+    out[k++] = (fva_option){.name = "--out", .kind = FVA_STRING, .target = &a->out_dir, .metavar = "DIR",
+                            .help = "VTK series DIR/<case>.pvd + DIR/<case>_NNNN.vtp (created if missing)"};
+    out[k++] = (fva_option){.name = "--name", .kind = FVA_STRING, .target = &a->name, .metavar = "NAME",
+                            .help = "client name for the server and the monitor"};
+    out[k++] = (fva_option){.name = "--domain", .kind = FVA_INT, .target = &a->domain_id, .metavar = "N",
+                            .lo = 0, .hi = 232, .help = "DDS domain id, 0..232 (default FLEXVLM_DOMAIN_ID or 0)"};
+    out[k++] = (fva_option){.name = "--connect-timeout", .kind = FVA_DOUBLE, .target = &a->connect_timeout,
+                            .metavar = "S", .lo = 0, .hi = 86400, .flags = FVA_LO_OPEN,
+                            .help = "to find the server (default 10)"};
+    out[k++] = (fva_option){.name = "--call-timeout", .kind = FVA_DOUBLE, .target = &a->call_timeout,
+                            .metavar = "S", .lo = 0, .hi = 86400, .flags = FVA_LO_OPEN,
+                            .help = "per loads request attempt (default 30)"};
+    out[k++] = (fva_option){.name = "--reconnect-timeout", .kind = FVA_DOUBLE, .target = &a->reconnect_timeout,
+                            .metavar = "S", .lo = 0, .hi = 86400,
+                            .help = "wait this long for a restarted server (default 60, 0 = fail)"};
+    out[k++] = (fva_option){.name = "--checkpoint", .kind = FVA_STRING, .target = &a->checkpoint, .metavar = "FILE",
+                            .help = "written after every converged increment\n"
+                                    "(default DIR/<case>.checkpoint.json with --out)"};
+    out[k++] = (fva_option){.name = "--resume", .kind = FVA_FLAG, .target = &a->resume,
+                            .help = "continue from the checkpoint's last converged increment"};
+    out[k++] = (fva_option){.name = "--quiet", .kind = FVA_FLAG, .target = &a->quiet, .help = "no per-iteration lines"};
+    out[k++] = (fva_option){.kind = FVA_END};
 }
 
-static int number(const char *program, const char *opt, const char *v, double *out)
+fva_result fvcosim_parse(const char *program, const char *about, const fva_option *own, int argc, char **argv,
+                         fvcosim_args *a)
 {
-    char *end;
-    double x = strtod(v, &end);
-    if (end == v || *end) {
-        fprintf(stderr, "%s: %s: '%s' is not a number\n", program, opt, v);
-        return -1;
+    fva_option shared[FVCOSIM_TABLE_LEN], coupling[FVA_COUPLING_TABLE_LEN];
+    fvcosim_option_table(a, shared);
+    fva_coupling_table(&a->overrides, coupling);
+    const fva_positional pos[] = {{"CASE.json", &a->case_path, 1}, {NULL, NULL, 0}};
+    fva_spec spec = {.program = program, .synopsis = "CASE.json [--json FILE] [--out DIR] [options]",
+                     .about = about, .positional = pos,
+                     .epilog = "DDS: set CYCLONEDDS_URI (e.g. file://.../deploy/dds/loopback.xml).\n"};
+    int g = 0;
+    if (own) {
+        spec.group_titles[g] = "structure";
+        spec.groups[g++] = own;
     }
-    *out = x;
-    return 0;
-}
-
-int fvcosim_parse_option(const char *program, int argc, char **argv, int i, fvcosim_args *a)
-{
-    const char *o = argv[i];
-    if (!strcmp(o, "--quiet") || !strcmp(o, "--resume")) {
-        if (o[2] == 'q')
-            a->quiet = 1;
-        else
-            a->resume = 1;
-        return 1;
-    }
-    static const char *with_value[] = {"--json", "--out", "--checkpoint", "--name", "--acceleration", "--relaxation",
-                                       "--tolerance", "--call-timeout", "--connect-timeout", "--reconnect-timeout", "--increments",
-                                       "--max-iterations", "--domain"};
-    int known = 0;
-    for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
-        known |= !strcmp(o, with_value[k]);
-    if (!known)
-        return 0;
-    if (i + 1 >= argc) {
-        fprintf(stderr, "%s: %s needs a value\n", program, o);
-        return -1;
-    }
-    const char *v = argv[i + 1];
-    double x = 0;
-    int rc = 0;
-    if (!strcmp(o, "--json")) a->json_path = v;
-    else if (!strcmp(o, "--out")) a->out_dir = v;
-    else if (!strcmp(o, "--checkpoint")) a->checkpoint = v;
-    else if (!strcmp(o, "--name")) a->name = v;
-    else if (!strcmp(o, "--acceleration")) a->acceleration = v;
-    else if (!strcmp(o, "--relaxation")) rc = number(program, o, v, &a->relaxation);
-    else if (!strcmp(o, "--tolerance")) rc = number(program, o, v, &a->tolerance);
-    else if (!strcmp(o, "--call-timeout")) rc = number(program, o, v, &a->call_timeout);
-    else if (!strcmp(o, "--connect-timeout")) rc = number(program, o, v, &a->connect_timeout);
-    else if (!strcmp(o, "--reconnect-timeout")) rc = number(program, o, v, &a->reconnect_timeout);
-    else {
-        rc = number(program, o, v, &x);
-        if (!rc && (x != (int)x || x < 0)) {
-            fprintf(stderr, "%s: %s: '%s' is not a non-negative whole number\n", program, o, v);
-            rc = -1;
-        }
-        if (!strcmp(o, "--increments")) a->increments = (int)x;
-        else if (!strcmp(o, "--max-iterations")) a->max_iterations = (int)x;
-        else a->domain_id = (int)x;
-    }
-    return rc ? -1 : 2;
+    spec.group_titles[g] = "run";
+    spec.groups[g++] = shared;
+    spec.group_titles[g] = "coupling overrides";
+    spec.groups[g++] = coupling;
+    return fva_parse(&spec, argc, argv);
 }

@@ -185,24 +185,6 @@ static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
     return rc;
 }
 
-static int apply_overrides(const fvcosim_args *a, fv_case *c, fv_error *err)
-{
-    fv_coupling *k = &c->coupling;
-    if (a->acceleration) {
-        if (!strcmp(a->acceleration, "constant")) k->acceleration = FV_ACCEL_CONSTANT;
-        else if (!strcmp(a->acceleration, "aitken")) k->acceleration = FV_ACCEL_AITKEN;
-        else if (!strcmp(a->acceleration, "iqn-ils")) k->acceleration = FV_ACCEL_IQN_ILS;
-        else
-            return fv_fail(err, FV_ERR_INVALID, "--acceleration: unknown method '%s'", a->acceleration);
-    }
-    if (a->relaxation > 0) k->relaxation = a->relaxation;
-    if (a->increments > 0) k->increments = a->increments;
-    if (a->max_iterations > 0) k->max_iterations = a->max_iterations;
-    if (a->tolerance > 0) k->tolerance = a->tolerance;
-    if (k->min_iterations > k->max_iterations) k->min_iterations = k->max_iterations;
-    return FV_OK;
-}
-
 static void print_summary(const char *program, const fv_case *c, const char *model, const fv_coupled_result *res,
                           int reconnects)
 {
@@ -251,7 +233,8 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
         bad_case = rc != FV_OK;
     }
     if (!rc)
-        rc = apply_overrides(a, &c, &err);
+        rc = fva_coupling_apply(&a->overrides, &c, &err);
+    bad_case = bad_case || rc != FV_OK;
     if (!rc && (!c.has_structure || c.structure.model != s->model)) {
         rc = fv_fail(&err, FV_ERR_INVALID, "structure.model: %s needs \"%s\"", s->program, s->model_name);
         bad_case = 1;

@@ -5,6 +5,7 @@
  * recent history that live publishers keep (TRANSIENT_LOCAL). Plots and CSV
  * are written at the end (SIGINT/SIGTERM, --runs, --duration) or on SIGUSR1. */
 #include "flexvlm_monitor.h"
+#include "fvargs.h"
 #include "monitor_plot.h"
 #include "monitor_runs.h"
 
@@ -27,71 +28,33 @@ static volatile sig_atomic_t g_stop, g_plot_now;
 static void on_stop(int sig) { (void)sig; g_stop = 1; }
 static void on_usr1(int sig) { (void)sig; g_plot_now = 1; }
 
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: flexvlm-monitor [options]\n"
-            "  --case NAME      only runs of this case name\n"
-            "  --client NAME    only runs of this client name\n"
-            "  --csv FILE       write every iteration as CSV\n"
-            "  --plots DIR      write convergence and span-load plots (PNG, SVG) at the end\n"
-            "                   and on SIGUSR1\n"
-            "  --runs N         stop after N runs have converged\n"
-            "  --duration S     stop after S seconds\n"
-            "  --gnuplot PATH   gnuplot program (default gnuplot)\n"
-            "  --quiet          no per-iteration lines\n"
-            "DDS: CYCLONEDDS_URI selects the configuration, FLEXVLM_DOMAIN_ID the domain.\n");
-}
-
-static int parse_args(int argc, char **argv, mon_options *o)
+static fva_result parse_args(int argc, char **argv, mon_options *o)
 {
     memset(o, 0, sizeof *o);
     o->gnuplot = "gnuplot";
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            exit(0);
-        } else if (!strcmp(a, "--quiet")) {
-            o->quiet = 1;
-            continue;
-        }
-        if (!v) {
-            fprintf(stderr, "flexvlm-monitor: %s needs a value (see --help)\n", a);
-            return -1;
-        }
-        char *end = NULL;
-        if (!strcmp(a, "--case"))
-            o->case_filter = v;
-        else if (!strcmp(a, "--client"))
-            o->client_filter = v;
-        else if (!strcmp(a, "--csv"))
-            o->csv_path = v;
-        else if (!strcmp(a, "--plots"))
-            o->plot_dir = v;
-        else if (!strcmp(a, "--gnuplot"))
-            o->gnuplot = v;
-        else if (!strcmp(a, "--runs")) {
-            long n = strtol(v, &end, 10);
-            if (*end || n < 0) {
-                fprintf(stderr, "flexvlm-monitor: --runs: \"%s\" is not a count\n", v);
-                return -1;
-            }
-            o->runs_wanted = (int)n;
-        } else if (!strcmp(a, "--duration")) {
-            o->duration = strtod(v, &end);
-            if (*end || !(o->duration >= 0)) {
-                fprintf(stderr, "flexvlm-monitor: --duration: \"%s\" is not a number of seconds\n", v);
-                return -1;
-            }
-        } else {
-            fprintf(stderr, "flexvlm-monitor: unknown option %s (see --help)\n", a);
-            return -1;
-        }
-        i++;
-    }
-    return 0;
+    const fva_option opts[] = {
+        {.name = "--case", .kind = FVA_STRING, .target = &o->case_filter, .metavar = "NAME",
+         .help = "only runs of this case name"},
+        {.name = "--client", .kind = FVA_STRING, .target = &o->client_filter, .metavar = "NAME",
+         .help = "only runs of this client name"},
+        {.name = "--csv", .kind = FVA_STRING, .target = &o->csv_path, .metavar = "FILE",
+         .help = "write every iteration as CSV"},
+        {.name = "--plots", .kind = FVA_STRING, .target = &o->plot_dir, .metavar = "DIR",
+         .help = "write convergence and span-load plots (PNG, SVG) at the end\nand on SIGUSR1 (created if missing)"},
+        {.name = "--runs", .kind = FVA_INT, .target = &o->runs_wanted, .metavar = "N", .lo = 0, .hi = 1000000,
+         .help = "stop after N runs have converged (0 = never)"},
+        {.name = "--duration", .kind = FVA_DOUBLE, .target = &o->duration, .metavar = "S", .lo = 0, .hi = 1e9,
+         .help = "stop after S seconds (0 = never)"},
+        {.name = "--gnuplot", .kind = FVA_STRING, .target = &o->gnuplot, .metavar = "PATH",
+         .help = "gnuplot program (default gnuplot)"},
+        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no per-iteration lines"},
+        {.kind = FVA_END},
+    };
+    const fva_spec spec = {.program = "flexvlm-monitor", .synopsis = "[options]",
+                           .about = "Live view of every coupled run's iterations on the DDS domain.",
+                           .groups = {opts},
+                           .epilog = "DDS: CYCLONEDDS_URI selects the configuration, FLEXVLM_DOMAIN_ID the domain.\n"};
+    return fva_parse(&spec, argc, argv);
 }
 
 static double now_s(void)
@@ -143,8 +106,9 @@ static void plot(const mon_runs *runs, const mon_options *o)
 int main(int argc, char **argv)
 {
     mon_options o;
-    if (parse_args(argc, argv, &o) != 0)
-        return 2;
+    fva_result pr = parse_args(argc, argv, &o);
+    if (pr != FVA_PARSED)
+        return fva_exit_status(pr);
     FILE *csv = NULL;
     if (o.csv_path) {
         csv = fopen(o.csv_path, "w");

@@ -1,0 +1,11 @@
+# The command-line programs as a user meets them: options, help, exit
+# status, output files (tests run the built programs).
+fv_add_test(test_args test_args.c LIBS flexvlm_args LABELS cli TIMEOUT 30)
+if(TARGET flexvlm_cli)
+  fv_add_test(test_cli_options test_cli_options.c clirun.c LABELS cli TIMEOUT 120)
+  add_dependencies(test_cli_options flexvlm_cli)
+  if(TARGET flexvlm_beam_client AND TARGET flexvlm_monitor AND TARGET flexvlm_ccx_client)
+    target_compile_definitions(test_cli_options PRIVATE FV_TEST_DDS_CLIENTS=1)
+    add_dependencies(test_cli_options flexvlm_beam_client flexvlm_ccx_client flexvlm_monitor)
+  endif()
+endif()

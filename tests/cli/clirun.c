@@ -1,0 +1,55 @@
+/* See clirun.h. */
+#include "clirun.h"
+
+#include "fvtest.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+static char g_dir[256];
+static const char *g_bin;
+
+int clirun_init(void)
+{
+    g_bin = getenv("FLEXVLM_BINARY_DIR");
+    if (!g_bin)
+        g_bin = ".";
+    snprintf(g_dir, sizeof g_dir, "/tmp/fv_test_cli_XXXXXX");
+    return mkdtemp(g_dir) ? 0 : -1;
+}
+
+const char *clirun_dir(void) { return g_dir; }
+
+const char *clirun_program(const char *rel, char *buf, unsigned long n)
+{
+    snprintf(buf, n, "%s/%s", g_bin, rel);
+    return buf;
+}
+
+clirun_result clirun(const char *program, const char *args)
+{
+    char cmd[8192], out[512], err[512];
+    snprintf(out, sizeof out, "%s/stdout.txt", g_dir);
+    snprintf(err, sizeof err, "%s/stderr.txt", g_dir);
+    snprintf(cmd, sizeof cmd, "'%s' %s <%s >'%s' 2>'%s'", program, args, "/dev/null", out, err);
+    int st = system(cmd);
+    clirun_result r = {.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1};
+    r.out = fvt_read_file(out);
+    r.err = fvt_read_file(err);
+    if (!r.out)
+        r.out = calloc(1, 1);
+    if (!r.err)
+        r.err = calloc(1, 1);
+    return r;
+}
+
+void clirun_free(clirun_result *r)
+{
+    free(r->out);
+    free(r->err);
+    r->out = r->err = NULL;
+}
+
+int clirun_contains(const char *text, const char *what) { return text && strstr(text, what) != NULL; }
