@@ -168,6 +168,22 @@ int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *
     return FV_OK;
 }
 
+int fvccx_write_frequency_step(FILE *f, int n_modes, int perturbation, fv_error *err)
+{
+    if (n_modes < 1 || n_modes > FVCCX_MAX_MODES)
+        return fv_fail(err, FV_ERR_INVALID, "modes: must be in 1..%d (got %d)", FVCCX_MAX_MODES, n_modes);
+    /* PERTURBATION makes the stiffness that of the preceding static state
+     * (material + stress stiffness in its deformed geometry); without it ccx
+     * silently uses the undeformed, unloaded stiffness (tests/ccx checks). */
+    fprintf(f, "*STEP%s\n*FREQUENCY\n%d\n", perturbation ? ", PERTURBATION" : "", n_modes);
+    /* The modes at the shell nodes, mass-normalised (the .frd holds them at
+     * the expanded solid nodes only). */
+    fprintf(f, "*NODE PRINT, NSET=NALL\nU\n*END STEP\n");
+    if (ferror(f))
+        return fv_fail(err, FV_ERR_IO, "calculix deck: write failed");
+    return FV_OK;
+}
+
 int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
                       const char *loads_name, fv_error *err)
 {

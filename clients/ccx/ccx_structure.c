@@ -28,6 +28,9 @@ typedef struct {
     double timeout_s, max_pressure;
     int keep_jobs, threads, nlgeom, adapt;
     double initial_increment;  /* the option: upper bound of next_increment */
+    int has_density;         /* every used section has a density: modes possible */
+    double *last_dp;         /* pressures of the last successful solve, n_panels */
+    double last_ramp;        /* and its ramp; -1 before the first solve */
     fvccx_stats stats;
 } ccx_ctx;
 
@@ -51,6 +54,7 @@ static void ctx_destroy(void *p)
         return;
     free(c->xyz0);
     free(c->u);
+    free(c->last_dp);
     free(c->model);
     free(c->ccx_path);
     free(c->work_base);
@@ -63,8 +67,10 @@ static int join(char *path, size_t n, const char *dir, const char *name, fv_erro
     return w < 0 || (size_t)w >= n ? fv_fail(err, FV_ERR_INVALID, "calculix job: path too long: %s", dir) : FV_OK;
 }
 
-/* The fixed model text followed by this run's step. */
-static int write_deck(const ccx_ctx *c, const char *dir, fv_error *err)
+/* The fixed model text followed by this run's steps: the static step with
+ * the loads unless there are none to apply (preload = 0), then, for
+ * n_modes > 0, the frequency step (PERTURBATION about the static state). */
+static int write_deck(const ccx_ctx *c, const char *dir, int preload, int n_modes, fv_error *err)
 {
     char path[4096];
     if (join(path, sizeof path, dir, "job.inp", err))
@@ -73,8 +79,12 @@ static int write_deck(const ccx_ctx *c, const char *dir, fv_error *err)
     if (!f)
         return fv_fail(err, FV_ERR_IO, "calculix job: cannot write %s", path);
     int rc = fwrite(c->model, 1, c->model_len, f) == c->model_len
-                 ? fvccx_write_step(f, c->nlgeom, c->stats.next_increment, LOADS_NAME, err)
+                 ? FV_OK
                  : fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
+    if (!rc && preload)
+        rc = fvccx_write_step(f, c->nlgeom, c->stats.next_increment, LOADS_NAME, err);
+    if (!rc && n_modes > 0)
+        rc = fvccx_write_frequency_step(f, n_modes, preload, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
     return rc;
@@ -118,55 +128,47 @@ static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, doub
     return rc;
 }
 
-static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_error *err)
+static int any_load(const ccx_ctx *c, const double *dp, double gravity)
 {
-    ccx_ctx *c = p;
-    if (!loads || !xyz_out)
-        return fv_fail(err, FV_ERR_INVALID, "calculix solve: loads and output are required");
-    if (loads->n_nodes != c->n_nodes || loads->n_panels != c->n_panels)
-        return fv_fail(err, FV_ERR_INVALID, "loads: %d nodes / %d panels, the shell model has %d / %d",
-                       loads->n_nodes, loads->n_panels, c->n_nodes, c->n_panels);
-    if (!loads->panel_dp)
-        return fv_fail(err, FV_ERR_INVALID, "loads.panel_dp: the CalculiX solver needs panel pressures");
-    /* Gravity ramps with the dynamic pressure, as in the beam: the loop's
-     * increments are the dissertation's Abaqus step time for all loads. */
-    if (!isfinite(loads->ramp) || loads->ramp < 0.0)
-        return fv_fail(err, FV_ERR_INVALID, "loads.ramp: must be finite and >= 0 (got %g)", loads->ramp);
-    double gravity = c->gravity * loads->ramp;
-    /* Check the loads before creating anything on disk. */
-    int rc = fvccx_write_loads(NULL, c->n_panels, loads->panel_dp, c->max_pressure, gravity, err);
-    if (rc)
-        return rc;
+    if (gravity > 0.0)
+        return 1;
+    for (int p = 0; p < c->n_panels; p++)
+        if (dp[p] != 0.0)
+            return 1;
+    return 0;
+}
 
-    char dir[4096];
-    rc = fvccx_job_create(c->work_base, dir, sizeof dir, err);
-    if (rc)
+/* One ccx job: directory, deck, loads, run, and the .dat text (*dat, the
+ * caller frees). dir receives the job directory for finish_job. */
+static int run_job(ccx_ctx *c, const double *dp, double gravity, int preload, int n_modes, char *dir, size_t n,
+                   char **dat, fvccx_run_info *info, fv_error *err)
+{
+    *dat = NULL;
+    int rc = fvccx_job_create(c->work_base, dir, n, err);
+    if (rc) {
+        dir[0] = '\0';
         return rc;
-    rc = write_deck(c, dir, err);
+    }
+    rc = write_deck(c, dir, preload, n_modes, err);
+    if (!rc && preload)
+        rc = write_loads(c, dir, dp, gravity, err);
     if (!rc)
-        rc = write_loads(c, dir, loads->panel_dp, gravity, err);
-    fvccx_run_info info;
-    if (!rc)
-        rc = fvccx_run(c->ccx_path, dir, "job", c->timeout_s, c->threads, &info, err);
-    char *dat = NULL;
+        rc = fvccx_run(c->ccx_path, dir, "job", c->timeout_s, c->threads, info, err);
     if (!rc) {
         char path[4096];
         rc = join(path, sizeof path, dir, "job.dat", err);
         if (!rc)
-            rc = fvccx_read_file(path, &dat, err);
+            rc = fvccx_read_file(path, dat, err);
     }
-    if (!rc)
-        rc = fvccx_parse_displacements(dat, c->n_nodes, c->u, err);
-    free(dat);
-    if (!rc) {
-        learn_from_sta(c, dir);
-        for (int k = 0; k < 3 * c->n_nodes; k++)
-            xyz_out[k] = c->xyz0[k] + c->u[k];
-        c->stats.runs++;
-        c->stats.last_seconds = info.seconds;
-        c->stats.total_seconds += info.seconds;
-    }
-    /* A failed job is kept when asked, so its log can be read. */
+    return rc;
+}
+
+/* Keeps or removes the job directory; a failed job is kept when asked, so
+ * its log can be read. */
+static int finish_job(ccx_ctx *c, const char *dir, int rc, fv_error *err)
+{
+    if (!dir[0])
+        return rc;
     if (rc != FV_OK && !c->keep_jobs && err) {
         size_t n = strlen(err->msg);
         snprintf(err->msg + n, sizeof err->msg - n, " (job directory removed; keep_jobs keeps it)");
@@ -181,6 +183,100 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
         if (fvccx_job_remove(dir, &rm) != FV_OK && rc == FV_OK)
             rc = fv_fail(err, rm.code, "%s", rm.msg);
     }
+    return rc;
+}
+
+static int check_loads(const ccx_ctx *c, const fv_struct_loads *loads, double *gravity, fv_error *err)
+{
+    if (loads->n_nodes != c->n_nodes || loads->n_panels != c->n_panels)
+        return fv_fail(err, FV_ERR_INVALID, "loads: %d nodes / %d panels, the shell model has %d / %d",
+                       loads->n_nodes, loads->n_panels, c->n_nodes, c->n_panels);
+    if (!loads->panel_dp)
+        return fv_fail(err, FV_ERR_INVALID, "loads.panel_dp: the CalculiX solver needs panel pressures");
+    /* Gravity ramps with the dynamic pressure, as in the beam: the loop's
+     * increments are the dissertation's Abaqus step time for all loads. */
+    if (!isfinite(loads->ramp) || loads->ramp < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "loads.ramp: must be finite and >= 0 (got %g)", loads->ramp);
+    *gravity = c->gravity * loads->ramp;
+    /* Check the loads before creating anything on disk. */
+    return fvccx_write_loads(NULL, c->n_panels, loads->panel_dp, c->max_pressure, *gravity, err);
+}
+
+static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_error *err)
+{
+    ccx_ctx *c = p;
+    if (!loads || !xyz_out)
+        return fv_fail(err, FV_ERR_INVALID, "calculix solve: loads and output are required");
+    double gravity;
+    int rc = check_loads(c, loads, &gravity, err);
+    if (rc)
+        return rc;
+
+    char dir[4096], *dat = NULL;
+    fvccx_run_info info;
+    rc = run_job(c, loads->panel_dp, gravity, 1, 0, dir, sizeof dir, &dat, &info, err);
+    if (!rc)
+        rc = fvccx_parse_displacements(dat, c->n_nodes, c->u, err);
+    free(dat);
+    if (!rc) {
+        learn_from_sta(c, dir);
+        for (int k = 0; k < 3 * c->n_nodes; k++)
+            xyz_out[k] = c->xyz0[k] + c->u[k];
+        c->stats.runs++;
+        c->stats.last_seconds = info.seconds;
+        c->stats.total_seconds += info.seconds;
+        memcpy(c->last_dp, loads->panel_dp, (size_t)c->n_panels * sizeof *c->last_dp);
+        c->last_ramp = loads->ramp;
+    }
+    return finish_job(c, dir, rc, err);
+}
+
+int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, int n_modes, fv_modes *out,
+                          double *xyz_static, fv_error *err)
+{
+    if (!s || s->solve != ctx_solve || !s->ctx)
+        return fv_fail(err, FV_ERR_INVALID, "calculix modes: not a CalculiX structure solver");
+    if (!out)
+        return fv_fail(err, FV_ERR_INVALID, "calculix modes: output modes are required");
+    memset(out, 0, sizeof *out);
+    ccx_ctx *c = s->ctx;
+    if (n_modes < 1 || n_modes > FVCCX_MAX_MODES)
+        return fv_fail(err, FV_ERR_INVALID, "modes: must be in 1..%d (got %d)", FVCCX_MAX_MODES, n_modes);
+    if (!c->has_density)
+        return fv_fail(err, FV_ERR_INVALID, "structure.sections[].density: must be > 0 kg/m^3 for modes");
+
+    /* The state: the given loads, else those of the last solve, else none. */
+    const double *dp = NULL;
+    double gravity = 0.0;
+    int rc = FV_OK;
+    if (loads) {
+        rc = check_loads(c, loads, &gravity, err);
+        dp = loads->panel_dp;
+    } else if (c->last_ramp >= 0.0) {
+        dp = c->last_dp;
+        gravity = c->gravity * c->last_ramp;
+    }
+    if (rc)
+        return rc;
+    int preload = dp && any_load(c, dp, gravity);
+
+    char dir[4096], *dat = NULL;
+    fvccx_run_info info;
+    rc = run_job(c, dp, gravity, preload, n_modes, dir, sizeof dir, &dat, &info, err);
+    if (!rc)
+        rc = fvccx_parse_modes(dat, c->n_nodes, n_modes, out, c->u, err);
+    free(dat);
+    if (!rc) {
+        c->stats.mode_runs++;
+        c->stats.last_seconds = info.seconds;
+        c->stats.total_seconds += info.seconds;
+        if (xyz_static)
+            for (int k = 0; k < 3 * c->n_nodes; k++)
+                xyz_static[k] = c->xyz0[k] + c->u[k];
+    }
+    rc = finish_job(c, dir, rc, err);
+    if (rc)
+        fv_modes_free(out);
     return rc;
 }
 
@@ -224,9 +320,15 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     c->stats.next_increment = o->initial_increment;
     c->xyz0 = malloc(3 * (size_t)m->n_nodes * sizeof *c->xyz0);
     c->u = malloc(3 * (size_t)m->n_nodes * sizeof *c->u);
+    c->last_dp = calloc((size_t)m->n_panels, sizeof *c->last_dp);
+    c->last_ramp = -1.0;
+    c->has_density = 1;
+    for (int i = 0; i < m->nb; i++)
+        if (!(cs->structure.sections[m->strip_region[i]].density > 0.0))
+            c->has_density = 0;
     c->ccx_path = dup_or_null(o->ccx_path ? o->ccx_path : "ccx");
     c->work_base = dup_or_null(o->work_base);
-    if (!c->xyz0 || !c->u || !c->ccx_path || (o->work_base && !c->work_base)) {
+    if (!c->xyz0 || !c->u || !c->last_dp || !c->ccx_path || (o->work_base && !c->work_base)) {
         ctx_destroy(c);
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
     }

@@ -11,13 +11,16 @@
  *   run     fvccx_run: fork/exec ccx with a timeout, stdout captured
  *   dat     fvccx_parse_displacements: last U block of the .dat file
  *   solver  fvccx_structure_create: an fv_structure_solver for the
- *           coupling loop (deck + run + read, from the undeformed state) */
+ *           coupling loop (deck + run + read, from the undeformed state)
+ *   modes   fvccx_structure_modes: normal modes about a static state
+ *           (static step + PERTURBATION frequency step) as fv_modes */
 #ifndef FLEXVLM_CCX_H
 #define FLEXVLM_CCX_H
 
 #include <stdio.h>
 
 #include "flexvlm/case.h"
+#include "flexvlm/dynamics.h"
 #include "flexvlm/error.h"
 #include "flexvlm/mesh.h"
 #include "flexvlm/structure.h"
@@ -56,6 +59,14 @@ int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_o
  * to run). */
 int fvccx_write_model_data(FILE *f, const fv_case *c, const fv_mesh *m, fv_error *err);
 int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *loads_name, fv_error *err);
+
+/* The frequency step: *FREQUENCY with n_modes (1..FVCCX_MAX_MODES) and the
+ * mode shapes printed at the shell nodes. perturbation = 1 writes
+ * *STEP, PERTURBATION: the modes about the state of the preceding static
+ * step (its stress stiffness counts); 0: the linear modes of the unloaded
+ * model (also when a static step precedes: ccx then ignores its preload). */
+#define FVCCX_MAX_MODES 200
+int fvccx_write_frequency_step(FILE *f, int n_modes, int perturbation, fv_error *err);
 
 /* The loads file: one follower *DLOAD per panel with a non-zero pressure
  * jump (panel_dp[p], n_panels entries, +dp = net force along the upward
@@ -107,6 +118,14 @@ int fvccx_run(const char *ccx_path, const char *dir, const char *job, double tim
  * appear exactly once with finite values. */
 int fvccx_parse_displacements(const char *text, int n_nodes, double *u, fv_error *err);
 
+/* The eigenvalue table and the mode shapes of a frequency step: n_modes
+ * frequencies (ascending; omega^2 <= 0, fewer modes than asked or a missing
+ * shape block are errors), shapes mass-normalised by ccx (gen_mass = 1).
+ * out is allocated here (fv_modes_free it). u_static (3 n_nodes, may be
+ * NULL) receives the last displacement block before the eigenvalue output:
+ * the static state the modes are about, zeros if there was none. */
+int fvccx_parse_modes(const char *text, int n_nodes, int n_modes, fv_modes *out, double *u_static, fv_error *err);
+
 /* Reads a whole file into a NUL-terminated malloc'd buffer (*text, caller
  * frees). An empty file is FV_ERR_EXTERNAL (ccx writes the .dat even when
  * it fails). */
@@ -138,6 +157,7 @@ int fvccx_structure_create(const fv_case *c, const fv_mesh *m, const fvccx_optio
 
 typedef struct {
     int runs;              /* completed solve() calls */
+    int mode_runs;         /* completed fvccx_structure_modes() calls */
     double last_seconds;   /* wall-clock of the last ccx run */
     double total_seconds;  /* of all runs */
     int ccx_iterations;    /* Newton iterations of all runs (from the .sta files) */
@@ -146,6 +166,20 @@ typedef struct {
     fvccx_sta last_sta;    /* of the last run */
     char last_job_dir[512];/* kept job directory of the last run ("" if removed) */
 } fvccx_stats;
+
+/* Normal modes of the shell about a static state (the mass is the shell's
+ * *DENSITY: every section used needs density > 0). The state is that of
+ * the loads given (pressures, gravity x ramp, as in solve()), or with
+ * loads == NULL that of the last successful solve(); with no load at all
+ * (before any solve, or everything zero) the linear modes of the undeformed
+ * shell. With a load the deck is the static step (NLGEOM unless the option
+ * says linear) followed by *STEP, PERTURBATION / *FREQUENCY, so the stress
+ * stiffness and the deformed geometry count. out (unallocated) receives
+ * n_modes modes on the shell = aerodynamic nodes, ascending, mass-normalised
+ * (gen_mass 1); xyz_static (3 n_nodes, may be NULL) the equilibrium they are
+ * about. */
+int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, int n_modes, fv_modes *out,
+                          double *xyz_static, fv_error *err);
 
 /* Statistics of a solver made by fvccx_structure_create (FV_ERR_INVALID
  * for another solver). */
