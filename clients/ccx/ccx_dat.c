@@ -179,6 +179,7 @@ int fvccx_parse_modes(const char *text, int n_nodes, int n_modes, fv_modes *out,
 {
     if (!text || n_nodes < 1 || n_modes < 1 || !out)
         return fv_fail(err, FV_ERR_INVALID, "ccx .dat: text, node and mode counts and output are required");
+    memset(out, 0, sizeof *out);
     const char *title = strstr(text, EIGEN_TITLE);
     if (!title)
         return fv_fail(err, FV_ERR_PARSE, "ccx .dat: no \"" EIGEN_TITLE "\" (no frequency step?)");

@@ -162,8 +162,74 @@ static void test_sta(void)
     FVT_CHECK(fvccx_parse_sta("SUMMARY OF JOB INFORMATION\n", &st, &err) == FV_ERR_PARSE);
 }
 
+/* A .dat of a static step + 2-mode frequency step on 2 nodes, as ccx 2.20
+ * prints it (layout copied from a real run, numbers shortened). */
+static const char *modes_dat(double eig1, int with_mode2_block)
+{
+    static char buf[4096];
+    snprintf(buf, sizeof buf,
+             "\n displacements (vx,vy,vz) for set NALL and time  0.1000000E+01\n\n"
+             "         1  0.000000E+00  0.000000E+00  0.000000E+00\n"
+             "         2  1.0E-03 -2.0E-03  3.5E-02\n\n"
+             "     E I G E N V A L U E   O U T P U T\n\n"
+             " MODE NO    EIGENVALUE                       FREQUENCY   \n"
+             "                                     REAL PART            IMAGINARY PART\n"
+             "                           (RAD/TIME)      (CYCLES/TIME     (RAD/TIME)\n\n"
+             "      1   %.7E   %.7E   0.6018306E+01   0.0000000E+00\n"
+             "      2   0.5138406E+05   0.2266805E+03   0.3607733E+02   0.0000000E+00\n\n"
+             "     P A R T I C I P A T I O N   F A C T O R S\n\n"
+             "MODE NO.   X-COMPONENT     Y-COMPONENT     Z-COMPONENT\n\n"
+             "      1  -0.3323329E-08   0.1144355E+00  -0.4016700E+00\n\n"
+             "                    E I G E N V A L U E    N U M B E R     1\n\n\n"
+             " displacements (vx,vy,vz) for set NALL and time  0.2000000E+01\n\n"
+             "         1  0.000000E+00  0.000000E+00  0.000000E+00\n"
+             "         2 -2.394216E-06  9.050187E-03 -1.757736E-01\n\n"
+             "                    E I G E N V A L U E    N U M B E R     2\n\n\n"
+             "%s",
+             eig1, eig1 > 0 ? sqrt(eig1) : 0.0,
+             with_mode2_block ? " displacements (vx,vy,vz) for set NALL and time  0.2000000E+01\n\n"
+                                "         2  1.0E+00  2.0E+00  3.0E+00\n"
+                                "         1  0.000000E+00  0.000000E+00  0.000000E+00\n"
+                              : "");
+    return buf;
+}
+
+static void test_modes_dat(void)
+{
+    fv_modes md;
+    fv_error err;
+    double u[6];
+    FVT_CHECK(fvccx_parse_modes(modes_dat(1429.908, 1), 2, 2, &md, u, &err) == FV_OK);
+    FVT_NEAR(md.omega[0], sqrt(1429.908), 1e-3);
+    FVT_NEAR(md.omega[1], 226.6805, 1e-9);
+    FVT_CHECK(md.gen_mass[0] == 1.0 && md.gen_mass[1] == 1.0);
+    FVT_NEAR(md.shape[3 * 1 + 2], -0.1757736, 1e-12);            /* mode 1, node 2, z */
+    FVT_NEAR(md.shape[3 * (2 + 1) + 1], 2.0, 1e-12);             /* mode 2, node 2, y */
+    FVT_NEAR(u[5], 3.5e-2, 1e-15);                               /* static state, node 2, z */
+    fv_modes_free(&md);
+    /* Fewer modes than asked, an unstable state, a missing shape block, no
+     * frequency step at all. */
+    FVT_CHECK(fvccx_parse_modes(modes_dat(1429.908, 1), 2, 3, &md, NULL, &err) == FV_ERR_EXTERNAL &&
+              strstr(err.msg, "2 eigenvalues found, 3 asked"));
+    FVT_CHECK(fvccx_parse_modes(modes_dat(-12.5, 1), 2, 2, &md, NULL, &err) == FV_ERR_EXTERNAL &&
+              strstr(err.msg, "unstable"));
+    FVT_CHECK(fvccx_parse_modes(modes_dat(1429.908, 0), 2, 2, &md, NULL, &err) == FV_ERR_PARSE &&
+              strstr(err.msg, "mode 2"));
+    FVT_CHECK(fvccx_parse_modes("\n displacements (vx,vy,vz) for set NALL and time 1\n\n 1 0 0 0\n", 1, 1, &md,
+                                NULL, &err) == FV_ERR_PARSE);
+    FVT_CHECK(md.omega == NULL && md.shape == NULL);
+    /* The frequency step text. */
+    char buf[256];
+    FILE *f = fmemopen(buf, sizeof buf, "w");
+    FVT_CHECK(fvccx_write_frequency_step(f, 8, 1, &err) == FV_OK);
+    fclose(f);
+    FVT_CHECK(strstr(buf, "*STEP, PERTURBATION\n*FREQUENCY\n8\n*NODE PRINT, NSET=NALL\nU\n*END STEP\n") == buf);
+    FVT_CHECK(fvccx_write_frequency_step(stdout, 0, 1, &err) == FV_ERR_INVALID && strstr(err.msg, "modes"));
+}
+
 int main(void)
 {
+    test_modes_dat();
     test_sta();
     test_model();
     test_loads();
