@@ -35,6 +35,10 @@ void fv_case_init(fv_case *c)
     c->coupling.acceleration = FV_ACCEL_AITKEN;
     c->coupling.iqn_reuse = 0;
     c->coupling.divergence_factor = 100.0;
+
+    c->flutter.aero = FV_FLUTTER_AERO_STRIP;
+    c->flutter.method = 0;
+    c->flutter.modes = 8;
 }
 
 void fv_section_defaults(fv_section *s)

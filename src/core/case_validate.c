@@ -284,6 +284,45 @@ static int check_coupling(const fv_coupling *k, fv_error *err)
     return FV_OK;
 }
 
+static int check_flutter(const fv_case *c, fv_error *err)
+{
+    const fv_flutter_case *f = &c->flutter;
+    if ((unsigned)f->aero > FV_FLUTTER_AERO_DLM)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.aero: must be \"strip\" or \"dlm\"");
+    if (f->method != 0 && f->method != 1)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.method: must be \"pk\" or \"g\"");
+    if (f->modes < 1 || f->modes > 1000)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.modes: must be in 1..1000 (got %d)", f->modes);
+    if (!(f->v_min >= 0.0) || !isfinite(f->v_min))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.min: must be a finite number >= 0 (got %g)", f->v_min);
+    if (!(f->v_max > f->v_min) || !isfinite(f->v_max))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.max: must be finite and > speeds.min (got %g, min %g)",
+                       f->v_max, f->v_min);
+    if (!(f->v_step > 0.0) || !isfinite(f->v_step))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.step: must be > 0 (got %g)", f->v_step);
+    if ((f->v_max - f->v_min) / f->v_step > 100000.0)
+        return fv_fail(err, FV_ERR_LIMIT, "flutter.speeds.step: more than 100000 speeds");
+    if (f->v_min == 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.min: must be > 0 (k = omega b / V)");
+    if (!(f->density >= 0.0) || !isfinite(f->density))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.density: must be > 0 (got %g)", f->density);
+    if (!(f->semichord >= 0.0) || !isfinite(f->semichord))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.semichord: must be > 0 (got %g)", f->semichord);
+    if (!(f->structural_damping >= 0.0 && f->structural_damping <= 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.structural_damping: must lie in [0, 1] (got %g)", f->structural_damping);
+    if (f->n_k < 0 || f->n_k > FV_FLUTTER_MAX_K)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies: %d values, 1..%d allowed", f->n_k, FV_FLUTTER_MAX_K);
+    for (int i = 0; i < f->n_k; i++) {
+        if (!(f->k[i] >= 0.0) || !isfinite(f->k[i]))
+            return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies[%d]: must be a finite number >= 0 (got %g)", i, f->k[i]);
+        if (i > 0 && !(f->k[i] > f->k[i - 1]))
+            return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies[%d]: must be strictly ascending (%g after %g)", i, f->k[i], f->k[i - 1]);
+    }
+    if (!c->has_structure)
+        return fv_fail(err, FV_ERR_INVALID, "flutter: the case needs a structure section (the modes come from it)");
+    return FV_OK;
+}
+
 int fv_case_validate(const fv_case *c, fv_error *err)
 {
     if (!c)
@@ -297,5 +336,7 @@ int fv_case_validate(const fv_case *c, fv_error *err)
         rc = check_structure(c, err);
     if (!rc && c->has_coupling)
         rc = check_coupling(&c->coupling, err);
+    if (!rc && c->has_flutter)
+        rc = check_flutter(c, err);
     return rc;
 }

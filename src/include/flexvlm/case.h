@@ -65,6 +65,23 @@ typedef struct {
     double divergence_factor; /* residual growth that counts as divergence */
 } fv_coupling;
 
+/* The `flutter` object of a case (docs/FLUTTER.md): what the dynamic
+ * stability analysis of `flexvlm flutter` runs. */
+typedef enum { FV_FLUTTER_AERO_STRIP = 0, FV_FLUTTER_AERO_DLM } fv_flutter_aero;
+#define FV_FLUTTER_MAX_K 200
+typedef struct {
+    fv_flutter_aero aero;
+    int method;                  /* 0 p-k, 1 g-method (fv_flutter_method) */
+    int modes;                   /* structural modes kept (default 8) */
+    double v_min, v_max, v_step; /* m/s */
+    double density;              /* kg/m^3, 0 = flow.density */
+    int n_k;                     /* 0 = the default list */
+    double k[FV_FLUTTER_MAX_K];  /* reduced frequencies, ascending */
+    double structural_damping;   /* g */
+    int deformed, compare, matched;
+    double semichord;            /* reference semichord [m], 0 = reference.chord / 2 */
+} fv_flutter_case;
+
 typedef struct {
     char name[128];
     int n_regions;
@@ -80,6 +97,8 @@ typedef struct {
     fv_structure structure;
     int has_coupling;
     fv_coupling coupling;
+    int has_flutter;
+    fv_flutter_case flutter;
 } fv_case;
 
 /* Sizes above these are refused with FV_ERR_LIMIT (dense N x N system). */

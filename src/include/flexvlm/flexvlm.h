@@ -18,5 +18,6 @@
 #include "io.h"
 #include "coupling.h"
 #include "dynamics.h"
+#include "flutter.h"
 
 #endif

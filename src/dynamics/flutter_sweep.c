@@ -1,0 +1,347 @@
+/* The speed sweep: every branch tracked from speed to speed, damping zero
+ * crossings refined by the Illinois method (bracketing regula falsi) between sweep points (the branch
+ * re-solved at each trial speed from its state at the sweep point before),
+ * the flutter point = the lowest onset, and divergence from the steady
+ * eigenproblem (K - q Q(0)) eta = 0. */
+#include "flutter_impl.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int fvf_check(const fv_modes *md, const fv_gaf *gaf, const fv_flutter_options *o, fv_error *err)
+{
+    if (!md || !gaf || !o)
+        return fv_fail(err, FV_ERR_INVALID, "flutter: NULL argument");
+    if (gaf->n_modes != md->n_modes)
+        return fv_fail(err, FV_ERR_INVALID, "flutter: Q(k) for %d modes, %d modes given", gaf->n_modes, md->n_modes);
+    if (gaf->n_k < 1)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies: empty list");
+    for (int l = 1; l < gaf->n_k; l++)
+        if (!(gaf->k[l] > gaf->k[l - 1]))
+            return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies[%d]: must be strictly ascending", l);
+    if (!(gaf->b_ref > 0.0))
+        return fv_fail(err, FV_ERR_INVALID, "flutter: reference semichord must be > 0 (got %g)", gaf->b_ref);
+    if (!(o->density > 0.0) || !isfinite(o->density))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.density: must be > 0 (got %g)", o->density);
+    if (!(o->structural_damping >= 0.0) || !isfinite(o->structural_damping))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.structural_damping: must be >= 0 (got %g)", o->structural_damping);
+    for (int i = 0; i < md->n_modes; i++) {
+        if (!(md->gen_mass[i] > 0.0) || !isfinite(md->gen_mass[i]))
+            return fv_fail(err, FV_ERR_INVALID, "modes[%d].generalized_mass: must be > 0 (got %g)", i, md->gen_mass[i]);
+        if (!(md->omega[i] > 0.0) || !isfinite(md->omega[i]))
+            return fv_fail(err, FV_ERR_INVALID, "modes[%d].frequency: must be > 0 (got %g rad/s)", i, md->omega[i]);
+    }
+    return FV_OK;
+}
+
+void fv_flutter_result_free(fv_flutter_result *r)
+{
+    if (!r)
+        return;
+    free(r->speed);
+    free(r->damping);
+    free(r->omega);
+    free(r->k);
+    free(r->crossings);
+    free(r->participation);
+    memset(r, 0, sizeof *r);
+}
+
+int fv_divergence(const fv_modes *md, const fv_gaf *gaf, double density, int *found, double *q_div, double *v_div,
+                  fv_error *err)
+{
+    *found = 0;
+    *q_div = *v_div = 0.0;
+    int n = md->n_modes;
+    double *Q = malloc(2 * (size_t)n * n * sizeof *Q), *A = malloc((size_t)n * n * sizeof *A);
+    double *wr = malloc((size_t)n * sizeof *wr), *wi = malloc((size_t)n * sizeof *wi);
+    int rc = FV_OK;
+    if (!Q || !A || !wr || !wi) {
+        rc = fv_fail(err, FV_ERR_NOMEM, "divergence: %d modes", n);
+        goto done;
+    }
+    if ((rc = fv_gaf_interpolate(gaf, 0.0, Q, NULL, err)))
+        goto done;
+    /* K^-1 Q(0) eta = (1/q) eta: the largest positive real eigenvalue gives
+     * the lowest divergence pressure */
+    for (int i = 0; i < n; i++) {
+        double Ki = md->omega[i] * md->omega[i] * md->gen_mass[i];
+        for (int j = 0; j < n; j++)
+            A[i + n * j] = Q[2 * (i + n * j)] / Ki;
+    }
+    lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, A, n, wr, wi, NULL, 1, NULL, 1);
+    if (info != 0) {
+        rc = fv_fail(err, FV_ERR_SINGULAR, "divergence: eigenvalue solve failed (info %d)", (int)info);
+        goto done;
+    }
+    double best = 0.0;
+    for (int i = 0; i < n; i++)
+        if (wr[i] > best && fabs(wi[i]) <= 1e-9 * fabs(wr[i]))
+            best = wr[i];
+    if (best > 0.0) {
+        *found = 1;
+        *q_div = 1.0 / best;
+        *v_div = sqrt(2.0 * *q_div / density);
+    }
+done:
+    free(Q);
+    free(A);
+    free(wr);
+    free(wi);
+    return rc;
+}
+
+typedef struct {
+    fv_flutter_system_fn system;
+    void *ctx;
+    const fv_flutter_options *o;
+    fvf_work w;
+    int n;
+    double complex *ref, *vec;
+} sweep;
+
+/* Damping of branch b at speed V, from its root at the sweep point before
+ * (omega0, ref). */
+static int branch_at(sweep *s, int b, double V, double omega0, const double complex *ref, double *g, double *omega,
+                     double complex *vec, fv_error *err)
+{
+    const fv_modes *md;
+    const fv_gaf *gaf;
+    int rc = s->system(s->ctx, V, &md, &gaf, err);
+    if (rc)
+        return rc;
+    double complex p;
+    int conv;
+    (void)b;
+    if ((rc = fvf_branch_root(md, gaf, s->o, V, omega0, ref, &s->w, &p, vec, &conv, err)))
+        return rc;
+    fvf_root_values(p, gaf->b_ref, V, g, omega);
+    return FV_OK;
+}
+
+/* Illinois (modified regula falsi) on g_b(V) = 0 in [va, vb], g(va) = ga
+ * and g(vb) = gb of opposite signs: bracketing, superlinear, to rel_tol. */
+static int refine(sweep *s, int b, double va, double ga, double vb, double gb, double omega0,
+                  const double complex *ref, fv_flutter_crossing *out, double complex *vec_out, fv_error *err)
+{
+    double tol = (s->o->rel_tol > 0 ? s->o->rel_tol : 1e-4) * vb;
+    double a = va, fa = ga, c = vb, fc = gb, x = va, omega = omega0;
+    int side = 0, rc;
+    for (int it = 0; it < 200 && fabs(c - a) > 0.5 * tol; it++) {
+        x = (a * fc - c * fa) / (fc - fa);
+        /* keep x inside and off the ends: a bisection step when regula falsi stalls */
+        if (!(x > a && x < c) || it % 8 == 7)
+            x = 0.5 * (a + c);
+        double fx;
+        if ((rc = branch_at(s, b, x, omega0, ref, &fx, &omega, s->vec, err)))
+            return rc;
+        if (fx == 0.0) {
+            a = c = x;
+            break;
+        }
+        if ((fx > 0) == (fc > 0)) {
+            c = x;
+            fc = fx;
+            if (side == -1)
+                fa *= 0.5;
+            side = -1;
+        } else {
+            a = x;
+            fa = fx;
+            if (side == 1)
+                fc *= 0.5;
+            side = 1;
+        }
+    }
+    /* the root: the midpoint of the final bracket */
+    x = 0.5 * (a + c);
+    double fx;
+    if ((rc = branch_at(s, b, x, omega0, ref, &fx, &omega, vec_out, err)))
+        return rc;
+    const fv_gaf *gaf;
+    const fv_modes *md;
+    if ((rc = s->system(s->ctx, x, &md, &gaf, err)))
+        return rc;
+    out->branch = b;
+    out->speed = x;
+    out->omega = omega;
+    out->k = omega * gaf->b_ref / x;
+    out->rising = ga <= 0.0;
+    return FV_OK;
+}
+
+static int alloc_result(fv_flutter_result *r, int n, int ns, fv_error *err)
+{
+    size_t m = (size_t)n * ns;
+    r->n_modes = n;
+    r->n_speeds = ns;
+    r->speed = calloc((size_t)ns, sizeof *r->speed);
+    r->damping = calloc(m, sizeof *r->damping);
+    r->omega = calloc(m, sizeof *r->omega);
+    r->k = calloc(m, sizeof *r->k);
+    r->participation = calloc((size_t)n, sizeof *r->participation);
+    if (!r->speed || !r->damping || !r->omega || !r->k || !r->participation)
+        return fv_fail(err, FV_ERR_NOMEM, "flutter: %d modes x %d speeds", n, ns);
+    return FV_OK;
+}
+
+static int add_crossing(fv_flutter_result *r, const fv_flutter_crossing *c, fv_error *err)
+{
+    fv_flutter_crossing *nc = realloc(r->crossings, (size_t)(r->n_crossings + 1) * sizeof *nc);
+    if (!nc)
+        return fv_fail(err, FV_ERR_NOMEM, "flutter: crossings");
+    r->crossings = nc;
+    r->crossings[r->n_crossings++] = *c;
+    return FV_OK;
+}
+
+int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flutter_options *o,
+                     fv_flutter_result *out, fv_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (!system || !o || !out)
+        return fv_fail(err, FV_ERR_INVALID, "flutter: NULL argument");
+    if (!(o->v_min > 0.0) || !isfinite(o->v_min))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.min: must be > 0 (got %g)", o->v_min);
+    if (!(o->v_max > o->v_min) || !isfinite(o->v_max))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.max: must be > speeds.min (got %g, min %g)", o->v_max, o->v_min);
+    if (!(o->v_step > 0.0) || !isfinite(o->v_step))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.step: must be > 0 (got %g)", o->v_step);
+    double span = (o->v_max - o->v_min) / o->v_step;
+    if (span > 1e5)
+        return fv_fail(err, FV_ERR_LIMIT, "flutter.speeds.step: more than 100000 speeds");
+    int ns = (int)floor(span + 1e-9) + 1;
+    if (o->v_min + (ns - 1) * o->v_step < o->v_max * (1.0 - 1e-12))
+        ns++;
+    const fv_modes *md;
+    const fv_gaf *gaf;
+    int rc = system(system_ctx, o->v_min, &md, &gaf, err);
+    if (rc || (rc = fvf_check(md, gaf, o, err)))
+        return rc;
+    int n = md->n_modes;
+    sweep s = { .system = system, .ctx = system_ctx, .o = o, .n = n };
+    double complex *prev = malloc((size_t)n * n * sizeof *prev), *cur = malloc((size_t)n * n * sizeof *cur);
+    double *prev_omega = malloc((size_t)n * sizeof *prev_omega);
+    s.vec = malloc((size_t)n * sizeof *s.vec);
+    double complex *fvec = malloc((size_t)n * sizeof *fvec);
+    if (!prev || !cur || !prev_omega || !s.vec || !fvec || (rc = fvf_work_alloc(&s.w, n, err)) ||
+        (rc = alloc_result(out, n, ns, err))) {
+        if (!rc)
+            rc = fv_fail(err, FV_ERR_NOMEM, "flutter: %d modes", n);
+        goto done;
+    }
+    if ((rc = fv_divergence(md, gaf, o->density, &out->has_divergence, &out->divergence_q, &out->divergence_speed, err)))
+        goto done;
+    for (int b = 0; b < n; b++) {
+        prev_omega[b] = md->omega[b];
+        for (int i = 0; i < n; i++)
+            prev[(size_t)n * b + i] = i == b ? 1.0 : 0.0;
+    }
+    for (int is = 0; is < ns; is++) {
+        double V = is == ns - 1 ? o->v_max : o->v_min + is * o->v_step;
+        out->speed[is] = V;
+        if ((rc = system(system_ctx, V, &md, &gaf, err)) || (rc = fvf_check(md, gaf, o, err)))
+            goto done;
+        if (md->n_modes != n) {
+            rc = fv_fail(err, FV_ERR_INVALID, "flutter: the system changed from %d to %d modes at V = %g", n, md->n_modes, V);
+            goto done;
+        }
+        for (int b = 0; b < n; b++) {
+            double complex p;
+            int conv;
+            double g, w;
+            if ((rc = fvf_branch_root(md, gaf, o, V, prev_omega[b], prev + (size_t)n * b, &s.w, &p, cur + (size_t)n * b,
+                                      &conv, err)))
+                goto done;
+            fvf_root_values(p, gaf->b_ref, V, &g, &w);
+            out->damping[(size_t)b * ns + is] = g;
+            out->omega[(size_t)b * ns + is] = w;
+            out->k[(size_t)b * ns + is] = w * gaf->b_ref / V;
+            out->unconverged_roots += !conv;
+        }
+        if (o->progress) {
+            double *g = malloc((size_t)n * sizeof *g), *w = malloc((size_t)n * sizeof *w);
+            if (g && w) {
+                for (int b = 0; b < n; b++) {
+                    g[b] = out->damping[(size_t)b * ns + is];
+                    w[b] = out->omega[(size_t)b * ns + is];
+                }
+                o->progress(o->progress_ctx, is, ns, V, g, w, n);
+            }
+            free(g);
+            free(w);
+        }
+        /* crossings between the previous sweep point and this one */
+        if (is > 0) {
+            for (int b = 0; b < n; b++) {
+                double ga = out->damping[(size_t)b * ns + is - 1], gb = out->damping[(size_t)b * ns + is];
+                double wa = out->omega[(size_t)b * ns + is - 1], wb = out->omega[(size_t)b * ns + is];
+                int up = ga <= 0.0 && gb > 0.0, down = ga > 0.0 && gb <= 0.0;
+                /* a zero-frequency root turning unstable is divergence, not flutter */
+                if (!(up || down) || wa * gaf->b_ref / V < 1e-6 || wb * gaf->b_ref / V < 1e-6)
+                    continue;
+                fv_flutter_crossing c;
+                if ((rc = refine(&s, b, out->speed[is - 1], ga, V, gb, prev_omega[b], prev + (size_t)n * b, &c, fvec, err)) ||
+                    (rc = add_crossing(out, &c, err)))
+                    goto done;
+                if (c.rising && (!out->has_flutter || c.speed < out->flutter_speed)) {
+                    out->has_flutter = 1;
+                    out->flutter_speed = c.speed;
+                    out->flutter_omega = c.omega;
+                    out->flutter_k = c.k;
+                    out->flutter_q = 0.5 * o->density * c.speed * c.speed;
+                    out->flutter_branch = b;
+                    const fv_modes *mf;
+                    const fv_gaf *gf;
+                    if ((rc = system(system_ctx, c.speed, &mf, &gf, err)))
+                        goto done;
+                    double sum = 0.0;
+                    for (int i = 0; i < n; i++)
+                        sum += (out->participation[i] = creal(fvec[i] * conj(fvec[i])) * mf->gen_mass[i]);
+                    for (int i = 0; i < n; i++)
+                        out->participation[i] = sum > 0 ? out->participation[i] / sum : 0.0;
+                }
+            }
+            /* the system provider may have moved (refinement): back to V */
+            if (out->n_crossings && (rc = system(system_ctx, V, &md, &gaf, err)))
+                goto done;
+        }
+        for (int b = 0; b < n; b++)
+            prev_omega[b] = out->omega[(size_t)b * ns + is];
+        double complex *t = prev;
+        prev = cur;
+        cur = t;
+    }
+done:
+    free(prev);
+    free(cur);
+    free(prev_omega);
+    free(s.vec);
+    free(fvec);
+    fvf_work_free(&s.w);
+    return rc;
+}
+
+typedef struct {
+    const fv_modes *md;
+    const fv_gaf *gaf;
+} fixed_system;
+
+static int fixed(void *ctx, double speed, const fv_modes **modes, const fv_gaf **gaf, fv_error *err)
+{
+    (void)speed;
+    (void)err;
+    const fixed_system *f = ctx;
+    *modes = f->md;
+    *gaf = f->gaf;
+    return FV_OK;
+}
+
+int fv_flutter_solve(const fv_modes *modes, const fv_gaf *gaf, const fv_flutter_options *o, fv_flutter_result *out,
+                     fv_error *err)
+{
+    fixed_system f = { modes, gaf };
+    return fv_flutter_sweep(fixed, &f, o, out, err);
+}
