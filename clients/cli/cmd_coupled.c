@@ -204,6 +204,9 @@ int fv_cmd_coupled(int argc, char **argv)
         fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
         return 1;
     }
+    char warn[256];
+    if (fv_mach_warning(c.flow.mach, "flow.mach", warn, sizeof warn))
+        fprintf(stderr, "flexvlm coupled: warning: %s\n", warn);
     int status;
     if (fva_coupling_apply(&o.overrides, &c, &err) != FV_OK) {
         fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);

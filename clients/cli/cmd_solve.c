@@ -88,8 +88,8 @@ static void print_summary(const fv_case *c, const fv_mesh *m, const fv_results *
            m->n_panels, m->n_nodes, c->n_regions, c->n_regions == 1 ? "" : "s", gap_name(c));
     if (o->nodes_path)
         printf("  nodes     %s\n", o->nodes_path);
-    printf("  flow      V = %g m/s, rho = %g kg/m^3, alpha = %g deg, q = %g Pa\n", c->flow.speed, c->flow.density,
-           c->flow.alpha_deg, q);
+    printf("  flow      V = %g m/s, rho = %g kg/m^3, alpha = %g deg, M = %g, q = %g Pa\n", c->flow.speed,
+           c->flow.density, r->alpha_deg, r->mach, q);
     printf("  loads     %s, tip correction %s\n", loads_name(c->solver.loads), c->solver.tip_correction ? "on" : "off");
     printf("  CL        %.6f\n", r->CL);
     printf("  CL_alpha  %.6f /rad\n", r->CL_alpha);
@@ -163,6 +163,9 @@ int fv_cmd_solve(int argc, char **argv)
     if (fv_case_load_file(o.case_path, &c, &e) != FV_OK)
         goto fail;
     have_case = 1;
+    char warn[256];
+    if (fv_mach_warning(c.flow.mach, "flow.mach", warn, sizeof warn))
+        fprintf(stderr, "flexvlm solve: warning: %s\n", warn);
     if (fv_mesh_build(&c, &m, &e) != FV_OK)
         goto fail;
     have_mesh = 1;

@@ -75,6 +75,13 @@ int fvc_aero_eval(void *ctx, const double *xyz, const fv_flow *flow, int increme
         f.density = flow->density;
         fp = &f;
     }
-    return fvc_request_loads(a->client, a->handle, increment, iteration, xyz, xyz ? 3 * a->n_nodes : 0, fp,
-                             &a->call, res, &a->last, err);
+    int rc = fvc_request_loads(a->client, a->handle, increment, iteration, xyz, xyz ? 3 * a->n_nodes : 0, fp,
+                               &a->call, res, &a->last, err);
+    /* The reply carries coefficients, not the flow: keep the one asked for
+     * (the server solves at the case's Mach number). */
+    if (rc == FV_OK && flow) {
+        res->alpha_deg = flow->alpha_deg;
+        res->mach = flow->mach;
+    }
+    return rc;
 }

@@ -235,6 +235,9 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     if (!rc)
         rc = fva_coupling_apply(&a->overrides, &c, &err);
     bad_case = bad_case || rc != FV_OK;
+    char warn[256];
+    if (!rc && fv_mach_warning(c.flow.mach, "flow.mach", warn, sizeof warn))
+        fprintf(stderr, "%s: warning: %s\n", s->program, warn);
     if (!rc && (!c.has_structure || c.structure.model != s->model)) {
         rc = fv_fail(&err, FV_ERR_INVALID, "structure.model: %s needs \"%s\"", s->program, s->model_name);
         bad_case = 1;

@@ -15,6 +15,11 @@ void fv_case_init(fv_case *c)
     c->root_gap = FV_ROOT_GAP_NONE;
     c->flow.beta_deg = 0.0;
     c->flow.cd0 = 0.0;
+    c->flow.mach = 0.0;
+    c->trim.kind = FV_TRIM_NONE;
+    c->trim.alpha_max_deg = 20.0;
+    c->trim.tolerance = 1e-9;
+    c->trim.max_iterations = 30;
     c->solver.loads = FV_LOADS_TND6142;
     c->solver.tip_correction = 1;
     c->solver.geometry_tolerance = 0.0;

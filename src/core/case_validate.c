@@ -194,19 +194,48 @@ static int finite(double v, const char *key, fv_error *err)
     return FV_OK;
 }
 
+static int check_trim(const fv_case *c, fv_error *err)
+{
+    const fv_trim *t = &c->trim;
+    if (t->kind == FV_TRIM_NONE)
+        return FV_OK;
+    if ((unsigned)t->kind > FV_TRIM_LIFT)
+        return fv_fail(err, FV_ERR_INVALID, "trim: unknown kind %d", (int)t->kind);
+    int rc;
+    if (t->kind == FV_TRIM_NZ) {
+        if ((rc = finite(t->nz, "trim.nz", err)))
+            return rc;
+        if (!(c->weight > 0.0))
+            return fv_fail(err, FV_ERR_INVALID, "trim.nz: needs the aircraft weight (top-level \"weight\" > 0)");
+        if (t->nz == 0.0)
+            return fv_fail(err, FV_ERR_INVALID, "trim.nz: must not be 0 (zero lift: give flow.alpha_deg of zero lift instead)");
+    } else {
+        if ((rc = finite(t->lift, "trim.lift", err)))
+            return rc;
+        if (t->lift == 0.0)
+            return fv_fail(err, FV_ERR_INVALID, "trim.lift: must not be 0");
+    }
+    if (!isfinite(t->alpha_max_deg) || !(t->alpha_max_deg > 0.0 && t->alpha_max_deg < 90.0))
+        return fv_fail(err, FV_ERR_INVALID, "trim.alpha_max_deg: must lie in (0, 90) (got %g)", t->alpha_max_deg);
+    if (!isfinite(t->tolerance) || !(t->tolerance > 0.0 && t->tolerance < 0.1))
+        return fv_fail(err, FV_ERR_INVALID, "trim.tolerance: must lie in (0, 0.1) (got %g)", t->tolerance);
+    if (t->max_iterations < 1 || t->max_iterations > 1000)
+        return fv_fail(err, FV_ERR_INVALID, "trim.max_iterations: must be in 1..1000 (got %d)", t->max_iterations);
+    return FV_OK;
+}
+
 static int check_flow(const fv_case *c, fv_error *err)
 {
     int rc;
     if ((rc = positive(c->s_ref, "reference.area", err)) || (rc = positive(c->c_ref, "reference.chord", err)) ||
         (rc = positive(c->b_ref, "reference.span", err)) || (rc = positive(c->flow.speed, "flow.speed", err)) ||
         (rc = positive(c->flow.density, "flow.density", err)) || (rc = finite(c->flow.alpha_deg, "flow.alpha_deg", err)) ||
-        (rc = finite(c->flow.beta_deg, "flow.beta_deg", err)) || (rc = nonnegative(c->flow.cd0, "flow.cd0", err)) ||
-        (rc = nonnegative(c->weight, "weight", err)))
+        (rc = fv_check_sideslip(c->flow.beta_deg, "flow.beta_deg", err)) ||
+        (rc = fv_check_mach(c->flow.mach, "flow.mach", err)) || (rc = nonnegative(c->flow.cd0, "flow.cd0", err)) ||
+        (rc = nonnegative(c->weight, "weight", err)) || (rc = check_trim(c, err)))
         return rc;
     if (!(fabs(c->flow.alpha_deg) < 90.0))
         return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: must lie in (-90, 90) (got %g)", c->flow.alpha_deg);
-    if (!(fabs(c->flow.beta_deg) < 90.0))
-        return fv_fail(err, FV_ERR_INVALID, "flow.beta_deg: must lie in (-90, 90) (got %g)", c->flow.beta_deg);
     if ((unsigned)c->solver.loads > FV_LOADS_KJ)
         return fv_fail(err, FV_ERR_INVALID, "solver.loads: unknown method %d", (int)c->solver.loads);
     if ((unsigned)c->solver.span_spacing > FV_SPACING_COSINE)

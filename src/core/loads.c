@@ -69,6 +69,7 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
                      double *t_drag)
 {
     const fv_panels *g = &s->g;
+    const fv_panels *gr = fv_solver_real_panels(s); /* chords, areas, points, angles */
     const fv_case *c = &s->c;
     const int nb = g->nb, npc = g->npc, n = g->n_wing, nsys = g->n_sys;
     const double V = flow->speed, rho = flow->density, q = 0.5 * rho * V * V;
@@ -110,10 +111,10 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
             int p = i + j * nb;
             wsum += g->s[p];
             ysum += g->my[p];
-            csum += g->cmean[p];
+            csum += gr->cmean[p];
             lsum += lsn[p];
             tsum += ltn[p];
-            th += g->theta[p];
+            th += gr->theta[p];
         }
         double width = wsum / npc;
         sw[i] = width;
@@ -175,6 +176,8 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
     r->lift = r->CL * q * S;
     r->induced_drag = r->CDi * q * S;
     r->nz = c->weight > 0.0 ? r->lift / c->weight : 0.0;
+    r->alpha_deg = flow->alpha_deg;
+    r->mach = flow->mach;
 
     /* Panel forces, pressures, moments. */
     const double eD[3] = {ca, 0.0, sa};
@@ -182,18 +185,18 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
     memset(r->moment, 0, sizeof r->moment);
     for (int p = 0; p < n; p++) {
         int i = p % nb;
-        double f[3], d0 = flow->cd0 * q * g->cmean[p] * g->s[p];
+        double f[3], d0 = flow->cd0 * q * gr->cmean[p] * g->s[p];
         if (kj) {
             for (int k = 0; k < 3; k++)
                 f[k] = kjf[3 * (size_t)p + k] + d0 * eD[k];
         } else {
             double L = (ls[p] + lt[p]) * q * S, dir[3];
             double D = L * sin(ai[i]) + d0;
-            lift_dir(g, p, ca, sa, dir);
+            lift_dir(gr, p, ca, sa, dir);
             for (int k = 0; k < 3; k++)
                 f[k] = L * dir[k] + D * eD[k];
         }
-        double P[3] = {g->mx[p], g->my[p], g->mz[p]}, nn[3] = {g->pnx[p], g->pny[p], g->pnz[p]};
+        double P[3] = {gr->mx[p], gr->my[p], gr->mz[p]}, nn[3] = {gr->pnx[p], gr->pny[p], gr->pnz[p]};
         for (int k = 0; k < 3; k++) {
             r->panel_force[3 * (size_t)p + k] = f[k];
             r->panel_point[3 * (size_t)p + k] = P[k];
@@ -204,7 +207,7 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
         r->moment[1] += P[2] * f[0] - P[0] * f[2];
         r->moment[2] += P[0] * f[1] - P[1] * f[0];
         double fn = f[0] * nn[0] + f[1] * nn[1] + f[2] * nn[2];
-        r->panel_dp[p] = fn / g->area[p];
+        r->panel_dp[p] = fn / gr->area[p];
         r->panel_dcp[p] = r->panel_dp[p] / q;
     }
     nodal_forces(s, r);

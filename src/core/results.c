@@ -86,7 +86,7 @@ static int first_bad(const double *v, size_t n)
 int fv_results_check_finite(const fv_results *r, fv_error *err)
 {
     const double scalars[] = {r->CL, r->CL_alpha, r->CL_spanwise, r->CL_chordwise, r->CDi, r->CDi_CL2,
-                              r->CDi_tip_corrected, r->lift, r->induced_drag, r->nz, r->q,
+                              r->CDi_tip_corrected, r->lift, r->induced_drag, r->nz, r->q, r->alpha_deg, r->mach,
                               r->force[0], r->force[1], r->force[2], r->moment[0], r->moment[1], r->moment[2]};
     int k = first_bad(scalars, sizeof scalars / sizeof scalars[0]);
     if (k >= 0)

@@ -103,7 +103,7 @@ void fv_solver_destroy(fv_solver *s)
         return;
     free_factors(s);
     free_basis(s);
-    fv_panels_free(&s->g);
+    fv_solver_free_geometry(s);
     free(s->geo_xyz);
     fv_mesh_free(&s->m);
     fv_case_free(&s->c);
@@ -221,8 +221,13 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         return fv_fail(err, FV_ERR_INVALID, "flow.speed: must be > 0");
     if (!(fl->density > 0.0) || !isfinite(fl->density))
         return fv_fail(err, FV_ERR_INVALID, "flow.density: must be > 0");
-    if (!isfinite(fl->alpha_deg) || !isfinite(fl->beta_deg) || !isfinite(fl->cd0))
-        return fv_fail(err, FV_ERR_INVALID, "flow: alpha_deg, beta_deg and cd0 must be finite");
+    if (!isfinite(fl->alpha_deg) || !isfinite(fl->cd0))
+        return fv_fail(err, FV_ERR_INVALID, "flow: alpha_deg and cd0 must be finite");
+    int rcf = fv_check_sideslip(fl->beta_deg, "flow.beta_deg", err);
+    if (!rcf)
+        rcf = fv_check_mach(fl->mach, "flow.mach", err);
+    if (rcf)
+        return rcf;
     if (!(fabs(fl->alpha_deg) < 90.0))
         return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: %g is not in (-90, 90)", fl->alpha_deg);
     /* Pressures are forces / q and coefficients loads / q: q must be an
@@ -237,13 +242,15 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
     s->st.t_solve = s->st.t_loads = s->st.t_drag = 0.0;
     int refactored = 0;
 
-    if (!s->have_geo || !same_nodes(s, nodes)) {
+    /* The stretched lattice depends on Mach: a Mach change is a geometry change. */
+    if (!s->have_geo || fl->mach != s->geo_mach || !same_nodes(s, nodes)) {
         double t0 = now_s();
         s->have_geo = 0;
         s->basis_valid = 0;
-        int rc = fv_panels_build(&s->g, &s->c, &s->m, nodes, err);
+        int rc = fv_solver_build_geometry(s, nodes, fl->mach, err);
         if (rc)
             return rc;
+        s->geo_mach = fl->mach;
         memcpy(s->geo_xyz, nodes, sizeof(double) * 3 * (size_t)s->m.n_nodes);
         s->have_geo = 1;
         s->st.n_geometry++;
@@ -280,7 +287,7 @@ int fv_solver_results_alloc(const fv_solver *s, fv_results *res, fv_error *err)
 
 size_t fv_solver_bytes(const fv_solver *s)
 {
-    size_t b = sizeof *s + fv_panels_bytes(&s->g) + sizeof(double) * 6 * (size_t)s->m.n_nodes;
+    size_t b = sizeof *s + fv_solver_geometry_bytes(s) + sizeof(double) * 6 * (size_t)s->m.n_nodes;
     size_t n = (size_t)s->g.n_sys;
     for (int k = 0; k < 2; k++)
         if (s->lu[k])

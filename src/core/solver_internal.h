@@ -17,9 +17,17 @@
 struct fv_solver {
     fv_case c;
     fv_mesh m;
-    fv_panels g;
+    fv_panels g;          /* the lattice the influence system sees */
     int have_geo;
     double *geo_xyz;      /* nodes the geometry was built from (3 n_nodes) */
+    double geo_mach;      /* Mach number the geometry was built for */
+
+    /* Compressible flow (geometry_mach.c): g is then the Prandtl-Glauert
+     * stretched lattice with the real wing's normals, g_real the real one
+     * (chords, areas, points of action, angles of the loads). */
+    int stretched;
+    fv_panels g_real;
+    double *pg_xyz;       /* 3 n_nodes stretched nodes */
 
     /* Two LU buffers: the current factorisation and the previous one (kept
      * reachable after a geometry change, for a stale-factor preconditioner). */
@@ -37,6 +45,16 @@ struct fv_solver {
 
     fv_solver_stats st;
 };
+
+/* Builds s->g (and s->g_real when mach > 0) from nodes (geometry_mach.c). */
+int fv_solver_build_geometry(fv_solver *s, const double *nodes, double mach, fv_error *err);
+void fv_solver_free_geometry(fv_solver *s);
+size_t fv_solver_geometry_bytes(const fv_solver *s);
+/* The panels of the real wing: g, or g_real for a stretched lattice. */
+static inline const fv_panels *fv_solver_real_panels(const fv_solver *s)
+{
+    return s->stretched ? &s->g_real : &s->g;
+}
 
 /* Loads of one solve from the basis and the flow (loads.c). */
 int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_error *err,

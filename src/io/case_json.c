@@ -107,7 +107,7 @@ static int parse_object_start(const cJSON *root, const char *key, int required, 
 static int parse_reference_flow(const cJSON *root, fv_case *c, fv_error *err)
 {
     static const char *const rkeys[] = { "area", "chord", "span", NULL };
-    static const char *const fkeys[] = { "speed", "density", "alpha_deg", "beta_deg", "cd0", NULL };
+    static const char *const fkeys[] = { "speed", "density", "alpha_deg", "beta_deg", "cd0", "mach", NULL };
     const cJSON *ref, *flow;
     int rc;
     if ((rc = parse_object_start(root, "reference", FVJ_REQUIRED, rkeys, &ref, err)) ||
@@ -119,7 +119,8 @@ static int parse_reference_flow(const cJSON *root, fv_case *c, fv_error *err)
         (rc = fvj_number(flow, "flow", "density", FVJ_REQUIRED, &c->flow.density, err)) ||
         (rc = fvj_number(flow, "flow", "alpha_deg", FVJ_REQUIRED, &c->flow.alpha_deg, err)) ||
         (rc = fvj_number(flow, "flow", "beta_deg", FVJ_OPTIONAL, &c->flow.beta_deg, err)) ||
-        (rc = fvj_number(flow, "flow", "cd0", FVJ_OPTIONAL, &c->flow.cd0, err)))
+        (rc = fvj_number(flow, "flow", "cd0", FVJ_OPTIONAL, &c->flow.cd0, err)) ||
+        (rc = fvj_number(flow, "flow", "mach", FVJ_OPTIONAL, &c->flow.mach, err)))
         return rc;
     return FV_OK;
 }

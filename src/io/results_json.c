@@ -64,10 +64,12 @@ static int build_panels(cJSON *root, const fv_results *r)
 static int build(cJSON *root, const fv_case *c, const fv_results *r)
 {
     if (c) {
-        if (!cJSON_AddStringToObject(root, "name", c->name) || !add_num(root, "alpha_deg", c->flow.alpha_deg) ||
-            !add_num(root, "speed", c->flow.speed) || !add_num(root, "density", c->flow.density))
+        if (!cJSON_AddStringToObject(root, "name", c->name) || !add_num(root, "speed", c->flow.speed) ||
+            !add_num(root, "density", c->flow.density))
             return 0;
     }
+    if (!add_num(root, "alpha_deg", r->alpha_deg) || !add_num(root, "mach", r->mach))
+        return 0;
     return add_num(root, "n_panels", r->n_panels) && add_num(root, "n_strips", r->n_strips) &&
            add_num(root, "n_nodes", r->n_nodes) && add_num(root, "CL", r->CL) &&
            add_num(root, "CL_alpha", r->CL_alpha) && add_num(root, "CL_spanwise", r->CL_spanwise) &&

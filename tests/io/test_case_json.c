@@ -19,7 +19,7 @@ static const char *BASE =
     "    \"n_span\": 5, \"elastic_axis\": {\"root\": [1.1, 2, 0.1], \"tip\": [1.4, 4, 0.3]}}],\n"
     "   \"n_chord\": 4, \"root_gap\": \"dummy\", \"span_spacing\": \"cosine\"},\n"
     " \"reference\": {\"area\": 10, \"chord\": 1.25, \"span\": 8},\n"
-    " \"flow\": {\"speed\": 30, \"density\": 1.2, \"alpha_deg\": 3, \"beta_deg\": 1, \"cd0\": 0.01},\n"
+    " \"flow\": {\"speed\": 30, \"density\": 1.2, \"alpha_deg\": 3, \"beta_deg\": 0, \"cd0\": 0.01, \"mach\": 0.3},\n"
     " \"weight\": 500,\n"
     " \"solver\": {\"loads\": \"kj\", \"tip_correction\": false, \"geometry_tolerance\": 1e-9},\n"
     " \"structure\": {\"model\": \"beam\", \"elements\": 12, \"EA\": 1e8, \"GJ\": [1e4, 2e4], \"EI_flap\": 3e4,\n"
@@ -82,7 +82,7 @@ static void test_base(void)
     FVT_CHECK(c.root_gap == FV_ROOT_GAP_DUMMY && c.solver.span_spacing == FV_SPACING_COSINE);
     FVT_NEAR(c.s_ref, 10, 0); FVT_NEAR(c.c_ref, 1.25, 0); FVT_NEAR(c.b_ref, 8, 0);
     FVT_NEAR(c.flow.speed, 30, 0); FVT_NEAR(c.flow.density, 1.2, 0); FVT_NEAR(c.flow.alpha_deg, 3, 0);
-    FVT_NEAR(c.flow.beta_deg, 1, 0); FVT_NEAR(c.flow.cd0, 0.01, 0); FVT_NEAR(c.weight, 500, 0);
+    FVT_NEAR(c.flow.beta_deg, 0, 0); FVT_NEAR(c.flow.mach, 0.3, 0); FVT_NEAR(c.flow.cd0, 0.01, 0); FVT_NEAR(c.weight, 500, 0);
     FVT_CHECK(c.solver.loads == FV_LOADS_KJ && c.solver.tip_correction == 0);
     FVT_NEAR(c.solver.geometry_tolerance, 1e-9, 0);
     FVT_CHECK(c.has_structure && c.structure.model == FV_STRUCT_BEAM && c.structure.elements == 12);
@@ -150,7 +150,11 @@ static void test_rejections(void)
     reject("\"tip\": [1.1, 2, 0.1]}", "\"tip\": [1.1, 2, 0.1], \"mid\": [0,0,0]}", FV_ERR_INVALID,
            "wing.regions[0].elastic_axis.mid: unknown key");
     reject("\"chord\": 1.25", "\"chord\": 1.25, \"mac\": 1", FV_ERR_INVALID, "reference.mac: unknown key");
-    reject("\"cd0\": 0.01", "\"cd0\": 0.01, \"mach\": 0.3", FV_ERR_INVALID, "flow.mach: unknown key");
+    reject("\"cd0\": 0.01", "\"cd0\": 0.01, \"mahc\": 0.3", FV_ERR_INVALID, "flow.mahc: unknown key");
+    /* Sideslip (symmetric half-model) and non-subsonic Mach are refused. */
+    reject("\"beta_deg\": 0", "\"beta_deg\": 30", FV_ERR_INVALID, "flow.beta_deg: sideslip 30 deg cannot be represented");
+    reject("\"mach\": 0.3", "\"mach\": 1.0", FV_ERR_INVALID, "flow.mach: 1 is not subsonic");
+    reject("\"mach\": 0.3", "\"mach\": -0.2", FV_ERR_INVALID, "flow.mach: must be a finite number >= 0");
     reject("\"loads\": \"kj\"", "\"load\": \"kj\"", FV_ERR_INVALID, "solver.load: unknown key");
     reject("\"gravity\": 9.81", "\"gravity\": 9.81, \"G\": 1", FV_ERR_INVALID, "structure.G: unknown key");
     reject("\"iqn_reuse\"", "\"reuse\"", FV_ERR_INVALID, "coupling.reuse: unknown key");

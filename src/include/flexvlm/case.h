@@ -5,6 +5,8 @@
 #ifndef FLEXVLM_CASE_H
 #define FLEXVLM_CASE_H
 
+#include <stddef.h>
+
 #include "error.h"
 
 typedef struct {
@@ -22,9 +24,23 @@ typedef struct {
     double speed;      /* m/s, > 0 */
     double density;    /* kg/m^3, > 0 */
     double alpha_deg;  /* angle of attack */
-    double beta_deg;   /* sideslip (carried into force axes only) */
+    double beta_deg;   /* sideslip: must be 0 (the symmetric half-model cannot represent it) */
     double cd0;        /* parasite drag coefficient of the sections */
+    double mach;       /* free-stream Mach number, [0, 1): Prandtl-Glauert (Goethert) similarity */
 } fv_flow;
+
+/* Trim: the angle of attack is found so that the lift of both semi-wings
+ * equals nz * weight (FV_TRIM_NZ) or a given lift (FV_TRIM_LIFT). */
+typedef enum { FV_TRIM_NONE = 0, FV_TRIM_NZ, FV_TRIM_LIFT } fv_trim_kind;
+
+typedef struct {
+    fv_trim_kind kind;
+    double nz;             /* FV_TRIM_NZ: load factor (needs the case's weight) */
+    double lift;           /* FV_TRIM_LIFT: target lift [N], both semi-wings */
+    double alpha_max_deg;  /* |alpha| above this is "trim not reachable" (default 20) */
+    double tolerance;      /* |lift - target| <= tolerance |target| (default 1e-9) */
+    int max_iterations;    /* secant steps (default 30) */
+} fv_trim;
 
 typedef struct {
     fv_loads_method loads;
@@ -92,6 +108,7 @@ typedef struct {
     double s_ref, c_ref, b_ref;  /* full-span reference area, chord, span */
     fv_flow flow;
     double weight;               /* N; 0 = not given (nz reported as 0) */
+    fv_trim trim;                /* kind FV_TRIM_NONE: fixed flow.alpha_deg */
     fv_solver_options solver;
     int has_structure;
     fv_structure structure;
@@ -116,6 +133,18 @@ void fv_case_free(fv_case *c);
 /* Geometric and range checks shared by every producer of a case (JSON or
  * code): names the offending field, e.g. "wing.regions[1].n_span". */
 int fv_case_validate(const fv_case *c, fv_error *err);
+
+/* Flow checks shared by the case validation and every solve that takes a
+ * flow of its own (src/core/flow_checks.c); key names the field in the
+ * message, e.g. "flow.mach" or "load_cases[2].mach". */
+#define FV_MACH_VALIDITY_LIMIT 0.8  /* Prandtl-Glauert similarity above this: warn */
+int fv_check_mach(double mach, const char *key, fv_error *err);      /* finite, 0 <= M < 1 */
+int fv_check_sideslip(double beta_deg, const char *key, fv_error *err); /* must be 0 */
+/* Above FV_MACH_VALIDITY_LIMIT: writes the warning the programs print
+ * (key names the field) into buf and returns 1; else 0. */
+int fv_mach_warning(double mach, const char *key, char *buf, size_t n);
+/* Compressibility factor beta = sqrt(1 - M^2) of a checked Mach number. */
+double fv_mach_beta(double mach);
 
 /* JSON reader (src/io). Rejects unknown keys and wrong types, naming the key. */
 int fv_case_parse_json(const char *text, fv_case *out, fv_error *err);

@@ -19,6 +19,8 @@ typedef struct {
     double induced_drag;    /* N, both semi-wings */
     double nz;              /* lift / weight, 0 if no weight */
     double q;               /* dynamic pressure used */
+    double alpha_deg;       /* angle of attack of this solve (the trimmed one when trimmed) */
+    double mach;            /* free-stream Mach number of this solve */
 
     /* Right semi-wing, global body axes; moment about the origin. */
     double force[3], moment[3];

@@ -1,8 +1,9 @@
 /* The vortex-lattice solver of one case. It owns copies of the case and the
  * mesh, the panel geometry, the influence matrix and its LU factorisation.
  * A solve with the same nodes (within the case's geometry tolerance) reuses
- * the factorisation; a flow change only re-solves; a node change rebuilds the
- * geometry, reassembles and refactorises. The counters in fv_solver_stats let
+ * the factorisation; a flow change (speed, density, alpha) only re-solves;
+ * a node change or a Mach change (the compressible lattice is stretched by
+ * 1/beta) rebuilds the geometry, reassembles and refactorises. The counters in fv_solver_stats let
  * callers see which happened. Not thread-safe per handle; different handles
  * may be used from different threads at once. */
 #ifndef FLEXVLM_SOLVER_H

@@ -1,0 +1,49 @@
+/* Flow values every solve must refuse, wherever the flow comes from (the
+ * case file, a load case, a server request): a Mach number outside the
+ * subsonic range of the linear compressible model, and sideslip, which the
+ * symmetric half-model cannot represent (the left semi-wing is the mirror
+ * image of the right one with the same circulations, so the flow must be
+ * symmetric too). */
+#include "flexvlm/case.h"
+
+#include <math.h>
+#include <stdio.h>
+
+int fv_check_mach(double mach, const char *key, fv_error *err)
+{
+    if (!isfinite(mach) || mach < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "%s: must be a finite number >= 0 (got %g)", key, mach);
+    if (!(mach < 1.0))
+        return fv_fail(err, FV_ERR_INVALID,
+                       "%s: %g is not subsonic; the Prandtl-Glauert (Goethert) similarity of the steady "
+                       "lattice holds only for M < 1 (and is accurate below about %g)",
+                       key, mach, FV_MACH_VALIDITY_LIMIT);
+    return FV_OK;
+}
+
+int fv_check_sideslip(double beta_deg, const char *key, fv_error *err)
+{
+    if (!isfinite(beta_deg))
+        return fv_fail(err, FV_ERR_INVALID, "%s: must be finite", key);
+    if (beta_deg != 0.0)
+        return fv_fail(err, FV_ERR_INVALID,
+                       "%s: sideslip %g deg cannot be represented: flexvlm solves the right semi-wing and "
+                       "mirrors it (symmetric flow only); give 0 or leave the key out",
+                       key, beta_deg);
+    return FV_OK;
+}
+
+double fv_mach_beta(double mach)
+{
+    return sqrt((1.0 - mach) * (1.0 + mach));
+}
+
+int fv_mach_warning(double mach, const char *key, char *buf, size_t n)
+{
+    if (!(mach > FV_MACH_VALIDITY_LIMIT))
+        return 0;
+    snprintf(buf, n, "%s %g is above %g: Prandtl-Glauert similarity ignores the transonic effects "
+             "(shocks, local supersonic flow) that matter there; treat the loads as indicative",
+             key, mach, FV_MACH_VALIDITY_LIMIT);
+    return 1;
+}
