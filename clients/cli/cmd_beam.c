@@ -6,7 +6,7 @@
  * solve, and the beam node displacements/rotations and the deformed
  * aerodynamic nodes come out as JSON. Exit status: 0 converged, 1 failed
  * (message on stderr; the JSON, if asked for, still holds the state reached),
- * 2 usage. */
+ * 2 bad usage, case, loads file or output path (checked before the solve). */
 #include "commands.h"
 #include "fvargs.h"
 
@@ -47,36 +47,6 @@ static fva_result parse_args(int argc, char **argv, options *o)
                            .about = "Static solve of the case's nonlinear beam (structure.model \"beam\") under given loads.",
                            .positional = pos, .groups = {opts}};
     return fva_parse(&spec, argc, argv);
-}
-
-static char *read_text(const char *path, fv_error *e)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        fv_fail(e, FV_ERR_IO, "%s: cannot open", path);
-        return NULL;
-    }
-    size_t cap = 4096, len = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        size_t got = fread(buf + len, 1, cap - len - 1, f);
-        len += got;
-        if (len + 1 < cap)
-            break;
-        char *nb = realloc(buf, cap *= 2);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-        }
-        buf = nb;
-    }
-    fclose(f);
-    if (!buf) {
-        fv_fail(e, FV_ERR_NOMEM, "%s", path);
-        return NULL;
-    }
-    buf[len] = '\0';
-    return buf;
 }
 
 /* A [x, y, z] array of finite numbers. */
@@ -238,26 +208,14 @@ static cJSON *result_json(const fv_case *c, const fv_structure_solver *s, const 
     return j;
 }
 
-static int write_json(const char *path, cJSON *j)
+static int write_json(const char *path, cJSON *j, fv_error *e)
 {
     char *text = cJSON_Print(j);
-    if (!text) {
-        fputs("flexvlm beam: out of memory writing JSON\n", stderr);
-        return 1;
-    }
-    int bad = 0;
-    if (!strcmp(path, "-")) {
-        puts(text);
-    } else {
-        FILE *f = fopen(path, "w");
-        bad = !f || fputs(text, f) < 0 || fputc('\n', f) < 0;
-        if (f && fclose(f))
-            bad = 1;
-        if (bad)
-            fprintf(stderr, "flexvlm beam: --json %s: cannot write\n", path);
-    }
+    if (!text)
+        return fv_fail(e, FV_ERR_NOMEM, "--json %s: out of memory", path);
+    int rc = fv_output_text(path, text, e);
     free(text);
-    return bad;
+    return rc;
 }
 
 int fv_cmd_beam(int argc, char **argv)
@@ -276,12 +234,15 @@ int fv_cmd_beam(int argc, char **argv)
     loads_in L = {0};
     double *xyz = NULL;
     char *text = NULL;
-    int have_case = 0, have_mesh = 0, have_s = 0, status = 1;
+    int have_case = 0, have_mesh = 0, have_s = 0, status = 1, bad_input = 1;
     memset(&s, 0, sizeof s);
+    const char *inputs[] = {o.case_path, o.loads_path, NULL};
 
     if (fv_case_load_file(o.case_path, &c, &e) != FV_OK)
         goto fail;
     have_case = 1;
+    if (o.json_path && fv_output_check("--json", o.json_path, inputs, &e) != FV_OK)
+        goto fail;
     if (!c.has_structure || c.structure.model != FV_STRUCT_BEAM) {
         fv_fail(&e, FV_ERR_INVALID, "%s: structure.model must be \"beam\"", o.case_path);
         goto fail;
@@ -302,7 +263,7 @@ int fv_cmd_beam(int argc, char **argv)
         fv_fail(&e, FV_ERR_NOMEM, "beam loads");
         goto fail;
     }
-    if (!(text = read_text(o.loads_path, &e)))
+    if (fv_read_text_file(o.loads_path, (size_t)64 << 20, &text, &e) != FV_OK)
         goto fail;
     if (parse_loads(text, m.n_nodes, nbeam, &L, &e) != FV_OK) {
         char msg[FV_ERROR_MSG_LEN];
@@ -310,6 +271,7 @@ int fv_cmd_beam(int argc, char **argv)
         fv_fail(&e, e.code, "%s: %s", o.loads_path, msg);
         goto fail;
     }
+    bad_input = 0;
     if (L.steps > 1) {
         fv_beam_options opt;
         fv_beam_options_default(&opt);
@@ -333,11 +295,15 @@ int fv_cmd_beam(int argc, char **argv)
     }
     if (o.json_path) {
         cJSON *j = result_json(&c, &s, &m, xyz, rc, &e);
-        int bad = !j || write_json(o.json_path, j);
+        fv_error we;
+        int bad = !j ? fv_fail(&we, FV_ERR_NOMEM, "--json: out of memory") : write_json(o.json_path, j, &we);
         cJSON_Delete(j);
-        if (bad && rc == FV_OK) {
-            status = 1;
-            goto done;
+        if (bad) {
+            fprintf(stderr, "flexvlm beam: %s\n", we.msg);
+            if (rc == FV_OK) {
+                status = 1;
+                goto done;
+            }
         }
     }
     if (rc != FV_OK)
@@ -346,6 +312,7 @@ int fv_cmd_beam(int argc, char **argv)
     goto done;
 fail:
     fprintf(stderr, "flexvlm beam: %s\n", e.msg);
+    status = bad_input ? 2 : 1;
 done:
     free(text);
     free(xyz);

@@ -221,6 +221,11 @@ int fv_cmd_bench(int argc, char **argv)
         sizes[0] = panels;
         n_sizes = 1;
     }
+    fv_error err;
+    if (json && fv_output_check("--json", json, NULL, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm bench: %s\n", err.msg);
+        return 2;
+    }
     bench_row rows[6];
     printf("%7s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "panels", "geom_s", "asm_s",
            "fact_s", "solve_s", "loads_s", "drag_s", "total_s", "dgetrf_s", "tot/getrf",
@@ -236,13 +241,18 @@ int fv_cmd_bench(int argc, char **argv)
         fflush(stdout);
     }
     if (json) {
-        FILE *f = fopen(json, "w");
-        if (!f) {
-            fprintf(stderr, "flexvlm bench: cannot write %s\n", json);
+        FILE *f = stdout;
+        int to_stdout = !strcmp(json, "-");
+        if ((!to_stdout && fv_output_open(json, &f, &err) != FV_OK)) {
+            fprintf(stderr, "flexvlm bench: %s\n", err.msg);
             return 1;
         }
         write_json(f, rows, n_sizes);
-        fclose(f);
+        int bad = to_stdout ? fflush(stdout) != 0 || ferror(stdout) : fv_output_close(f, json, &err) != FV_OK;
+        if (bad) {
+            fprintf(stderr, "flexvlm bench: %s\n", to_stdout ? "standard output: write failed" : err.msg);
+            return 1;
+        }
     }
     return 0;
 }

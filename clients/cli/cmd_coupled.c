@@ -5,7 +5,8 @@
  * by the same fv_coupled_run as the client-server run. Prints one line per
  * iteration and a summary, writes the JSON summary (also after a failure,
  * with the partial results) and, with --out, the VTK series.
- * Exit status: 0 converged, 1 failed (message on stderr), 2 usage. */
+ * Exit status: 0 converged, 1 the run failed (message on stderr), 2 bad
+ * usage, case or output path (checked before the run). */
 #include "commands.h"
 #include "coupling_opts.h"
 
@@ -15,11 +16,9 @@
 #include "fvccx.h"
 #endif
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 typedef struct {
     const char *case_path, *json_path, *out_dir;
@@ -128,7 +127,7 @@ static int make_structure(const fv_case *c, const fv_mesh *m, const options *o,
 #endif
 }
 
-static int run(const options *o, fv_case *c)
+static int run(const options *o, fv_case *c, const char *json_path)
 {
     fv_error err;
     fv_error_clear(&err);
@@ -143,29 +142,21 @@ static int run(const options *o, fv_case *c)
     ctx.semi_span = 0.5 * c->b_ref;
     fv_coupled_result res;
     memset(&res, 0, sizeof res);
-    char json_buf[1024];
-    const char *json_path = o->json_path;
 
     int rc = fv_mesh_build(c, &m, &err);
     if (rc == FV_OK)
         rc = fv_solver_create(c, &m, &solver, &err);
     if (rc == FV_OK)
         rc = make_structure(c, &m, o, &st, &err);
-    if (rc == FV_OK && o->out_dir) {
-        rc = fv_make_dirs(o->out_dir, &err);
-        if (rc == FV_OK)
-            rc = fv_vtk_series_create(o->out_dir, c->name, &ctx.vtk, &err);
-        if (rc == FV_OK && !json_path) {
-            snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", o->out_dir, c->name);
-            json_path = json_buf;
-        }
-    }
+    if (rc == FV_OK && o->out_dir)
+        rc = fv_vtk_series_create(o->out_dir, c->name, &ctx.vtk, &err);
     int ran = 0;
     if (rc == FV_OK) {
         fv_coupled_hooks hooks = {.on_iteration = print_iteration, .iteration_ctx = &ctx, .on_increment = on_increment, .increment_ctx = &ctx};
         rc = fv_coupled_run(c, &m, fv_aero_solver_fn, solver, &st, &hooks, &res, &err);
         ran = 1;
-        print_summary(c, &res, ctx.semi_span);
+        if (!o->quiet || !json_path || strcmp(json_path, "-"))
+            print_summary(c, &res, ctx.semi_span);
     }
     int status = rc == FV_OK ? 0 : 1;
     if (rc != FV_OK)
@@ -175,7 +166,7 @@ static int run(const options *o, fv_case *c)
         if (fv_coupled_write_json(json_path, c, &m, &res, &ctx.log, rc == FV_OK ? NULL : err.msg, &werr) != FV_OK) {
             fprintf(stderr, "flexvlm coupled: %s\n", werr.msg);
             status = 1;
-        } else if (!o->quiet) {
+        } else if (!o->quiet && strcmp(json_path, "-")) {
             printf("  wrote %s\n", json_path);
         }
     }
@@ -201,18 +192,31 @@ int fv_cmd_coupled(int argc, char **argv)
     fv_case c;
     fv_error err;
     if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
-        return 1;
+        fprintf(stderr, "flexvlm coupled: %s\n", err.msg);
+        return 2;
     }
     char warn[256];
     if (fv_mach_warning(c.flow.mach, "flow.mach", warn, sizeof warn))
         fprintf(stderr, "flexvlm coupled: warning: %s\n", warn);
+    /* Outputs are checked before the run: a long run must not end in a
+     * summary that cannot be written, nor overwrite the case. */
+    char json_buf[4096];
+    const char *json_path = o.json_path;
+    if (!json_path && o.out_dir) {
+        snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", o.out_dir, c.name);
+        json_path = json_buf;
+    }
+    if (json_path && !strcmp(json_path, "-"))
+        o.quiet = 1; /* standard output carries the JSON only */
+    const char *inputs[] = {o.case_path, NULL};
     int status;
-    if (fva_coupling_apply(&o.overrides, &c, &err) != FV_OK) {
+    if (fva_coupling_apply(&o.overrides, &c, &err) != FV_OK ||
+        (o.out_dir && fv_output_check_dir("--out", o.out_dir, &err) != FV_OK) ||
+        (json_path && fv_output_check("--json", json_path, inputs, &err) != FV_OK)) {
         fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
         status = 2;
     } else {
-        status = run(&o, &c);
+        status = run(&o, &c, json_path);
     }
     fv_case_free(&c);
     return status;

@@ -2,17 +2,16 @@
  * rigid (or given-deformation) aerodynamic solve. Loads and meshes the case,
  * optionally replaces the nodes by a .nod file, solves, prints a summary and
  * writes the files of docs/FILES.md into DIR (default: the current folder).
- * Exit status: 0 solved, 1 failed (message on stderr), 2 usage. */
+ * Exit status: 0 solved, 1 the solve or a write failed, 2 bad usage, case,
+ * node file or output path (checked before the solve). */
 #include "commands.h"
 #include "fvargs.h"
 
 #include "flexvlm/flexvlm.h"
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 
 typedef struct {
@@ -49,22 +48,6 @@ static double now(void)
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int ensure_dir(const char *dir)
-{
-    struct stat st;
-    if (stat(dir, &st) == 0) {
-        if (S_ISDIR(st.st_mode))
-            return 0;
-        fprintf(stderr, "flexvlm solve: --out %s: not a folder\n", dir);
-        return 1;
-    }
-    if (mkdir(dir, 0777) != 0) {
-        fprintf(stderr, "flexvlm solve: --out %s: cannot create: %s\n", dir, strerror(errno));
-        return 1;
-    }
-    return 0;
 }
 
 static const char *loads_name(fv_loads_method m) { return m == FV_LOADS_KJ ? "kj (vector Kutta-Joukowski)" : "tnd6142"; }
@@ -106,36 +89,33 @@ static void print_summary(const fv_case *c, const fv_mesh *m, const fv_results *
            wall);
 }
 
-static int write_outputs(const options *o, const fv_case *c, const fv_mesh *m, const double *xyz,
-                         const fv_results *r)
+/* Before the solve: --out and --json writable and none of them an input. */
+static int check_outputs(const options *o, const fv_case *c, fv_error *e)
 {
-    fv_error e;
-    fv_error_clear(&e);
+    const char *inputs[] = {o->case_path, o->nodes_path, NULL};
+    if (!o->no_files && fv_write_all_check(o->out_dir, c, inputs, e) != FV_OK)
+        return 1;
+    return o->json_path && fv_output_check("--json", o->json_path, inputs, e) != FV_OK;
+}
+
+static int write_outputs(const options *o, const fv_case *c, const fv_mesh *m, const double *xyz,
+                         const fv_results *r, fv_error *e)
+{
     if (!o->no_files) {
         const char *dir = o->out_dir ? o->out_dir : ".";
-        if (ensure_dir(dir))
+        if (fv_write_all(dir, c, m, xyz, r, e) != FV_OK)
             return 1;
-        if (fv_write_all(dir, c, m, xyz, r, &e) != FV_OK) {
-            fprintf(stderr, "flexvlm solve: %s\n", e.msg);
-            return 1;
-        }
         if (!o->quiet)
             printf("  files     %s/%s.{nod0,nod,conn,bc,bdf,vtk,paout,faout}, %s_{span,panels,nodes}.csv, "
                    "%s_results.json\n", dir, c->name, c->name, c->name);
     }
     if (o->json_path) {
-        if (!strcmp(o->json_path, "-")) {
-            char *text;
-            if (fv_results_json(c, r, &text, &e) != FV_OK) {
-                fprintf(stderr, "flexvlm solve: %s\n", e.msg);
-                return 1;
-            }
-            puts(text);
-            free(text);
-        } else if (fv_write_results_json(o->json_path, c, r, &e) != FV_OK) {
-            fprintf(stderr, "flexvlm solve: %s\n", e.msg);
+        char *text;
+        if (fv_results_json(c, r, &text, e) != FV_OK)
             return 1;
-        }
+        int rc = fv_output_text(o->json_path, text, e);
+        free(text);
+        return rc != FV_OK;
     }
     return 0;
 }
@@ -157,7 +137,7 @@ int fv_cmd_solve(int argc, char **argv)
     fv_solver *s = NULL;
     fv_results r;
     double *xyz = NULL;
-    int status = 1, have_case = 0, have_mesh = 0, have_res = 0;
+    int status = 1, have_case = 0, have_mesh = 0, have_res = 0, bad_input = 1;
     memset(&r, 0, sizeof r);
 
     if (fv_case_load_file(o.case_path, &c, &e) != FV_OK)
@@ -166,6 +146,8 @@ int fv_cmd_solve(int argc, char **argv)
     char warn[256];
     if (fv_mach_warning(c.flow.mach, "flow.mach", warn, sizeof warn))
         fprintf(stderr, "flexvlm solve: warning: %s\n", warn);
+    if (check_outputs(&o, &c, &e))
+        goto fail;
     if (fv_mesh_build(&c, &m, &e) != FV_OK)
         goto fail;
     have_mesh = 1;
@@ -178,6 +160,7 @@ int fv_cmd_solve(int argc, char **argv)
         if (fv_read_nodes(o.nodes_path, m.n_nodes, xyz, &e) != FV_OK)
             goto fail;
     }
+    bad_input = 0;
     if (fv_solver_create(&c, &m, &s, &e) != FV_OK)
         goto fail;
     if (fv_solver_results_alloc(s, &r, &e) != FV_OK)
@@ -189,12 +172,14 @@ int fv_cmd_solve(int argc, char **argv)
     fv_solver_get_stats(s, &st);
     if (!o.quiet)
         print_summary(&c, &m, &r, &st, &o, now() - t0);
-    status = write_outputs(&o, &c, &m, xyz, &r);
-    goto done;
+    if (write_outputs(&o, &c, &m, xyz, &r, &e) == 0) {
+        status = 0;
+        goto done;
+    }
 
 fail:
     fprintf(stderr, "flexvlm solve: %s (%s)\n", e.msg, fv_code_name(e.code));
-    status = 1;
+    status = bad_input ? 2 : 1;
 done:
     if (have_res)
         fv_results_free(&r);

@@ -200,6 +200,37 @@ static void print_summary(const char *program, const fv_case *c, const char *mod
         printf("  %s reconnected %d time(s) after the server went away\n", program, reconnects);
 }
 
+/* Output paths, checked before anything is computed or connected: the
+ * folder made and writable, the summary and the checkpoint writable and
+ * neither of them the case (nor each other). */
+static int check_outputs(const fvcosim_args *a, const fv_case *c, char *json_buf, char *cp_buf, size_t n,
+                         const char **json_path, fv_checkpoint *cp, fv_error *err)
+{
+    *json_path = a->json_path;
+    if (!*json_path && a->out_dir) {
+        snprintf(json_buf, n, "%s/%s_coupled.json", a->out_dir, c->name);
+        *json_path = json_buf;
+    }
+    cp->case_name = c->name;
+    cp->path = a->checkpoint;
+    if (!a->checkpoint && a->out_dir) {
+        snprintf(cp_buf, n, "%s/%s.checkpoint.json", a->out_dir, c->name);
+        cp->path = cp_buf;
+    }
+    if (a->resume && !cp->path)
+        return fv_fail(err, FV_ERR_INVALID, "--resume needs --checkpoint FILE or --out DIR");
+    const char *not_json[] = {a->case_path, cp->path, NULL}, *not_cp[] = {a->case_path, *json_path, NULL};
+    if (a->out_dir && fv_output_check_dir("--out", a->out_dir, err) != FV_OK)
+        return err->code;
+    if (*json_path && fv_output_check("--json", *json_path, not_json, err) != FV_OK)
+        return err->code;
+    if (cp->path && *json_path && !strcmp(cp->path, *json_path))
+        return fv_fail(err, FV_ERR_INVALID, "--checkpoint and --json are the same file %s", cp->path);
+    if (cp->path && fv_output_check("--checkpoint", cp->path, not_cp, err) != FV_OK)
+        return err->code;
+    return FV_OK;
+}
+
 int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
 {
     fv_error err;
@@ -221,7 +252,7 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     ctx.quiet = a->quiet;
     ctx.link = &link;
     ctx.program = s->program;
-    char *text = NULL, json_buf[1024], cp_buf[1024];
+    char *text = NULL, json_buf[4096], cp_buf[4096];
     double *start_xyz = NULL;
     int start_increment = 0;
     const char *json_path = a->json_path;
@@ -242,6 +273,10 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
         rc = fv_fail(&err, FV_ERR_INVALID, "structure.model: %s needs \"%s\"", s->program, s->model_name);
         bad_case = 1;
     }
+    if (!rc) {
+        rc = check_outputs(a, &c, json_buf, cp_buf, sizeof json_buf, &json_path, &ctx.checkpoint, &err);
+        bad_case = rc != FV_OK;
+    }
     if (!rc)
         rc = fv_mesh_build(&c, &m, &err);
     if (!rc)
@@ -259,25 +294,8 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     link.mesh = &m;
     if (!rc)
         rc = link_open(&link, &err);
-    if (!rc && a->out_dir) {
-        rc = fv_make_dirs(a->out_dir, &err);
-        if (!rc)
-            rc = fv_vtk_series_create(a->out_dir, c.name, &ctx.vtk, &err);
-        if (!rc && !json_path) {
-            snprintf(json_buf, sizeof json_buf, "%s/%s_coupled.json", a->out_dir, c.name);
-            json_path = json_buf;
-        }
-    }
-    if (!rc) {
-        ctx.checkpoint.case_name = c.name;
-        ctx.checkpoint.path = a->checkpoint;
-        if (!a->checkpoint && a->out_dir) {
-            snprintf(cp_buf, sizeof cp_buf, "%s/%s.checkpoint.json", a->out_dir, c.name);
-            ctx.checkpoint.path = cp_buf;
-        }
-        if (a->resume && !ctx.checkpoint.path)
-            rc = fv_fail(&err, FV_ERR_INVALID, "--resume needs --checkpoint FILE or --out DIR");
-    }
+    if (!rc && a->out_dir)
+        rc = fv_vtk_series_create(a->out_dir, c.name, &ctx.vtk, &err);
     if (!rc && a->resume) {
         start_xyz = malloc(sizeof(double) * 3 * (size_t)m.n_nodes);
         rc = start_xyz ? fv_coupled_checkpoint_read(ctx.checkpoint.path, c.name, c.coupling.increments, m.n_nodes,

@@ -6,6 +6,8 @@
  * are written at the end (SIGINT/SIGTERM, --runs, --duration) or on SIGUSR1. */
 #include "flexvlm_monitor.h"
 #include "fvargs.h"
+
+#include "flexvlm/io.h"
 #include "monitor_plot.h"
 #include "monitor_runs.h"
 
@@ -94,13 +96,17 @@ static void write_csv_row(FILE *f, const fvc_iteration_sample *s)
             s->residual, s->CL, s->CDi, s->tip_deflection, s->refactorised, s->solve_time, s->converged);
 }
 
-static void plot(const mon_runs *runs, const mon_options *o)
+/* 0 written, 1 not (message printed). */
+static int plot(const mon_runs *runs, const mon_options *o)
 {
     char msg[512];
-    if (mon_write_plots(runs, o->plot_dir, o->gnuplot, msg, sizeof msg) != 0)
+    int rc = mon_write_plots(runs, o->plot_dir, o->gnuplot, msg, sizeof msg);
+    if (rc != 0) {
         fprintf(stderr, "flexvlm-monitor: plots: %s\n", msg);
-    else
-        fprintf(stderr, "flexvlm-monitor: plots written to %s (convergence, span_load: .png .svg)\n", o->plot_dir);
+        return rc < 0;
+    }
+    fprintf(stderr, "flexvlm-monitor: plots written to %s (convergence, span_load: .png .svg)\n", o->plot_dir);
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -109,11 +115,19 @@ int main(int argc, char **argv)
     fva_result pr = parse_args(argc, argv, &o);
     if (pr != FVA_PARSED)
         return fva_exit_status(pr);
+    /* Output folders made and checked before listening; the CSV is a live
+     * log (one line per iteration as it arrives), written in place. */
+    fv_error err;
+    if ((o.plot_dir && fv_output_check_dir("--plots", o.plot_dir, &err) != FV_OK) ||
+        (o.csv_path && fv_output_check("--csv", o.csv_path, NULL, &err) != FV_OK)) {
+        fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
+        return 2;
+    }
     FILE *csv = NULL;
     if (o.csv_path) {
         csv = fopen(o.csv_path, "w");
         if (!csv) {
-            fprintf(stderr, "flexvlm-monitor: --csv: cannot write %s\n", o.csv_path);
+            fprintf(stderr, "flexvlm-monitor: --csv %s: cannot write\n", o.csv_path);
             return 2;
         }
         fprintf(csv, "client_id,client,case_handle,case,increment,n_increments,iteration,residual,CL,CDi,"
@@ -123,7 +137,6 @@ int main(int argc, char **argv)
     signal(SIGTERM, on_stop);
     signal(SIGUSR1, on_usr1);
 
-    fv_error err;
     fvc_monitor *m = NULL;
     if (fvc_monitor_create(-1, &m, &err) != FV_OK) {
         fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
@@ -183,11 +196,16 @@ int main(int argc, char **argv)
             plot(&runs, &o);
         }
     }
-    if (o.plot_dir)
-        plot(&runs, &o);
+    if (o.plot_dir && plot(&runs, &o) != 0)
+        rc = 1;
     printf("flexvlm-monitor: %d runs seen, %d converged\n", runs.n_runs, converged_runs);
-    if (csv)
-        fclose(csv);
+    if (csv) {
+        int bad = ferror(csv);
+        if (fclose(csv) != 0 || bad) {
+            fprintf(stderr, "flexvlm-monitor: --csv %s: write failed\n", o.csv_path);
+            rc = 1;
+        }
+    }
     free(buf);
     mon_runs_free(&runs);
     fvc_monitor_destroy(m);

@@ -5,6 +5,8 @@
  * missing gnuplot is reported, not fatal for the monitor. */
 #include "monitor_plot.h"
 
+#include "flexvlm/io.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -22,8 +24,9 @@ static const char *run_title(const mon_run *r, char *buf, size_t n)
 
 static int write_convergence_data(const mon_runs *runs, const char *path)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
+    FILE *f;
+    fv_error err;
+    if (fv_output_open(path, &f, &err) != FV_OK)
         return -1;
     for (int i = 0; i < runs->n_runs; i++) {
         const mon_run *r = &runs->runs[i];
@@ -41,13 +44,14 @@ static int write_convergence_data(const mon_runs *runs, const char *path)
             fprintf(f, "0 0 0 NaN NaN NaN\n");
         fprintf(f, "\n\n");
     }
-    return fclose(f);
+    return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
 }
 
 static int write_span_data(const mon_runs *runs, const char *path)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
+    FILE *f;
+    fv_error err;
+    if (fv_output_open(path, &f, &err) != FV_OK)
         return -1;
     for (int i = 0; i < runs->n_runs; i++) {
         const mon_run *r = &runs->runs[i];
@@ -68,7 +72,7 @@ static int write_span_data(const mon_runs *runs, const char *path)
             fprintf(f, "NaN NaN\n");
         fprintf(f, "\n\n");
     }
-    return fclose(f);
+    return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
 }
 
 static int write_script(const mon_runs *runs, const char *dir, const char *stem, const char *title,
@@ -76,8 +80,9 @@ static int write_script(const mon_runs *runs, const char *dir, const char *stem,
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s.gp", dir, stem);
-    FILE *f = fopen(path, "w");
-    if (!f)
+    FILE *f;
+    fv_error err;
+    if (fv_output_open(path, &f, &err) != FV_OK)
         return -1;
     for (int t = 0; t < 2; t++) {
         if (t == 0)
@@ -98,7 +103,7 @@ static int write_script(const mon_runs *runs, const char *dir, const char *stem,
         }
         fprintf(f, "\n");
     }
-    return fclose(f);
+    return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
 }
 
 static int run_gnuplot(const char *gnuplot, const char *script)
@@ -121,7 +126,7 @@ int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, 
     char path[1024];
     if (runs->n_runs == 0) {
         snprintf(msg, n, "no runs seen: nothing to plot");
-        return -1;
+        return 1;
     }
     snprintf(path, sizeof path, "%s/convergence.dat", dir);
     if (write_convergence_data(runs, path) != 0) {

@@ -7,7 +7,7 @@
 #include "monitor_runs.h"
 
 /* Writes DIR/convergence.{dat,gp,png,svg} and DIR/span_load.{dat,gp,png,svg}.
- * Returns 0, or -1 with a message in msg. */
+ * Returns 0, 1 when there was nothing to plot, or -1 with a message in msg. */
 int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, char *msg, size_t n);
 
 #endif

@@ -5,6 +5,7 @@
  * bitwise (client-server against in-process) must compare equal from their
  * files. Non-finite values become null. Keys: docs/COUPLING.md. */
 #include "flexvlm/coupling.h"
+#include "flexvlm/io.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -194,16 +195,7 @@ int fv_coupled_write_json(const char *path, const fv_case *c, const fv_mesh *m,
     cJSON_Delete(root);
     if (!text)
         return fv_fail(err, FV_ERR_NOMEM, "%s: building the JSON document", path);
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        cJSON_free(text);
-        return fv_fail(err, FV_ERR_IO, "%s: cannot open for writing", path);
-    }
-    size_t len = strlen(text);
-    int bad = fwrite(text, 1, len, f) != len || fputc('\n', f) == EOF;
-    bad = fclose(f) != 0 || bad;
+    int rc = fv_output_text(path, text, err);
     cJSON_free(text);
-    if (bad)
-        return fv_fail(err, FV_ERR_IO, "%s: write failed", path);
-    return FV_OK;
+    return rc;
 }

@@ -5,6 +5,7 @@
  * files then diff and grep. The .pvd is rewritten after every file so that
  * an interrupted run still leaves a consistent series. */
 #include "flexvlm/coupling.h"
+#include "flexvlm/io.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -103,31 +104,21 @@ static void write_piece(FILE *f, const fv_increment_info *inc)
     fputs("        </DataArray>\n      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n", f);
 }
 
-static int finish_file(FILE *f, const char *path, fv_error *err)
-{
-    int bad = ferror(f);
-    bad = fclose(f) != 0 || bad;
-    return bad ? fv_fail(err, FV_ERR_IO, "%s: write failed", path) : FV_OK;
-}
-
 static int write_pvd(const fv_vtk_series *s, fv_error *err)
 {
-    char path[1024], tmp[1040];
+    char path[1024];
     snprintf(path, sizeof path, "%s/%s.pvd", s->dir, s->base);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    FILE *f = fopen(tmp, "w");
-    if (!f)
-        return fv_fail(err, FV_ERR_IO, "%s: cannot open for writing", tmp);
+    FILE *f;
+    int rc = fv_output_open(path, &f, err);
+    if (rc)
+        return rc;
     fputs("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
           "  <Collection>\n", f);
     for (int i = 0; i < s->n; i++)
         fprintf(f, "    <DataSet timestep=\"%.9g\" group=\"\" part=\"0\" file=\"%s_%04d.vtp\"/>\n",
                 s->times[i], s->base, i);
     fputs("  </Collection>\n</VTKFile>\n", f);
-    int rc = finish_file(f, tmp, err);
-    if (rc == FV_OK && rename(tmp, path) != 0)
-        rc = fv_fail(err, FV_ERR_IO, "%s: cannot rename to %s", tmp, path);
-    return rc;
+    return fv_output_close(f, path, err);
 }
 
 int fv_vtk_series_hook(void *ctx, const fv_increment_info *inc, fv_error *err)
@@ -145,11 +136,12 @@ int fv_vtk_series_hook(void *ctx, const fv_increment_info *inc, fv_error *err)
     }
     char path[1024];
     snprintf(path, sizeof path, "%s/%s_%04d.vtp", s->dir, s->base, s->n);
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return fv_fail(err, FV_ERR_IO, "%s: cannot open for writing", path);
+    FILE *f;
+    int rc = fv_output_open(path, &f, err);
+    if (rc)
+        return rc;
     write_piece(f, inc);
-    int rc = finish_file(f, path, err);
+    rc = fv_output_close(f, path, err);
     if (rc != FV_OK)
         return rc;
     s->times[s->n++] = inc->increment == 0 ? 0.0 : inc->ramp;

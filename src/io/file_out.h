@@ -1,6 +1,6 @@
-/* Opening and closing output files with errors that name the file: a write
- * that fails (disk full) is only seen at fclose, so every writer ends with
- * fvio_close and returns its code. Internal to src/io. */
+/* The writers of src/io open and close their files through the public
+ * fv_output_open / fv_output_close (flexvlm/io.h): temporary + rename, the
+ * error names the file. These names are kept for them. Internal to src/io. */
 #ifndef FLEXVLM_IO_FILE_OUT_H
 #define FLEXVLM_IO_FILE_OUT_H
 
@@ -8,7 +8,10 @@
 
 #include "flexvlm/error.h"
 
-int fvio_open(const char *path, FILE **f, fv_error *err);
-int fvio_close(FILE *f, const char *path, fv_error *err);
+int fv_output_open(const char *path, FILE **f, fv_error *err);
+int fv_output_close(FILE *f, const char *path, fv_error *err);
+
+static inline int fvio_open(const char *path, FILE **f, fv_error *err) { return fv_output_open(path, f, err); }
+static inline int fvio_close(FILE *f, const char *path, fv_error *err) { return fv_output_close(f, path, err); }
 
 #endif

@@ -15,6 +15,42 @@ static int path_of(char *buf, size_t n, const char *dir, const char *name, const
     return FV_OK;
 }
 
+/* The files in the order written; the first six are the mesh files, the
+ * rest need results (docs/FILES.md). */
+static const char *const SUFFIXES[] = {".nod0", ".nod", ".conn", ".bc", ".bdf", ".vtk", ".paout", ".faout",
+                                       "_span.csv", "_panels.csv", "_nodes.csv", "_results.json", NULL};
+enum { MESH_FILES = 6 };
+
+int fv_write_all_check(const char *dir, const fv_case *c, const char *const *inputs, fv_error *err)
+{
+    const char *d = dir && dir[0] ? dir : ".";
+    int rc = fv_output_check_dir("--out", d, err);
+    char p[4096];
+    for (int k = 0; !rc && SUFFIXES[k]; k++)
+        if (!(rc = path_of(p, sizeof p, d, c->name, SUFFIXES[k], err)))
+            rc = fv_output_check("--out", p, inputs, err);
+    return rc;
+}
+
+static int write_one(int k, const char *p, const fv_case *c, const fv_mesh *m, const double *xyz,
+                     const fv_results *r, fv_error *err)
+{
+    switch (k) {
+    case 0: return fv_write_nodes(p, m->n_nodes, m->xyz, err);
+    case 1: return fv_write_nodes(p, m->n_nodes, xyz ? xyz : m->xyz, err);
+    case 2: return fv_write_conn(p, m, err);
+    case 3: return fv_write_bc(p, m, err);
+    case 4: return fv_write_nastran(p, m, xyz, err);
+    case 5: return fv_write_vtk(p, m, xyz, r, err);
+    case 6: return fv_write_paout(p, r, err);
+    case 7: return fv_write_faout(p, r, err);
+    case 8: return fv_write_span_csv(p, r, err);
+    case 9: return fv_write_panels_csv(p, m, r, err);
+    case 10: return fv_write_nodes_csv(p, m, xyz, r, err);
+    default: return fv_write_results_json(p, c, r, err);
+    }
+}
+
 int fv_write_all(const char *dir, const fv_case *c, const fv_mesh *m, const double *xyz,
                  const fv_results *r, fv_error *err)
 {
@@ -24,46 +60,9 @@ int fv_write_all(const char *dir, const fv_case *c, const fv_mesh *m, const doub
         return fv_fail(err, FV_ERR_INVALID, "write all: results (%d panels, %d nodes) do not match the mesh (%d, %d)",
                        r->n_panels, r->n_nodes, m->n_panels, m->n_nodes);
     char p[4096];
-    int rc;
-#define PATH(sfx) if ((rc = path_of(p, sizeof p, dir, c->name, sfx, err))) return rc
-    PATH(".nod0");
-    if ((rc = fv_write_nodes(p, m->n_nodes, m->xyz, err)))
-        return rc;
-    PATH(".nod");
-    if ((rc = fv_write_nodes(p, m->n_nodes, xyz ? xyz : m->xyz, err)))
-        return rc;
-    PATH(".conn");
-    if ((rc = fv_write_conn(p, m, err)))
-        return rc;
-    PATH(".bc");
-    if ((rc = fv_write_bc(p, m, err)))
-        return rc;
-    PATH(".bdf");
-    if ((rc = fv_write_nastran(p, m, xyz, err)))
-        return rc;
-    PATH(".vtk");
-    if ((rc = fv_write_vtk(p, m, xyz, r, err)))
-        return rc;
-    if (!r)
-        return FV_OK;
-    PATH(".paout");
-    if ((rc = fv_write_paout(p, r, err)))
-        return rc;
-    PATH(".faout");
-    if ((rc = fv_write_faout(p, r, err)))
-        return rc;
-    PATH("_span.csv");
-    if ((rc = fv_write_span_csv(p, r, err)))
-        return rc;
-    PATH("_panels.csv");
-    if ((rc = fv_write_panels_csv(p, m, r, err)))
-        return rc;
-    PATH("_nodes.csv");
-    if ((rc = fv_write_nodes_csv(p, m, xyz, r, err)))
-        return rc;
-    PATH("_results.json");
-    if ((rc = fv_write_results_json(p, c, r, err)))
-        return rc;
-#undef PATH
-    return FV_OK;
+    int rc = FV_OK;
+    for (int k = 0; !rc && SUFFIXES[k] && (r || k < MESH_FILES); k++)
+        if (!(rc = path_of(p, sizeof p, dir, c->name, SUFFIXES[k], err)))
+            rc = write_one(k, p, c, m, xyz, r, err);
+    return rc;
 }

@@ -28,12 +28,14 @@ const char *clirun_program(const char *rel, char *buf, unsigned long n)
     return buf;
 }
 
-clirun_result clirun(const char *program, const char *args)
+clirun_result clirun_sh(const char *prefix, const char *program, const char *args, const char *stdout_path)
 {
     char cmd[8192], out[512], err[512];
     snprintf(out, sizeof out, "%s/stdout.txt", g_dir);
     snprintf(err, sizeof err, "%s/stderr.txt", g_dir);
-    snprintf(cmd, sizeof cmd, "'%s' %s <%s >'%s' 2>'%s'", program, args, "/dev/null", out, err);
+    remove(out);
+    snprintf(cmd, sizeof cmd, "%s '%s' %s </dev/null >'%s' 2>'%s'", prefix ? prefix : "", program, args,
+             stdout_path ? stdout_path : out, err);
     int st = system(cmd);
     clirun_result r = {.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1};
     r.out = fvt_read_file(out);
@@ -44,6 +46,8 @@ clirun_result clirun(const char *program, const char *args)
         r.err = calloc(1, 1);
     return r;
 }
+
+clirun_result clirun(const char *program, const char *args) { return clirun_sh(NULL, program, args, NULL); }
 
 void clirun_free(clirun_result *r)
 {

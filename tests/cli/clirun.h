@@ -13,9 +13,12 @@ int clirun_init(void);
 const char *clirun_dir(void);
 /* Path of a program below the build folder, e.g. "clients/cli/flexvlm". */
 const char *clirun_program(const char *rel, char *buf, unsigned long n);
-/* Runs "PROGRAM ARGS" through the shell (ARGS quoted by the caller);
- * stdin_from NULL = /dev/null. */
+/* Runs "PROGRAM ARGS" through the shell (ARGS quoted by the caller), stdin
+ * from /dev/null. */
 clirun_result clirun(const char *program, const char *args);
+/* The same with a shell prefix (e.g. "ulimit -f 8;") and standard output
+ * sent to stdout_path (NULL = captured as by clirun). */
+clirun_result clirun_sh(const char *prefix, const char *program, const char *args, const char *stdout_path);
 void clirun_free(clirun_result *r);
 int clirun_contains(const char *text, const char *what);
 

@@ -2,7 +2,7 @@
  * status, every output file, the results JSON parsed back and checked
  * against the summary file and against lift = q S CL and nz = lift / W,
  * the --nodes path reproducing the undeformed solve bit for bit, and the
- * error exits (missing case, bad option, bad node file). */
+ * error exits (missing case, bad option, bad node file: 2). */
 #include "fvtest.h"
 
 #include <cjson/cJSON.h>
@@ -90,8 +90,9 @@ int main(void)
     cJSON_Delete(j);
     cJSON_Delete(j2);
 
-    /* Errors: missing case file (1), unknown option (2), truncated node file (1). */
-    FVT_CHECK(run("solve /nonexistent/case.json --no-files", "err3.txt") == 1);
+    /* Errors are bad input (2, the exit-status convention of docs/FILES.md):
+     * missing case file, unknown option, truncated node file. */
+    FVT_CHECK(run("solve /nonexistent/case.json --no-files", "err3.txt") == 2);
     snprintf(path, sizeof path, "%s/err3.txt", dir);
     FVT_CHECK(file_contains(path, "/nonexistent/case.json: cannot open"));
     FVT_CHECK(run("solve --bogus", "err4.txt") == 2);
@@ -101,7 +102,7 @@ int main(void)
     fputs("1, 0, 0, 0\n2, 0, 0.1, 0\n", f);
     fclose(f);
     snprintf(args, sizeof args, "solve '%s' --nodes '%s' --no-files", example, path);
-    FVT_CHECK(run(args, "err6.txt") == 1);
+    FVT_CHECK(run(args, "err6.txt") == 2);
     snprintf(path, sizeof path, "%s/err6.txt", dir);
     FVT_CHECK(file_contains(path, "2 nodes, the mesh has 55"));
     FVT_CHECK(run("--version", "err7.txt") == 0);

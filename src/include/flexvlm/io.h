@@ -9,6 +9,8 @@
 #ifndef FLEXVLM_IO_H
 #define FLEXVLM_IO_H
 
+#include <stdio.h>
+
 #include "case.h"
 #include "mesh.h"
 #include "results.h"
@@ -54,12 +56,32 @@ int fv_write_results_json(const char *path, const fv_case *c, const fv_results *
  * r NULL writes the mesh files only. xyz NULL = undeformed nodes. */
 int fv_write_all(const char *dir, const fv_case *c, const fv_mesh *m, const double *xyz,
                  const fv_results *r, fv_error *err);
+/* Before the solve: dir created and writable, and none of the files
+ * fv_write_all would write there is one of inputs (NULL-terminated). */
+int fv_write_all_check(const char *dir, const fv_case *c, const char *const *inputs, fv_error *err);
 
 /* Reads a whole text file into *out (NUL-terminated, caller frees);
  * max_bytes 0 = no limit. Rejects files with NUL bytes. */
 int fv_read_text_file(const char *path, size_t max_bytes, char **out, fv_error *err);
 /* mkdir -p. */
 int fv_make_dirs(const char *path, fv_error *err);
+
+/* ---- Output files: every writer above goes through these ----------------
+ * fv_output_open writes to PATH.tmp<pid>; fv_output_close flushes, closes
+ * and renames it over PATH only if every write succeeded (a full disk is
+ * seen here), else removes it: PATH is never left half-written. */
+int fv_output_open(const char *path, FILE **f, fv_error *err);
+int fv_output_close(FILE *f, const char *path, fv_error *err);
+/* text + '\n' into path the same way; path "-" = standard output, flushed and
+ * checked (a full standard output is an error). */
+int fv_output_text(const char *path, const char *text, fv_error *err);
+/* Before any work: refuse an output path that is a folder or the same file
+ * (inode) as one of inputs (NULL-terminated, may be NULL), create its
+ * folder (fv_make_dirs), and check a file can be created there. "-" passes.
+ * what names the option in the message ("--json"). */
+int fv_output_check(const char *what, const char *path, const char *const *inputs, fv_error *err);
+/* The same for an output folder: created with its parents, writable. */
+int fv_output_check_dir(const char *what, const char *dir, fv_error *err);
 
 /* Strict parsing of a number given as text (option values, environment,
  * config): the whole text, finite, in range; name appears in the message,
