@@ -1,0 +1,77 @@
+/* A Nastran SOL 145 (flutter) input deck of the analysed wing, for users who
+ * cross-check flexvlm in MSC/NX Nastran (src/io). The structure is the beam
+ * as a CBAR stick with CONM2 masses; every aerodynamic node is a GRID tied
+ * rigidly to its station's beam node (RBE2), as in flexvlm's own beam link;
+ * the aerodynamics are one CAERO1 per lattice strip in its own plane (a
+ * CORD2R per strip, so bent and twisted strips keep their geometry) splined
+ * to the strip's nodes with SPLINE1 (infinite plate). docs/FILES.md gives
+ * the cards, fields and ids. Pure writer: no globals, errors name the
+ * field. */
+#ifndef FLEXVLM_NASTRAN_H
+#define FLEXVLM_NASTRAN_H
+
+#include <stdio.h>
+
+#include "case.h"
+#include "error.h"
+#include "mesh.h"
+
+/* A concentrated mass (CONM2) at a beam node. */
+typedef struct {
+    int node;          /* beam node, 0-based */
+    double mass;       /* kg, >= 0 */
+    double offset[3];  /* centre of mass - node [m], global (basic) axes */
+    double inertia[6]; /* about the centre of mass, global axes: I11, I21, I22, I31, I32, I33 with
+                        * I_ij = integral (r^2 delta_ij - x_i x_j) dm (Nastran's CONM2 convention) */
+} fv_nastran_mass;
+
+typedef struct {
+    const char *title;          /* TITLE line (may be NULL) */
+    /* The lattice as analysed (deformed or not). */
+    const fv_mesh *mesh;
+    const double *xyz;          /* 3 mesh->n_nodes; NULL = mesh->xyz */
+    double y_symmetry;          /* symmetry plane y = this (case y_offset); the deck is a half model */
+    double ref_chord;           /* reference chord [m]: AERO REFC, k = omega REFC / (2 V) */
+    /* The beam. */
+    int n_beam_nodes;           /* >= 2; node 0 is clamped */
+    const double *beam_xyz;     /* 3 n_beam_nodes, as analysed */
+    const double *element_chord;/* 3 (n_beam_nodes - 1): chord direction of each element (CBAR v) */
+    const fv_section *sections; /* EA, GJ, EI_flap, EI_chord used (> 0) */
+    int n_sections;
+    const int *element_section; /* n_beam_nodes - 1 indices, NULL = all 0 */
+    const int *station_node;    /* mesh->nb + 1: beam node of each aerodynamic station */
+    int n_masses;
+    const fv_nastran_mass *masses;
+    /* The flutter request. */
+    int n_modes;                /* EIGRL ND, PARAM LMODES */
+    double density;             /* AERO RHOREF [kg/m^3]; FLFACT density ratio 1 */
+    double mach;                /* MKAERO1, FLFACT, in [0, 1) */
+    int n_speeds;
+    const double *speeds;       /* FLFACT velocities [m/s], > 0 */
+    int n_k;
+    const double *k;            /* MKAERO1 reduced frequencies, >= 0 (0 is written as 1e-4) */
+    double structural_damping;  /* g >= 0: TABDMP1 + SDAMP when > 0 */
+} fv_nastran_flutter;
+
+/* Ids of the deck (also for readers and tests). base > every mesh/beam
+ * count, a power of ten >= 1000: beam GRID k + 1, aero GRID base + n + 1
+ * (mesh node n), CBAR e + 1, CONM2 base + m + 1, RBE2 2 base + i + 1 (station
+ * i), CAERO1 of strip i 3 base + i npc + 1 (its boxes follow chordwise),
+ * AEFACT 4 base + i + 1, SET1 and SPLINE1 5 base + i + 1, CORD2R i + 1 (and
+ * nb + 1 for the aerodynamic frame when y_symmetry != 0), PBAR s + 1,
+ * MAT1 1, SPC 1, EIGRL 10, FLUTTER 30 (FLFACT 1 density, 2 Mach,
+ * 3 velocities), TABDMP1 40. */
+int fv_nastran_id_base(const fv_nastran_flutter *d);
+
+/* Nastran real in a fixed field of width 8 or 16: always a decimal point,
+ * as many significant digits as fit, the short exponent form (1.2345-5)
+ * when it keeps more; out needs width + 1 chars. Non-finite: -1. */
+int fv_nastran_real(double v, int width, char *out);
+
+/* Checks d (names the field) and writes the whole input file: executive
+ * and case control (SOL 145, SPC, METHOD, FMETHOD, SDAMP) and the bulk data.
+ * Nothing is written if a check fails. */
+int fv_nastran_flutter_write(FILE *f, const fv_nastran_flutter *d, fv_error *err);
+int fv_nastran_flutter_write_file(const char *path, const fv_nastran_flutter *d, fv_error *err);
+
+#endif
