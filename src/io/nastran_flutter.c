@@ -513,17 +513,23 @@ int fv_nastran_flutter_write(FILE *f, const fv_nastran_flutter *d, fv_error *err
 
 int fv_nastran_flutter_write_file(const char *path, const fv_nastran_flutter *d, fv_error *err)
 {
-    /* Check first: a bad description leaves no file behind. */
-    int rc = d ? check(d, err) : fv_fail(err, FV_ERR_INVALID, "nastran: deck description is required");
-    if (rc)
-        return rc;
-    FILE *f;
-    rc = fvio_open(path, &f, err);
-    if (rc)
-        return rc;
-    rc = fv_nastran_flutter_write(f, d, err);
-    int rc2 = fvio_close(f, path, err);
-    if (rc)
-        remove(path);
-    return rc ? rc : rc2;
+    /* Rendered in memory first: a failure leaves no file, and an existing
+     * one untouched. */
+    char *text = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&text, &len);
+    if (!m)
+        return fv_fail(err, FV_ERR_NOMEM, "nastran deck");
+    int rc = fv_nastran_flutter_write(m, d, err);
+    if (fclose(m) != 0 && rc == FV_OK)
+        rc = fv_fail(err, FV_ERR_NOMEM, "nastran deck");
+    FILE *f = NULL;
+    if (rc == FV_OK)
+        rc = fv_output_open(path, &f, err);
+    if (rc == FV_OK) {
+        fwrite(text, 1, len, f);
+        rc = fv_output_close(f, path, err);
+    }
+    free(text);
+    return rc;
 }
