@@ -1,5 +1,5 @@
 # flexvlm-monitor: listens to the iteration topic, prints, writes CSV and plots.
 add_executable(flexvlm_monitor monitor_main.c monitor_runs.c monitor_plot.c)
 set_target_properties(flexvlm_monitor PROPERTIES OUTPUT_NAME flexvlm-monitor)
-target_link_libraries(flexvlm_monitor PRIVATE flexvlm_client flexvlm_args)
+target_link_libraries(flexvlm_monitor PRIVATE flexvlm_client flexvlm_args flexvlm_plot)
 install(TARGETS flexvlm_monitor RUNTIME DESTINATION bin)

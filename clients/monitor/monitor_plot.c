@@ -5,21 +5,18 @@
  * missing gnuplot is reported, not fatal for the monitor. */
 #include "monitor_plot.h"
 
+#include "fvplot.h"
 #include "flexvlm/io.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 static const char *run_title(const mon_run *r, char *buf, size_t n)
 {
-    snprintf(buf, n, "%s / %s", r->case_name, r->client_name);
-    for (char *p = buf; *p; p++)
-        if (*p == '"' || *p == '\\')
-            *p = '\'';
-    return buf;
+    char raw[512];
+    snprintf(raw, sizeof raw, "%s / %s", r->case_name, r->client_name);
+    return fvplot_title(raw, buf, n);
 }
 
 static int write_convergence_data(const mon_runs *runs, const char *path)
@@ -85,10 +82,7 @@ static int write_script(const mon_runs *runs, const char *dir, const char *stem,
     if (fv_output_open(path, &f, &err) != FV_OK)
         return -1;
     for (int t = 0; t < 2; t++) {
-        if (t == 0)
-            fprintf(f, "set terminal pngcairo noenhanced size 1000,600\nset output '%s/%s.png'\n", dir, stem);
-        else
-            fprintf(f, "set terminal svg noenhanced size 1000,600\nset output '%s/%s.svg'\n", dir, stem);
+        fvplot_terminal(f, t, dir, stem, 1000, 600);
         fprintf(f, "set title '%s'\nset xlabel '%s'\nset ylabel '%s'\nset grid\nset key outside right\n", title,
                 xlabel, ylabel);
         fprintf(f, logy ? "set logscale y\nset format y '%%.0e'\n" : "unset logscale y\n");
@@ -104,21 +98,6 @@ static int write_script(const mon_runs *runs, const char *dir, const char *stem,
         fprintf(f, "\n");
     }
     return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
-}
-
-static int run_gnuplot(const char *gnuplot, const char *script)
-{
-    pid_t pid = fork();
-    if (pid < 0)
-        return -1;
-    if (pid == 0) {
-        execlp(gnuplot, gnuplot, script, (char *)NULL);
-        _exit(127);
-    }
-    int st = 0;
-    if (waitpid(pid, &st, 0) < 0)
-        return -1;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
 int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, char *msg, size_t n)
@@ -148,7 +127,7 @@ int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, 
     const char *stems[] = {"convergence", "span_load"};
     for (int i = 0; i < 2; i++) {
         snprintf(path, sizeof path, "%s/%s.gp", dir, stems[i]);
-        int rc = run_gnuplot(gnuplot, path);
+        int rc = fvplot_run_gnuplot(gnuplot, path);
         if (rc != 0) {
             snprintf(msg, n, "%s failed on %s (exit %d)%s", gnuplot, path, rc,
                      rc == 127 ? ": is gnuplot installed?" : "");

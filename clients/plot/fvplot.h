@@ -1,0 +1,18 @@
+/* How the programs draw plots: gnuplot (Debian gnuplot-nox) runs a script
+ * we write, and every plot is made twice, PNG (pngcairo) and SVG, from the
+ * same commands. Shared by flexvlm-monitor and `flexvlm flutter`. */
+#ifndef FLEXVLM_PLOT_H
+#define FLEXVLM_PLOT_H
+
+#include <stdio.h>
+
+/* Runs `gnuplot script`; its exit status, 127 if it could not be started,
+ * -1 if it could not be waited for. */
+int fvplot_run_gnuplot(const char *gnuplot, const char *script);
+/* Sets terminal t (0: PNG, 1: SVG) and the output DIR/STEM.png|.svg. */
+void fvplot_terminal(FILE *f, int t, const char *dir, const char *stem, int width, int height);
+/* A copy of s safe inside a double-quoted gnuplot string (quotes and
+ * backslashes become single quotes). */
+const char *fvplot_title(const char *s, char *buf, size_t n);
+
+#endif
