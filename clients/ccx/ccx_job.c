@@ -4,6 +4,8 @@
  * file by file, since ccx writes no sub-directories. */
 #include "fvccx.h"
 
+#include "flexvlm/io.h"
+
 #include <dirent.h>
 #include <errno.h>
 #include <stdio.h>
@@ -18,6 +20,9 @@ int fvccx_job_create(const char *base, char *dir, size_t dir_size, fv_error *err
         base = getenv("TMPDIR");
     if (!base || !*base)
         base = "/tmp";
+    int rc = fv_make_dirs(base, err);   /* created as every output folder is */
+    if (rc)
+        return rc;
     int n = snprintf(dir, dir_size, "%s/flexvlm-ccx-XXXXXX", base);
     if (n < 0 || (size_t)n >= dir_size)
         return fv_fail(err, FV_ERR_INVALID, "calculix.work_base: path too long: %s", base);

@@ -10,6 +10,7 @@
 #include "fvccx.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -123,6 +124,15 @@ static void last_line(const char *text, char *buf, size_t n)
     buf[k] = '\0';
 }
 
+/* path made absolute against the working directory (not resolved). */
+static int absolute(const char *path, char *out, size_t n)
+{
+    char cwd[PATH_MAX];
+    if (path[0] == '/')
+        return snprintf(out, n, "%s", path) >= (int)n;
+    return !getcwd(cwd, sizeof cwd) || snprintf(out, n, "%s/%s", cwd, path) >= (int)n;
+}
+
 int fvccx_run(const char *ccx_path, const char *dir, const char *job, double timeout_s, int threads,
               fvccx_run_info *info, fv_error *err)
 {
@@ -138,11 +148,16 @@ int fvccx_run(const char *ccx_path, const char *dir, const char *job, double tim
     if (threads < 1)
         threads = 1;
 
-    char prog[4096];
-    int rc = fvccx_find_program(ccx_path, prog, sizeof prog, err);
+    /* The child changes into the job directory before it opens the log and
+     * execs ccx: both paths must not depend on our working directory. */
+    char found[4096], prog[PATH_MAX], absdir[PATH_MAX];
+    int rc = fvccx_find_program(ccx_path, found, sizeof found, err);
     if (rc)
         return rc;
-    char log[4096], omp[48], nproc[64];
+    if (absolute(found, prog, sizeof prog) || absolute(dir, absdir, sizeof absdir))
+        return fv_fail(err, FV_ERR_IO, "calculix run: cannot make %s and %s absolute paths", found, dir);
+    dir = absdir;
+    char log[PATH_MAX + 16], omp[48], nproc[64];
     if (snprintf(log, sizeof log, "%s/ccx.log", dir) >= (int)sizeof log)
         return fv_fail(err, FV_ERR_INVALID, "calculix run: job directory path too long");
     snprintf(omp, sizeof omp, "OMP_NUM_THREADS=%d", threads);

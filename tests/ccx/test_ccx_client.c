@@ -81,8 +81,11 @@ int main(void)
 
     fvp_child srv;
     FVT_CHECK(fvd_start_server(&srv, "test-ccx", NULL));
+    /* A relative --work-dir (from the test's scratch folder): ccx runs in
+     * job folders below it although it changes directory to run. */
+    FVT_CHECK(chdir(dir) == 0);
     const char *dds[] = {FVCCX_CLIENT_EXE, case_path, "--json", out_dds, "--name", "test-ccx-client",
-                         "--connect-timeout", "30", NULL};
+                         "--connect-timeout", "30", "--work-dir", "jobs/relative", NULL};
     t0 = now_s();
     st = run(dds, 240);
     double t_dds = now_s() - t0;
@@ -150,6 +153,7 @@ int main(void)
     unlink(out_dds);
     unlink(out_inp);
     unlink(out_fail);
-    FVT_CHECK(rmdir(dir) == 0);
+    FVT_CHECK(rmdir("jobs/relative") == 0 && rmdir("jobs") == 0); /* made, and every job folder removed */
+    FVT_CHECK(chdir("/") == 0 && rmdir(dir) == 0);
     return fvt_finish("test_ccx_client");
 }
