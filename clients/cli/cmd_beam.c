@@ -9,6 +9,7 @@
  * 2 bad usage, case, loads file or output path (checked before the solve). */
 #include "commands.h"
 #include "fvargs.h"
+#include "report.h"
 
 #include "flexvlm/flexvlm.h"
 
@@ -311,7 +312,7 @@ int fv_cmd_beam(int argc, char **argv)
     status = 0;
     goto done;
 fail:
-    fprintf(stderr, "flexvlm beam: %s\n", e.msg);
+    fva_error("flexvlm beam", NULL, e.msg);
     status = bad_input ? 2 : 1;
 done:
     free(text);

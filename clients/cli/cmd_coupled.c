@@ -9,6 +9,7 @@
  * usage, case or output path (checked before the run). */
 #include "commands.h"
 #include "coupling_opts.h"
+#include "report.h"
 
 #include "flexvlm/beam.h"
 #include "flexvlm/flexvlm.h"
@@ -92,19 +93,7 @@ static void print_summary(const fv_case *c, const fv_coupled_result *res, double
            c->structure.model == FV_STRUCT_CALCULIX ? "calculix" : "beam",
            fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
            res->n_increments, res->total_iterations);
-    double d = res->CL_rigid != 0 ? 100.0 * (res->CL / res->CL_rigid - 1.0) : 0.0;
-    printf("  CL_rigid %.6f   CL %.6f   (%+.2f %%)\n", res->CL_rigid, res->CL, d);
-    printf("  lift %.6g N (rigid %.6g N)   CDi %.6g (rigid %.6g)\n", res->lift,
-           res->has_results ? res->rigid.lift : 0.0, res->CDi, res->has_results ? res->rigid.CDi : 0.0);
-    printf("  tip displacement [m]  x %+.6f  y %+.6f  z %+.6f", res->tip_displacement[0],
-           res->tip_displacement[1], res->tip_displacement[2]);
-    if (semi_span > 0)
-        printf("   (dz = %.3f semi-span)", res->tip_displacement[2] / semi_span);
-    printf("\n  final residual %.3e m (rel %.2e)\n  iterations per increment:", res->residual,
-           res->rel_residual);
-    for (int i = 0; i < res->n_increments; i++)
-        printf(" %d", res->increments[i].iterations);
-    printf("\n");
+    fva_print_coupled_result(stdout, res, semi_span);
 }
 
 static int make_structure(const fv_case *c, const fv_mesh *m, const options *o,
@@ -160,7 +149,7 @@ static int run(const options *o, fv_case *c, const char *json_path)
     }
     int status = rc == FV_OK ? 0 : 1;
     if (rc != FV_OK)
-        fprintf(stderr, "flexvlm coupled: %s: %s\n", o->case_path, err.msg);
+        fva_error("flexvlm coupled", o->case_path, err.msg);
     if (ran && json_path) {
         fv_error werr;
         if (fv_coupled_write_json(json_path, c, &m, &res, &ctx.log, rc == FV_OK ? NULL : err.msg, &werr) != FV_OK) {
@@ -213,7 +202,7 @@ int fv_cmd_coupled(int argc, char **argv)
     if (fva_coupling_apply(&o.overrides, &c, &err) != FV_OK ||
         (o.out_dir && fv_output_check_dir("--out", o.out_dir, &err) != FV_OK) ||
         (json_path && fv_output_check("--json", json_path, inputs, &err) != FV_OK)) {
-        fprintf(stderr, "flexvlm coupled: %s: %s\n", o.case_path, err.msg);
+        fva_error("flexvlm coupled", o.case_path, err.msg);
         status = 2;
     } else {
         status = run(&o, &c, json_path);

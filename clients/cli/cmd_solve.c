@@ -6,6 +6,7 @@
  * node file or output path (checked before the solve). */
 #include "commands.h"
 #include "fvargs.h"
+#include "report.h"
 
 #include "flexvlm/flexvlm.h"
 
@@ -178,7 +179,8 @@ int fv_cmd_solve(int argc, char **argv)
     }
 
 fail:
-    fprintf(stderr, "flexvlm solve: %s (%s)\n", e.msg, fv_code_name(e.code));
+    char line[1400];
+    fprintf(stderr, "%s (%s)\n", fva_format_error("flexvlm solve", NULL, e.msg, line, sizeof line), fv_code_name(e.code));
     status = bad_input ? 2 : 1;
 done:
     if (have_res)

@@ -6,6 +6,7 @@
  * new server and repeats the request. The solver is deterministic, so the
  * run ends with the result an uninterrupted run would have given. */
 #include "cosim.h"
+#include "report.h"
 #include "flexvlm_client.h"
 #include "flexvlm_types.h"
 
@@ -191,11 +192,7 @@ static void print_summary(const char *program, const fv_case *c, const char *mod
     printf("\ncase %s (%s, %s, via flexvlm-server): %s, %d increment(s), %d iterations\n", c->name, model,
            fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
            res->n_increments, res->total_iterations);
-    double d = res->CL_rigid != 0 ? 100.0 * (res->CL / res->CL_rigid - 1.0) : 0.0;
-    printf("  CL_rigid %.6f   CL %.6f   (%+.2f %%)   lift %.6g N\n", res->CL_rigid, res->CL, d, res->lift);
-    printf("  tip displacement [m]  x %+.6f  y %+.6f  z %+.6f\n", res->tip_displacement[0],
-           res->tip_displacement[1], res->tip_displacement[2]);
-    printf("  final residual %.3e m (rel %.2e)\n", res->residual, res->rel_residual);
+    fva_print_coupled_result(stdout, res, 0.5 * c->b_ref);
     if (reconnects)
         printf("  %s reconnected %d time(s) after the server went away\n", program, reconnects);
 }
@@ -320,7 +317,7 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     }
     int status = rc == FV_OK ? 0 : bad_case ? 2 : 1;
     if (rc)
-        fprintf(stderr, "%s: %s: %s\n", s->program, a->case_path, err.msg);
+        fva_error(s->program, a->case_path, err.msg);
     if (ran && json_path) {
         fv_error werr;
         if (fv_coupled_write_json(json_path, &c, &m, &res, &ctx.log, rc ? err.msg : NULL, &werr) != FV_OK) {

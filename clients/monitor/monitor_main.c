@@ -6,6 +6,7 @@
  * are written at the end (SIGINT/SIGTERM, --runs, --duration) or on SIGUSR1. */
 #include "flexvlm_monitor.h"
 #include "fvargs.h"
+#include "report.h"
 
 #include "flexvlm/io.h"
 #include "monitor_plot.h"
@@ -84,9 +85,11 @@ static void print_summary(const mon_run *r)
         if (r->points[i].increment > 0)
             iters++;
     const mon_point *last = &r->points[r->n_points - 1];
-    printf("== [%s/%s] converged: CL rigid %.6f -> flexible %.6f, tip deflection %+.5f m, %d iterations in %d "
+    char rigid[32];
+    printf("== [%s/%s] converged: CL rigid %s -> flexible %.6f, tip deflection %+.5f m, %d iterations in %d "
            "increments\n",
-           r->case_name, r->client_name, r->CL_rigid, last->CL, last->tip_deflection, iters, last->increment);
+           r->case_name, r->client_name, fva_num("%.6f", r->CL_rigid, rigid, sizeof rigid), last->CL,
+           last->tip_deflection, iters, last->increment);
 }
 
 static void write_csv_row(FILE *f, const fvc_iteration_sample *s)

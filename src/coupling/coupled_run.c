@@ -287,6 +287,11 @@ int fv_coupled_run(const fv_case *c, const fv_mesh *m,
     if (!out)
         return fv_fail(err, FV_ERR_INVALID, "fv_coupled_run: NULL result");
     memset(out, 0, sizeof *out);
+    /* What was not computed stays NaN (null in the JSON, "not computed" in
+     * summaries), never a 0 that reads as a result. */
+    out->CL = out->CL_rigid = out->lift = out->CDi = out->residual = out->rel_residual = NAN;
+    for (int k = 0; k < 3; k++)
+        out->tip_displacement[k] = NAN;
     fv_error local;
     if (!err) {
         fv_error_clear(&local);

@@ -152,9 +152,9 @@ static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result 
     put(root, "CL", r->CL);
     put(root, "CL_rigid", r->CL_rigid);
     put(root, "lift", r->lift);
-    put(root, "lift_rigid", r->has_results ? r->rigid.lift : 0.0);
+    put(root, "lift_rigid", r->has_results && !isnan(r->CL_rigid) ? r->rigid.lift : NAN);
     put(root, "CDi", r->CDi);
-    put(root, "CDi_rigid", r->has_results ? r->rigid.CDi : 0.0);
+    put(root, "CDi_rigid", r->has_results && !isnan(r->CL_rigid) ? r->rigid.CDi : NAN);
     ok = ok && add(root, "tip_displacement", vec3(r->tip_displacement));
     put(root, "residual", r->residual);
     put(root, "rel_residual", r->rel_residual);

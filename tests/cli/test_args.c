@@ -6,6 +6,7 @@
 #include "coupling_opts.h"
 #include "fvargs.h"
 #include "fvtest.h"
+#include "report.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -91,5 +92,18 @@ int main(void)
     (void)rc; /* the bare case has no wing: validation fails, but not on the coupling */
     FVT_CHECK(rc != FV_OK && !strstr(e.msg, "coupling"));
     fv_case_free(&c);
+
+    /* Error lines name the program once, the context once. */
+    char line[512];
+    FVT_CHECK(!strcmp(fva_format_error("flexvlm beam", NULL, "beam: Newton failed", line, sizeof line),
+                      "flexvlm beam: Newton failed"));
+    FVT_CHECK(!strcmp(fva_format_error("flexvlm-beam", "c.json", "c.json: cannot open", line, sizeof line),
+                      "flexvlm-beam: c.json: cannot open"));
+    FVT_CHECK(!strcmp(fva_format_error("flexvlm-beam", "c.json", "coupling increment 1", line, sizeof line),
+                      "flexvlm-beam: c.json: coupling increment 1"));
+    FVT_CHECK(!strcmp(fva_format_error("flexvlm coupled", "c.json", "beamish: x", line, sizeof line),
+                      "flexvlm coupled: c.json: beamish: x"));
+    FVT_CHECK(!strcmp(fva_num("%.3f", NAN, line, sizeof line), "not computed"));
+    FVT_CHECK(!strcmp(fva_num("%.3f", 0.5, line, sizeof line), "0.500"));
     return fvt_finish("args");
 }

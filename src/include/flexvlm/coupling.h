@@ -98,7 +98,7 @@ typedef struct {
     fv_increment_summary *increments;  /* owned */
     int total_iterations;        /* aero + structure evaluations, rigid solve excluded */
     int failed_increment, failed_iteration;  /* 0 if none */
-    double CL, CL_rigid, lift, CDi;
+    double CL, CL_rigid, lift, CDi;  /* NaN while not computed (a run that failed early) */
     double tip_displacement[3];  /* [m] at the tip of the elastic axis, or the
                                     mean of the tip chord when there is none */
     double residual, rel_residual;

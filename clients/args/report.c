@@ -1,0 +1,82 @@
+/* See report.h. */
+#include "report.h"
+
+#include "flexvlm/coupling.h"
+
+#include <math.h>
+#include <string.h>
+
+/* msg starts with "word: "? */
+static int starts_with_word(const char *msg, const char *word, size_t len)
+{
+    return len > 0 && !strncmp(msg, word, len) && msg[len] == ':' && msg[len + 1] == ' ';
+}
+
+/* The program's own word: "beam" for "flexvlm beam" and "flexvlm-beam". */
+static void own_word(const char *program, const char **w, size_t *len)
+{
+    const char *p = program + strlen(program);
+    while (p > program && p[-1] != ' ' && p[-1] != '-')
+        p--;
+    *w = p;
+    *len = strlen(p);
+}
+
+const char *fva_format_error(const char *program, const char *context, const char *msg, char *buf, size_t n)
+{
+    const char *w;
+    size_t wl;
+    own_word(program, &w, &wl);
+    if (!msg)
+        msg = "";
+    if (starts_with_word(msg, w, wl))
+        msg += wl + 2;
+    if (context && *context && !starts_with_word(msg, context, strlen(context)))
+        snprintf(buf, n, "%s: %s: %s", program, context, msg);
+    else
+        snprintf(buf, n, "%s: %s", program, msg);
+    return buf;
+}
+
+void fva_error(const char *program, const char *context, const char *msg)
+{
+    char buf[1400];
+    fprintf(stderr, "%s\n", fva_format_error(program, context, msg, buf, sizeof buf));
+}
+
+const char *fva_num(const char *fmt, double v, char *buf, size_t n)
+{
+    if (isnan(v))
+        snprintf(buf, n, "not computed");
+    else
+        snprintf(buf, n, fmt, v);
+    return buf;
+}
+
+void fva_print_coupled_result(FILE *f, const fv_coupled_result *res, double semi_span)
+{
+    char a[32], b[32], c[32], d[32];
+    double change = 100.0 * (res->CL / res->CL_rigid - 1.0);
+    fprintf(f, "  CL_rigid %s   CL %s", fva_num("%.6f", res->CL_rigid, a, sizeof a),
+            fva_num("%.6f", res->CL, b, sizeof b));
+    if (isfinite(change))
+        fprintf(f, "   (%+.2f %%)", change);
+    int rigid = res->has_results && !isnan(res->CL_rigid);
+    fprintf(f, "\n  lift %s (rigid %s)   CDi %s (rigid %s)\n", fva_num("%.6g N", res->lift, a, sizeof a),
+            fva_num("%.6g N", rigid ? res->rigid.lift : NAN, b, sizeof b), fva_num("%.6g", res->CDi, c, sizeof c),
+            fva_num("%.6g", rigid ? res->rigid.CDi : NAN, d, sizeof d));
+    if (isnan(res->tip_displacement[2])) {
+        fprintf(f, "  tip displacement      not computed\n");
+    } else {
+        fprintf(f, "  tip displacement [m]  x %+.6f  y %+.6f  z %+.6f", res->tip_displacement[0],
+                res->tip_displacement[1], res->tip_displacement[2]);
+        if (semi_span > 0)
+            fprintf(f, "   (dz = %.3f semi-span)", res->tip_displacement[2] / semi_span);
+        fprintf(f, "\n");
+    }
+    fprintf(f, "  final residual %s (rel %s)\n  iterations per increment:", fva_num("%.3e m", res->residual, a, sizeof a),
+            fva_num("%.2e", res->rel_residual, b, sizeof b));
+    for (int i = 0; i < res->n_increments; i++)
+        fprintf(f, " %d", res->increments[i].iterations);
+    fprintf(f, res->n_increments ? "\n" : " none\n");
+}

@@ -1,0 +1,27 @@
+/* How every program words what it prints: one error line per failure with
+ * the program's name once (a message that already starts with the context
+ * or with the program's own word is not prefixed again: no "case.json:
+ * case.json:", no "flexvlm beam: beam:"), and numbers that were never
+ * computed shown as "not computed" instead of a 0 that reads as a result. */
+#ifndef FLEXVLM_ARGS_REPORT_H
+#define FLEXVLM_ARGS_REPORT_H
+
+#include "flexvlm/coupling.h"
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* "PROGRAM: CONTEXT: MSG" into buf (context may be NULL), without the
+ * doubled prefixes above. Returns buf. */
+const char *fva_format_error(const char *program, const char *context, const char *msg, char *buf, size_t n);
+/* The same line, with '\n', on stderr. */
+void fva_error(const char *program, const char *context, const char *msg);
+/* v with printf format fmt (one double), or "not computed" when v is NaN. */
+const char *fva_num(const char *fmt, double v, char *buf, size_t n);
+
+/* The result lines every coupled program prints after its run (CL rigid and
+ * flexible with the change, lift, CDi, tip displacement, residual, the
+ * iterations of each increment); semi_span > 0 adds dz / semi-span. */
+void fva_print_coupled_result(FILE *f, const fv_coupled_result *res, double semi_span);
+
+#endif
