@@ -67,6 +67,11 @@ static int check_section(const fv_section *s, int i, fv_error *err)
     if (!(s->mass_per_length >= 0) || !isfinite(s->mass_per_length) || !isfinite(s->mass_offset))
         return fv_fail(err, FV_ERR_INVALID,
                        "beam sections[%d]: mass_per_length must be >= 0, mass_offset finite", i);
+    if (!(s->torsional_inertia >= 0) || !(s->flap_rotary_inertia >= 0) || !(s->chord_rotary_inertia >= 0) ||
+        !isfinite(s->torsional_inertia) || !isfinite(s->flap_rotary_inertia) || !isfinite(s->chord_rotary_inertia))
+        return fv_fail(err, FV_ERR_INVALID,
+                       "beam sections[%d]: torsional_inertia, flap_rotary_inertia, chord_rotary_inertia must be "
+                       "finite and >= 0", i);
     return FV_OK;
 }
 
@@ -91,18 +96,45 @@ static int check_def(const fv_beam_def *d, fv_error *err)
                                d->element_section[e]);
     if (!isfinite(d->gravity))
         return fv_fail(err, FV_ERR_INVALID, "beam gravity: not finite");
+    if (d->n_point_masses < 0 || (d->n_point_masses > 0 && !d->point_masses))
+        return fv_fail(err, FV_ERR_INVALID, "beam point_masses: %d given without the array", d->n_point_masses);
+    for (int p = 0; p < d->n_point_masses; p++) {
+        const fv_beam_point_mass *pm = &d->point_masses[p];
+        if (pm->node < 0 || pm->node >= d->n_nodes)
+            return fv_fail(err, FV_ERR_INVALID, "beam point_masses[%d].node: %d is not a beam node", p, pm->node);
+        int ok = isfinite(pm->mass) && pm->mass >= 0;
+        for (int k = 0; k < 3; k++)
+            ok = ok && isfinite(pm->arm[k]) && isfinite(pm->inertia[k]) && pm->inertia[k] >= 0;
+        if (!ok)
+            return fv_fail(err, FV_ERR_INVALID,
+                           "beam point_masses[%d]: mass and inertia must be finite and >= 0, arm finite", p);
+    }
     return FV_OK;
 }
 
 /* Each element's mass is lumped half to each end, at its offset along the
  * element's chord direction: exact total weight and, for a straight element,
- * exact first moment about its mid-point. */
+ * exact first moment about its mid-point. Point masses add to their node's
+ * weight at their arm. The inertia of the mass model (modes.c) keeps the
+ * distributed form. */
 static void lump_mass(fv_beam *b, const fv_beam_def *d)
 {
+    for (int p = 0; p < b->n_pm; p++) {
+        const fv_beam_point_mass *pm = &b->pm[p];
+        b->gmass[pm->node] += pm->mass;
+        for (int i = 0; i < 3; i++)
+            b->gmarm[3 * pm->node + i] += pm->mass * pm->arm[i];
+    }
     for (int e = 0; e < b->n - 1; e++) {
         const fv_section *s = &d->sections[d->element_section ? d->element_section[e] : 0];
         double m = 0.5 * s->mass_per_length * b->el[e].l0;
         b->emass[e] = s->mass_per_length;
+        /* about the mass centre: the torsional inertia is given about the axis */
+        double *ji = &b->einertia[4 * e];
+        ji[0] = s->mass_offset;
+        ji[1] = fmax(0.0, s->torsional_inertia - s->mass_per_length * s->mass_offset * s->mass_offset);
+        ji[2] = s->flap_rotary_inertia;
+        ji[3] = s->chord_rotary_inertia;
         double c[3] = {b->el[e].E0[1], b->el[e].E0[4], b->el[e].E0[7]};
         for (int k = e; k <= e + 1; k++) {
             b->gmass[k] += m;
@@ -139,13 +171,16 @@ int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt, fv_beam *
     b->gmass = calloc((size_t)n, sizeof(double));
     b->gmarm = calloc((size_t)3 * n, sizeof(double));
     b->emass = calloc((size_t)(n - 1), sizeof(double));
+    b->einertia = calloc((size_t)4 * (n - 1), sizeof(double));
+    b->n_pm = def->n_point_masses;
+    b->pm = b->n_pm > 0 ? malloc(sizeof(fv_beam_point_mass) * (size_t)b->n_pm) : NULL;
     b->ab = malloc(sizeof(double) * 34 * (size_t)ndof);
     b->rhs = malloc(sizeof(double) * (size_t)ndof);
     b->fint = malloc(sizeof(double) * 6 * (size_t)n);
     b->u_save = malloc(sizeof(double) * 3 * (size_t)n);
     b->q_save = malloc(sizeof(double) * 4 * (size_t)n);
     b->ipiv = malloc(sizeof(int) * (size_t)ndof);
-    int bad = !b->X || !b->u || !b->q || !b->el || !b->gmass || !b->gmarm || !b->emass || !b->ab || !b->rhs || !b->fint ||
+    int bad = !b->X || !b->u || !b->q || !b->el || !b->gmass || !b->gmarm || !b->emass || !b->einertia || (b->n_pm > 0 && !b->pm) || !b->ab || !b->rhs || !b->fint ||
               !b->u_save || !b->q_save || !b->ipiv;
     bad = bad || fvb_nodal_set_alloc(&b->applied, n) || fvb_nodal_set_alloc(&b->target, n) ||
           fvb_nodal_set_alloc(&b->path, n);
@@ -154,6 +189,8 @@ int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt, fv_beam *
         return fv_fail(err, FV_ERR_NOMEM, "beam: %d nodes", n);
     }
     memcpy(b->X, def->xyz, sizeof(double) * 3 * (size_t)n);
+    if (b->n_pm > 0)
+        memcpy(b->pm, def->point_masses, sizeof(fv_beam_point_mass) * (size_t)b->n_pm);
     for (int e = 0; e < n - 1; e++) {
         fvb_element *el = &b->el[e];
         int r = fvb_element_init(el, &b->X[3 * e], &b->X[3 * e + 3], &def->chord_ref[3 * e]);
@@ -195,6 +232,8 @@ void fv_beam_destroy(fv_beam *b)
     free(b->gmass);
     free(b->gmarm);
     free(b->emass);
+    free(b->einertia);
+    free(b->pm);
     free(b->ab);
     free(b->rhs);
     free(b->fint);

@@ -7,6 +7,12 @@
 
 #include "element.h"
 
+/* LAPACK band storage of the tangent (the beam is a chain: half-bandwidth
+ * 11); entry (i, j) of the free dofs is ab[j LDAB + KL + KU + i - j]. */
+#define FVB_KL 11
+#define FVB_KU 11
+#define FVB_LDAB (2 * FVB_KL + FVB_KU + 1)
+
 /* Loads reduced to the nodes: dead force F and moment M, and for the forces
  * applied at linked points B = sum arm F^T (3x3, row-major), which gives the
  * configuration-dependent moment axial(R B) = sum (R arm) x F. Linear in the
@@ -25,6 +31,10 @@ struct fv_beam {
     double *gmass;         /* n lumped mass [kg] */
     double *gmarm;         /* 3n lumped first moment of mass about the node [kg m] */
     double *emass;         /* n - 1 mass per length of each element [kg/m] */
+    double *einertia;      /* 4 (n - 1): mass offset [m] and the rotary inertias per length about
+                            * the mass centre [kg m]: torsion, flap, chord (element axes) */
+    int n_pm;
+    fv_beam_point_mass *pm; /* n_pm, copied */
     double gravity;
     double length;         /* sum of element lengths, the scale of translations */
     double k_axial_max;    /* max EA / l0: sets the round-off floor of the residual */
@@ -50,5 +60,9 @@ void fvb_set_moment(const fv_beam *b, const fvb_nodal_set *s, int k, double m[3]
  * element (no effect on the resultant). dm (9, row-major, may be NULL) =
  * d ma / d ub = -d ma / d ua. */
 void fvb_gravity_end_moment(const fv_beam *b, const fvb_nodal_set *s, int e, double ma[3], double dm[9]);
+
+/* The tangent at the last converged state and loads into b->ab (band
+ * storage above); the residual's infinity norm is returned. */
+double fvb_tangent_at_state(fv_beam *b);
 
 #endif

@@ -38,23 +38,23 @@ int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], con
     return 0;
 }
 
-/* with_axial = 0 leaves out the bar force N e1, whose tangent is added in
- * closed form (see fvb_element_tangent) */
-static void force_parts(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
-                        const double qb[4], double f[12], double *energy, int with_axial)
+/* The corotated frame Rr (columns e1, e2, e3), the nodal rotations Ra, Rb,
+ * the nodal chord vectors pa, pb, their mean q and the current length l. */
+static void frame(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
+                  const double qb[4], double Ra[9], double Rb[9], double pa[3], double pb[3], double q[3],
+                  double Rr[9], double *l)
 {
     double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
     double d[3] = {e->D0[0] + du[0], e->D0[1] + du[1], e->D0[2] + du[2]};
-    double l = fvb_norm(d);
-    double Ra[9], Rb[9];
+    *l = fvb_norm(d);
     fvb_quat_to_matrix(qa, Ra);
     fvb_quat_to_matrix(qb, Rb);
     double e20[3] = {e->E0[1], e->E0[4], e->E0[7]};
-    double pa[3], pb[3], q[3], e1[3], e2[3], e3[3];
+    double e1[3], e2[3], e3[3];
     fvb_mat_vec(Ra, e20, pa);
     fvb_mat_vec(Rb, e20, pb);
     for (int k = 0; k < 3; k++) {
-        e1[k] = d[k] / l;
+        e1[k] = d[k] / *l;
         q[k] = 0.5 * (pa[k] + pb[k]);
     }
     fvb_cross(e1, q, e3);
@@ -62,13 +62,30 @@ static void force_parts(const fvb_element *e, const double ua[3], const double u
     for (int k = 0; k < 3; k++)
         e3[k] /= nc;
     fvb_cross(e3, e1, e2);
-    double q1 = fvb_dot(q, e1), q2 = fvb_dot(q, e2); /* q2 = |e1 x q| > 0 */
-    double Rr[9];
     for (int k = 0; k < 3; k++) {
         Rr[3 * k + 0] = e1[k];
         Rr[3 * k + 1] = e2[k];
         Rr[3 * k + 2] = e3[k];
     }
+}
+
+void fvb_element_frame(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
+                       const double qb[4], double Rr[9])
+{
+    double Ra[9], Rb[9], pa[3], pb[3], q[3], l;
+    frame(e, ua, ub, qa, qb, Ra, Rb, pa, pb, q, Rr, &l);
+}
+
+/* with_axial = 0 leaves out the bar force N e1, whose tangent is added in
+ * closed form (see fvb_element_tangent) */
+static void force_parts(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
+                        const double qb[4], double f[12], double *energy, int with_axial)
+{
+    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
+    double Ra[9], Rb[9], pa[3], pb[3], q[3], Rr[9], l;
+    frame(e, ua, ub, qa, qb, Ra, Rb, pa, pb, q, Rr, &l);
+    double e1[3] = {Rr[0], Rr[3], Rr[6]}, e2[3] = {Rr[1], Rr[4], Rr[7]}, e3[3] = {Rr[2], Rr[5], Rr[8]};
+    double q1 = fvb_dot(q, e1), q2 = fvb_dot(q, e2); /* q2 = |e1 x q| > 0 */
     /* local rotations: rotation vectors of Rr^T R E0 */
     double Qa[9], Qb[9], ta[3], tb[3];
     fvb_mat_tmul(Rr, Ra, Qa);

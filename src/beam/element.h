@@ -32,6 +32,11 @@ int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], con
 void fvb_element_force(const fvb_element *e, const double ua[3], const double ub[3],
                        const double qa[4], const double qb[4], double f[12], double *energy);
 
+/* The corotated frame (row-major, columns: current axis e1, chord e2,
+ * normal e3) of the element at these nodal states. */
+void fvb_element_frame(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
+                       const double qb[4], double Rr[9]);
+
 /* K (12 x 12, row-major) = d f / d (dxa, dwa, dxb, dwb), dw spins applied as q <- exp(dw) q. */
 void fvb_element_tangent(const fvb_element *e, const double ua[3], const double ub[3],
                          const double qa[4], const double qb[4], double K[144]);

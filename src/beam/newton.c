@@ -16,9 +16,9 @@
 #include <float.h>
 #include <string.h>
 
-#define KL 11
-#define KU 11
-#define LDAB (2 * KL + KU + 1)
+#define KL FVB_KL
+#define KU FVB_KU
+#define LDAB FVB_LDAB
 
 static void path_at(fv_beam *b, double lam)
 {
@@ -120,6 +120,17 @@ static double assemble(fv_beam *b, int want_k, double *scale)
     }
     *scale = sc;
     return res;
+}
+
+double fvb_tangent_at_state(fv_beam *b)
+{
+    int n = b->n;
+    memcpy(b->path.F, b->applied.F, sizeof(double) * 3 * (size_t)n);
+    memcpy(b->path.M, b->applied.M, sizeof(double) * 3 * (size_t)n);
+    memcpy(b->path.B, b->applied.B, sizeof(double) * 9 * (size_t)n);
+    b->path.g = b->applied.g;
+    double sc;
+    return assemble(b, 1, &sc);
 }
 
 /* Newton at fixed loads b->path; 0 on convergence, -1 on failure. */

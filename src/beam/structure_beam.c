@@ -15,8 +15,11 @@
 typedef struct {
     fv_beam *beam;
     int nb, refine, n_aero;
-    int *point_node;   /* n_aero: beam node of each aero node */
-    double *point_arm; /* 3 n_aero */
+    int n_loads;         /* structure.point_loads, linked after the aero nodes */
+    int *point_node;     /* n_aero + n_loads: beam node of each linked point */
+    double *point_arm;   /* 3 (n_aero + n_loads) */
+    double *load_force;  /* 3 n_loads: the case's point loads at full ramp */
+    double *point_force; /* 3 (n_aero + n_loads): work, the forces of one solve */
 } beam_ctx;
 
 static int beam_solve(void *ctx, const fv_struct_loads *loads, double *xyz_out, fv_error *err);
@@ -29,6 +32,8 @@ static void beam_destroy(void *ctx)
     fv_beam_destroy(b->beam);
     free(b->point_node);
     free(b->point_arm);
+    free(b->load_force);
+    free(b->point_force);
     free(b);
 }
 
@@ -42,6 +47,22 @@ static void station_point(const fv_case *c, const fv_mesh *m, int i, double p[3]
     double f = c->structure.axis_chord_fraction;
     for (int k = 0; k < 3; k++)
         p[k] = le[k] + f * (te[k] - le[k]);
+}
+
+/* The beam node nearest to p (the first of equally near ones). */
+static int nearest_node(const double *xyz, int n, const double p[3])
+{
+    int best = 0;
+    double dbest = INFINITY;
+    for (int k = 0; k < n; k++) {
+        double dx = xyz[3 * k] - p[0], dy = xyz[3 * k + 1] - p[1], dz = xyz[3 * k + 2] - p[2];
+        double d = dx * dx + dy * dy + dz * dz;
+        if (d < dbest) {
+            dbest = d;
+            best = k;
+        }
+    }
+    return best;
 }
 
 static int check_inputs(const fv_case *c, const fv_mesh *m, fv_error *err)
@@ -77,14 +98,23 @@ int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_o
     beam_ctx *b = calloc(1, sizeof *b);
     double *xyz = malloc(sizeof(double) * 3 * (size_t)n), *ref = malloc(sizeof(double) * 3 * (size_t)ne);
     int *sec = malloc(sizeof(int) * (size_t)ne);
+    int npl = c->structure.n_point_loads > 0 && c->structure.point_loads ? c->structure.n_point_loads : 0;
+    int npm = c->structure.n_point_masses > 0 && c->structure.point_masses ? c->structure.n_point_masses : 0;
+    size_t npts = (size_t)m->n_nodes + (size_t)npl;
+    fv_beam_point_mass *pm = npm ? calloc((size_t)npm, sizeof *pm) : NULL;
     if (b) {
-        b->point_node = malloc(sizeof(int) * (size_t)m->n_nodes);
-        b->point_arm = malloc(sizeof(double) * 3 * (size_t)m->n_nodes);
+        b->n_loads = npl;
+        b->point_node = malloc(sizeof(int) * npts);
+        b->point_arm = malloc(sizeof(double) * 3 * npts);
+        b->point_force = malloc(sizeof(double) * 3 * npts);
+        b->load_force = malloc(sizeof(double) * 3 * (size_t)(npl ? npl : 1));
     }
-    if (!b || !xyz || !ref || !sec || !b->point_node || !b->point_arm) {
+    if (!b || !xyz || !ref || !sec || (npm && !pm) || !b->point_node || !b->point_arm || !b->point_force ||
+        !b->load_force) {
         free(xyz);
         free(ref);
         free(sec);
+        free(pm);
         beam_destroy(b);
         return fv_fail(err, FV_ERR_NOMEM, "beam structure: %d nodes", n);
     }
@@ -118,17 +148,39 @@ int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_o
             for (int k = 0; k < 3; k++)
                 b->point_arm[3 * p + k] = m->xyz[3 * p + k] - s[k];
         }
+    /* point masses and loads: rigidly linked to the nearest beam node */
+    for (int p = 0; p < npm; p++) {
+        const fv_point_mass *x = &c->structure.point_masses[p];
+        pm[p].node = nearest_node(xyz, n, x->position);
+        pm[p].mass = x->mass;
+        for (int k = 0; k < 3; k++) {
+            pm[p].arm[k] = x->position[k] - xyz[3 * pm[p].node + k];
+            pm[p].inertia[k] = x->inertia[k];
+        }
+    }
+    for (int p = 0; p < npl; p++) {
+        const fv_point_load *x = &c->structure.point_loads[p];
+        int q = m->n_nodes + p, k = nearest_node(xyz, n, x->position);
+        b->point_node[q] = k;
+        for (int i = 0; i < 3; i++) {
+            b->point_arm[3 * q + i] = x->position[i] - xyz[3 * k + i];
+            b->load_force[3 * p + i] = x->force[i];
+        }
+    }
     fv_beam_def d = {.n_nodes = n,
                      .xyz = xyz,
                      .chord_ref = ref,
                      .sections = c->structure.sections,
                      .element_section = sec,
                      .n_sections = c->n_regions,
-                     .gravity = c->structure.gravity};
+                     .gravity = c->structure.gravity,
+                     .n_point_masses = npm,
+                     .point_masses = pm};
     rc = fv_beam_create(&d, opt, &b->beam, err);
     free(xyz);
     free(ref);
     free(sec);
+    free(pm);
     if (rc) {
         beam_destroy(b);
         return rc;
@@ -147,10 +199,18 @@ static int to_beam_loads(const beam_ctx *b, const fv_struct_loads *loads, fv_bea
                        b->n_aero);
     if (!isfinite(loads->ramp))
         return fv_fail(err, FV_ERR_INVALID, "beam structure loads.ramp: not finite");
-    fv_beam_loads t = {.n_points = b->n_aero,
+    /* the point loads are dead loads of the case: they ramp with gravity */
+    const double *force = loads->node_force;
+    if (b->n_loads > 0) {
+        memcpy(b->point_force, loads->node_force, sizeof(double) * 3 * (size_t)b->n_aero);
+        for (int i = 0; i < 3 * b->n_loads; i++)
+            b->point_force[3 * b->n_aero + i] = loads->ramp * b->load_force[i];
+        force = b->point_force;
+    }
+    fv_beam_loads t = {.n_points = b->n_aero + b->n_loads,
                        .point_node = b->point_node,
                        .point_arm = b->point_arm,
-                       .point_force = loads->node_force,
+                       .point_force = force,
                        .gravity_scale = loads->ramp};
     *bl = t;
     return FV_OK;
@@ -215,6 +275,53 @@ int fv_beam_structure_nodal_loads(const fv_structure_solver *s, const fv_struct_
     fv_beam_loads bl;
     int rc = to_beam_loads(b, loads, &bl, err);
     return rc ? rc : fv_beam_nodal_loads(b->beam, &bl, force, moment, err);
+}
+
+int fv_beam_structure_modes(const fv_structure_solver *s, int n_modes, fv_modes *out, fv_error *err)
+{
+    fv_beam *beam = fv_beam_structure_beam(s);
+    if (!beam)
+        return fv_fail(err, FV_ERR_INVALID, "structure solver: not a beam");
+    if (!out)
+        return fv_fail(err, FV_ERR_INVALID, "beam modes: NULL output");
+    const beam_ctx *b = s->ctx;
+    int n = fv_beam_n_nodes(beam), nd = fv_beam_n_dof(beam);
+    if (n_modes < 1 || n_modes > nd)
+        return fv_fail(err, FV_ERR_INVALID, "beam modes: n_modes %d must be in 1..%d (the beam's degrees of freedom)",
+                       n_modes, nd);
+    double *omega = malloc(sizeof(double) * (size_t)n_modes);
+    double *phi = malloc(sizeof(double) * 6 * (size_t)n * (size_t)n_modes);
+    double *rarm = malloc(sizeof(double) * 3 * (size_t)b->n_aero);
+    int rc = !omega || !phi || !rarm ? fv_fail(err, FV_ERR_NOMEM, "beam modes") : FV_OK;
+    if (!rc)
+        rc = fv_beam_modes(beam, n_modes, omega, phi, err);
+    if (!rc)
+        rc = fv_modes_alloc(out, n_modes, b->n_aero, err);
+    if (!rc) {
+        /* the current arms R_k a of the linked aero nodes */
+        for (int p = 0; p < b->n_aero; p++) {
+            double R[9];
+            const double *a = &b->point_arm[3 * p];
+            fv_beam_node_rotation_matrix(beam, b->point_node[p], R);
+            for (int i = 0; i < 3; i++)
+                rarm[3 * p + i] = R[3 * i] * a[0] + R[3 * i + 1] * a[1] + R[3 * i + 2] * a[2];
+        }
+        for (int md = 0; md < n_modes; md++) {
+            out->omega[md] = omega[md];
+            out->gen_mass[md] = 1.0;
+            for (int p = 0; p < b->n_aero; p++) {
+                const double *ph = &phi[(size_t)md * 6 * n + 6 * (size_t)b->point_node[p]], *r = &rarm[3 * p];
+                double *x = &out->shape[3 * ((size_t)md * b->n_aero + p)];
+                x[0] = ph[0] + ph[4] * r[2] - ph[5] * r[1];
+                x[1] = ph[1] + ph[5] * r[0] - ph[3] * r[2];
+                x[2] = ph[2] + ph[3] * r[1] - ph[4] * r[0];
+            }
+        }
+    }
+    free(omega);
+    free(phi);
+    free(rarm);
+    return rc;
 }
 
 void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3])

@@ -52,25 +52,37 @@ void fv_section_defaults(fv_section *s)
     s->nu = 0.3;
 }
 
+/* n elements of size sz, or NULL when there are none; *fail set on no memory. */
+static void *dup_array(const void *src, int n, size_t sz, int *fail)
+{
+    if (n <= 0 || !src)
+        return NULL;
+    void *p = malloc((size_t)n * sz);
+    if (!p) {
+        *fail = 1;
+        return NULL;
+    }
+    memcpy(p, src, (size_t)n * sz);
+    return p;
+}
+
 int fv_case_copy(fv_case *dst, const fv_case *src, fv_error *err)
 {
     fv_case tmp = *src;
-    tmp.regions = NULL;
-    tmp.structure.sections = NULL;
-    if (src->n_regions > 0 && src->regions) {
-        tmp.regions = malloc((size_t)src->n_regions * sizeof *tmp.regions);
-        if (!tmp.regions)
-            return fv_fail(err, FV_ERR_NOMEM, "case copy: regions");
-        memcpy(tmp.regions, src->regions, (size_t)src->n_regions * sizeof *tmp.regions);
-    }
-    if (src->n_regions > 0 && src->structure.sections) {
-        tmp.structure.sections = malloc((size_t)src->n_regions * sizeof(fv_section));
-        if (!tmp.structure.sections) {
-            free(tmp.regions);
-            return fv_fail(err, FV_ERR_NOMEM, "case copy: structure.sections");
-        }
-        memcpy(tmp.structure.sections, src->structure.sections,
-               (size_t)src->n_regions * sizeof(fv_section));
+    int fail = 0;
+    tmp.regions = dup_array(src->regions, src->n_regions, sizeof *tmp.regions, &fail);
+    tmp.structure.sections = dup_array(src->structure.sections, src->n_regions, sizeof(fv_section), &fail);
+    tmp.structure.point_masses =
+        dup_array(src->structure.point_masses, src->structure.n_point_masses, sizeof(fv_point_mass), &fail);
+    tmp.structure.point_loads =
+        dup_array(src->structure.point_loads, src->structure.n_point_loads, sizeof(fv_point_load), &fail);
+    if (!tmp.structure.point_masses)
+        tmp.structure.n_point_masses = 0;
+    if (!tmp.structure.point_loads)
+        tmp.structure.n_point_loads = 0;
+    if (fail) {
+        fv_case_free(&tmp);
+        return fv_fail(err, FV_ERR_NOMEM, "case copy: regions, sections or point masses/loads");
     }
     *dst = tmp;
     return FV_OK;
@@ -82,7 +94,12 @@ void fv_case_free(fv_case *c)
         return;
     free(c->regions);
     free(c->structure.sections);
+    free(c->structure.point_masses);
+    free(c->structure.point_loads);
     c->regions = NULL;
     c->structure.sections = NULL;
+    c->structure.point_masses = NULL;
+    c->structure.point_loads = NULL;
+    c->structure.n_point_masses = c->structure.n_point_loads = 0;
     c->n_regions = 0;
 }

@@ -255,8 +255,18 @@ static int check_section(const fv_structure *s, int r, fv_error *err)
         if ((rc = positive(x->EA, KEY("EA"), err)) || (rc = positive(x->GJ, KEY("GJ"), err)) ||
             (rc = positive(x->EI_flap, KEY("EI_flap"), err)) || (rc = positive(x->EI_chord, KEY("EI_chord"), err)) ||
             (rc = nonnegative(x->mass_per_length, KEY("mass_per_length"), err)) ||
-            (rc = finite(x->mass_offset, KEY("mass_offset"), err)))
+            (rc = finite(x->mass_offset, KEY("mass_offset"), err)) ||
+            (rc = nonnegative(x->torsional_inertia, KEY("torsional_inertia"), err)) ||
+            (rc = nonnegative(x->flap_rotary_inertia, KEY("flap_rotary_inertia"), err)) ||
+            (rc = nonnegative(x->chord_rotary_inertia, KEY("chord_rotary_inertia"), err)))
             return rc;
+        /* about the axis it contains the offset mass's own m x_cg^2; 0 = not given */
+        double own = x->mass_per_length * x->mass_offset * x->mass_offset;
+        if (x->torsional_inertia > 0.0 && x->torsional_inertia < own * (1.0 - 1e-12))
+            return fv_fail(err, FV_ERR_INVALID,
+                           "%s: %g kg m is less than mass_per_length * mass_offset^2 = %g kg m (it is taken about "
+                           "the beam axis and includes the offset mass)",
+                           KEY("torsional_inertia"), x->torsional_inertia, own);
     } else {
         if ((rc = positive(x->thickness, KEY("thickness"), err)) || (rc = positive(x->E, KEY("E"), err)) ||
             (rc = nonnegative(x->density, KEY("density"), err)))
@@ -265,6 +275,38 @@ static int check_section(const fv_structure *s, int r, fv_error *err)
             return fv_fail(err, FV_ERR_INVALID, "%s: Poisson ratio must lie in (-1, 0.5) (got %g)", KEY("nu"), x->nu);
     }
 #undef KEY
+    return rc;
+}
+
+static int check_points(const fv_structure *s, fv_error *err)
+{
+    char key[80];
+    int rc = FV_OK;
+    if (s->n_point_masses < 0 || s->n_point_masses > FV_CASE_MAX_POINTS || (s->n_point_masses > 0 && !s->point_masses))
+        return fv_fail(err, FV_ERR_INVALID, "structure.point_masses: %d entries (at most %d)", s->n_point_masses,
+                       FV_CASE_MAX_POINTS);
+    if (s->n_point_loads < 0 || s->n_point_loads > FV_CASE_MAX_POINTS || (s->n_point_loads > 0 && !s->point_loads))
+        return fv_fail(err, FV_ERR_INVALID, "structure.point_loads: %d entries (at most %d)", s->n_point_loads,
+                       FV_CASE_MAX_POINTS);
+#define PKEY(arr, i, name) (snprintf(key, sizeof key, "structure.%s[%d].%s", arr, i, name), key)
+    for (int i = 0; !rc && i < s->n_point_masses; i++) {
+        const fv_point_mass *p = &s->point_masses[i];
+        if (!finite3(p->position))
+            return fv_fail(err, FV_ERR_INVALID, "%s: coordinates must be finite", PKEY("point_masses", i, "position"));
+        rc = nonnegative(p->mass, PKEY("point_masses", i, "mass"), err);
+        for (int k = 0; !rc && k < 3; k++)
+            if (!isfinite(p->inertia[k]) || p->inertia[k] < 0.0)
+                rc = fv_fail(err, FV_ERR_INVALID, "%s: Ixx, Iyy, Izz must be finite and >= 0 (got %g at %d)",
+                             PKEY("point_masses", i, "inertia"), p->inertia[k], k);
+    }
+    for (int i = 0; !rc && i < s->n_point_loads; i++) {
+        const fv_point_load *p = &s->point_loads[i];
+        if (!finite3(p->position))
+            return fv_fail(err, FV_ERR_INVALID, "%s: coordinates must be finite", PKEY("point_loads", i, "position"));
+        if (!finite3(p->force))
+            return fv_fail(err, FV_ERR_INVALID, "%s: components must be finite", PKEY("point_loads", i, "force"));
+    }
+#undef PKEY
     return rc;
 }
 
@@ -284,7 +326,7 @@ static int check_structure(const fv_case *c, fv_error *err)
     int rc = finite(s->gravity, "structure.gravity", err);
     for (int r = 0; !rc && r < c->n_regions; r++)
         rc = check_section(s, r, err);
-    return rc;
+    return rc ? rc : check_points(s, err);
 }
 
 static int check_coupling(const fv_coupling *k, fv_error *err)

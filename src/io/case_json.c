@@ -172,14 +172,93 @@ static int parse_section_value(const cJSON *s, const char *key, int required, in
     return FV_OK;
 }
 
+/* structure.<key>: an array of objects; *n and *items (owned) set, each
+ * element checked by fn. Absent = none. */
+static int parse_point_array(const cJSON *s, const char *key, size_t size, int (*fn)(const cJSON *, const char *, void *, fv_error *),
+                             int *n, void **items, fv_error *err)
+{
+    const cJSON *a;
+    char kp[64];
+    int rc = fvj_member(s, "structure", key, FVJ_OPTIONAL, &a, err);
+    if (rc || !a)
+        return rc;
+    snprintf(kp, sizeof kp, "structure.%s", key);
+    if (!cJSON_IsArray(a))
+        return fv_fail(err, FV_ERR_INVALID, "%s: expected an array of objects", kp);
+    int count = cJSON_GetArraySize(a);
+    if (count > FV_CASE_MAX_POINTS)
+        return fv_fail(err, FV_ERR_LIMIT, "%s: %d entries, at most %d allowed", kp, count, FV_CASE_MAX_POINTS);
+    if (count == 0)
+        return FV_OK;
+    *items = calloc((size_t)count, size);
+    if (!*items)
+        return fv_fail(err, FV_ERR_NOMEM, "%s", kp);
+    *n = count;
+    int i = 0;
+    for (const cJSON *o = a->child; o; o = o->next, i++) {
+        char ep[80];
+        snprintf(ep, sizeof ep, "%s[%d]", kp, i);
+        if (!cJSON_IsObject(o))
+            return fv_fail(err, FV_ERR_INVALID, "%s: expected an object", ep);
+        if ((rc = fn(o, ep, (char *)*items + (size_t)i * size, err)))
+            return rc;
+    }
+    return FV_OK;
+}
+
+static int parse_point_mass(const cJSON *o, const char *path, void *out, fv_error *err)
+{
+    static const char *const keys[] = { "position", "mass", "inertia", NULL };
+    fv_point_mass *p = out;
+    int rc;
+    if ((rc = fvj_check_keys(o, path, keys, err)) ||
+        (rc = fvj_vec3(o, path, "position", FVJ_REQUIRED, p->position, err)) ||
+        (rc = fvj_number(o, path, "mass", FVJ_REQUIRED, &p->mass, err)) ||
+        (rc = fvj_vec3(o, path, "inertia", FVJ_OPTIONAL, p->inertia, err)))
+        return rc;
+    return FV_OK;
+}
+
+static int parse_point_load(const cJSON *o, const char *path, void *out, fv_error *err)
+{
+    static const char *const keys[] = { "position", "force", NULL };
+    fv_point_load *p = out;
+    int rc;
+    if ((rc = fvj_check_keys(o, path, keys, err)) ||
+        (rc = fvj_vec3(o, path, "position", FVJ_REQUIRED, p->position, err)) ||
+        (rc = fvj_vec3(o, path, "force", FVJ_REQUIRED, p->force, err)))
+        return rc;
+    return FV_OK;
+}
+
+static int parse_point_masses(const cJSON *s, fv_structure *st, fv_error *err)
+{
+    void *items = NULL;
+    int rc = parse_point_array(s, "point_masses", sizeof(fv_point_mass), parse_point_mass, &st->n_point_masses,
+                               &items, err);
+    st->point_masses = items;
+    return rc;
+}
+
+static int parse_point_loads(const cJSON *s, fv_structure *st, fv_error *err)
+{
+    void *items = NULL;
+    int rc = parse_point_array(s, "point_loads", sizeof(fv_point_load), parse_point_load, &st->n_point_loads, &items,
+                               err);
+    st->point_loads = items;
+    return rc;
+}
+
 static int parse_structure(const cJSON *root, fv_case *c, int nb, fv_error *err)
 {
     static const char *const keys[] = { "model", "elements", "EA", "GJ", "EI_flap", "EI_chord", "mass_per_length",
-                                        "mass_offset", "axis_chord_fraction", "gravity", "thickness", "E", "nu",
-                                        "density", NULL };
+                                        "mass_offset", "torsional_inertia", "flap_rotary_inertia",
+                                        "chord_rotary_inertia", "axis_chord_fraction", "gravity", "point_masses",
+                                        "point_loads", "thickness", "E", "nu", "density", NULL };
     static const char *const models[] = { "beam", "calculix", NULL };
     static const char *const beam_only[] = { "elements", "EA", "GJ", "EI_flap", "EI_chord", "mass_per_length",
-                                             "mass_offset", "axis_chord_fraction", NULL };
+                                             "mass_offset", "torsional_inertia", "flap_rotary_inertia",
+                                             "chord_rotary_inertia", "axis_chord_fraction", NULL };
     static const char *const ccx_only[] = { "thickness", "E", "nu", "density", NULL };
     const cJSON *s;
     int rc = parse_object_start(root, "structure", FVJ_OPTIONAL, keys, &s, err);
@@ -213,9 +292,18 @@ static int parse_structure(const cJSON *root, fv_case *c, int nb, fv_error *err)
             (rc = parse_section_value(s, "EI_flap", FVJ_REQUIRED, n, sec, offsetof(fv_section, EI_flap), err)) ||
             (rc = parse_section_value(s, "EI_chord", FVJ_REQUIRED, n, sec, offsetof(fv_section, EI_chord), err)) ||
             (rc = parse_section_value(s, "mass_per_length", FVJ_OPTIONAL, n, sec, offsetof(fv_section, mass_per_length), err)) ||
-            (rc = parse_section_value(s, "mass_offset", FVJ_OPTIONAL, n, sec, offsetof(fv_section, mass_offset), err)))
+            (rc = parse_section_value(s, "mass_offset", FVJ_OPTIONAL, n, sec, offsetof(fv_section, mass_offset), err)) ||
+            (rc = parse_section_value(s, "torsional_inertia", FVJ_OPTIONAL, n, sec,
+                                      offsetof(fv_section, torsional_inertia), err)) ||
+            (rc = parse_section_value(s, "flap_rotary_inertia", FVJ_OPTIONAL, n, sec,
+                                      offsetof(fv_section, flap_rotary_inertia), err)) ||
+            (rc = parse_section_value(s, "chord_rotary_inertia", FVJ_OPTIONAL, n, sec,
+                                      offsetof(fv_section, chord_rotary_inertia), err)))
             return rc;
-    } else {
+    }
+    if ((rc = parse_point_masses(s, &c->structure, err)) || (rc = parse_point_loads(s, &c->structure, err)))
+        return rc;
+    if (!beam) {
         if ((rc = parse_section_value(s, "thickness", FVJ_REQUIRED, n, sec, offsetof(fv_section, thickness), err)) ||
             (rc = parse_section_value(s, "E", FVJ_REQUIRED, n, sec, offsetof(fv_section, E), err)) ||
             (rc = parse_section_value(s, "nu", FVJ_OPTIONAL, n, sec, offsetof(fv_section, nu), err)) ||

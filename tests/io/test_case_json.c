@@ -297,9 +297,63 @@ static void test_examples(void)
     FVT_CHECK(fv_case_load_file("/nonexistent/x.json", &c, &e) == FV_ERR_IO && strstr(e.msg, "/nonexistent/x.json"));
 }
 
+/* The mass model: inertias per section, point masses and point loads. */
+static void test_mass_model(void)
+{
+    const char *G = "\"gravity\": 9.81}";
+    char *t = mutate(G, "\"gravity\": 9.81, \"torsional_inertia\": [0.2, 0.1], \"flap_rotary_inertia\": 0.01,"
+                        " \"point_masses\": [{\"position\": [1, 4, 0.3], \"mass\": 0.5, \"inertia\": [1e-3, 2e-3, 3e-3]},"
+                        " {\"position\": [0.9, 2, 0], \"mass\": 2}],"
+                        " \"point_loads\": [{\"position\": [1.2, 3, 0.2], \"force\": [0, 0, -10]}]}");
+    fv_case c, d;
+    fv_error e;
+    int rc = fv_case_parse_json(t, &c, &e);
+    FVT_CHECK(rc == FV_OK);
+    if (rc) {
+        fprintf(stderr, "  %s\n", e.msg);
+        free(t);
+        return;
+    }
+    FVT_NEAR(c.structure.sections[0].torsional_inertia, 0.2, 0);
+    FVT_NEAR(c.structure.sections[1].torsional_inertia, 0.1, 0);
+    FVT_NEAR(c.structure.sections[1].flap_rotary_inertia, 0.01, 0);
+    FVT_NEAR(c.structure.sections[1].chord_rotary_inertia, 0, 0);
+    FVT_CHECK(c.structure.n_point_masses == 2 && c.structure.n_point_loads == 1);
+    FVT_NEAR(c.structure.point_masses[0].inertia[2], 3e-3, 0);
+    FVT_NEAR(c.structure.point_masses[1].mass, 2, 0);
+    FVT_NEAR(c.structure.point_masses[1].inertia[0], 0, 0);
+    FVT_NEAR(c.structure.point_loads[0].force[2], -10, 0);
+    FVT_CHECK(fv_case_copy(&d, &c, &e) == FV_OK);
+    FVT_CHECK(d.structure.point_masses != c.structure.point_masses && d.structure.point_loads != c.structure.point_loads);
+    FVT_NEAR(d.structure.point_masses[0].position[1], 4, 0);
+    fv_case_free(&d);
+    fv_case_free(&c);
+    free(t);
+
+    reject(G, "\"gravity\": 9.81, \"torsional_inertia\": -1}", FV_ERR_INVALID, "structure.torsional_inertia[0]: must be");
+    reject(G, "\"gravity\": 9.81, \"torsional_inertia\": 0.001}", FV_ERR_INVALID,
+           "structure.torsional_inertia[0]: 0.001 kg m is less than mass_per_length * mass_offset^2");
+    reject(G, "\"gravity\": 9.81, \"chord_rotary_inertia\": [0, -2]}", FV_ERR_INVALID, "structure.chord_rotary_inertia[1]");
+    reject(G, "\"gravity\": 9.81, \"point_masses\": [{\"position\": [1, 4, 0.3], \"mass\": -0.5}]}", FV_ERR_INVALID,
+           "structure.point_masses[0].mass: must be");
+    reject(G, "\"gravity\": 9.81, \"point_masses\": [{\"position\": [1, 4, 0.3], \"mass\": 1, \"inertia\": [0, -1, 0]}]}",
+           FV_ERR_INVALID, "structure.point_masses[0].inertia");
+    reject(G, "\"gravity\": 9.81, \"point_masses\": [{\"mass\": 1}]}", FV_ERR_INVALID,
+           "structure.point_masses[0].position: required key missing");
+    reject(G, "\"gravity\": 9.81, \"point_masses\": [{\"position\": [1, 4, 0.3], \"mass\": 1, \"Ixx\": 1}]}", FV_ERR_INVALID,
+           "structure.point_masses[0].Ixx: unknown key");
+    reject(G, "\"gravity\": 9.81, \"point_masses\": {\"mass\": 1}}", FV_ERR_INVALID, "structure.point_masses: expected an array");
+    reject(G, "\"gravity\": 9.81, \"point_masses\": [3]}", FV_ERR_INVALID, "structure.point_masses[0]: expected an object");
+    reject(G, "\"gravity\": 9.81, \"point_loads\": [{\"position\": [1, 4, 0.3], \"force\": [0, 1e999, 0]}]}", FV_ERR_INVALID,
+           "structure.point_loads[0].force[1]: number must be finite");
+    reject(G, "\"gravity\": 9.81, \"point_loads\": [{\"position\": [1, 4, 0.3]}]}", FV_ERR_INVALID,
+           "structure.point_loads[0].force: required key missing");
+}
+
 int main(void)
 {
     test_base();
+    test_mass_model();
     test_defaults();
     test_rejections();
     test_not_object();

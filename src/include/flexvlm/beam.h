@@ -13,10 +13,19 @@
 #define FLEXVLM_BEAM_H
 
 #include "case.h"
+#include "dynamics.h"
 #include "mesh.h"
 #include "structure.h"
 
 typedef struct fv_beam fv_beam;
+
+/* A concentrated mass rigidly attached to a beam node's cross-section. */
+typedef struct {
+    int node;            /* beam node index */
+    double arm[3];       /* its centre of mass - the undeformed node [m] */
+    double mass;         /* kg */
+    double inertia[3];   /* Ixx, Iyy, Izz about its own centre, undeformed global axes [kg m^2] */
+} fv_beam_point_mass;
 
 /* Geometry and properties, copied by fv_beam_create. Element e joins nodes
  * e and e + 1; node 0 is clamped. */
@@ -25,11 +34,14 @@ typedef struct {
     const double *xyz;           /* 3 n_nodes, undeformed node positions [m] */
     const double *chord_ref;     /* 3 (n_nodes - 1): per element, the section's chord
                                   * direction (made normal to the element by the beam) */
-    const fv_section *sections;  /* EA, GJ, EI_flap, EI_chord, mass_per_length, mass_offset */
+    const fv_section *sections;  /* EA, GJ, EI_flap, EI_chord, mass_per_length, mass_offset,
+                                  * torsional_inertia (about the axis), flap/chord_rotary_inertia */
     const int *element_section;  /* n_nodes - 1 indices into sections, NULL = all 0 */
     int n_sections;
     double gravity;              /* m/s^2 along -z (0 = none); the mass sits
                                   * mass_offset along the chord direction (aft +) */
+    int n_point_masses;          /* concentrated masses (weight and inertia), 0 = none */
+    const fv_beam_point_mass *point_masses;
 } fv_beam_def;
 
 typedef struct {
@@ -96,6 +108,25 @@ int fv_beam_nodal_loads(const fv_beam *b, const fv_beam_loads *loads, double *fo
 /* Strain energy [J] in the current configuration. */
 double fv_beam_strain_energy(const fv_beam *b);
 
+/* ---- normal modes about the current state (src/beam/modes.c) ---- */
+
+/* Degrees of freedom of the modal problem: 6 (n_nodes - 1), the root clamped. */
+int fv_beam_n_dof(const fv_beam *b);
+/* The tangent stiffness K (material + geometric stiffness of the current
+ * internal forces + load stiffness of the applied loads, symmetrised) and the
+ * consistent mass matrix M at the current state, dense nd x nd (nd =
+ * fv_beam_n_dof; dof 6 (k - 1) + i of node k >= 1: i = 0..2 translation,
+ * 3..5 spin, global axes). Either pointer may be NULL. At the undeformed,
+ * unloaded state K is the linear stiffness. */
+int fv_beam_modal_matrices(fv_beam *b, double *K, double *M, fv_error *err);
+/* The lowest n_modes normal modes of K phi = omega^2 M phi (LAPACK dsygvx):
+ * omega[n_modes] ascending [rad/s] (an unstable mode, omega^2 < 0, is given
+ * as -sqrt(-omega^2)), phi[m * 6 n_nodes + 6 k + i] mass-normalised
+ * (phi^T M phi = 1), the root node's entries 0, sign fixed so the entry of
+ * largest magnitude is positive. FV_ERR_INVALID when n_modes is outside
+ * 1..nd, FV_ERR_SINGULAR naming the dof when M is not positive definite. */
+int fv_beam_modes(fv_beam *b, int n_modes, double *omega, double *phi, fv_error *err);
+
 /* ---- the fv_structure_solver on an aerodynamic mesh ---- */
 
 /* Beam along the elastic axis (mesh row ea_row, else axis_chord_fraction of
@@ -120,6 +151,11 @@ int fv_beam_structure_solve_extra(const fv_structure_solver *s, const fv_struct_
  * rigid-link transfer, for output and for the conservation test. */
 int fv_beam_structure_nodal_loads(const fv_structure_solver *s, const fv_struct_loads *loads, double *force,
                                   double *moment, fv_error *err);
+/* Normal modes of the beam about its current state (last solve: the
+ * prestressed modes; before any solve: the linear ones), on the aerodynamic
+ * nodes through the linearised rigid link du + dtheta x (R arm): out is
+ * allocated here (fv_modes_free it), gen_mass = 1. */
+int fv_beam_structure_modes(const fv_structure_solver *s, int n_modes, fv_modes *out, fv_error *err);
 /* Displacement of the elastic-axis tip (last beam node) [m]. */
 void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3]);
 

@@ -56,8 +56,25 @@ typedef struct {
     double EA, GJ, EI_flap, EI_chord;  /* N, N m^2 */
     double mass_per_length;            /* kg/m */
     double mass_offset;                /* m, chordwise (aft +) from the elastic axis */
+    double torsional_inertia;          /* kg m: mass moment of inertia per length about the
+                                        * beam axis (includes mass_per_length mass_offset^2) */
+    double flap_rotary_inertia;        /* kg m: about the chord axis through the mass centre */
+    double chord_rotary_inertia;       /* kg m: about the section normal through the mass centre */
     double thickness, E, nu, density;  /* CalculiX shell: m, Pa, -, kg/m^3 */
 } fv_section;
+
+/* A concentrated mass rigidly attached to the nearest structural node. */
+typedef struct {
+    double position[3];  /* its centre of mass, undeformed [m] */
+    double mass;         /* kg, >= 0 */
+    double inertia[3];   /* Ixx, Iyy, Izz about its own centre, body = global axes [kg m^2] */
+} fv_point_mass;
+
+/* A dead force applied at a point rigidly attached to the nearest structural node. */
+typedef struct {
+    double position[3];  /* undeformed [m] */
+    double force[3];     /* N, global axes, fixed direction */
+} fv_point_load;
 
 typedef struct {
     fv_struct_model model;
@@ -65,6 +82,10 @@ typedef struct {
     double axis_chord_fraction;   /* beam axis, 0 = LE, 1 = TE, when no elastic axis */
     double gravity;               /* m/s^2 along -z, 0 = off */
     fv_section *sections;         /* one per region (n_regions), owned */
+    int n_point_masses;
+    fv_point_mass *point_masses;  /* owned, NULL when none */
+    int n_point_loads;
+    fv_point_load *point_loads;   /* owned, NULL when none; scaled with gravity by the ramp */
 } fv_structure;
 
 typedef enum { FV_ACCEL_CONSTANT = 0, FV_ACCEL_AITKEN, FV_ACCEL_IQN_ILS } fv_accel;
@@ -121,12 +142,13 @@ typedef struct {
 /* Sizes above these are refused with FV_ERR_LIMIT (dense N x N system). */
 #define FV_CASE_MAX_PANELS 100000
 #define FV_CASE_MAX_REGIONS 1000
+#define FV_CASE_MAX_POINTS 10000  /* point masses, point loads (each) */
 
 /* Defaults for every optional field; regions NULL. */
 void fv_case_init(fv_case *c);
 /* Defaults of one region's section (all zero except nu = 0.3). */
 void fv_section_defaults(fv_section *s);
-/* Deep copy (regions and sections duplicated). */
+/* Deep copy (regions, sections, point masses and loads duplicated). */
 int fv_case_copy(fv_case *dst, const fv_case *src, fv_error *err);
 void fv_case_free(fv_case *c);
 
