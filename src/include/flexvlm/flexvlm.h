@@ -19,5 +19,6 @@
 #include "coupling.h"
 #include "dynamics.h"
 #include "flutter.h"
+#include "dlm.h"
 
 #endif

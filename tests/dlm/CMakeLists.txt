@@ -1,0 +1,7 @@
+set(FV_DLM_INTERNAL ${PROJECT_SOURCE_DIR}/src/dynamics ${PROJECT_SOURCE_DIR}/src/core)
+fv_add_test(dlm_kernel test_dlm_kernel.c)
+target_include_directories(dlm_kernel PRIVATE ${FV_DLM_INTERNAL})
+fv_add_test(dlm_blair test_dlm_blair.c LIBS fv_wing_cases)
+target_include_directories(dlm_blair PRIVATE ${FV_DLM_INTERNAL})
+fv_add_test(dlm_vanzyl test_dlm_vanzyl.c LIBS fv_wing_cases)
+fv_add_test(dlm_steady test_dlm_steady.c LIBS fv_wing_cases)
