@@ -47,7 +47,15 @@ void fvcosim_option_table(fvcosim_args *a, fva_option out[FVCOSIM_TABLE_LEN]);
 fva_result fvcosim_parse(const char *program, const char *about, const fva_option *own, int argc, char **argv,
                          fvcosim_args *a);
 
-/* Exit status: 0 converged, 1 failed (message on stderr), 2 bad case. */
+/* SIGINT/SIGTERM handling (cosim_signal.c): fvcosim_run installs it; the
+ * signal number received, 0 if none. */
+void fvcosim_catch_signals(void);
+int fvcosim_signal(void);
+const char *fvcosim_signal_name(int sig);
+
+/* Exit status: 0 converged, 1 failed (message on stderr), 2 bad usage, case
+ * or output path; 128 + the signal after SIGINT/SIGTERM (130, 143), with the
+ * partial summary written and the resume command printed. */
 int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s);
 
 #endif

@@ -40,6 +40,7 @@ typedef struct {
     const char *case_name;
     int quiet;
     int publish_failed;          /* reported once; the run goes on without the monitor */
+    int checkpointed;            /* last increment written to the checkpoint, 0 = none */
     const char *program;
 } run_ctx;
 
@@ -87,7 +88,7 @@ static int link_reconnect(aero_link *l, fv_error *err)
     l->client = NULL;
     fprintf(stderr, "%s: server lost; waiting up to %.0f s for a server\n", l->program, l->reconnect_timeout);
     int rc = FV_ERR_IO;
-    while (now_s() < deadline) {
+    while (now_s() < deadline && !fvcosim_signal()) {
         fvc_options o = l->copts;
         o.connect_timeout = 5.0;
         rc = fvc_connect(&o, &l->client, err);
@@ -110,6 +111,8 @@ static int resilient_aero(void *ctx, const double *xyz, const fv_flow *flow, int
 {
     aero_link *l = ctx;
     for (int attempt = 0;; attempt++) {
+        if (fvcosim_signal())
+            return fv_fail(err, FV_ERR_IO, "interrupted by %s", fvcosim_signal_name(fvcosim_signal()));
         int rc = fvc_aero_eval(&l->aero, xyz, flow, increment, iteration, res, err);
         if (rc == FV_OK)
             l->last = res;
@@ -183,6 +186,8 @@ static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
     int rc = r->vtk ? fv_vtk_series_hook(r->vtk, inc, err) : FV_OK;
     if (rc == FV_OK && r->checkpoint.path)
         rc = fv_coupled_checkpoint_hook(&r->checkpoint, inc, err);
+    if (rc == FV_OK && r->checkpoint.path && inc->increment > 0 && inc->converged)
+        r->checkpointed = inc->increment;
     return rc;
 }
 
@@ -228,8 +233,26 @@ static int check_outputs(const fvcosim_args *a, const fv_case *c, char *json_buf
     return FV_OK;
 }
 
+/* After SIGINT/SIGTERM: where the run stands and how to go on. */
+static void print_interrupted(const fvcosim_args *a, const fvcosim_structure *s, const run_ctx *ctx, int sig,
+                              int n_increments)
+{
+    printf("\n%s: interrupted by %s\n", s->program, fvcosim_signal_name(sig));
+    if (ctx->checkpointed > 0)
+        printf("  checkpoint %s holds increment %d/%d\n  resume with: %s %s%s%s --checkpoint %s --resume"
+               " (and this run's other options)\n",
+               ctx->checkpoint.path, ctx->checkpointed, n_increments, s->program, a->case_path,
+               a->out_dir ? " --out " : "", a->out_dir ? a->out_dir : "", ctx->checkpoint.path);
+    else if (ctx->checkpoint.path)
+        printf("  no increment had converged: nothing to resume, run again\n");
+    else
+        printf("  no checkpoint was kept (give --out DIR or --checkpoint FILE to be able to resume)\n");
+    fflush(stdout);
+}
+
 int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
 {
+    fvcosim_catch_signals();
     fv_error err;
     fv_error_clear(&err);
     fv_case c;
@@ -316,8 +339,13 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
             s->summary(s->ctx, &st);
     }
     int status = rc == FV_OK ? 0 : bad_case ? 2 : 1;
-    if (rc)
+    int sig = rc ? fvcosim_signal() : 0;
+    if (sig) {
+        status = 128 + sig;
+        print_interrupted(a, s, &ctx, sig, c.coupling.increments);
+    } else if (rc) {
         fva_error(s->program, a->case_path, err.msg);
+    }
     if (ran && json_path) {
         fv_error werr;
         if (fv_coupled_write_json(json_path, &c, &m, &res, &ctx.log, rc ? err.msg : NULL, &werr) != FV_OK) {

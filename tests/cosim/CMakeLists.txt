@@ -7,3 +7,7 @@ fv_add_test(test_cosim_two_clients test_cosim_two_clients.c LIBS fvs_test_driver
 target_compile_definitions(test_cosim_two_clients PRIVATE FLEXVLM_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>"
   FLEXVLM_CCX_EXE="$<TARGET_FILE:flexvlm_ccx_client>" FLEXVLM_MONITOR_EXE="$<TARGET_FILE:flexvlm_monitor>")
 add_dependencies(test_cosim_two_clients flexvlm-server flexvlm_beam_client flexvlm_ccx_client flexvlm_monitor)
+
+fv_add_test(test_cosim_interrupt test_cosim_interrupt.c LIBS fvs_test_driver PkgConfig::CJSON LABELS "cosim;server" TIMEOUT 300)
+target_compile_definitions(test_cosim_interrupt PRIVATE FLEXVLM_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>")
+add_dependencies(test_cosim_interrupt flexvlm-server flexvlm_beam_client)
