@@ -5,7 +5,7 @@
 file(GLOB FLEXVLM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 add_executable(flexvlm_cli ${FLEXVLM_CLI_SOURCES})
 set_target_properties(flexvlm_cli PROPERTIES OUTPUT_NAME flexvlm)
-target_link_libraries(flexvlm_cli PRIVATE flexvlm flexvlm_args)
+target_link_libraries(flexvlm_cli PRIVATE flexvlm flexvlm_args flexvlm_plot)
 if(TARGET flexvlm_ccx)
   target_link_libraries(flexvlm_cli PRIVATE flexvlm_ccx)
   target_compile_definitions(flexvlm_cli PRIVATE FLEXVLM_HAVE_CCX=1)

@@ -7,15 +7,13 @@
  * with the partial results) and, with --out, the VTK series.
  * Exit status: 0 converged, 1 the run failed (message on stderr), 2 bad
  * usage, case or output path (checked before the run). */
+#include "cli_structure.h"
 #include "commands.h"
 #include "coupling_opts.h"
 #include "report.h"
 
 #include "flexvlm/beam.h"
 #include "flexvlm/flexvlm.h"
-#ifdef FLEXVLM_HAVE_CCX
-#include "fvccx.h"
-#endif
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -96,26 +94,6 @@ static void print_summary(const fv_case *c, const fv_coupled_result *res, double
     fva_print_coupled_result(stdout, res, semi_span);
 }
 
-static int make_structure(const fv_case *c, const fv_mesh *m, const options *o,
-                          fv_structure_solver *st, fv_error *err)
-{
-    if (!c->has_structure || c->structure.model == FV_STRUCT_NONE)
-        return fv_fail(err, FV_ERR_INVALID, "structure: the case has no structure section");
-    if (c->structure.model == FV_STRUCT_BEAM)
-        return fv_beam_structure_create(c, m, NULL, st, err);
-#ifdef FLEXVLM_HAVE_CCX
-    fvccx_options co;
-    fvccx_options_init(&co);
-    if (o->ccx)
-        co.ccx_path = o->ccx;
-    return fvccx_structure_create(c, m, &co, st, err);
-#else
-    (void)o;
-    return fv_fail(err, FV_ERR_INVALID,
-                   "structure.model \"calculix\": this flexvlm was built without the CalculiX client");
-#endif
-}
-
 static int run(const options *o, fv_case *c, const char *json_path)
 {
     fv_error err;
@@ -136,7 +114,7 @@ static int run(const options *o, fv_case *c, const char *json_path)
     if (rc == FV_OK)
         rc = fv_solver_create(c, &m, &solver, &err);
     if (rc == FV_OK)
-        rc = make_structure(c, &m, o, &st, &err);
+        rc = fv_cli_make_structure(c, &m, o->ccx, &st, &err);
     if (rc == FV_OK && o->out_dir)
         rc = fv_vtk_series_create(o->out_dir, c->name, &ctx.vtk, &err);
     int ran = 0;

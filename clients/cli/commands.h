@@ -7,5 +7,6 @@ int fv_cmd_solve(int argc, char **argv);    /* flexvlm solve CASE.json ... */
 int fv_cmd_bench(int argc, char **argv);    /* flexvlm bench [--panels N] [--json FILE] */
 int fv_cmd_beam(int argc, char **argv);     /* flexvlm beam CASE.json --loads F [--json F] */
 int fv_cmd_coupled(int argc, char **argv);  /* flexvlm coupled CASE.json [--json F] [--out DIR] */
+int fv_cmd_flutter(int argc, char **argv);  /* flexvlm flutter CASE.json [--json F] [--out DIR] */
 
 #endif

@@ -10,6 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* |g| below this is zero damping (round-off of an undamped branch) */
+#define FVF_G_ZERO 1e-9
+
 int fvf_check(const fv_modes *md, const fv_gaf *gaf, const fv_flutter_options *o, fv_error *err)
 {
     if (!md || !gaf || !o)
@@ -46,6 +49,7 @@ void fv_flutter_result_free(fv_flutter_result *r)
     free(r->k);
     free(r->crossings);
     free(r->participation);
+    free(r->flutter_vec);
     memset(r, 0, sizeof *r);
 }
 
@@ -182,7 +186,8 @@ static int alloc_result(fv_flutter_result *r, int n, int ns, fv_error *err)
     r->omega = calloc(m, sizeof *r->omega);
     r->k = calloc(m, sizeof *r->k);
     r->participation = calloc((size_t)n, sizeof *r->participation);
-    if (!r->speed || !r->damping || !r->omega || !r->k || !r->participation)
+    r->flutter_vec = calloc(2 * (size_t)n, sizeof *r->flutter_vec);
+    if (!r->speed || !r->damping || !r->omega || !r->k || !r->participation || !r->flutter_vec)
         return fv_fail(err, FV_ERR_NOMEM, "flutter: %d modes x %d speeds", n, ns);
     return FV_OK;
 }
@@ -278,7 +283,9 @@ int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flu
             for (int b = 0; b < n; b++) {
                 double ga = out->damping[(size_t)b * ns + is - 1], gb = out->damping[(size_t)b * ns + is];
                 double wa = out->omega[(size_t)b * ns + is - 1], wb = out->omega[(size_t)b * ns + is];
-                int up = ga <= 0.0 && gb > 0.0, down = ga > 0.0 && gb <= 0.0;
+                /* a branch the aerodynamics do not touch (an in-plane mode under
+                 * strip theory) has damping 0 up to round-off: not a crossing */
+                int up = ga <= 0.0 && gb > FVF_G_ZERO, down = ga > FVF_G_ZERO && gb <= 0.0;
                 /* a zero-frequency root turning unstable is divergence, not flutter */
                 if (!(up || down) || wa * gaf->b_ref / V < 1e-6 || wb * gaf->b_ref / V < 1e-6)
                     continue;
@@ -302,6 +309,16 @@ int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flu
                         sum += (out->participation[i] = creal(fvec[i] * conj(fvec[i])) * mf->gen_mass[i]);
                     for (int i = 0; i < n; i++)
                         out->participation[i] = sum > 0 ? out->participation[i] / sum : 0.0;
+                    /* phase and scale: the largest modal coordinate is 1 */
+                    int imax = 0;
+                    for (int i = 1; i < n; i++)
+                        if (cabs(fvec[i]) > cabs(fvec[imax]))
+                            imax = i;
+                    double complex sc = cabs(fvec[imax]) > 0 ? 1.0 / fvec[imax] : 1.0;
+                    for (int i = 0; i < n; i++) {
+                        out->flutter_vec[2 * i] = creal(fvec[i] * sc);
+                        out->flutter_vec[2 * i + 1] = cimag(fvec[i] * sc);
+                    }
                 }
             }
             /* the system provider may have moved (refinement): back to V */

@@ -98,6 +98,8 @@ typedef struct {
     int flutter_branch;
     double *participation;      /* n_modes: share of each structural mode in the
                                  * flutter eigenvector, |eta_j|^2 m_j / sum, or NULL */
+    double *flutter_vec;        /* 2 n_modes: the flutter eigenvector eta (complex
+                                 * interleaved, largest entry 1), or NULL */
     int has_divergence;
     double divergence_speed, divergence_q;  /* from the steady eigenproblem */
     int unconverged_roots;      /* sweep roots whose k iteration hit max_k_iterations */

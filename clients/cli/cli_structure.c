@@ -1,0 +1,38 @@
+#include "cli_structure.h"
+
+#ifdef FLEXVLM_HAVE_CCX
+#include "fvccx.h"
+#endif
+
+int fv_cli_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, fv_structure_solver *st, fv_error *err)
+{
+    if (!c->has_structure || c->structure.model == FV_STRUCT_NONE)
+        return fv_fail(err, FV_ERR_INVALID, "structure: the case has no structure section");
+    if (c->structure.model == FV_STRUCT_BEAM)
+        return fv_beam_structure_create(c, m, NULL, st, err);
+#ifdef FLEXVLM_HAVE_CCX
+    fvccx_options co;
+    fvccx_options_init(&co);
+    if (ccx)
+        co.ccx_path = ccx;
+    return fvccx_structure_create(c, m, &co, st, err);
+#else
+    (void)ccx;
+    return fv_fail(err, FV_ERR_INVALID,
+                   "structure.model \"calculix\": this flexvlm was built without the CalculiX client");
+#endif
+}
+
+int fv_cli_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err)
+{
+    if (c->structure.model == FV_STRUCT_BEAM)
+        return fv_beam_structure_modes(st, n_modes, out, err);
+#ifdef FLEXVLM_HAVE_CCX
+    return fvccx_structure_modes(st, NULL, n_modes, out, NULL, err);
+#else
+    (void)n_modes;
+    (void)out;
+    return fv_fail(err, FV_ERR_INVALID,
+                   "structure.model \"calculix\": this flexvlm was built without the CalculiX client");
+#endif
+}

@@ -1,0 +1,26 @@
+/* What `flexvlm flutter` leaves behind: the results JSON (the contract of
+ * docs/FLUTTER.md), V-g / V-f CSV tables, gnuplot plots (PNG + SVG), the
+ * mode shapes and the flutter mode as ParaView series over one period, and
+ * the one-line summary. */
+#ifndef FLEXVLM_CLI_FLUTTER_WRITE_H
+#define FLEXVLM_CLI_FLUTTER_WRITE_H
+
+#include "flutter_analysis.h"
+
+#include <stdio.h>
+
+/* "flutter 137.2 m/s, 70.7 rad/s (11.25 Hz), mode 1+2; divergence 252.1 m/s" */
+void fv_cli_flutter_summary(const fv_cli_flutter *f, char *buf, size_t n);
+/* Modes taking part in the flutter eigenvector with at least 10 % of its
+ * kinetic energy, 1-based, ascending: "1+2". */
+void fv_cli_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n);
+/* und may be NULL (no compare). Never half-written (fv_output_text); "-" = stdout. */
+int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und,
+                              fv_error *err);
+/* DIR/<name>_vg.csv, _vf.csv, the plots DIR/<name>_vg.{png,svg}, _vf.{png,svg}
+ * (gnuplot program given), the series DIR/<name>_mode<N>.pvd and
+ * DIR/<name>_flutter_mode.pvd. */
+int fv_cli_flutter_write_files(const char *dir, const char *name, const fv_case *c, const fv_mesh *m,
+                               const fv_cli_flutter *f, const char *gnuplot, fv_error *err);
+
+#endif

@@ -1,0 +1,8 @@
+/* examples/goland.json with a `flutter` object added (JSON text given, e.g.
+ * "{\"speeds\":{...}}"), written to path. Returns 0 or -1. */
+#ifndef FV_TEST_GOLAND_CASE_H
+#define FV_TEST_GOLAND_CASE_H
+
+int fvt_goland_case(const char *flutter_json, const char *edits_json, const char *path);
+
+#endif

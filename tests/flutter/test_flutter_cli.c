@@ -1,0 +1,172 @@
+/* `flexvlm flutter` as a user meets it, on the Goland wing with strip
+ * theory: the results JSON has the contract's keys with sensible values,
+ * the files exist (CSV, PNG + SVG plots, mode and flutter-mode ParaView
+ * series), deformed + compare adds static and undeformed, and bad input
+ * exits 2 naming the key without writing anything. */
+#define _POSIX_C_SOURCE 200809L
+#include "../cli/clirun.h"
+#include "fvtest.h"
+#include "goland_case.h"
+
+#include <cjson/cJSON.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static char exe[1024];
+
+static int exists(const char *dir, const char *file)
+{
+    char p[1400];
+    struct stat st;
+    snprintf(p, sizeof p, "%s/%s", dir, file);
+    return stat(p, &st) == 0 && st.st_size > 0;
+}
+
+static const cJSON *get(const cJSON *o, const char *k) { return cJSON_GetObjectItemCaseSensitive(o, k); }
+
+static void check_analysis(const cJSON *o, int n_modes)
+{
+    FVT_CHECK(cJSON_IsNumber(get(o, "flutter_speed")));
+    FVT_CHECK(cJSON_IsNumber(get(o, "flutter_frequency")));
+    FVT_CHECK(cJSON_IsNumber(get(o, "flutter_frequency_hz")));
+    FVT_CHECK(cJSON_IsNumber(get(o, "flutter_mode")));
+    FVT_CHECK(cJSON_IsNumber(get(o, "divergence_speed")));
+    const cJSON *w = get(o, "flutter_frequency"), *hz = get(o, "flutter_frequency_hz");
+    if (cJSON_IsNumber(w) && cJSON_IsNumber(hz))
+        FVT_REL(hz->valuedouble * 2 * 3.14159265358979323846, w->valuedouble, 1e-12);
+    const cJSON *modes = get(o, "modes"), *br = get(o, "branches");
+    FVT_CHECK(cJSON_GetArraySize(modes) == n_modes && cJSON_GetArraySize(br) == n_modes);
+    const cJSON *m0 = cJSON_GetArrayItem(modes, 0);
+    FVT_CHECK(cJSON_IsNumber(get(m0, "frequency_rad_s")) && cJSON_IsNumber(get(m0, "frequency_hz")) &&
+              cJSON_IsNumber(get(m0, "generalized_mass")));
+    const cJSON *b0 = cJSON_GetArrayItem(br, 0);
+    int ns = cJSON_GetArraySize(get(b0, "speed"));
+    FVT_CHECK(ns == 21 && cJSON_GetArraySize(get(b0, "damping")) == ns && cJSON_GetArraySize(get(b0, "frequency")) == ns);
+}
+
+static const char *FLUTTER = "{\"modes\":6,\"speeds\":{\"min\":50,\"max\":250,\"step\":10}}";
+
+static void test_run(void)
+{
+    char casep[1200], out[1200], args[4000];
+    snprintf(casep, sizeof casep, "%s/goland_flutter.json", clirun_dir());
+    snprintf(out, sizeof out, "%s/out", clirun_dir());
+    FVT_CHECK(fvt_goland_case(FLUTTER, NULL, casep) == 0);
+    snprintf(args, sizeof args, "flutter '%s' --out '%s'", casep, out);
+    clirun_result r = clirun(exe, args);
+    FVT_CHECK(r.rc == 0);
+    if (r.rc != 0)
+        printf("stderr: %s\n", r.err);
+    FVT_CHECK(clirun_contains(r.out, "flutter ") && clirun_contains(r.out, " m/s, ") && clirun_contains(r.out, "rad/s (") &&
+              clirun_contains(r.out, "; divergence "));
+    FVT_CHECK(clirun_contains(r.err, "[ 21/21] V  250.000 m/s")); /* a progress line per speed */
+    clirun_free(&r);
+    const char *files[] = { "goland_vg.csv", "goland_vf.csv", "goland_vg.png", "goland_vg.svg", "goland_vf.png",
+                            "goland_vf.svg", "goland_mode1.pvd", "goland_mode6.pvd", "goland_mode1_0000.vtp",
+                            "goland_flutter_mode.pvd", "goland_flutter_mode_0023.vtp", "goland_flutter.json" };
+    for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+        int ok = exists(out, files[i]);
+        FVT_CHECK(ok);
+        if (!ok)
+            printf("  missing %s\n", files[i]);
+    }
+    char jp[1400];
+    snprintf(jp, sizeof jp, "%s/goland_flutter.json", out);
+    cJSON *j = fvt_load_json(jp);
+    FVT_CHECK(j != NULL);
+    if (j) {
+        check_analysis(j, 6);
+        FVT_CHECK(get(j, "static") == NULL && get(j, "undeformed") == NULL);
+        const cJSON *v = get(j, "flutter_speed");
+        if (cJSON_IsNumber(v))
+            FVT_NEAR(v->valuedouble, 137.2, 0.05 * 137.2);
+    }
+    cJSON_Delete(j);
+}
+
+static void test_compare(void)
+{
+    char casep[1200], jp[1200], args[4000];
+    snprintf(casep, sizeof casep, "%s/goland_cmp.json", clirun_dir());
+    snprintf(jp, sizeof jp, "%s/cmp.json", clirun_dir());
+    FVT_CHECK(fvt_goland_case("{\"modes\":6,\"speeds\":{\"min\":50,\"max\":250,\"step\":10},"
+                              "\"deformed\":true,\"compare\":true,\"method\":\"g\"}",
+                              NULL, casep) == 0);
+    snprintf(args, sizeof args, "flutter '%s' --json '%s' --quiet", casep, jp);
+    clirun_result r = clirun(exe, args);
+    FVT_CHECK(r.rc == 0);
+    FVT_CHECK(clirun_contains(r.out, "undeformed: flutter"));
+    FVT_CHECK(r.err[0] == '\0'); /* --quiet: no progress */
+    clirun_free(&r);
+    cJSON *j = fvt_load_json(jp);
+    FVT_CHECK(j != NULL);
+    if (j) {
+        check_analysis(j, 6);
+        const cJSON *st = get(j, "static"), *und = get(j, "undeformed");
+        FVT_CHECK(cJSON_GetArraySize(get(st, "tip_displacement")) == 3 && cJSON_IsNumber(get(st, "CL")));
+        FVT_CHECK(cJSON_IsObject(und));
+        if (und)
+            check_analysis(und, 6);
+        FVT_CHECK(get(und, "static") == NULL);
+    }
+    cJSON_Delete(j);
+}
+
+static void bad(const char *flutter, const char *edits, const char *want)
+{
+    char casep[1200], out[1200], args[4000];
+    snprintf(casep, sizeof casep, "%s/bad.json", clirun_dir());
+    snprintf(out, sizeof out, "%s/bad_out", clirun_dir());
+    FVT_CHECK(fvt_goland_case(flutter, edits, casep) == 0);
+    snprintf(args, sizeof args, "flutter '%s' --out '%s'", casep, out);
+    clirun_result r = clirun(exe, args);
+    int ok = r.rc == 2 && clirun_contains(r.err, want);
+    FVT_CHECK(ok);
+    if (!ok)
+        printf("  want rc 2 naming %s: rc %d, stderr %s\n", want, r.rc, r.err);
+    /* nothing written (the folder may exist: outputs are checked before the work) */
+    char ls[1400];
+    snprintf(ls, sizeof ls, "ls -A '%s' 2>/dev/null | wc -l", out);
+    FILE *p = popen(ls, "r");
+    int n = -1;
+    if (p) {
+        if (fscanf(p, "%d", &n) != 1)
+            n = -1;
+        pclose(p);
+    }
+    FVT_CHECK(n == 0);
+    clirun_free(&r);
+}
+
+static void test_bad_input(void)
+{
+    bad("{\"speeds\":{\"min\":100,\"max\":100,\"step\":10}}", NULL, "flutter.speeds.max");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":0}}", NULL, "flutter.speeds.step");
+    bad("{\"speeds\":{\"min\":10,\"max\":100}}", NULL, "flutter.speeds.step");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"reduced_frequencies\":[]}", NULL,
+        "flutter.reduced_frequencies");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"reduced_frequencies\":[0.1,0.05]}", NULL,
+        "flutter.reduced_frequencies[1]");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"modes\":100000}", NULL, "flutter.modes");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"modes\":500}", NULL, "flutter.modes");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"method\":\"k\"}", NULL, "flutter.method");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"aero\":\"panel\"}", NULL, "flutter.aero");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"densty\":1}", NULL, "densty");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"density\":-1}", NULL, "flutter.density");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10}}", "{\"structure\":{\"mass_per_length\":-1}}",
+        "mass_per_length");
+    bad(NULL, NULL, "flutter");
+}
+
+int main(void)
+{
+    if (clirun_init() != 0)
+        return 1;
+    clirun_program("clients/cli/flexvlm", exe, sizeof exe);
+    test_run();
+    test_compare();
+    test_bad_input();
+    return fvt_finish("flutter_cli");
+}
