@@ -10,6 +10,7 @@
 #include "flutter_analysis.h"
 #include "flutter_write.h"
 #include "fvargs.h"
+#include "report.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -45,7 +46,7 @@ static fva_result parse_args(int argc, char **argv, options *o)
 
 static int fail(const options *o, const fv_error *err)
 {
-    fprintf(stderr, "flexvlm flutter: %s: %s\n", o->case_path, err->msg);
+    fva_error("flexvlm flutter", o->case_path, err->msg);
     return err->code == FV_ERR_INVALID || err->code == FV_ERR_PARSE || err->code == FV_ERR_LIMIT ? 2 : 1;
 }
 
@@ -129,8 +130,8 @@ int fv_cmd_flutter(int argc, char **argv)
     fv_case c;
     fv_error err;
     if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm flutter: %s: %s\n", o.case_path, err.msg);
-        return err.code == FV_ERR_IO ? 1 : 2;
+        fprintf(stderr, "flexvlm flutter: %s\n", err.msg);
+        return 2;
     }
     /* outputs checked before the work: no analysis whose results cannot be
      * written, nor a JSON over the case */
@@ -145,11 +146,11 @@ int fv_cmd_flutter(int argc, char **argv)
     const char *inputs[] = {o.case_path, NULL};
     int status;
     if (!c.has_flutter) {
-        fprintf(stderr, "flexvlm flutter: %s: flutter: the case has no flutter object (docs/FLUTTER.md)\n", o.case_path);
+        fva_error("flexvlm flutter", o.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
         status = 2;
     } else if ((o.out_dir && fv_output_check_dir("--out", o.out_dir, &err) != FV_OK) ||
                (json_path && fv_output_check("--json", json_path, inputs, &err) != FV_OK)) {
-        fprintf(stderr, "flexvlm flutter: %s: %s\n", o.case_path, err.msg);
+        fva_error("flexvlm flutter", o.case_path, err.msg);
         status = 2;
     } else {
         status = run(&o, &c, json_path);
