@@ -6,6 +6,7 @@
 #include "fvccx.h"
 
 #include <math.h>
+#include <string.h>
 
 /* ccx reads at most 16 entries per data line. */
 #define FVCCX_PER_LINE 16
@@ -58,6 +59,26 @@ int fvccx_check_model(const fv_case *c, const fv_mesh *m, fv_error *err)
     }
     if (!isfinite(c->structure.gravity) || c->structure.gravity < 0.0)
         return fv_fail(err, FV_ERR_INVALID, "structure.gravity: must be >= 0 m/s^2 (got %g)", c->structure.gravity);
+    const fv_structure *st = &c->structure;
+    if (st->n_point_masses < 0 || (st->n_point_masses > 0 && !st->point_masses))
+        return fv_fail(err, FV_ERR_INVALID, "structure.point_masses: missing");
+    if (st->n_point_loads < 0 || (st->n_point_loads > 0 && !st->point_loads))
+        return fv_fail(err, FV_ERR_INVALID, "structure.point_loads: missing");
+    for (int k = 0; k < st->n_point_masses; k++) {
+        const fv_point_mass *q = &st->point_masses[k];
+        if (!isfinite(q->position[0]) || !isfinite(q->position[1]) || !isfinite(q->position[2]))
+            return fv_fail(err, FV_ERR_INVALID, "structure.point_masses[%d].position: must be finite", k);
+        if (!isfinite(q->mass) || q->mass < 0.0)
+            return fv_fail(err, FV_ERR_INVALID, "structure.point_masses[%d].mass: must be >= 0 kg (got %g)", k,
+                           q->mass);
+    }
+    for (int k = 0; k < st->n_point_loads; k++) {
+        const fv_point_load *q = &st->point_loads[k];
+        for (int d = 0; d < 3; d++)
+            if (!isfinite(q->position[d]) || !isfinite(q->force[d]))
+                return fv_fail(err, FV_ERR_INVALID, "structure.point_loads[%d]: position and force must be finite",
+                               k);
+    }
     if (m->nb < 1 || m->npc < 1 || m->n_nodes != (m->nb + 1) * (m->npc + 1) || m->n_panels != m->nb * m->npc ||
         !m->xyz)
         return fv_fail(err, FV_ERR_INVALID, "mesh: inconsistent sizes (nb %d, npc %d, %d nodes, %d panels)", m->nb,
@@ -96,6 +117,40 @@ static void write_elements(FILE *f, const fv_mesh *m, int region)
         }
 }
 
+int fvccx_nearest_node(const fv_mesh *m, const double p[3])
+{
+    int best = -1;
+    double bd = INFINITY;
+    for (int n = 0; n < m->n_nodes; n++) {
+        const double *x = m->xyz + 3 * n;
+        double d = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]);
+        if (d < bd) {
+            bd = d;
+            best = n;
+        }
+    }
+    return best;
+}
+
+/* Element id of point mass k: after the panels. */
+static int mass_element(const fv_mesh *m, int k) { return m->n_panels + k + 1; }
+
+/* One MASS element per point mass (> 0 kg) at its nearest shell node.
+ * Translational mass only: ccx 2.20 rejects *ROTARY INERTIA ("card image
+ * cannot be interpreted") and its *RIGID BODY on shell nodes did not
+ * converge under NLGEOM (docs/CALCULIX_CLIENT.md), so the inertia about the
+ * mass's own centre and its offset from the node are not represented. */
+static void write_point_masses(FILE *f, const fv_case *c, const fv_mesh *m)
+{
+    for (int k = 0; k < c->structure.n_point_masses; k++) {
+        const fv_point_mass *q = &c->structure.point_masses[k];
+        if (!(q->mass > 0.0))
+            continue;
+        fprintf(f, "*ELEMENT, TYPE=MASS, ELSET=PM%d\n%d, %d\n*MASS, ELSET=PM%d\n%.15g\n", k + 1,
+                mass_element(m, k), fvccx_nearest_node(m, q->position) + 1, k + 1, q->mass);
+    }
+}
+
 static int region_has_strips(const fv_mesh *m, int region)
 {
     for (int i = 0; i < m->nb; i++)
@@ -116,10 +171,17 @@ int fvccx_write_model_data(FILE *f, const fv_case *c, const fv_mesh *m, fv_error
         fprintf(f, "%d, %.15g, %.15g, %.15g\n", n + 1, m->xyz[3 * n], m->xyz[3 * n + 1], m->xyz[3 * n + 2]);
     for (int r = 0; r < c->n_regions; r++)
         write_elements(f, m, r);
-    /* All elements, for body loads (gravity). */
+    write_point_masses(f, c, m);
+    /* All elements, for body loads: gravity acts on the point masses too. */
     fprintf(f, "*ELSET, ELSET=EALL\n");
-    for (int e = 0; e < m->n_panels; e++)
-        fprintf(f, "%d%s", e + 1, (e + 1) % FVCCX_PER_LINE == 0 || e + 1 == m->n_panels ? "\n" : ", ");
+    int n_all = 0;
+    for (int e = 0; e < m->n_panels + c->structure.n_point_masses; e++) {
+        if (e >= m->n_panels && !(c->structure.point_masses[e - m->n_panels].mass > 0.0))
+            continue;
+        fprintf(f, "%s%d", n_all == 0 ? "" : n_all % FVCCX_PER_LINE == 0 ? "\n" : ", ", e + 1);
+        n_all++;
+    }
+    fprintf(f, "\n");
     fprintf(f, "*NSET, NSET=ROOT\n");
     for (int k = 0; k < m->n_root; k++)
         fprintf(f, "%d%s", m->root_nodes[k] + 1,
@@ -194,6 +256,45 @@ int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_o
     }
     int rc = fvccx_write_model_data(f, c, m, err);
     return rc ? rc : fvccx_write_step(f, o->nlgeom, o->initial_increment, loads_name, err);
+}
+
+int fvccx_point_load_forces(const fv_case *c, const fv_mesh *m, double *node_force)
+{
+    memset(node_force, 0, 3 * (size_t)m->n_nodes * sizeof *node_force);
+    int any = 0;
+    for (int k = 0; k < c->structure.n_point_loads; k++) {
+        const fv_point_load *q = &c->structure.point_loads[k];
+        int n = fvccx_nearest_node(m, q->position);
+        for (int d = 0; d < 3; d++) {
+            node_force[3 * n + d] += q->force[d];
+            any |= q->force[d] != 0.0;
+        }
+    }
+    return any;
+}
+
+int fvccx_write_point_loads(FILE *f, int n_nodes, const double *node_force, double scale, fv_error *err)
+{
+    if (!node_force)
+        return FV_OK;
+    if (!isfinite(scale))
+        return fv_fail(err, FV_ERR_INVALID, "loads.ramp: not finite");
+    int any = 0;
+    for (int n = 0; n < n_nodes; n++)
+        for (int d = 0; d < 3; d++) {
+            double v = node_force[3 * n + d] * scale;
+            if (v == 0.0)
+                continue;
+            if (!isfinite(v))
+                return fv_fail(err, FV_ERR_INVALID, "structure.point_loads: non-finite force at node %d", n + 1);
+            if (!any)
+                fprintf(f, "** point loads: dead forces at the nearest shell node, summed per node\n*CLOAD\n");
+            any = 1;
+            fprintf(f, "%d, %d, %.15g\n", n + 1, d + 1, v);
+        }
+    if (ferror(f))
+        return fv_fail(err, FV_ERR_IO, "calculix loads: write failed");
+    return FV_OK;
 }
 
 int fvccx_write_loads(FILE *f, int n_panels, const double *panel_dp, double max_pressure, double gravity,

@@ -30,6 +30,7 @@ typedef struct {
     double initial_increment;  /* the option: upper bound of next_increment */
     int has_density;         /* every used section has a density: modes possible */
     double *last_dp;         /* pressures of the last successful solve, n_panels */
+    double *point_force;     /* case point loads at their nearest nodes, 3 n_nodes; NULL if none */
     double last_ramp;        /* and its ramp; -1 before the first solve */
     fvccx_stats stats;
 } ccx_ctx;
@@ -55,6 +56,7 @@ static void ctx_destroy(void *p)
     free(c->xyz0);
     free(c->u);
     free(c->last_dp);
+    free(c->point_force);
     free(c->model);
     free(c->ccx_path);
     free(c->work_base);
@@ -114,7 +116,9 @@ static void learn_from_sta(ccx_ctx *c, const char *dir)
     c->stats.next_increment = next < c->initial_increment ? next : c->initial_increment;
 }
 
-static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, double gravity, fv_error *err)
+/* Pressures and gravity as given, point loads with the gravity's ramp. */
+static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, double gravity, double ramp,
+                       fv_error *err)
 {
     char path[4096];
     if (join(path, sizeof path, dir, LOADS_NAME, err))
@@ -123,14 +127,16 @@ static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, doub
     if (!f)
         return fv_fail(err, FV_ERR_IO, "calculix job: cannot write %s", path);
     int rc = fvccx_write_loads(f, c->n_panels, dp, c->max_pressure, gravity, err);
+    if (rc == FV_OK)
+        rc = fvccx_write_point_loads(f, c->n_nodes, c->point_force, ramp, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
     return rc;
 }
 
-static int any_load(const ccx_ctx *c, const double *dp, double gravity)
+static int any_load(const ccx_ctx *c, const double *dp, double gravity, double ramp)
 {
-    if (gravity > 0.0)
+    if (gravity > 0.0 || (c->point_force && ramp > 0.0))
         return 1;
     for (int p = 0; p < c->n_panels; p++)
         if (dp[p] != 0.0)
@@ -140,8 +146,8 @@ static int any_load(const ccx_ctx *c, const double *dp, double gravity)
 
 /* One ccx job: directory, deck, loads, run, and the .dat text (*dat, the
  * caller frees). dir receives the job directory for finish_job. */
-static int run_job(ccx_ctx *c, const double *dp, double gravity, int preload, int n_modes, char *dir, size_t n,
-                   char **dat, fvccx_run_info *info, fv_error *err)
+static int run_job(ccx_ctx *c, const double *dp, double gravity, double ramp, int preload, int n_modes, char *dir,
+                   size_t n, char **dat, fvccx_run_info *info, fv_error *err)
 {
     *dat = NULL;
     int rc = fvccx_job_create(c->work_base, dir, n, err);
@@ -151,7 +157,7 @@ static int run_job(ccx_ctx *c, const double *dp, double gravity, int preload, in
     }
     rc = write_deck(c, dir, preload, n_modes, err);
     if (!rc && preload)
-        rc = write_loads(c, dir, dp, gravity, err);
+        rc = write_loads(c, dir, dp, gravity, ramp, err);
     if (!rc)
         rc = fvccx_run(c->ccx_path, dir, "job", c->timeout_s, c->threads, info, err);
     if (!rc) {
@@ -214,7 +220,7 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
 
     char dir[4096], *dat = NULL;
     fvccx_run_info info;
-    rc = run_job(c, loads->panel_dp, gravity, 1, 0, dir, sizeof dir, &dat, &info, err);
+    rc = run_job(c, loads->panel_dp, gravity, loads->ramp, 1, 0, dir, sizeof dir, &dat, &info, err);
     if (!rc)
         rc = fvccx_parse_displacements(dat, c->n_nodes, c->u, err);
     free(dat);
@@ -247,22 +253,24 @@ int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, 
 
     /* The state: the given loads, else those of the last solve, else none. */
     const double *dp = NULL;
-    double gravity = 0.0;
+    double gravity = 0.0, ramp = 0.0;
     int rc = FV_OK;
     if (loads) {
         rc = check_loads(c, loads, &gravity, err);
         dp = loads->panel_dp;
+        ramp = loads->ramp;
     } else if (c->last_ramp >= 0.0) {
         dp = c->last_dp;
-        gravity = c->gravity * c->last_ramp;
+        ramp = c->last_ramp;
+        gravity = c->gravity * ramp;
     }
     if (rc)
         return rc;
-    int preload = dp && any_load(c, dp, gravity);
+    int preload = dp && any_load(c, dp, gravity, ramp);
 
     char dir[4096], *dat = NULL;
     fvccx_run_info info;
-    rc = run_job(c, dp, gravity, preload, n_modes, dir, sizeof dir, &dat, &info, err);
+    rc = run_job(c, dp, gravity, ramp, preload, n_modes, dir, sizeof dir, &dat, &info, err);
     if (!rc)
         rc = fvccx_parse_modes(dat, c->n_nodes, n_modes, out, c->u, err);
     free(dat);
@@ -322,6 +330,16 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     c->u = malloc(3 * (size_t)m->n_nodes * sizeof *c->u);
     c->last_dp = calloc((size_t)m->n_panels, sizeof *c->last_dp);
     c->last_ramp = -1.0;
+    if (cs->structure.n_point_loads > 0) {
+        c->point_force = malloc(3 * (size_t)m->n_nodes * sizeof *c->point_force);
+        if (c->point_force && !fvccx_point_load_forces(cs, m, c->point_force)) {
+            free(c->point_force); /* all zero: nothing to apply */
+            c->point_force = NULL;
+        } else if (!c->point_force) {
+            ctx_destroy(c);
+            return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
+        }
+    }
     c->has_density = 1;
     for (int i = 0; i < m->nb; i++)
         if (!(cs->structure.sections[m->strip_region[i]].density > 0.0))

@@ -51,7 +51,10 @@ int fvccx_check_model(const fv_case *c, const fv_mesh *m, fv_error *err);
 /* The model deck (everything but the loads): nodes, S4 elements with an
  * ELSET per region, materials and shell sections, clamped root, the static
  * step that pulls the loads in with *INCLUDE, INPUT=loads_name, and the
- * displacement output. */
+ * displacement output. Point masses (structure.point_masses) are MASS
+ * elements at their nearest shell node (translational mass only: ccx 2.20
+ * has no *ROTARY INERTIA; the inertia and the offset from the node are not
+ * represented), in ELSET EALL so that gravity acts on them. */
 int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_options *o,
                       const char *loads_name, fv_error *err);
 /* The two halves of fvccx_write_model: the model data (nodes to sections),
@@ -75,6 +78,17 @@ int fvccx_write_frequency_step(FILE *f, int n_modes, int perturbation, fv_error 
  * naming the panel. With f == NULL only the checks are made. */
 int fvccx_write_loads(FILE *f, int n_panels, const double *panel_dp, double max_pressure,
                       double gravity, fv_error *err);
+
+/* The point loads of the case (structure.point_loads) as dead forces at
+ * their nearest shell nodes, summed per node (node_force: 3 n_nodes).
+ * Returns 1 if any force is non-zero. The force's moment about the node is
+ * not applied (the loads sit on nodes in practice: test loads, stores). */
+int fvccx_point_load_forces(const fv_case *c, const fv_mesh *m, double *node_force);
+/* *CLOAD lines of node_force * scale (nothing for zeros or NULL). */
+int fvccx_write_point_loads(FILE *f, int n_nodes, const double *node_force, double scale, fv_error *err);
+/* Nearest (undeformed) mesh node to p, lowest id on ties. Point masses and
+ * point loads sit there. */
+int fvccx_nearest_node(const fv_mesh *m, const double p[3]);
 
 /* CalculiX pressure for a flexvlm pressure jump. With the element
  * connectivity LE_A, TE_A, TE_B, LE_B the shell normal is +z (up); a

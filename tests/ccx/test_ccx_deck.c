@@ -227,8 +227,53 @@ static void test_modes_dat(void)
     FVT_CHECK(fvccx_write_frequency_step(stdout, 0, 1, &err) == FV_ERR_INVALID && strstr(err.msg, "modes"));
 }
 
+/* Point masses: a MASS element at the nearest node, in EALL (gravity);
+ * massless ones left out. Point loads: summed per nearest node, *CLOAD. */
+static void test_points(void)
+{
+    plate p;
+    fv_error err;
+    int rc;
+    FVT_CHECK(plate_build(&p, 2, 3, 0.3) == 0);
+    /* nodes: (i, j) -> i + 4 j + 1; the tip TE node (3, 2) is 12. */
+    fv_point_mass pm[2] = {{{PLATE_CHORD * 1.02, PLATE_SPAN * 1.01, 0.001}, 0.5, {1e-6, 0, 0}},
+                           {{0, 0, 0}, 0.0, {0, 0, 0}}};
+    p.c.structure.n_point_masses = 2;
+    p.c.structure.point_masses = pm;
+    char *deck = render_model(&p, &err, &rc);
+    FVT_CHECK(rc == FV_OK);
+    FVT_CHECK(strstr(deck, "*ELEMENT, TYPE=MASS, ELSET=PM1\n7, 12\n*MASS, ELSET=PM1\n0.5\n") != NULL);
+    FVT_CHECK(strstr(deck, "PM2") == NULL);
+    FVT_CHECK(strstr(deck, "*ELSET, ELSET=EALL\n1, 2, 3, 4, 5, 6, 7\n") != NULL);
+    free(deck);
+    pm[0].mass = NAN;
+    deck = render_model(&p, &err, &rc);
+    FVT_CHECK(rc == FV_ERR_INVALID && strstr(err.msg, "point_masses[0].mass"));
+    free(deck);
+    p.c.structure.n_point_masses = 0;
+
+    fv_point_load pl[3] = {{{PLATE_CHORD, PLATE_SPAN, 0}, {0, 0, 1.0}},
+                           {{PLATE_CHORD * 0.9, PLATE_SPAN * 0.98, 0}, {0.5, 0, 2.0}},
+                           {{0, 0, 0}, {0, 0, 0}}};
+    p.c.structure.n_point_loads = 3;
+    p.c.structure.point_loads = pl;
+    double F[3 * 12];
+    FVT_CHECK(fvccx_point_load_forces(&p.c, &p.m, F) == 1);
+    FVT_NEAR(F[3 * 11 + 2], 3.0, 0.0);
+    FVT_NEAR(F[3 * 11], 0.5, 0.0);
+    char buf[512];
+    FILE *f = fmemopen(buf, sizeof buf, "w");
+    FVT_CHECK(fvccx_write_point_loads(f, p.m.n_nodes, F, 0.5, &err) == FV_OK);
+    fclose(f);
+    FVT_CHECK(strstr(buf, "*CLOAD\n12, 1, 0.25\n12, 3, 1.5\n") != NULL);
+    pl[1].force[1] = INFINITY;
+    FVT_CHECK(fvccx_check_model(&p.c, &p.m, &err) == FV_ERR_INVALID && strstr(err.msg, "point_loads[1]"));
+    plate_free(&p);
+}
+
 int main(void)
 {
+    test_points();
     test_modes_dat();
     test_sta();
     test_model();
