@@ -7,6 +7,7 @@
  * (speeds, density, Mach, k list, modes) is the one asked. Also the real
  * formatter: never wider than its field, a decimal point, the closest
  * value. */
+#include "flexvlm/beam.h"
 #include "flexvlm/nastran.h"
 #include "fvtest.h"
 
@@ -484,8 +485,136 @@ static void test_reals(void)
     FVT_CHECK(fv_nastran_real(-1.234567e-5, 8, s) == 0 && !strcmp(s, "-1.235-5"));
 }
 
+/* From a beam structure solver: the deck's beam GRIDs are the beam's nodes
+ * as analysed (deformed after a solve), its CONM2s add up to the section
+ * masses plus the point mass with the c.g. of the mass model. */
+static void test_beam_description(void)
+{
+    const double uni[NPC + 1] = {0, 0.25, 0.5, 0.75, 1};
+    wing w;
+    build(&w, uni, 0.0, 0.0);
+    fv_case c;
+    fv_case_init(&c);
+    snprintf(c.name, sizeof c.name, "beam deck");
+    fv_region reg;
+    memset(&reg, 0, sizeof reg);
+    c.n_regions = 1;
+    c.regions = &reg;
+    c.n_chord = NPC;
+    c.c_ref = 0.04;
+    c.flow.density = 1.225;
+    c.has_structure = 1;
+    c.structure.model = FV_STRUCT_BEAM;
+    c.structure.axis_chord_fraction = 0.4;
+    fv_section sec = w.sec;
+    sec.mass_per_length = 0.091;
+    sec.mass_offset = 0.003;
+    sec.torsional_inertia = 0.091 * 0.003 * 0.003 + 1.2e-5;
+    c.structure.sections = &sec;
+    fv_point_mass pm = {{0.05, SPAN, 0.0}, 0.03458, {1e-6, 2e-6, 1.858e-5}};
+    c.structure.n_point_masses = 1;
+    c.structure.point_masses = &pm;
+    fv_structure_solver s;
+    fv_error err;
+    int rc = fv_beam_structure_create(&c, &w.m, NULL, &s, &err);
+    if (rc)
+        fprintf(stderr, "beam: %s\n", err.msg);
+    FVT_CHECK(rc == FV_OK);
+    if (rc)
+        return;
+    const double speeds[] = {20, 30, 40}, ks[] = {0.05, 0.1, 0.3};
+    for (int pass = 0; pass < 2; pass++) {
+        double *xyz = malloc(3 * (size_t)w.m.n_nodes * sizeof *xyz);
+        memcpy(xyz, w.xyz, 3 * (size_t)w.m.n_nodes * sizeof *xyz);
+        if (pass == 1) { /* bend it: 0.05 N up at every trailing-edge node */
+            double *F = calloc(3 * (size_t)w.m.n_nodes, sizeof *F);
+            for (int i = 1; i <= NB; i++)
+                F[3 * fv_mesh_node(&w.m, i, NPC) + 2] = 0.05;
+            fv_struct_loads L = {w.m.n_nodes, w.m.n_panels, w.m.xyz, F, NULL, 1.0};
+            FVT_CHECK(s.solve(s.ctx, &L, xyz, &err) == FV_OK);
+            free(F);
+        }
+        fv_nastran_beam_deck bd;
+        rc = fv_nastran_describe_beam(&c, &w.m, &s, xyz, &bd, &err);
+        FVT_CHECK(rc == FV_OK);
+        if (rc) {
+            free(xyz);
+            break;
+        }
+        bd.deck.n_modes = 6;
+        bd.deck.n_speeds = 3;
+        bd.deck.speeds = speeds;
+        bd.deck.n_k = 3;
+        bd.deck.k = ks;
+        int wrc;
+        char *text = render(&bd.deck, &wrc);
+        FVT_CHECK(wrc == FV_OK);
+        deck dk;
+        parse(text, &dk);
+        int base = fv_nastran_id_base(&bd.deck);
+        fv_beam *b = fv_beam_structure_beam(&s);
+        double gmax = 0.0, tip_z = 0.0;
+        for (int k = 0; k < fv_beam_n_nodes(b); k++) {
+            double p[3], u[3];
+            fv_beam_node_position(b, k, p);
+            fv_beam_node_displacement(b, k, u);
+            const card *g = find(&dk, "GRID", k + 1, 0);
+            FVT_CHECK(g != NULL);
+            for (int d = 0; g && d < 3; d++)
+                gmax = fmax(gmax, fabs(real_of(g->f[2 + d]) - (p[d] + u[d])));
+            tip_z = u[2];
+        }
+        double M = 0.0, cg[3] = {0, 0, 0};
+        for (int q = 0; q < count(&dk, "CONM2"); q++) {
+            const card *cm = find(&dk, "CONM2", base + q + 1, 0);
+            const card *g = cm ? find(&dk, "GRID", int_of(cm->f[1]), 0) : NULL;
+            FVT_CHECK(g != NULL);
+            if (!g)
+                break;
+            double m = real_of(cm->f[3]);
+            M += m;
+            for (int d = 0; d < 3; d++)
+                cg[d] += m * (real_of(g->f[2 + d]) + real_of(cm->f[4 + d]));
+        }
+        /* Undeformed: axis at 40 % chord (x = 0.1 y + 0.4 c(y): straight,
+         * slope 0.1 - 0.4 * 0.02 / SPAN), mass per length along it, c.g.
+         * 3 mm aft of it. */
+        double slope = 0.1 - 0.4 * 0.02 / SPAN, ds = sqrt(1.0 + slope * slope);
+        /* the offset is along the chord made normal to the axis (the beam's
+         * convention): (1, -slope, 0) / ds */
+        double ox = 0.003 / ds, oy = -0.003 * slope / ds;
+        double Mw = sec.mass_per_length * SPAN * ds + pm.mass, cgx = 0.0, cgy = 0.0;
+        for (int i = 0; i < 400; i++) { /* midpoint rule */
+            double y = SPAN * (i + 0.5) / 400, ch = 0.05 - 0.02 * y / SPAN;
+            cgx += sec.mass_per_length * ds * SPAN / 400 * (0.1 * y + 0.4 * ch + ox);
+            cgy += sec.mass_per_length * ds * SPAN / 400 * (y + oy);
+        }
+        cgx = (cgx + pm.mass * pm.position[0]) / Mw;
+        cgy = (cgy + pm.mass * pm.position[1]) / Mw;
+        printf("beam deck (%s, tip dz %.4f m): beam GRID max |error| %.1e m; mass %.7g kg (model %.7g), c.g. x %.6g "
+               "y %.6g (model %.6g, %.6g)\n",
+               pass ? "deformed" : "undeformed", tip_z, gmax, M, Mw, cg[0] / M, cg[1] / M, cgx, cgy);
+        FVT_NEAR(gmax, 0.0, 1e-12);
+        FVT_REL(M, Mw, pass ? 1e-4 : 1e-12);
+        if (pass == 0) {
+            /* The axis is straight and the mass uniform along each element:
+             * the lumped halves keep the c.g. exactly. */
+            FVT_NEAR(cg[0] / M, cgx, 1e-9);
+            FVT_NEAR(cg[1] / M, cgy, 1e-9);
+        } else
+            FVT_CHECK(tip_z > 0.01);
+        FVT_CHECK(count(&dk, "CONM2") == 2 * NB + 1);
+        free(dk.c);
+        free(text);
+        free(xyz);
+        fv_nastran_beam_deck_free(&bd);
+    }
+    s.destroy(s.ctx);
+}
+
 int main(void)
 {
+    test_beam_description();
     test_reals();
     const double speeds[] = {10, 12.5, 15, 17.5, 20, 22.5, 25, 27.5, 30, 32.5, 35, 37.5, 40, 42.5, 45, 47.5, 50};
     const double ks[] = {0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.2, 2.0};

@@ -15,6 +15,7 @@
 #include "case.h"
 #include "error.h"
 #include "mesh.h"
+#include "structure.h"
 
 /* A concentrated mass (CONM2) at a beam node. */
 typedef struct {
@@ -73,5 +74,27 @@ int fv_nastran_real(double v, int width, char *out);
  * Nothing is written if a check fails. */
 int fv_nastran_flutter_write(FILE *f, const fv_nastran_flutter *d, fv_error *err);
 int fv_nastran_flutter_write_file(const char *path, const fv_nastran_flutter *d, fv_error *err);
+
+/* The description of a beam model as analysed: the beam of s (made by
+ * fv_beam_structure_create) in its current state (deformed after a solve),
+ * its sections, station nodes and mass model lumped into CONM2s (each
+ * element's mass half to each end node at the section's mass offset with
+ * the half length's inertias about the c.g.; point masses at their nearest
+ * beam node with offset and inertia turned with it), the lattice xyz
+ * (3 n_nodes, the aerodynamic nodes as analysed; NULL = undeformed), the
+ * reference chord (2 flutter.semichord, else reference.chord), flow.mach
+ * and the flutter density (flutter.density, else flow.density). The caller
+ * sets n_modes, speeds, k and structural_damping of out->deck (what its
+ * own flutter run used) before writing. Arrays owned by out. */
+typedef struct {
+    fv_nastran_flutter deck;
+    double *beam_xyz, *element_chord;
+    int *element_section, *station_node;
+    fv_nastran_mass *masses;
+} fv_nastran_beam_deck;
+
+int fv_nastran_describe_beam(const fv_case *c, const fv_mesh *m, const fv_structure_solver *s, const double *xyz,
+                             fv_nastran_beam_deck *out, fv_error *err);
+void fv_nastran_beam_deck_free(fv_nastran_beam_deck *b);
 
 #endif
