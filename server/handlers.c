@@ -4,6 +4,7 @@
  * case is marked busy, so its solver is this thread's alone. */
 #include "server.h"
 #include "log.h"
+#include "flexvlm_results_map.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -205,37 +206,6 @@ static int check_loads(const fvs_case *cs, const flexvlm_LoadsRequest *req, fv_f
     return FV_OK;
 }
 
-static int fill_loads(flexvlm_LoadsReply *rep, const fv_results *r)
-{
-    rep->refactorised = r->refactorised != 0;
-    rep->CL = r->CL;
-    rep->CL_alpha = r->CL_alpha;
-    rep->CL_spanwise = r->CL_spanwise;
-    rep->CL_chordwise = r->CL_chordwise;
-    rep->CDi = r->CDi;
-    rep->CDi_CL2 = r->CDi_CL2;
-    rep->CDi_tip_corrected = r->CDi_tip_corrected;
-    rep->lift = r->lift;
-    rep->induced_drag = r->induced_drag;
-    rep->nz = r->nz;
-    rep->q = r->q;
-    memcpy(rep->force, r->force, sizeof rep->force);
-    memcpy(rep->moment, r->moment, sizeof rep->moment);
-    size_t np = (size_t)r->n_panels, ns = (size_t)r->n_strips, nn = (size_t)r->n_nodes;
-    return copy_doubles(&rep->gamma, r->gamma, np) && copy_doubles(&rep->strip_y, r->strip_y, ns) &&
-           copy_doubles(&rep->strip_chord, r->strip_chord, ns) && copy_doubles(&rep->strip_cl, r->strip_cl, ns) &&
-           copy_doubles(&rep->strip_cl_span, r->strip_cl_span, ns) &&
-           copy_doubles(&rep->strip_cl_chord, r->strip_cl_chord, ns) &&
-           copy_doubles(&rep->strip_load, r->strip_load, ns) && copy_doubles(&rep->strip_cdi, r->strip_cdi, ns) &&
-           copy_doubles(&rep->strip_alpha_i_deg, r->strip_alpha_i_deg, ns) &&
-           copy_doubles(&rep->strip_alpha_eff_deg, r->strip_alpha_eff_deg, ns) &&
-           copy_doubles(&rep->panel_dp, r->panel_dp, np) && copy_doubles(&rep->panel_dcp, r->panel_dcp, np) &&
-           copy_doubles(&rep->panel_force, r->panel_force, 3 * np) &&
-           copy_doubles(&rep->panel_point, r->panel_point, 3 * np) &&
-           copy_doubles(&rep->panel_normal, r->panel_normal, 3 * np) &&
-           copy_doubles(&rep->node_force, r->node_force, 3 * nn);
-}
-
 static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
     const flexvlm_LoadsRequest *req = j->request;
@@ -275,8 +245,8 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
     rep->t_solve = t1 - t0;
     rep->t_assemble = rc ? 0 : st.t_assemble;
     rep->t_factorise = rc ? 0 : st.t_factorise;
-    if (!rc && !fill_loads(rep, &cs->res))
-        rc = fv_fail(&err, FV_ERR_NOMEM, "LoadsReply: out of memory");
+    if (!rc)
+        rc = fvw_results_to_reply(&cs->res, rep, &err);
     rep->status = rc;
     rep->message = dup_string(rc ? err.msg : "ok");
     if (rc) {

@@ -15,6 +15,7 @@ foreach(t interleaved errors liveliness cache config coupled rate)
   fv_add_test(test_server_${t} test_server_${t}.c LIBS fvs_test_driver LABELS server TIMEOUT 300)
   add_dependencies(test_server_${t} flexvlm-server fvs_test_client)
 endforeach()
+fv_add_test(test_results_map test_results_map.c LIBS flexvlm_idl LABELS server TIMEOUT 30)
 fv_add_test(test_server_large test_server_large.c LIBS fvs_test_driver LABELS "server;slow" TIMEOUT 900)
 add_dependencies(test_server_large flexvlm-server fvs_test_client)
 
