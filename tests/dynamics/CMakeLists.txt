@@ -3,3 +3,4 @@
 fv_add_test(test_beam_modes test_beam_modes.c LABELS dynamics TIMEOUT 120)
 fv_add_test(test_goland_modes test_goland_modes.c LABELS dynamics TIMEOUT 120)
 fv_add_test(test_point_masses test_point_masses.c LABELS dynamics TIMEOUT 120)
+fv_add_test(test_modes_track test_modes_track.c LABELS dynamics TIMEOUT 120)

@@ -40,6 +40,16 @@ int fv_modes_copy(fv_modes *dst, const fv_modes *src, fv_error *err);
 /* Modal assurance criterion between the shapes of a and b (same n_nodes):
  * mac[i + a->n_modes * j] = |a_i . b_j|^2 / ((a_i . a_i)(b_j . b_j)). */
 int fv_modes_mac(const fv_modes *a, const fv_modes *b, double *mac, fv_error *err);
+/* Tracking (src/dynamics/modes_track.c): which mode of cur continues each
+ * mode of ref (cur->n_modes >= ref->n_modes, same nodes). perm[i] = index in
+ * cur matched to ref mode i, by the largest MAC first; mac_matched[i] (may
+ * be NULL) its MAC: a low value says the mode has no clear partner. */
+int fv_modes_track(const fv_modes *ref, const fv_modes *cur, int *perm, double *mac_matched, fv_error *err);
+/* out (allocated here) = the modes perm[0..n) of cur in that order, n =
+ * ref->n_modes, each sign-flipped to point like its ref mode (ref->shape_i .
+ * out->shape_i >= 0); ref NULL: n = cur->n_modes, no flips. The result
+ * follows ref's order, so its omega need not be ascending. */
+int fv_modes_select(const fv_modes *ref, const fv_modes *cur, const int *perm, fv_modes *out, fv_error *err);
 
 /* Generalized aerodynamic forces at a list of reduced frequencies. Q is
  * stored as interleaved (re, im) doubles so that it crosses the wire and
