@@ -5,6 +5,7 @@
 #include "server.h"
 #include "log.h"
 #include "flexvlm_results_map.h"
+#include "loads_admit.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -180,32 +181,6 @@ static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
 
 /* ---- Loads --------------------------------------------------------------- */
 
-static int check_loads(const fvs_case *cs, const flexvlm_LoadsRequest *req, fv_flow *flow, fv_error *err)
-{
-    uint32_t n = req->nodes._length;
-    if (n != 0 && n != 3u * (uint32_t)cs->n_nodes)
-        return fv_fail(err, FV_ERR_INVALID,
-                       "nodes: %u values, case %016llx has %d nodes (%d values expected)", n,
-                       (unsigned long long)cs->handle, cs->n_nodes, 3 * cs->n_nodes);
-    for (uint32_t i = 0; i < n; i++)
-        if (!isfinite(req->nodes._buffer[i]))
-            return fv_fail(err, FV_ERR_INVALID, "nodes[%u] (node %u, %c): not finite", i, i / 3,
-                           "xyz"[i % 3]);
-    *flow = fv_solver_case(cs->solver)->flow;
-    if (req->flow_override) {
-        if (!isfinite(req->alpha_deg) || fabs(req->alpha_deg) >= 90)
-            return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: must be finite, |alpha| < 90");
-        if (!(req->speed > 0) || !isfinite(req->speed))
-            return fv_fail(err, FV_ERR_INVALID, "flow.speed: must be finite and > 0");
-        if (!(req->density > 0) || !isfinite(req->density))
-            return fv_fail(err, FV_ERR_INVALID, "flow.density: must be finite and > 0");
-        flow->alpha_deg = req->alpha_deg;
-        flow->speed = req->speed;
-        flow->density = req->density;
-    }
-    return FV_OK;
-}
-
 static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
     const flexvlm_LoadsRequest *req = j->request;
@@ -227,7 +202,7 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
                         "case_handle: case is not open");
         return;
     }
-    int rc = check_loads(cs, req, &flow, &err);
+    int rc = fvs_admit_loads(req, cs->n_nodes, cs->handle, &fv_solver_case(cs->solver)->flow, &flow, &err);
     if (!rc) {
         const double *xyz = req->nodes._length ? req->nodes._buffer : NULL;
         rc = fv_solver_solve(cs->solver, xyz, &flow, &cs->res, &err);

@@ -1,13 +1,15 @@
 /* libFuzzer harness: the path of a loads request once the server has taken
- * it (server/handlers.c run_loads): the node array and flow override of a
- * LoadsRequest built from fuzz bytes, the server's own admission checks
- * (node count, finite values, |alpha| < 90, speed and density > 0) applied
- * as the server applies them, then fv_solver_solve on a 4 x 6 plate.
+ * it (server/handlers.c run_loads): a LoadsRequest built from fuzz bytes
+ * (node array, flow override), the server's own admission function
+ * (fvs_admit_loads, server/loads_admit.c, linked here: node count, finite
+ * values, |alpha| < 90, speed and density > 0), then fv_solver_solve on a
+ * 4 x 6 plate at the flow it admitted.
  * Invariant: a request that passes is either refused with a named error
  * (collapsed or inverted panels, singular system, huge coordinates) or
  * answered with finite numbers only, never a NaN.
  *
- * Layout: byte 0 flags (bit 0 flow override, bit 1 send no nodes); with a
+ * Layout: byte 0 flags (bit 0 flow override, bit 1 send no nodes, bit 2 one
+ * value short: must be refused naming "nodes"); with a
  * flow override, 24 bytes = alpha, speed, density (raw doubles); then
  * 10-byte edits of the undeformed node set: node (u8 mod n), op (u8: low 2
  * bits coordinate, bits 2-3: 0 set, 1 add, 2 copy the node from node
@@ -21,6 +23,7 @@
  * in regressions/loads. */
 #include "flexvlm/flexvlm.h"
 #include "fuzz_check.h"
+#include "loads_admit.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -40,20 +43,6 @@ static double get_double(const uint8_t *p)
     double v;
     memcpy(&v, p, sizeof v);
     return v;
-}
-
-/* The server's admission of the request (handlers.c check_loads). */
-static int server_admits(const double *xyz, int n_values, int n_nodes, const fv_flow *flow)
-{
-    if (n_values != 0 && n_values != 3 * n_nodes)
-        return 0;
-    for (int i = 0; i < n_values; i++)
-        if (!isfinite(xyz[i]))
-            return 0;
-    if (flow && (!isfinite(flow->alpha_deg) || fabs(flow->alpha_deg) >= 90 || !(flow->speed > 0) ||
-                 !isfinite(flow->speed) || !(flow->density > 0) || !isfinite(flow->density)))
-        return 0;
-    return 1;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -95,14 +84,30 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 3: x[3 * node + k] *= v; break;
         }
     }
-    int n_values = (flags & 2) ? 0 : 3 * n;
-    if (server_admits(x, n_values, n, fl)) {
+    int n_values = (flags & 2) ? 0 : (flags & 4) ? 3 * n - 1 : 3 * n;
+    flexvlm_LoadsRequest req;
+    memset(&req, 0, sizeof req);
+    req.nodes._buffer = x;
+    req.nodes._length = req.nodes._maximum = (uint32_t)n_values;
+    if (fl) {
+        req.flow_override = true;
+        req.alpha_deg = fl->alpha_deg;
+        req.speed = fl->speed;
+        req.density = fl->density;
+    }
+    fv_flow admitted;
+    fv_error_clear(&err);
+    int admit = fvs_admit_loads(&req, n, 1, &c.flow, &admitted, &err);
+    if (admit != FV_OK) {
+        FUZZ_CHECK(err.msg[0] != '\0');
+    } else {
+        FUZZ_CHECK(n_values == 0 || n_values == 3 * n);
         fv_solver *s = NULL;
         fv_results r;
         memset(&r, 0, sizeof r);
         FUZZ_CHECK(fv_solver_create(&c, &m, &s, &err) == 0 && fv_solver_results_alloc(s, &r, &err) == 0);
         fv_error_clear(&err);
-        int rc = fv_solver_solve(s, n_values ? x : NULL, fl, &r, &err);
+        int rc = fv_solver_solve(s, n_values ? x : NULL, &admitted, &r, &err);
         if (rc) {
             FUZZ_CHECK(err.msg[0] != '\0');
         } else if (!fuzz_results_finite(&r)) {
