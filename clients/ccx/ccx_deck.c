@@ -27,7 +27,7 @@ void fvccx_options_init(fvccx_options *o)
 
 double fvccx_pressure_from_dp(double dp)
 {
-    /* Measured (tests/ccx/test_ccx_plate.c, sign check; CALCULIX.md agrees):
+    /* Measured (tests/ccx/test_ccx_plate.c, sign check):
      * with the +z shell normal of our connectivity a positive ccx P pushes
      * the plate up, along the normal, just as flexvlm's dp > 0 does. */
     return dp;

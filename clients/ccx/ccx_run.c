@@ -4,8 +4,9 @@
  * group so that a timeout kills ccx and anything it started. stdout goes to
  * a file in the job directory instead of a pipe: nothing to drain while
  * waiting, and the log stays for a kept job. Success needs both exit status
- * 0 and "Job finished" in the log (CALCULIX.md lists both as failure
- * signs). The environment is built before fork(): the DDS client is
+ * 0 and "Job finished" in the log (ccx can exit 0 after an error it only
+ * printed, and a killed run prints no "Job finished": either alone is a
+ * failure sign). The environment is built before fork(): the DDS client is
  * multi-threaded, and only async-signal-safe calls are allowed in the child. */
 #include "fvccx.h"
 

@@ -1,7 +1,7 @@
 /* CalculiX behind the fv_structure_solver interface. Every solve() runs the
  * complete nonlinear analysis from the undeformed state with the given
- * pressures: exact and simple (CALCULIX.md: *RESTART chains were no faster
- * and grew the disk by ~46 MB per restart). The model deck does not change
+ * pressures: exact and simple (measured while this client was written:
+ * *RESTART chains were no faster and grew the disk by ~46 MB per restart). The model deck does not change
  * between calls, so it is rendered once into memory at create time; the step
  * and the loads file are new each call.
  *

@@ -71,7 +71,8 @@ int main(void)
     plate_free(&p);
 
     /* nu = 0.33: the clamped root stiffens the plate (anticlastic bending
-     * held at the root); CALCULIX.md measured 0.933 (4x10), 0.962 (6x20). */
+     * held at the root): measured 0.933 (4x10) and 0.962 (6x20) of the
+     * Euler-Bernoulli tip deflection (docs/CALCULIX_CLIENT.md). */
     FVT_CHECK(plate_build(&p, 4, 10, 0.33) == 0);
     double r4 = tip_under(&p, q, 1, 0.0, &t) / w_eb;
     printf("4x10 nu=0.33 NLGEOM: ratio %.5f (%.3f s)\n", r4, t);
