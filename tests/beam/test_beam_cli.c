@@ -119,9 +119,9 @@ int main(void)
     FVT_REL(got, wz, 1e-3); /* w/L ~ 1 %: the nonlinear effect is ~1e-4 */
     cJSON_Delete(j);
 
-    /* bad key: status 1, message names it */
+    /* bad key: status 2 (bad input), message names it */
     write_file("bad.json", "{\"beam_node_loads\": [{\"node\": 3, \"forse\": [0, 0, 1]}]}");
-    FVT_CHECK(run("bad.json", "bad_out.json") == 1);
+    FVT_CHECK(run("bad.json", "bad_out.json") == 2);
     char p[512], msg[1024] = {0};
     snprintf(p, sizeof p, "%s/err.txt", dir);
     FILE *f = fopen(p, "r");
