@@ -114,6 +114,39 @@ static void test_compare(void)
     cJSON_Delete(j);
 }
 
+/* matched: every speed its own equilibrium; the Goland wing is stiff, so the
+ * flutter point stays within 1 % of the undeformed one, and the static state
+ * is reported at the flutter speed */
+static void test_matched(void)
+{
+    char casep[1200], jp[1200], args[4000];
+    snprintf(casep, sizeof casep, "%s/goland_matched.json", clirun_dir());
+    snprintf(jp, sizeof jp, "%s/matched.json", clirun_dir());
+    FVT_CHECK(fvt_goland_case("{\"modes\":4,\"speeds\":{\"min\":120,\"max\":150,\"step\":10},"
+                              "\"matched\":true,\"compare\":true}",
+                              NULL, casep) == 0);
+    snprintf(args, sizeof args, "flutter '%s' --json '%s' --quiet", casep, jp);
+    clirun_result r = clirun(exe, args);
+    FVT_CHECK(r.rc == 0);
+    FVT_CHECK(clirun_contains(r.out, "matched: flutter"));
+    clirun_free(&r);
+    cJSON *j = fvt_load_json(jp);
+    FVT_CHECK(j != NULL);
+    if (j) {
+        const cJSON *v = get(j, "flutter_speed"), *st = get(j, "static"), *und = get(j, "undeformed");
+        const cJSON *vu = get(und, "flutter_speed");
+        FVT_CHECK(cJSON_IsTrue(get(j, "matched")));
+        FVT_CHECK(cJSON_IsNumber(v) && cJSON_IsNumber(vu) && cJSON_IsObject(st));
+        if (cJSON_IsNumber(v) && cJSON_IsNumber(vu) && cJSON_IsObject(st)) {
+            FVT_NEAR(v->valuedouble / vu->valuedouble, 1.0, 0.01);
+            FVT_REL(get(st, "speed")->valuedouble, v->valuedouble, 1e-12);
+            const cJSON *tip = get(st, "tip_displacement");
+            FVT_CHECK(cJSON_GetArraySize(tip) == 3 && cJSON_GetArrayItem(tip, 2)->valuedouble > 0.01);
+        }
+    }
+    cJSON_Delete(j);
+}
+
 static void bad(const char *flutter, const char *edits, const char *want)
 {
     char casep[1200], out[1200], args[4000];
@@ -167,6 +200,7 @@ int main(void)
     clirun_program("clients/cli/flexvlm", exe, sizeof exe);
     test_run();
     test_compare();
+    test_matched();
     test_bad_input();
     return fvt_finish("flutter_cli");
 }
