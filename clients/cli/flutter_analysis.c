@@ -107,45 +107,21 @@ static int static_solve(state *s, double speed, fv_error *err)
     return rc;
 }
 
-/* Order and sign the new modes like the reference ones (greedy MAC). */
+/* Order and sign the new modes like the reference ones (MAC tracking). */
 static int track_modes(const fv_modes *ref, fv_modes *md, fv_error *err)
 {
-    int n = md->n_modes;
-    double *mac = malloc((size_t)n * n * sizeof *mac);
-    int *used = calloc((size_t)n, sizeof *used), *pick = malloc((size_t)n * sizeof *pick);
-    fv_modes tmp;
-    int rc = !mac || !used || !pick ? fv_fail(err, FV_ERR_NOMEM, "mode tracking") : FV_OK;
+    int *perm = malloc((size_t)md->n_modes * sizeof *perm);
+    if (!perm)
+        return fv_fail(err, FV_ERR_NOMEM, "mode tracking");
+    fv_modes out;
+    int rc = fv_modes_track(ref, md, perm, NULL, err);
     if (rc == FV_OK)
-        rc = fv_modes_mac(ref, md, mac, err);
-    if (rc == FV_OK)
-        rc = fv_modes_copy(&tmp, md, err);
+        rc = fv_modes_select(ref, md, perm, &out, err);
+    free(perm);
     if (rc == FV_OK) {
-        for (int i = 0; i < n; i++) {
-            int best = -1;
-            for (int j = 0; j < n; j++)
-                if (!used[j] && (best < 0 || mac[i + n * j] > mac[i + n * best]))
-                    best = j;
-            used[best] = 1;
-            pick[i] = best;
-        }
-        size_t len = 3 * (size_t)md->n_nodes;
-        for (int i = 0; i < n; i++) {
-            const double *src = tmp.shape + len * (size_t)pick[i];
-            const double *r = ref->shape + len * (size_t)i;
-            double d = 0;
-            for (size_t e = 0; e < len; e++)
-                d += src[e] * r[e];
-            double sg = d < 0 ? -1.0 : 1.0;
-            for (size_t e = 0; e < len; e++)
-                md->shape[len * (size_t)i + e] = sg * src[e];
-            md->omega[i] = tmp.omega[pick[i]];
-            md->gen_mass[i] = tmp.gen_mass[pick[i]];
-        }
-        fv_modes_free(&tmp);
+        fv_modes_free(md);
+        *md = out;
     }
-    free(mac);
-    free(used);
-    free(pick);
     return rc;
 }
 
