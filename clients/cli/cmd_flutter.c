@@ -74,20 +74,21 @@ static int run(const options *o, const fv_case *c, const char *json_path)
         status = fail(o, &err);
         goto done;
     }
+    /* standard output carries the JSON alone with --json - */
+    FILE *say = json_path && !strcmp(json_path, "-") ? stderr : stdout;
     char line[256];
     fv_cli_flutter_summary(&main_run, line, sizeof line);
-    if (!o->quiet || !json_path || strcmp(json_path, "-"))
-        printf("%s%s\n", deformed ? (c->flutter.matched ? "matched: " : "deformed: ") : "", line);
+    fprintf(say, "%s%s\n", deformed ? (c->flutter.matched ? "matched: " : "deformed: ") : "", line);
     if (main_run.has_static)
-        printf("  static state at %.4g m/s: CL %.6f, tip displacement [%+.5f %+.5f %+.5f] m\n", main_run.static_speed,
-               main_run.CL, main_run.tip[0], main_run.tip[1], main_run.tip[2]);
+        fprintf(say, "  static state at %.4g m/s: CL %.6f, tip displacement [%+.5f %+.5f %+.5f] m\n",
+                main_run.static_speed, main_run.CL, main_run.tip[0], main_run.tip[1], main_run.tip[2]);
     if (have_und) {
         char l2[256];
         fv_cli_flutter_summary(&und, l2, sizeof l2);
-        printf("undeformed: %s\n", l2);
+        fprintf(say, "undeformed: %s\n", l2);
         if (und.res.has_flutter && main_run.res.has_flutter)
-            printf("  flutter speed change %+.2f %%\n",
-                   100.0 * (main_run.res.flutter_speed / und.res.flutter_speed - 1.0));
+            fprintf(say, "  flutter speed change %+.2f %%\n",
+                    100.0 * (main_run.res.flutter_speed / und.res.flutter_speed - 1.0));
     }
     if (o->out_dir) {
         if ((rc = fv_cli_flutter_write_files(o->out_dir, c->name, c, &m, &main_run, o->gnuplot, &err))) {

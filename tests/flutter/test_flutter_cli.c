@@ -79,6 +79,15 @@ static void test_run(void)
     if (j) {
         check_analysis(j, 6);
         FVT_CHECK(get(j, "static") == NULL && get(j, "undeformed") == NULL);
+        /* --json -: standard output is the JSON alone, the same numbers */
+        snprintf(args, sizeof args, "flutter '%s' --json -", casep);
+        clirun_result r2 = clirun(exe, args);
+        cJSON *j2 = r2.rc == 0 ? cJSON_Parse(r2.out) : NULL;
+        FVT_CHECK(j2 != NULL);
+        if (j2 && cJSON_IsNumber(get(j, "flutter_speed")))
+            FVT_REL(get(j2, "flutter_speed")->valuedouble, get(j, "flutter_speed")->valuedouble, 1e-12);
+        cJSON_Delete(j2);
+        clirun_free(&r2);
         const cJSON *v = get(j, "flutter_speed");
         if (cJSON_IsNumber(v))
             FVT_NEAR(v->valuedouble, 137.2, 0.05 * 137.2);
