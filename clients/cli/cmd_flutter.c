@@ -1,4 +1,4 @@
-/* `flexvlm flutter CASE.json [--json FILE] [--out DIR]`: dynamic stability
+/* `flexvlm flutter CASE.json [--json FILE] [--out DIR] [--nastran FILE]`: dynamic stability
  * of the case in one process (docs/FLUTTER.md): modes of its structure about
  * the undeformed wing or its static aeroelastic equilibrium, Q(k) of the
  * case's unsteady aerodynamics, the p-k or g-method sweep, divergence; with
@@ -16,7 +16,7 @@
 #include <string.h>
 
 typedef struct {
-    const char *case_path, *json_path, *out_dir, *ccx, *gnuplot;
+    const char *case_path, *json_path, *out_dir, *ccx, *gnuplot, *nastran;
     int quiet;
 } options;
 
@@ -33,6 +33,8 @@ static fva_result parse_args(int argc, char **argv, options *o)
          .help = "gnuplot executable for the plots (default: gnuplot from PATH)"},
         {.name = "--ccx", .kind = FVA_STRING, .target = &o->ccx, .metavar = "PROGRAM",
          .help = "ccx executable for structure.model \"calculix\" (default: ccx from PATH)"},
+        {.name = "--nastran", .kind = FVA_STRING, .target = &o->nastran, .metavar = "FILE",
+         .help = "also a Nastran SOL 145 (PK) input deck of the analysed wing (beam structures; docs/FILES.md)"},
         {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no progress lines"},
         {.kind = FVA_END},
     };
@@ -61,12 +63,14 @@ static int run(const options *o, const fv_case *c, const char *json_path)
     memset(&und, 0, sizeof und);
     int have_und = 0, status = 0;
     int deformed = c->flutter.deformed || c->flutter.matched;
-    fv_cli_flutter_opts fo = {.ccx = o->ccx, .quiet = o->quiet, .label = deformed ? "deformed " : ""};
+    fv_cli_flutter_opts fo = {
+        .ccx = o->ccx, .quiet = o->quiet, .label = deformed ? "deformed " : "", .nastran = o->nastran != NULL};
     int rc = fv_mesh_build(c, &m, &err);
     if (rc == FV_OK)
         rc = fv_cli_flutter_run(c, &m, c->flutter.deformed, c->flutter.matched, &fo, &main_run, &err);
     if (rc == FV_OK && c->flutter.compare && deformed) {
         fo.label = "undeformed ";
+        fo.nastran = 0; /* the deck is of the analysed (deformed) wing */
         rc = fv_cli_flutter_run(c, &m, 0, 0, &fo, &und, &err);
         have_und = rc == FV_OK;
     }
@@ -112,6 +116,19 @@ static int run(const options *o, const fv_case *c, const char *json_path)
         if (!o->quiet && strcmp(json_path, "-"))
             printf("  wrote %s\n", json_path);
     }
+    if (o->nastran) {
+        FILE *f;
+        if ((rc = fv_output_open(o->nastran, &f, &err)) == FV_OK) {
+            fputs(main_run.nastran, f);
+            rc = fv_output_close(f, o->nastran, &err);
+        }
+        if (rc) {
+            status = fail(o, &err);
+            goto done;
+        }
+        if (!o->quiet)
+            printf("  wrote %s (Nastran SOL 145)\n", o->nastran);
+    }
     if (o->out_dir && !o->quiet)
         printf("  wrote %s/%s_vg.{csv,png,svg}, _vf.{csv,png,svg}, _mode<N>.pvd%s\n", o->out_dir, c->name,
                main_run.res.has_flutter ? ", _flutter_mode.pvd" : "");
@@ -149,8 +166,13 @@ int fv_cmd_flutter(int argc, char **argv)
     if (!c.has_flutter) {
         fva_error("flexvlm flutter", o.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
         status = 2;
+    } else if (o.nastran && c.structure.model != FV_STRUCT_BEAM) {
+        fva_error("flexvlm flutter", o.case_path,
+                  "--nastran: the deck is written for the beam (structure.model \"beam\")");
+        status = 2;
     } else if ((o.out_dir && fv_output_check_dir("--out", o.out_dir, &err) != FV_OK) ||
-               (json_path && fv_output_check("--json", json_path, inputs, &err) != FV_OK)) {
+               (json_path && fv_output_check("--json", json_path, inputs, &err) != FV_OK) ||
+               (o.nastran && fv_output_check("--nastran", o.nastran, inputs, &err) != FV_OK)) {
         fva_error("flexvlm flutter", o.case_path, err.msg);
         status = 2;
     } else {

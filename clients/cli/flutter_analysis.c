@@ -7,6 +7,7 @@
  * basis stays one basis across speeds, and Q(k) on the new shape. */
 #define _POSIX_C_SOURCE 200809L
 #include "flutter_analysis.h"
+#include "flexvlm/nastran.h"
 
 #include "cli_structure.h"
 
@@ -26,6 +27,7 @@ void fv_cli_flutter_free(fv_cli_flutter *f)
     if (!f)
         return;
     free(f->xyz);
+    free(f->nastran);
     fv_modes_free(&f->modes);
     fv_gaf_free(&f->gaf);
     fv_flutter_result_free(&f->res);
@@ -199,6 +201,43 @@ static void progress(void *ctx, int index, int n_speeds, double speed, const dou
             n_speeds, speed, damping[worst], worst + 1, omega[worst] / (2.0 * 3.14159265358979323846), now() - p->t0);
 }
 
+/* The Nastran SOL 145 deck of the wing as analysed here: the beam in its
+ * state (deformed: the equilibrium; matched: that of the last speed solved),
+ * the lattice the modes and Q(k) were computed on, the sweep's speeds, the
+ * k list, modes and damping of this run. */
+static int nastran_deck(state *s, const fv_flutter_options *fo, const fv_flutter_result *res, char **text,
+                        fv_error *err)
+{
+    if (s->cs.structure.model != FV_STRUCT_BEAM)
+        return fv_fail(err, FV_ERR_INVALID, "--nastran: the deck is written for the beam (structure.model \"beam\")");
+    fv_nastran_beam_deck bd;
+    int rc = fv_nastran_describe_beam(&s->cs, s->m, &s->st, s->xyz, &bd, err);
+    if (rc)
+        return rc;
+    bd.deck.n_modes = s->modes.n_modes;
+    bd.deck.density = fo->density;
+    bd.deck.n_speeds = res->n_speeds;
+    bd.deck.speeds = res->speed;
+    bd.deck.n_k = s->n_k;
+    bd.deck.k = s->k;
+    bd.deck.structural_damping = fo->structural_damping;
+    size_t len = 0;
+    FILE *f = open_memstream(text, &len);
+    if (!f)
+        rc = fv_fail(err, FV_ERR_NOMEM, "--nastran: deck");
+    else {
+        rc = fv_nastran_flutter_write(f, &bd.deck, err);
+        if (fclose(f) != 0 && rc == FV_OK)
+            rc = fv_fail(err, FV_ERR_NOMEM, "--nastran: deck");
+        if (rc) {
+            free(*text);
+            *text = NULL;
+        }
+    }
+    fv_nastran_beam_deck_free(&bd);
+    return rc;
+}
+
 int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int matched, const fv_cli_flutter_opts *o,
                        fv_cli_flutter *out, fv_error *err)
 {
@@ -268,6 +307,8 @@ int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int mat
         if (rc == FV_OK)
             rc = fv_flutter_solve(&s.modes, &s.gaf, &fo, &out->res, err);
     }
+    if (rc == FV_OK && o->nastran)
+        rc = nastran_deck(&s, &fo, &out->res, &out->nastran, err);
     if (rc == FV_OK) {
         out->has_static = out->deformed;
         memcpy(out->tip, s.tip, sizeof out->tip);

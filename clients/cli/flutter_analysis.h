@@ -20,12 +20,14 @@ typedef struct {
     fv_gaf gaf;
     fv_flutter_result res;
     double seconds;             /* wall-clock of the analysis */
+    char *nastran;              /* Nastran SOL 145 deck of the analysed wing when asked (owned) */
 } fv_cli_flutter;
 
 typedef struct {
     const char *ccx;            /* ccx program for CalculiX structures, NULL = PATH */
     int quiet;                  /* no progress lines */
     const char *label;          /* progress prefix ("deformed", "undeformed") */
+    int nastran;                /* 1: also render the Nastran deck (beam structures) */
 } fv_cli_flutter_opts;
 
 /* deformed / matched override the case's flags (compare runs both). Errors

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #include <sys/stat.h>
 
 static char exe[1024];
@@ -202,11 +203,73 @@ static void test_bad_input(void)
     bad(NULL, NULL, "flutter");
 }
 
+/* --nastran: the SOL 145 deck of the deformed Goland wing, read back
+ * coarsely (the field-by-field check is tests/io/test_nastran_flutter):
+ * every beam and lattice node a GRID, one CAERO1 per strip, the sweep's
+ * 21 velocities, 6 modes, and the beam tip GRID where the static solution
+ * put the elastic-axis tip. */
+static void test_nastran(void)
+{
+    char casep[1200], jp[1200], deck[1200], args[4000];
+    snprintf(casep, sizeof casep, "%s/goland_nas.json", clirun_dir());
+    snprintf(jp, sizeof jp, "%s/nas.json", clirun_dir());
+    snprintf(deck, sizeof deck, "%s/goland.bdf", clirun_dir());
+    FVT_CHECK(fvt_goland_case("{\"modes\":6,\"speeds\":{\"min\":50,\"max\":250,\"step\":10},\"deformed\":true}", NULL,
+                              casep) == 0);
+    snprintf(args, sizeof args, "flutter '%s' --json '%s' --nastran '%s'", casep, jp, deck);
+    clirun_result r = clirun(exe, args);
+    FVT_CHECK(r.rc == 0 && clirun_contains(r.out, "(Nastran SOL 145)"));
+    clirun_free(&r);
+    char *text = fvt_read_file(deck);
+    cJSON *j = fvt_load_json(jp);
+    FVT_CHECK(text && j);
+    if (text && j) {
+        FVT_CHECK(strstr(text, "\nSOL 145\n") && strstr(text, "\nENDDATA\n") && strstr(text, "\nEIGRL   10      "));
+        int grids = 0, caero = 0, speeds = 0, in_vel = 0;
+        double tip_z = NAN;
+        for (char *line = text; line && *line; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL) {
+            if (!strncmp(line, "GRID*", 5)) {
+                grids++;
+                if (atoi(line + 8) == 41) { /* 40 elements: the beam tip */
+                    char *next = strchr(line, '\n');
+                    tip_z = next ? atof(next + 8) : NAN;
+                }
+            }
+            caero += !strncmp(line, "CAERO1*", 7);
+            if (!strncmp(line, "FLFACT  3", 9) || (in_vel && line[0] == '+')) {
+                in_vel = 1;
+                for (int f = 0; f < 8; f++) {
+                    const char *fld = line + 8 + 8 * f;
+                    if ((size_t)(fld - line) < strcspn(line, "\n") && (f > 0 || line[0] == '+') && *fld != ' ' &&
+                        *fld != '\n')
+                        speeds++;
+                }
+            } else
+                in_vel = 0;
+        }
+        const cJSON *tip = get(get(j, "static"), "tip_displacement");
+        double want = cJSON_GetArrayItem(tip, 2) ? cJSON_GetArrayItem(tip, 2)->valuedouble : NAN;
+        printf("nastran deck: %d GRID, %d CAERO1, %d velocities, beam tip z %.6f m (static tip dz %.6f m)\n", grids,
+               caero, speeds, tip_z, want);
+        FVT_CHECK(grids == 41 + 21 * 9 && caero == 20 && speeds == 21);
+        FVT_NEAR(tip_z, want, 1e-6);
+        FVT_CHECK(want > 0.01);
+    }
+    free(text);
+    cJSON_Delete(j);
+    /* The deck may not overwrite the case; checked before the work. */
+    snprintf(args, sizeof args, "flutter '%s' --nastran '%s'", casep, casep);
+    r = clirun(exe, args);
+    FVT_CHECK(r.rc == 2 && clirun_contains(r.err, "--nastran"));
+    clirun_free(&r);
+}
+
 int main(void)
 {
     if (clirun_init() != 0)
         return 1;
     clirun_program("clients/cli/flexvlm", exe, sizeof exe);
+    test_nastran();
     test_run();
     test_compare();
     test_matched();
