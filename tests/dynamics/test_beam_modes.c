@@ -29,14 +29,27 @@ typedef struct {
     fv_beam_point_mass pm[2];
 } setup;
 
-/* beam along x, chord along y (flap deflection along z) */
+/* rotation of the whole problem (frame invariance), row-major; NULL = none */
+static const double *g_rot = NULL;
+
+static void rot(const double v[3], double out[3])
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = g_rot ? g_rot[3 * i] * v[0] + g_rot[3 * i + 1] * v[1] + g_rot[3 * i + 2] * v[2] : v[i];
+}
+
+/* beam along x, chord along y (flap deflection along z), turned by g_rot */
 static fv_beam *make(const setup *s)
 {
     double xyz[3 * MAXN] = {0}, ref[3 * MAXN] = {0};
-    for (int k = 0; k <= s->ne; k++)
-        xyz[3 * k] = s->L * k / s->ne;
-    for (int e = 0; e < s->ne; e++)
-        ref[3 * e + 1] = 1.0;
+    for (int k = 0; k <= s->ne; k++) {
+        double p[3] = {s->L * k / s->ne, 0, 0};
+        rot(p, &xyz[3 * k]);
+    }
+    for (int e = 0; e < s->ne; e++) {
+        double c[3] = {0, 1, 0};
+        rot(c, &ref[3 * e]);
+    }
     fv_beam_def d = {.n_nodes = s->ne + 1, .xyz = xyz, .chord_ref = ref, .sections = &s->sec, .n_sections = 1,
                      .n_point_masses = s->n_pm, .point_masses = s->pm};
     fv_beam *b = NULL;
@@ -400,8 +413,47 @@ static void rigid_mass(void)
     free(M);
 }
 
+/* The same beam (offset section mass) along x and turned into a skewed
+ * direction, unloaded and under a large rotated tip load: the same
+ * frequencies (the spectrum does not depend on the axes). */
+static void frame_invariance(void)
+{
+    static const double Q[9] = {0.36, 0.48, -0.80, -0.80, 0.60, 0.00, 0.48, 0.64, 0.60}; /* orthonormal */
+    double om[2][2][8];
+    for (int t = 0; t < 2; t++) {
+        g_rot = t ? Q : NULL;
+        setup s = plain(12);
+        s.sec.mass_offset = 0.03;
+        s.sec.torsional_inertia = 0.004;
+        for (int pass = 0; pass < 2; pass++) {
+            fv_beam *b = make(&s);
+            fv_error err;
+            if (pass) {
+                double F[3 * MAXN] = {0}, f[3] = {0, 150.0, 400.0};
+                rot(f, &F[3 * s.ne]);
+                fv_beam_loads l = {.node_force = F};
+                FVT_CHECK(fv_beam_solve(b, &l, &err) == FV_OK);
+            }
+            int n = fv_beam_n_nodes(b);
+            double *phi = malloc(sizeof(double) * 6 * n * 8);
+            FVT_CHECK(fv_beam_modes(b, 8, om[t][pass], phi, &err) == FV_OK);
+            free(phi);
+            fv_beam_destroy(b);
+        }
+    }
+    g_rot = NULL;
+    double worst = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < 8; i++)
+            worst = fmax(worst, fabs(om[1][pass][i] / om[0][pass][i] - 1));
+    printf("frame invariance: omega1 %.6f / %.6f unloaded, %.6f / %.6f loaded; largest relative difference %.1e\n",
+           om[0][0][0], om[1][0][0], om[0][1][0], om[1][1][0], worst);
+    FVT_CHECK(worst < 1e-6);
+}
+
 int main(void)
 {
+    frame_invariance();
     bending();
     torsion();
     offset_mass();

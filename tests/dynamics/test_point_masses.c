@@ -89,7 +89,11 @@ static void point_load(void)
     double L = 6.096, a = 0.5, P = 2000.0;
     fv_point_load pl = {.position = {0.603504 + a, L, 0.0}, .force = {0, 0, P}};
     rig r;
-    FVT_CHECK(open_rig(&r, NULL, &pl, 0.0) == 0);
+    if (open_rig(&r, NULL, &pl, 0.0)) {
+        FVT_CHECK(0);
+        close_rig(&r);
+        return;
+    }
     fv_struct_loads ld = {.n_nodes = r.m.n_nodes, .xyz = r.m.xyz, .node_force = r.zero, .ramp = 0.5};
     fv_error err;
     FVT_CHECK(r.s.solve(r.s.ctx, &ld, r.xyz, &err) == FV_OK);
@@ -129,7 +133,11 @@ static void point_mass_weight(void)
     double L = 6.096, Mp = 150.0, g = 9.81;
     fv_point_mass pm = {.position = {0.603504 + 0.3, L - 0.1, 0.05}, .mass = Mp, .inertia = {1, 2, 3}};
     rig r;
-    FVT_CHECK(open_rig(&r, &pm, NULL, g) == 0);
+    if (open_rig(&r, &pm, NULL, g)) {
+        FVT_CHECK(0);
+        close_rig(&r);
+        return;
+    }
     fv_struct_loads ld = {.n_nodes = r.m.n_nodes, .xyz = r.m.xyz, .node_force = r.zero, .ramp = 1.0};
     fv_error err;
     FVT_CHECK(r.s.solve(r.s.ctx, &ld, r.xyz, &err) == FV_OK);
@@ -151,7 +159,11 @@ static void point_mass_modes(void)
     double L = 6.096, Mp = 2000.0;
     fv_point_mass pm = {.position = {0.603504, L, 0.0}, .mass = Mp, .inertia = {0, 0, 0}};
     rig r;
-    FVT_CHECK(open_rig(&r, &pm, NULL, 0.0) == 0);
+    if (open_rig(&r, &pm, NULL, 0.0)) {
+        FVT_CHECK(0);
+        close_rig(&r);
+        return;
+    }
     fv_modes md;
     fv_error err;
     FVT_CHECK(fv_beam_structure_modes(&r.s, 2, &md, &err) == FV_OK);
