@@ -660,6 +660,26 @@ int main(void)
     free(dk.c);
     free(text);
 
+    /* A symmetry plane off y = 0: the aerodynamic frame sits on it. */
+    build(&w, uni, 0.0, 0.0);
+    describe(&w, &d, speeds, 17, ks, 10);
+    d.y_symmetry = 0.02;
+    text = render(&d, &rc);
+    FVT_CHECK(rc == FV_OK);
+    parse(text, &dk);
+    const card *aero = find(&dk, "AERO", -1, 0), *acs = find(&dk, "CORD2R", NB + 1, 0);
+    FVT_CHECK(aero && int_of(aero->f[0]) == NB + 1 && acs);
+    if (acs) {
+        double o[3] = {0, 0, 0}, b[3];
+        to_basic(&dk, NB + 1, o, b);
+        FVT_NEAR(b[1], 0.02, 1e-15);
+        double x[3] = {1, 0, 0}, bx[3];
+        to_basic(&dk, NB + 1, x, bx);
+        FVT_NEAR(bx[0] - b[0], 1.0, 1e-15); /* axes parallel to the basic ones */
+    }
+    free(dk.c);
+    free(text);
+
     /* Bad descriptions name the field, and no file is left behind. */
     fv_error err;
     const char *path = "test_nastran_flutter_bad.bdf";
