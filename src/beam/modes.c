@@ -26,6 +26,19 @@
 
 int fv_beam_n_dof(const fv_beam *b) { return 6 * (b->n - 1); }
 
+/* C (n x m) += alpha op(A) op(B), row-major, op = transpose when ta/tb:
+ * A is n x k (k x n transposed), B k x m (m x k transposed). */
+static void gemm(int n, int m, int k, const double *A, int ta, const double *B, int tb, double alpha, double *C)
+{
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < m; j++) {
+            double s = 0;
+            for (int p = 0; p < k; p++)
+                s += (ta ? A[p * n + i] : A[i * k + p]) * (tb ? B[j * k + p] : B[p * m + j]);
+            C[i * m + j] += alpha * s;
+        }
+}
+
 /* [r]x (row-major): [r]x v = r x v */
 static void skew(const double r[3], double S[9])
 {
@@ -102,43 +115,21 @@ static void element_mass(const fv_beam *b, int e, double Mg[144])
     for (int g = 0; g < 4; g++) {
         shape(gx[g], l, N);
         double MN[72];
-        for (int i = 0; i < 6; i++)
-            for (int j = 0; j < 12; j++) {
-                double s = 0;
-                for (int k = 0; k < 6; k++)
-                    s += Ms[6 * i + k] * N[12 * k + j];
-                MN[12 * i + j] = s;
-            }
-        for (int i = 0; i < 12; i++)
-            for (int j = 0; j < 12; j++) {
-                double s = 0;
-                for (int k = 0; k < 6; k++)
-                    s += N[12 * k + i] * MN[12 * k + j];
-                Ml[12 * i + j] += gw[g] * l * s;
-            }
+        memset(MN, 0, sizeof MN);
+        gemm(6, 12, 6, Ms, 0, N, 0, 1.0, MN);
+        gemm(12, 12, 6, N, 1, MN, 0, gw[g] * l, Ml);
     }
     /* global = blockdiag(Rr) local blockdiag(Rr)^T */
     double Rr[9];
     fvb_element_frame(el, &b->u[3 * e], &b->u[3 * e + 3], &b->q[4 * e], &b->q[4 * e + 4], Rr);
-    double T[144] = {0}, TM[144];
+    double T[144] = {0}, TM[144] = {0};
     for (int blk = 0; blk < 4; blk++)
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 T[12 * (3 * blk + i) + 3 * blk + j] = Rr[3 * i + j];
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) {
-            double s = 0;
-            for (int k = 0; k < 12; k++)
-                s += T[12 * i + k] * Ml[12 * k + j];
-            TM[12 * i + j] = s;
-        }
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) {
-            double s = 0;
-            for (int k = 0; k < 12; k++)
-                s += TM[12 * i + k] * T[12 * j + k];
-            Mg[12 * i + j] = s;
-        }
+    gemm(12, 12, 12, T, 0, Ml, 0, 1.0, TM);
+    memset(Mg, 0, sizeof(double) * 144);
+    gemm(12, 12, 12, TM, 0, T, 1, 1.0, Mg);
 }
 
 /* Point mass p in global axes at its node's current rotation (6 x 6). */
