@@ -96,6 +96,17 @@ int main(void)
     FVT_CHECK(lines == 0);
     FVT_CHECK(count_lines(csv2) == 1);
 
+    /* Plots that cannot be drawn (no such gnuplot): the monitor says so and
+     * exits 1, not 0; its --plots folder is created with its parents. */
+    char plots2[300];
+    snprintf(plots2, sizeof plots2, "%s/new/plots", dir);
+    const char *noplot[] = {FLEXVLM_MONITOR_EXE, "--runs", "1", "--duration", "15", "--quiet", "--plots", plots2,
+                            "--gnuplot", "/nonexistent/gnuplot", NULL};
+    st = run_monitor(noplot, "", &lines);
+    struct stat pst;
+    printf("monitor without gnuplot: exit %d\n", st);
+    FVT_CHECK(st == 1 && stat(plots2, &pst) == 0 && S_ISDIR(pst.st_mode));
+
     const char *bad[] = {FLEXVLM_MONITOR_EXE, "--runs", "x", NULL};
     st = run_monitor(bad, "", &lines);
     FVT_CHECK(st == 2);
