@@ -220,9 +220,9 @@ int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err)
 
 /* ---- Command line ------------------------------------------------------- */
 
-void fvs_config_usage(const char *prog)
+void fvs_config_usage(FILE *f, const char *prog)
 {
-    fprintf(stderr,
+    fprintf(f,
             "usage: %s [options]\n"
             "  --config FILE             JSON config (keys as below, limits in \"limits\")\n"
             "  --id NAME                 server id shown to clients\n"

@@ -3,6 +3,8 @@
 #ifndef FVS_CONFIG_H
 #define FVS_CONFIG_H
 
+#include <stdio.h>
+
 #include <stddef.h>
 #include "flexvlm/error.h"
 
@@ -32,7 +34,8 @@ int fvs_config_load_json(fvs_config *c, const char *path, fv_error *err);
 /* Parses argv (after defaults; --config is applied first wherever it is).
  * Returns FV_OK, or FV_ERR_INVALID with a message; *show_help set for -h. */
 int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, fv_error *err);
-void fvs_config_usage(const char *prog);
+/* The options, on f (stdout for --help, stderr after a usage error). */
+void fvs_config_usage(FILE *f, const char *prog);
 /* Non-empty (unless allow_empty), no partition wildcards or control
  * characters: the names become DDS partition names. */
 int fvs_config_check_name(const char *what, const char *v, int allow_empty, fv_error *err);

@@ -49,11 +49,11 @@ int main(int argc, char **argv)
     int help = 0;
     if (fvs_config_from_args(&srv.cfg, argc, argv, &help, &err)) {
         fprintf(stderr, "flexvlm-server: %s\n", err.msg);
-        fvs_config_usage(argv[0]);
+        fvs_config_usage(stderr, argv[0]);
         return 2;
     }
     if (help) {
-        fvs_config_usage(argv[0]);
+        fvs_config_usage(stdout, argv[0]);
         return 0;
     }
     dds_domainid_t dom;

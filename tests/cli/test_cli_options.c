@@ -85,6 +85,9 @@ int main(void)
     help_ok(beam, "--help", "usage: flexvlm-beam CASE.json");
     help_ok(ccx, "--help", "--work-dir DIR");
     help_ok(monitor, "--help", "usage: flexvlm-monitor");
+    char server[1024];
+    clirun_program("server/flexvlm-server", server, sizeof server);
+    help_ok(server, "--help", "--config FILE");
     usage_error(monitor, "--frob", "flexvlm-monitor: unknown option '--frob'");
     usage_error(monitor, "--runs 1.5", "--runs: '1.5' is not an integer");
     usage_error(monitor, "--duration -1", "--duration: -1 is out of range");
