@@ -4,6 +4,8 @@
  * - cantilever torsion omega = (2n - 1) pi/2 sqrt(GJ/I) / L;
  * - an offset tip mass coupling plunge and twist (a two-dof problem derived
  *   below);
+ * - lateral-torsional buckling of a narrow cantilever (the load at which the
+ *   prestressed tangent turns indefinite) against 4.0126 sqrt(EI GJ) / L^2;
  * - an axially tensioned and compressed cantilever (geometric stiffness)
  *   against the roots of its frequency equation (derived below);
  * - a tip-loaded cantilever (large deflection) whose modes shift the way
@@ -451,8 +453,62 @@ static void frame_invariance(void)
     FVT_CHECK(worst < 1e-6);
 }
 
+/* Lateral-torsional buckling: a narrow cantilever loaded at the tip in its
+ * stiff (chord) plane buckles out of that plane with twist at
+ * P_cr = 4.0126 sqrt(EI_flap GJ) / L^2 (Prandtl 1899; Timoshenko & Gere,
+ * load at the centroid, no warping stiffness; the in-plane pre-buckling
+ * deflection raises it by ~1/sqrt(1 - EI_flap/EI_chord), 5e-5 here). The
+ * prestressed tangent must turn indefinite there: the lowest omega^2 changes
+ * sign. Found by bisection on the load; this checks the geometric stiffness
+ * of the bending moments (the coupling of flap and twist under load), where
+ * the axial case checks that of the axial force. */
+static int lowest_negative(int ne, double P)
+{
+    setup s = {.ne = ne, .L = 1.0};
+    s.sec = (fv_section){.EA = 1e8, .GJ = 1.0, .EI_flap = 1.0, .EI_chord = 1e4, .mass_per_length = 1.0,
+                         .torsional_inertia = 0.01};
+    fv_beam *b = make(&s);
+    double F[3 * MAXN] = {0}, om[1], phi[6 * MAXN];
+    F[3 * ne + 1] = P;
+    fv_beam_loads l = {.node_force = F};
+    fv_error err;
+    int rc = fv_beam_solve(b, &l, &err);
+    FVT_CHECK(rc == FV_OK);
+    FVT_CHECK(fv_beam_modes(b, 1, om, phi, &err) == FV_OK);
+    fv_beam_destroy(b);
+    return om[0] < 0;
+}
+
+static void lateral_torsional(void)
+{
+    double ref = 4.0126 / sqrt(1 - 1e-4);
+    int nes[2] = {10, 20};
+    double pcs[2];
+    for (int k = 0; k < 2; k++) {
+        double lo = 3.5, hi = 4.5;
+        FVT_CHECK(!lowest_negative(nes[k], lo) && lowest_negative(nes[k], hi));
+        for (int it = 0; it < 30; it++) {
+            double mid = 0.5 * (lo + hi);
+            if (lowest_negative(nes[k], mid))
+                hi = mid;
+            else
+                lo = mid;
+        }
+        double pc = 0.5 * (lo + hi);
+        printf("lateral-torsional buckling, %d el: P_cr L^2 / sqrt(EI GJ) = %.5f (closed form %.5f, %+.2e)\n", nes[k],
+               pc, ref, pc / ref - 1);
+        FVT_REL(pc, ref, nes[k] == 20 ? 2.5e-3 : 1e-2);
+        pcs[k] = pc;
+    }
+    /* O(h^2): the Richardson extrapolation of the two lands on the closed form */
+    double rich = pcs[1] + (pcs[1] - pcs[0]) / 3;
+    printf("lateral-torsional buckling, extrapolated: %.5f (%+.2e)\n", rich, rich / ref - 1);
+    FVT_REL(rich, ref, 3e-4);
+}
+
 int main(void)
 {
+    lateral_torsional();
     frame_invariance();
     bending();
     torsion();
