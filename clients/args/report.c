@@ -65,6 +65,10 @@ void fva_print_coupled_result(FILE *f, const fv_coupled_result *res, double semi
     fprintf(f, "\n  lift %s (rigid %s)   CDi %s (rigid %s)\n", fva_num("%.6g N", res->lift, a, sizeof a),
             fva_num("%.6g N", rigid ? res->rigid.lift : NAN, b, sizeof b), fva_num("%.6g", res->CDi, c, sizeof c),
             fva_num("%.6g", rigid ? res->rigid.CDi : NAN, d, sizeof d));
+    if (res->trimmed)
+        fprintf(f, "  trim      alpha_trim %s flexible, %s rigid, nz %s (weight as %.4g g)\n",
+                fva_num("%.6f deg", res->alpha_deg, a, sizeof a), fva_num("%.6f deg", res->alpha_rigid_deg, b, sizeof b),
+                fva_num("%.4f", res->nz, c, sizeof c), res->load_factor);
     if (isnan(res->tip_displacement[2])) {
         fprintf(f, "  tip displacement      not computed\n");
     } else {

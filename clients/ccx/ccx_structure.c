@@ -317,7 +317,7 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
     c->n_nodes = m->n_nodes;
     c->n_panels = m->n_panels;
-    c->gravity = cs->structure.gravity * o->gravity_scale;
+    c->gravity = cs->structure.gravity * o->gravity_scale * fv_trim_load_factor(cs); /* weight as nz g when trimmed */
     c->timeout_s = o->timeout_s;
     c->max_pressure = o->max_pressure;
     c->keep_jobs = o->keep_jobs;

@@ -20,6 +20,7 @@
 #include <stdio.h>
 
 #include "flexvlm/case.h"
+#include "flexvlm/coupling.h"
 #include "flexvlm/dynamics.h"
 #include "flexvlm/error.h"
 #include "flexvlm/mesh.h"

@@ -167,12 +167,26 @@ int fv_cmd_solve(int argc, char **argv)
     if (fv_solver_results_alloc(s, &r, &e) != FV_OK)
         goto fail;
     have_res = 1;
-    if (fv_solver_solve(s, xyz, NULL, &r, &e) != FV_OK)
+    fv_trim_result tr;
+    memset(&tr, 0, sizeof tr);
+    if (c.trim.kind != FV_TRIM_NONE) {
+        double target;
+        if (fv_trim_target(&c, &target, &e) != FV_OK ||
+            fv_trim_solve(&c.trim, target, fv_aero_solver_fn, s, xyz, &c.flow, c.flow.alpha_deg, 0, 0, &r, &tr,
+                          &e) != FV_OK)
+            goto fail;
+    } else if (fv_solver_solve(s, xyz, NULL, &r, &e) != FV_OK) {
         goto fail;
+    }
     fv_solver_stats st;
     fv_solver_get_stats(s, &st);
-    if (!o.quiet)
+    if (!o.quiet) {
         print_summary(&c, &m, &r, &st, &o, now() - t0);
+        if (c.trim.kind != FV_TRIM_NONE)
+            printf("  trim      alpha_trim %.6f deg for lift %.6g N (target %.6g N, %d secant steps, %d flow-only "
+                   "solves, %ld factorisation)\n", tr.alpha_deg, tr.lift, tr.target, tr.iterations, tr.evaluations,
+                   st.n_factorise);
+    }
     if (write_outputs(&o, &c, &m, xyz, &r, &e) == 0) {
         status = 0;
         goto done;

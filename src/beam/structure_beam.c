@@ -7,6 +7,7 @@
  * on the rigid sections (force + moment with the finite rotation, see
  * loads.c) and the deformed aero nodes are x_beam + u + R arm. */
 #include "flexvlm/beam.h"
+#include "flexvlm/coupling.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -173,7 +174,7 @@ int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_o
                      .sections = c->structure.sections,
                      .element_section = sec,
                      .n_sections = c->n_regions,
-                     .gravity = c->structure.gravity,
+                     .gravity = c->structure.gravity * fv_trim_load_factor(c), /* nz g when trimmed */
                      .n_point_masses = npm,
                      .point_masses = pm};
     rc = fv_beam_create(&d, opt, &b->beam, err);

@@ -24,7 +24,28 @@ typedef struct {
     int n;                       /* 3 n_nodes */
     double *x, *sx, *x_next;     /* current input, its image, next input */
     double limit;                /* convergence limit of the last evaluation [m] */
+    int trimmed;
+    double target;               /* trim lift at full dynamic pressure [N] */
+    double alpha;                /* current angle of attack [deg] */
 } loop;
+
+/* Loads on xyz at this flow: one aero call, or a trim at ramp x target. */
+static int aero_loads(loop *L, const double *xyz, const fv_flow *flow, double ramp, int inc, int iter,
+                      fv_results *res, fv_error *err)
+{
+    if (!L->trimmed) {
+        fv_flow f = *flow;
+        f.alpha_deg = L->alpha;
+        return L->aero(L->aero_ctx, xyz, &f, inc, iter, res, err);
+    }
+    fv_trim_result tr;
+    int rc = fv_trim_solve(&L->c->trim, ramp * L->target, L->aero, L->aero_ctx, xyz, flow, L->alpha, inc, iter,
+                           res, &tr, err);
+    L->out->trim_evaluations += tr.evaluations;
+    if (rc == FV_OK)
+        L->alpha = tr.alpha_deg;
+    return rc;
+}
 
 static double now_s(void)
 {
@@ -139,20 +160,21 @@ static int rigid_solve(loop *L, fv_error *err)
 {
     fv_coupled_result *o = L->out;
     double t0 = now_s();
-    int rc = L->aero(L->aero_ctx, L->m->xyz, &L->c->flow, 0, 0, &o->rigid, err);
+    int rc = aero_loads(L, L->m->xyz, &L->c->flow, 1.0, 0, 0, &o->rigid, err);
     if (rc != FV_OK)
         return pass_on(err, rc, "rigid aerodynamic solve", 0, 0);
     o->CL_rigid = o->rigid.CL;
+    o->alpha_rigid_deg = o->alpha_deg = L->alpha;
     fv_iteration_info it = {
         .increment = 0, .n_increments = L->c->coupling.increments, .iteration = 0,
-        .ramp = 1.0, .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift,
+        .ramp = 1.0, .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift, .alpha_deg = L->alpha,
         .refactorised = o->rigid.refactorised, .t_aero = now_s() - t0,
         .omega = 0.0, .converged = 1,
     };
     report_iteration(L, &it);
     fv_increment_summary s = {
         .increment = 0, .iterations = 0, .converged = 1, .ramp = 1.0,
-        .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift,
+        .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift, .alpha_deg = L->alpha,
     };
     return report_increment(L, &s, L->m->xyz, &o->rigid, err);
 }
@@ -164,7 +186,7 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
     fv_coupled_result *o = L->out;
     const fv_mesh *m = L->m;
     double t0 = now_s();
-    int rc = L->aero(L->aero_ctx, L->x, flow, inc, iter, &o->results, err);
+    int rc = aero_loads(L, L->x, flow, ramp, inc, iter, &o->results, err);
     if (rc != FV_OK)
         return pass_on(err, rc, "aerodynamic solve", inc, iter);
     memcpy(o->xyz, L->x, sizeof(double) * (size_t)L->n);
@@ -191,6 +213,7 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
     s->CL = o->results.CL;
     s->CDi = o->results.CDi;
     s->lift = o->results.lift;
+    s->alpha_deg = L->alpha;
     fv_coupled_tip_displacement(m, m->xyz, L->x, s->tip_displacement);
     o->total_iterations++;
 
@@ -200,7 +223,7 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
     *it = (fv_iteration_info){
         .increment = inc, .n_increments = k->increments, .iteration = iter, .ramp = ramp,
         .residual = r, .rel_residual = s->rel_residual, .CL = s->CL, .CDi = s->CDi,
-        .lift = s->lift, .refactorised = o->results.refactorised,
+        .lift = s->lift, .alpha_deg = s->alpha_deg, .refactorised = o->results.refactorised,
         .t_aero = t1 - t0, .t_struct = t2 - t1,
         .converged = iter >= k->min_iterations && r <= lim,
     };
@@ -216,6 +239,8 @@ static void keep_summary(loop *L, const fv_increment_summary *s)
     o->CL = s->CL;
     o->CDi = s->CDi;
     o->lift = s->lift;
+    o->alpha_deg = s->alpha_deg;
+    o->nz = L->c->weight > 0.0 ? s->lift / (s->ramp * L->c->weight) : 0.0;
     o->residual = s->residual;
     o->rel_residual = s->rel_residual;
     memcpy(o->tip_displacement, s->tip_displacement, sizeof o->tip_displacement);
@@ -301,8 +326,14 @@ int fv_coupled_run(const fv_case *c, const fv_mesh *m,
     if (rc != FV_OK)
         return rc;
     loop L = { .c = c, .m = m, .aero = aero, .aero_ctx = aero_ctx, .st = st,
-               .hooks = hooks, .out = out, .n = 3 * m->n_nodes };
-    rc = alloc_result(&L, err);
+               .hooks = hooks, .out = out, .n = 3 * m->n_nodes, .alpha = c->flow.alpha_deg };
+    L.trimmed = c->trim.kind != FV_TRIM_NONE;
+    out->trimmed = L.trimmed;
+    out->alpha_deg = out->alpha_rigid_deg = c->flow.alpha_deg;
+    out->load_factor = L.trimmed ? fv_trim_load_factor(c) : 1.0;
+    rc = L.trimmed ? fv_trim_target(c, &L.target, err) : FV_OK;
+    if (rc == FV_OK)
+        rc = alloc_result(&L, err);
     if (rc == FV_OK)
         rc = fv_accel_create(&c->coupling, L.n, &L.acc, err);
     if (rc == FV_OK)

@@ -117,10 +117,34 @@ static int parse_reference_flow(const cJSON *root, fv_case *c, fv_error *err)
         (rc = parse_object_start(root, "flow", FVJ_REQUIRED, fkeys, &flow, err)) ||
         (rc = fvj_number(flow, "flow", "speed", FVJ_REQUIRED, &c->flow.speed, err)) ||
         (rc = fvj_number(flow, "flow", "density", FVJ_REQUIRED, &c->flow.density, err)) ||
-        (rc = fvj_number(flow, "flow", "alpha_deg", FVJ_REQUIRED, &c->flow.alpha_deg, err)) ||
+        (rc = fvj_number(flow, "flow", "alpha_deg", cJSON_GetObjectItemCaseSensitive(root, "trim") ? FVJ_OPTIONAL : FVJ_REQUIRED,
+                         &c->flow.alpha_deg, err)) ||
         (rc = fvj_number(flow, "flow", "beta_deg", FVJ_OPTIONAL, &c->flow.beta_deg, err)) ||
         (rc = fvj_number(flow, "flow", "cd0", FVJ_OPTIONAL, &c->flow.cd0, err)) ||
         (rc = fvj_number(flow, "flow", "mach", FVJ_OPTIONAL, &c->flow.mach, err)))
+        return rc;
+    return FV_OK;
+}
+
+/* trim: {"nz": n} or {"lift": N}, exactly one, plus the search settings. */
+static int parse_trim(const cJSON *root, fv_case *c, fv_error *err)
+{
+    static const char *const keys[] = { "nz", "lift", "alpha_max_deg", "tolerance", "max_iterations", NULL };
+    const cJSON *t;
+    int rc = parse_object_start(root, "trim", FVJ_OPTIONAL, keys, &t, err);
+    if (rc || !t)
+        return rc;
+    int has_nz = cJSON_GetObjectItemCaseSensitive(t, "nz") != NULL;
+    int has_lift = cJSON_GetObjectItemCaseSensitive(t, "lift") != NULL;
+    if (has_nz == has_lift)
+        return fv_fail(err, FV_ERR_INVALID, "trim: give exactly one of \"nz\" (with weight) or \"lift\" [N]");
+    fv_trim *k = &c->trim;
+    k->kind = has_nz ? FV_TRIM_NZ : FV_TRIM_LIFT;
+    if ((rc = fvj_number(t, "trim", "nz", FVJ_OPTIONAL, &k->nz, err)) ||
+        (rc = fvj_number(t, "trim", "lift", FVJ_OPTIONAL, &k->lift, err)) ||
+        (rc = fvj_number(t, "trim", "alpha_max_deg", FVJ_OPTIONAL, &k->alpha_max_deg, err)) ||
+        (rc = fvj_number(t, "trim", "tolerance", FVJ_OPTIONAL, &k->tolerance, err)) ||
+        (rc = fvj_int(t, "trim", "max_iterations", FVJ_OPTIONAL, &k->max_iterations, err)))
         return rc;
     return FV_OK;
 }
@@ -342,7 +366,7 @@ static int parse_coupling(const cJSON *root, fv_case *c, fv_error *err)
 static int parse_root(const cJSON *root, fv_case *c, fv_error *err)
 {
     static const char *const keys[] = { "name", "description", "wing", "reference", "flow", "weight", "solver",
-                                        "structure", "coupling", "flutter", NULL };
+                                        "structure", "coupling", "flutter", "trim", NULL };
     if (!cJSON_IsObject(root))
         return fv_fail(err, FV_ERR_INVALID, "case: the top level must be a JSON object");
     int rc;
@@ -353,7 +377,8 @@ static int parse_root(const cJSON *root, fv_case *c, fv_error *err)
         (rc = fvj_string(root, "", "description", FVJ_OPTIONAL, desc, sizeof desc, err)) ||
         (rc = fvj_member(root, "", "wing", FVJ_REQUIRED, &w, err)) || (rc = parse_wing(w, c, err)) ||
         (rc = parse_reference_flow(root, c, err)) ||
-        (rc = fvj_number(root, "", "weight", FVJ_OPTIONAL, &c->weight, err)) || (rc = parse_solver(root, c, err)))
+        (rc = fvj_number(root, "", "weight", FVJ_OPTIONAL, &c->weight, err)) || (rc = parse_solver(root, c, err)) ||
+        (rc = parse_trim(root, c, err)))
         return rc;
     int nb = 0;
     for (int r = 0; r < c->n_regions; r++)

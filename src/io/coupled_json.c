@@ -84,6 +84,7 @@ static cJSON *increment_entry(const fv_increment_summary *s)
     put(e, "CL", s->CL);
     put(e, "CDi", s->CDi);
     put(e, "lift", s->lift);
+    put(e, "alpha_deg", s->alpha_deg);
     if (!add(e, "tip_displacement", vec3(s->tip_displacement))) {
         cJSON_Delete(e);
         return NULL;
@@ -102,6 +103,7 @@ static cJSON *history_entry(const fv_iteration_info *it)
     put(e, "rel_residual", it->rel_residual);
     put(e, "CL", it->CL);
     put(e, "lift", it->lift);
+    put(e, "alpha_deg", it->alpha_deg);
     put(e, "omega", it->omega);
     cJSON_AddBoolToObject(e, "refactorised", it->refactorised);
     put(e, "t_aero", it->t_aero);
@@ -158,6 +160,14 @@ static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result 
     ok = ok && add(root, "tip_displacement", vec3(r->tip_displacement));
     put(root, "residual", r->residual);
     put(root, "rel_residual", r->rel_residual);
+    put(root, "alpha_deg", r->alpha_deg);
+    put(root, "alpha_rigid_deg", r->alpha_rigid_deg);
+    put(root, "nz", r->nz);
+    if (r->trimmed) {
+        put(root, "alpha_trim_deg", r->alpha_deg);
+        put(root, "alpha_trim_rigid_deg", r->alpha_rigid_deg);
+        put(root, "load_factor", r->load_factor);
+    }
 
     cJSON *incs = ok ? add_array(root, "per_increment") : NULL;
     ok = incs != NULL;

@@ -70,6 +70,8 @@ static int build(cJSON *root, const fv_case *c, const fv_results *r)
     }
     if (!add_num(root, "alpha_deg", r->alpha_deg) || !add_num(root, "mach", r->mach))
         return 0;
+    if (c && c->trim.kind != FV_TRIM_NONE && !add_num(root, "alpha_trim_deg", r->alpha_deg))
+        return 0;
     return add_num(root, "n_panels", r->n_panels) && add_num(root, "n_strips", r->n_strips) &&
            add_num(root, "n_nodes", r->n_nodes) && add_num(root, "CL", r->CL) &&
            add_num(root, "CL_alpha", r->CL_alpha) && add_num(root, "CL_spanwise", r->CL_spanwise) &&

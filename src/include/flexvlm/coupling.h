@@ -37,6 +37,31 @@ int fv_aero_solver_fn(void *ctx, const double *xyz, const fv_flow *flow,
                       int increment, int iteration, fv_results *res,
                       fv_error *err);
 
+/* ---- Trim (src/coupling/trim.c) ------------------------------------------ */
+
+typedef struct {
+    double alpha_deg;   /* trimmed angle of attack */
+    double lift;        /* lift reached [N], both semi-wings */
+    double target;      /* lift asked for [N] */
+    int iterations;     /* secant steps */
+    int evaluations;    /* aero calls */
+} fv_trim_result;
+
+/* The case's trim target [N]: trim.nz * weight or trim.lift. */
+int fv_trim_target(const fv_case *c, double *target, fv_error *err);
+/* Inertial load factor of a trimmed case (trim.nz, or trim.lift / weight,
+ * else 1): the structure's weight acts as this many g. */
+double fv_trim_load_factor(const fv_case *c);
+/* Finds alpha with lift = target on node set xyz (flow gives everything but
+ * alpha; alpha_start_deg the first guess) to |lift - target| <= t->tolerance
+ * |target|, |alpha| <= t->alpha_max_deg. res holds the loads at the trimmed
+ * alpha on success. Errors: FV_ERR_CONVERGENCE "trim: ... not reachable" /
+ * "not converged" naming trim.alpha_max_deg or trim.max_iterations; aero
+ * errors are passed on. */
+int fv_trim_solve(const fv_trim *t, double target, fv_aero_fn aero, void *ctx, const double *xyz,
+                  const fv_flow *flow, double alpha_start_deg, int increment, int iteration,
+                  fv_results *res, fv_trim_result *out, fv_error *err);
+
 /* ---- What the loop reports while it runs -------------------------------- */
 
 /* One sub-iteration (also once for the rigid solve: increment 0, iteration 0,
@@ -48,6 +73,7 @@ typedef struct {
     double residual;             /* ||S(x) - x|| [m] */
     double rel_residual;         /* residual / ||S(x) - x0|| (0 if that is 0) */
     double CL, CDi, lift;        /* loads on x (lift at the ramped q) */
+    double alpha_deg;            /* angle of attack of these loads (trimmed when the case trims) */
     double tip[3];               /* tip displacement of x [m] */
     int refactorised;            /* the aero solve refactorised its matrix */
     double t_aero, t_struct;
@@ -90,6 +116,7 @@ typedef struct {
     int increment, iterations, converged;
     double ramp, residual, rel_residual;
     double CL, CDi, lift, tip_displacement[3];
+    double alpha_deg;            /* angle of attack of the reported state */
 } fv_increment_summary;
 
 typedef struct {
@@ -102,6 +129,12 @@ typedef struct {
     double tip_displacement[3];  /* [m] at the tip of the elastic axis, or the
                                     mean of the tip chord when there is none */
     double residual, rel_residual;
+    /* Trim (c->trim given): alpha of the flexible state and of the rigid
+     * solve, each trimmed to the same lift; nz = lift / weight (0 without
+     * weight); alpha_deg is the case's alpha when not trimmed. */
+    int trimmed;
+    double alpha_deg, alpha_rigid_deg, nz, load_factor;
+    int trim_evaluations;        /* aero calls made by the trim, rigid solve included */
     int n_nodes;
     double *xyz;                 /* 3 n_nodes final node coordinates, owned */
     int has_results;
@@ -110,7 +143,11 @@ typedef struct {
     int resumed_from;            /* hooks->start_increment (0: a run from the start) */
 } fv_coupled_result;
 
-/* c->coupling is used as given (fv_case_init sets its defaults); st produces
+/* c->coupling is used as given (fv_case_init sets its defaults); with
+ * c->trim the rigid solve and every evaluation are trimmed (fv_trim_solve on
+ * that node set, target ramp x nz weight, starting from the last alpha), so
+ * the converged flexible wing is trimmed, and the structure's weight is
+ * applied as fv_trim_load_factor g; st produces
  * the deformed nodes. out is always initialised, also on failure (partial
  * results of the increments done are kept) and must be released with
  * fv_coupled_result_free. Failures: FV_ERR_CONVERGENCE naming the increment
