@@ -329,7 +329,8 @@ int fv_coupled_run(const fv_case *c, const fv_mesh *m,
                .hooks = hooks, .out = out, .n = 3 * m->n_nodes, .alpha = c->flow.alpha_deg };
     L.trimmed = c->trim.kind != FV_TRIM_NONE;
     out->trimmed = L.trimmed;
-    out->alpha_deg = out->alpha_rigid_deg = c->flow.alpha_deg;
+    out->alpha_deg = out->alpha_rigid_deg = L.trimmed ? NAN : c->flow.alpha_deg;
+    out->nz = NAN;
     out->load_factor = L.trimmed ? fv_trim_load_factor(c) : 1.0;
     rc = L.trimmed ? fv_trim_target(c, &L.target, err) : FV_OK;
     if (rc == FV_OK)
