@@ -14,3 +14,9 @@ target_link_libraries(flexvlm PUBLIC PkgConfig::CJSON ${LAPACKE_LIB} ${LAPACK_LI
 # errno on sqrt and with non-trapping floating point (selects, no branches).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/biot_savart.c PROPERTIES
   COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
+# The doublet-lattice kernel and line integrals carry the O(N^2) work per k:
+# complex products and quotients inline (values are finite by construction),
+# no errno on the transcendental calls.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dynamics/dlm_kernel.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/dlm_line.c PROPERTIES
+  COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fcx-limited-range")

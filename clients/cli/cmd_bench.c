@@ -203,29 +203,36 @@ static void write_json(FILE *f, const bench_row *rows, int n)
 
 int fv_cmd_bench(int argc, char **argv)
 {
-    int sizes[6] = {256, 512, 1024, 2048, 4096, 8192}, n_sizes = 6, panels = 0;
+    int sizes[6] = {256, 512, 1024, 2048, 4096, 8192}, n_sizes = 6, panels = 0, dlm = 0, threads = 0;
     const char *json = NULL;
     const fva_option opts[] = {
         {.name = "--panels", .kind = FVA_INT, .target = &panels, .metavar = "N", .lo = 4, .hi = 20000,
          .help = "only this size, 4..20000 panels (default 256 .. 8192)"},
         {.name = "--json", .kind = FVA_STRING, .target = &json, .metavar = "FILE", .help = "also write the table as JSON"},
+        {.name = "--dlm", .kind = FVA_FLAG, .target = &dlm,
+         .help = "doublet-lattice Q(k) at 12 reduced frequencies against 12 zgetrf (default 2000 panels)"},
+        {.name = "--threads", .kind = FVA_INT, .target = &threads, .metavar = "T", .lo = 1, .hi = 256,
+         .help = "--dlm: kernel assembly threads (default: online cores)"},
         {.kind = FVA_END},
     };
-    const fva_spec spec = {.program = "flexvlm bench", .synopsis = "[--panels N] [--json FILE]",
+    const fva_spec spec = {.program = "flexvlm bench", .synopsis = "[--panels N] [--json FILE] [--dlm [--threads T]]",
                            .about = "Speed and memory of the solver on a rectangular wing, against LAPACK dgetrf alone.",
                            .groups = {opts}};
+    fv_error err0;
     fva_result pr = fva_parse(&spec, argc, argv);
     if (pr != FVA_PARSED)
         return fva_exit_status(pr);
+    if (json && fv_output_check("--json", json, NULL, &err0) != FV_OK) {
+        fprintf(stderr, "flexvlm bench: %s\n", err0.msg);
+        return 2;
+    }
+    if (dlm)
+        return fv_bench_dlm(panels ? panels : 2000, threads, json);
     if (panels) {
         sizes[0] = panels;
         n_sizes = 1;
     }
     fv_error err;
-    if (json && fv_output_check("--json", json, NULL, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm bench: %s\n", err.msg);
-        return 2;
-    }
     bench_row rows[6];
     printf("%7s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "panels", "geom_s", "asm_s",
            "fact_s", "solve_s", "loads_s", "drag_s", "total_s", "dgetrf_s", "tot/getrf",

@@ -16,6 +16,10 @@
  * approximation of 1 - u / sqrt(1 + u^2)). */
 void fv_dlm_kernel(double x0, double r1, double kb, double mach, double complex *d1,
                    double complex *d2);
+/* The same with E = e^{-i kb x0} given (the line integral steps it along
+ * the line instead of calling sin and cos at every point). */
+void fv_dlm_kernel_e(double x0, double r1, double kb, double mach, double complex E,
+                     double complex *d1, double complex *d2);
 
 /* Exact integrals of 1 - u/sqrt(1+u^2) family used by the kernel, exposed
  * for the kernel test: I1(u1, k1) and 3 I2(u1, k1). */
