@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 double fv_cli_flutter_semichord(const fv_case *c)
 {
@@ -41,8 +42,10 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* The Q(k) producer the case names. */
-static int gaf_producer(const fv_case *c, fv_gaf_fn *fn, void **ctx, fv_strip_options *strip, fv_error *err)
+/* The Q(k) producer the case names; a doublet lattice is made in *dlm
+ * (the caller destroys it). */
+static int gaf_producer(const fv_case *c, fv_gaf_fn *fn, void **ctx, fv_strip_options *strip, fv_dlm **dlm,
+                        fv_error *err)
 {
     switch (c->flutter.aero) {
     case FV_FLUTTER_AERO_STRIP:
@@ -50,8 +53,22 @@ static int gaf_producer(const fv_case *c, fv_gaf_fn *fn, void **ctx, fv_strip_op
         *fn = fv_strip_gaf;
         *ctx = strip;
         return FV_OK;
+    case FV_FLUTTER_AERO_DLM: {
+        fv_dlm_options o;
+        fv_dlm_options_default(&o);
+        o.mirror = 1;
+        o.y_sym = c->root_gap == FV_ROOT_GAP_OFFSET ? c->y_offset : 0.0;
+        long nc = sysconf(_SC_NPROCESSORS_ONLN); /* the results do not depend on it */
+        o.threads = nc > 0 ? (int)nc : 1;
+        int rc = fv_dlm_create(&o, dlm, err);
+        if (rc)
+            return rc;
+        *fn = fv_dlm_gaf;
+        *ctx = *dlm;
+        return FV_OK;
+    }
     default:
-        return fv_fail(err, FV_ERR_INVALID, "flutter.aero: \"dlm\" is not available yet (use \"strip\")");
+        return fv_fail(err, FV_ERR_INVALID, "flutter.aero: unknown producer");
     }
 }
 
@@ -66,6 +83,7 @@ typedef struct {
     fv_gaf_fn gaf_fn;
     void *gaf_ctx;
     fv_strip_options strip;
+    fv_dlm *dlm;
     double b_ref;
     int n_k;
     double k[FV_FLUTTER_MAX_K];
@@ -163,7 +181,7 @@ static int modes_and_gaf(state *s, fv_error *err)
         return rc;
     memcpy(s->gaf.k, s->k, (size_t)s->n_k * sizeof *s->k);
     s->gaf.b_ref = s->b_ref;
-    s->gaf.mach = 0.0;
+    s->gaf.mach = s->cs.flutter.mach;
     return s->gaf_fn(s->gaf_ctx, s->m, s->xyz, &s->modes, &s->gaf, err);
 }
 
@@ -260,7 +278,7 @@ int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int mat
     else
         memcpy(s.xyz, m->xyz, 3 * (size_t)m->n_nodes * sizeof *s.xyz);
     if (rc == FV_OK)
-        rc = gaf_producer(c, &s.gaf_fn, &s.gaf_ctx, &s.strip, err);
+        rc = gaf_producer(c, &s.gaf_fn, &s.gaf_ctx, &s.strip, &s.dlm, err);
     if (rc == FV_OK)
         rc = fv_cli_make_structure(c, m, o->ccx, &s.st, err);
     if (rc == FV_OK && c->structure.model == FV_STRUCT_BEAM) {
@@ -330,6 +348,7 @@ int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int mat
         s.st.destroy(s.st.ctx);
     if (s.solver)
         fv_solver_destroy(s.solver);
+    fv_dlm_destroy(s.dlm);
     fv_case_free(&s.cs);
     if (rc)
         fv_cli_flutter_free(out);

@@ -157,6 +157,7 @@ int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_f
     cJSON_AddBoolToObject(o, "matched", f->matched);
     cJSON_AddNumberToObject(o, "density", c->flutter.density > 0 ? c->flutter.density : c->flow.density);
     cJSON_AddNumberToObject(o, "semichord", f->gaf.b_ref);
+    cJSON_AddNumberToObject(o, "mach", f->gaf.mach);
     cJSON_AddNumberToObject(o, "structural_damping", c->flutter.structural_damping);
     cJSON_AddItemToObject(o, "reduced_frequencies", array_of(f->gaf.k, f->gaf.n_k, 1));
     char line[256];

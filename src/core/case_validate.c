@@ -379,6 +379,12 @@ static int check_flutter(const fv_case *c, fv_error *err)
         return fv_fail(err, FV_ERR_INVALID, "flutter.density: must be > 0 (got %g)", f->density);
     if (!(f->semichord >= 0.0) || !isfinite(f->semichord))
         return fv_fail(err, FV_ERR_INVALID, "flutter.semichord: must be > 0 (got %g)", f->semichord);
+    if (!(f->mach >= 0.0 && f->mach < 1.0))
+        return fv_fail(err, FV_ERR_INVALID, "flutter.mach: must lie in [0, 1) (subsonic doublet lattice; got %g)", f->mach);
+    if (f->mach > 0.0 && f->aero != FV_FLUTTER_AERO_DLM)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.mach: strip theory is incompressible; a Mach number needs \"aero\": \"dlm\"");
+    if (f->aero == FV_FLUTTER_AERO_DLM && c->root_gap == FV_ROOT_GAP_DUMMY)
+        return fv_fail(err, FV_ERR_INVALID, "flutter.aero: the doublet lattice has no dummy root strip (wing.root_gap \"dummy\"); use \"offset\" or none");
     if (!(f->structural_damping >= 0.0 && f->structural_damping <= 1.0))
         return fv_fail(err, FV_ERR_INVALID, "flutter.structural_damping: must lie in [0, 1] (got %g)", f->structural_damping);
     if (f->n_k < 0 || f->n_k > FV_FLUTTER_MAX_K)

@@ -117,6 +117,7 @@ typedef struct {
     double structural_damping;   /* g */
     int deformed, compare, matched;
     double semichord;            /* reference semichord [m], 0 = reference.chord / 2 */
+    double mach;                 /* Mach number of the doublet lattice, [0, 1) */
 } fv_flutter_case;
 
 typedef struct {
