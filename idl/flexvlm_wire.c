@@ -81,6 +81,12 @@ void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN])
     snprintf(buf, FVW_PARTITION_LEN, "%s.client.%s", svc ? svc : "flexvlm", hex);
 }
 
+void fvw_server_partition(const char *server_id, char buf[FVW_PARTITION_LEN])
+{
+    const char *svc = fvw_service();
+    snprintf(buf, FVW_PARTITION_LEN, "%s.server.%s", svc ? svc : "flexvlm", server_id);
+}
+
 dds_entity_t fvw_publisher(dds_entity_t participant, const char *partition)
 {
     dds_qos_t *q = NULL;

@@ -22,12 +22,14 @@
 #define FVW_TOPIC_CLOSE_REPLY  "flexvlm_CloseCaseReply"
 #define FVW_TOPIC_ITERATION    "flexvlm_IterationStatus"
 #define FVW_TOPIC_STATUS       "flexvlm_ServerStatus"
+#define FVW_TOPIC_PEERS        "flexvlm_ServerPeers"
 
 /* Lease of the client hello and server status writers: a process that dies is
  * noticed after about this long. */
 #define FVW_LEASE_SEC 3
-/* Partition name buffer size: service (< 128 chars) + ".client." + 32 hex + NUL. */
-#define FVW_PARTITION_LEN 192
+/* Partition name buffer size: service (< 128 chars) + ".server." + server id
+ * (< 128 chars) + NUL, which also holds ".client." + 32 hex. */
+#define FVW_PARTITION_LEN 272
 /* Depth of the reply history per client (replies are TRANSIENT_LOCAL so that a
  * reply written before discovery completes still arrives). */
 #define FVW_REPLY_DEPTH 4
@@ -51,6 +53,9 @@ const char *fvw_service(void);
 /* "<service or flexvlm>.client.<32 lowercase hex>" */
 void fvw_client_partition(const uint8_t id[16], char buf[FVW_PARTITION_LEN]);
 void fvw_id_hex(const uint8_t id[16], char hex[33]);
+/* "<service or flexvlm>.server.<server id>": the one partition in which a
+ * server reads hellos and requests (the pool's addressing, docs/SERVER.md). */
+void fvw_server_partition(const char *server_id, char buf[FVW_PARTITION_LEN]);
 /* Highest usable DDS domain id: the RTPS port mapping (7400 + 250 d + ...)
  * leaves the 16-bit port range above 232. */
 #define FVW_DOMAIN_MAX 232

@@ -40,7 +40,7 @@ static void client_destroy(fvs_client *c)
     free(c);
 }
 
-fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *name, fv_error *err)
+fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *name, int full, fv_error *err)
 {
     fvs_client *c = calloc(1, sizeof *c);
     if (!c) {
@@ -50,10 +50,10 @@ fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *n
     memcpy(c->id, id, 16);
     fvw_id_hex(id, c->hex);
     snprintf(c->name, sizeof c->name, "%s", name ? name : "");
-    c->cache_size = s->cfg.reply_cache;
-    c->cache = calloc((size_t)c->cache_size, sizeof *c->cache);
-    c->inflight = calloc((size_t)s->cfg.max_inflight, sizeof *c->inflight);
-    if (!c->cache || !c->inflight) {
+    c->cache_size = full ? s->cfg.reply_cache : 0;
+    c->cache = full ? calloc((size_t)c->cache_size, sizeof *c->cache) : NULL;
+    c->inflight = full ? calloc((size_t)s->cfg.max_inflight, sizeof *c->inflight) : NULL;
+    if (full && (!c->cache || !c->inflight)) {
         free(c->cache);
         free(c->inflight);
         free(c);
@@ -66,9 +66,11 @@ fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *n
     dds_qos_t *q = fvw_qos_reply();
     if (c->publisher > 0) {
         c->w_hello = dds_create_writer(c->publisher, s->t_hello_reply, q, NULL);
-        c->w_open = dds_create_writer(c->publisher, s->t_open_reply, q, NULL);
-        c->w_loads = dds_create_writer(c->publisher, s->t_loads_reply, q, NULL);
-        c->w_close = dds_create_writer(c->publisher, s->t_close_reply, q, NULL);
+        if (full) {
+            c->w_open = dds_create_writer(c->publisher, s->t_open_reply, q, NULL);
+            c->w_loads = dds_create_writer(c->publisher, s->t_loads_reply, q, NULL);
+            c->w_close = dds_create_writer(c->publisher, s->t_close_reply, q, NULL);
+        }
     }
     dds_delete_qos(q);
     if (c->publisher < 0 || c->w_hello < 0 || c->w_open < 0 || c->w_loads < 0 || c->w_close < 0) {

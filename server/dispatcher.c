@@ -41,68 +41,127 @@ static int writer_participant(dds_entity_t rd, dds_instance_handle_t pub, dds_gu
     return 1;
 }
 
-static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_handle_t ih,
-                     dds_instance_handle_t pub)
+/* Clients with an accepted handshake, and records kept only to deliver a
+ * rejection (lock held). */
+static void count_clients(fvs_server *s, int *accepted, int *rejected)
 {
+    *accepted = *rejected = 0;
+    for (fvs_client *k = s->clients; k; k = k->next)
+        if (!k->gone) {
+            *accepted += k->accepted;
+            *rejected += !k->accepted;
+        }
+}
+
+/* A hello is judged before anything is allocated for it: a rejected client
+ * gets a light record (one HelloReply writer) that is reaped after
+ * FVS_REJECT_LINGER_SEC, and at most FVS_MAX_REJECTED of those exist, so a
+ * flood of hellos with fresh ids costs bounded memory and no more. legacy:
+ * the hello came in the service partition, where protocol-1 clients write
+ * it (ours address one server). */
+static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_handle_t ih,
+                     dds_instance_handle_t pub, int legacy)
+{
+    dds_entity_t rd = legacy ? s->r_hello_legacy : s->r_hello;
     pthread_mutex_lock(&s->lock);
     fvs_client *c = fvs_client_find(s, h->client_id);
-    int restarted = c && c->session != h->session;
+    int same = c && c->session == h->session, restarted = c && !same;
     pthread_mutex_unlock(&s->lock);
+    if (same)
+        return;  /* the same hello again (a second sample of its instance): answered already */
     if (restarted) {
         /* Same id, new connection (a restarted client with a fixed id): the
          * old one is gone even though the hello instance never lost its
          * writer. */
         fvs_log(FVS_LOG_INFO, "client %.8s reconnected with a new session", c->hex);
         on_client_gone(s, 0, h->client_id);
-        c = NULL;
     }
+    char hex[33], msg[640];
+    fvw_id_hex(h->client_id, hex);
+    int status = FV_OK, accepted, rejected;
     pthread_mutex_lock(&s->lock);
-    int n_clients = s->n_clients;
+    count_clients(s, &accepted, &rejected);
     pthread_mutex_unlock(&s->lock);
-    if (!c) {
-        fv_error err;
-        c = fvs_client_create(s, h->client_id, h->name, &err);
-        if (!c) {
-            fvs_log(FVS_LOG_ERROR, "%s", err.msg);
-            return;
-        }
-        c->hello_ih = ih;
-        c->session = h->session;
-        pthread_mutex_lock(&s->lock);
-        c->next = s->clients;
-        s->clients = c;
-        s->n_clients++;
-        pthread_mutex_unlock(&s->lock);
-    }
     dds_guid_t writer;
-    int known_writer = writer_participant(s->r_hello, pub, &writer);
-    pthread_mutex_lock(&s->lock);
-    c->has_participant = known_writer;
-    if (known_writer)
-        c->participant = writer;
-    memset(c->verified_pub, 0, sizeof c->verified_pub);
-    pthread_mutex_unlock(&s->lock);
-    char msg[256];
-    int status = FV_OK;
+    int known_writer = writer_participant(rd, pub, &writer);
     if (h->protocol_version != flexvlm_PROTOCOL_VERSION) {
         status = flexvlm_STATUS_VERSION;
         snprintf(msg, sizeof msg,
                  "protocol version mismatch: client speaks %u, server %s speaks %u; upgrade the client",
                  h->protocol_version, s->cfg.server_id, flexvlm_PROTOCOL_VERSION);
-    } else if (!c->accepted && n_clients >= s->cfg.max_clients) {
+    } else if (legacy) {
+        status = flexvlm_STATUS_VERSION;
+        snprintf(msg, sizeof msg, "server %s: protocol %u hellos are addressed to one server (its partition %s)",
+                 s->cfg.server_id, flexvlm_PROTOCOL_VERSION, s->request_partition);
+    } else if (!known_writer) {
+        /* Requests are checked against the participant that said hello;
+         * without it any participant could use this client's id. */
+        status = flexvlm_STATUS_HANDSHAKE;
+        snprintf(msg, sizeof msg, "server %s: the participant that wrote this hello is not known (discovery)",
+                 s->cfg.server_id);
+    } else if (accepted >= s->cfg.max_clients) {
         status = FV_ERR_LIMIT;
         snprintf(msg, sizeof msg, "server %s already serves max_clients = %d clients", s->cfg.server_id,
                  s->cfg.max_clients);
     } else {
         snprintf(msg, sizeof msg, "welcome %s", h->name ? h->name : "");
     }
-    pthread_mutex_lock(&s->lock);
+    if (status != FV_OK && rejected >= FVS_MAX_REJECTED) {
+        double now = fvs_now();
+        s->count.hellos_dropped++;
+        if (now - s->t_flood_log >= 1.0) {
+            s->t_flood_log = now;
+            fvs_log(FVS_LOG_WARN,
+                    "hello flood: %d rejected clients are waiting to be reaped; hello of %.8s dropped without a "
+                    "reply (%llu dropped so far)", rejected, hex, (unsigned long long)s->count.hellos_dropped);
+        }
+        return;
+    }
+    fv_error err;
+    c = fvs_client_create(s, h->client_id, h->name, status == FV_OK, &err);
+    if (!c) {
+        fvs_log(FVS_LOG_ERROR, "%s", err.msg);
+        return;
+    }
+    c->hello_ih = ih;
+    c->session = h->session;
+    c->has_participant = known_writer;
+    if (known_writer)
+        c->participant = writer;
     c->accepted = status == FV_OK;
+    c->reap_at = c->accepted ? 0 : fvs_now() + FVS_REJECT_LINGER_SEC;
+    pthread_mutex_lock(&s->lock);
+    c->next = s->clients;
+    s->clients = c;
+    s->n_clients++;
     pthread_mutex_unlock(&s->lock);
-    fvs_log(FVS_LOG_INFO, "hello client=%.8s name=%s pid=%lld version=%u status=%d%s%s", c->hex,
-            h->name ? h->name : "", (long long)h->pid, h->protocol_version, status, status ? " error: " : "",
-            status ? msg : "");
+    fvs_log(status ? FVS_LOG_WARN : FVS_LOG_INFO, "hello client=%.8s name=%s pid=%lld version=%u status=%d%s%s",
+            c->hex, h->name ? h->name : "", (long long)h->pid, h->protocol_version, status,
+            status ? " error: " : "", status ? msg : "");
     send_hello_reply(c, status, msg, s->cfg.server_id);
+    if (c->accepted)
+        s->status_dirty = 1;  /* placement reads our client count: publish it now */
+}
+
+/* Rejected records have delivered their answer by now (lock NOT held). */
+static void reap_rejected(fvs_server *s)
+{
+    double now = fvs_now();
+    for (;;) {
+        uint8_t id[16];
+        int found = 0;
+        pthread_mutex_lock(&s->lock);
+        for (fvs_client *k = s->clients; k; k = k->next)
+            if (!k->gone && !k->accepted && k->reap_at > 0 && now >= k->reap_at) {
+                memcpy(id, k->id, 16);
+                found = 1;
+                break;
+            }
+        pthread_mutex_unlock(&s->lock);
+        if (!found)
+            return;
+        on_client_gone(s, 0, id);
+    }
 }
 
 /* The client's hello instance lost its writer (process died, lease expired)
@@ -136,26 +195,32 @@ static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_
             fvs_case_free(cs);
         }
     }
-    fvs_log(FVS_LOG_INFO, "gone  client=%.8s name=%s cases freed=%d", c->hex, c->name, freed);
+    if (c->accepted) {
+        fvs_log(FVS_LOG_INFO, "gone  client=%.8s name=%s cases freed=%d", c->hex, c->name, freed);
+        s->status_dirty = 1;
+    } else {
+        fvs_log(FVS_LOG_DEBUG, "reaped rejected client=%.8s name=%s", c->hex, c->name);
+    }
     fvs_client_unref(s, c, &graveyard);  /* the registry's reference */
     pthread_mutex_unlock(&s->lock);
     fvs_client_bury(s, graveyard);
 }
 
-static void take_hellos(fvs_server *s)
+static void take_hellos(fvs_server *s, int legacy)
 {
+    dds_entity_t rd = legacy ? s->r_hello_legacy : s->r_hello;
     for (;;) {
         void *buf[1] = { NULL };
         dds_sample_info_t info;
-        dds_return_t n = dds_take(s->r_hello, buf, &info, 1, 1);
+        dds_return_t n = dds_take(rd, buf, &info, 1, 1);
         if (n <= 0)
             return;
         const flexvlm_ClientHello *h = buf[0];
         if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
-            on_hello(s, h, info.instance_handle, info.publication_handle);
+            on_hello(s, h, info.instance_handle, info.publication_handle, legacy);
         else if (info.instance_state != DDS_IST_ALIVE)
             on_client_gone(s, info.instance_handle, info.valid_data ? h->client_id : NULL);
-        dds_return_loan(s->r_hello, buf, n);
+        dds_return_loan(rd, buf, n);
     }
 }
 
@@ -167,6 +232,7 @@ typedef struct {
     size_t payload_bytes;
     dds_entity_t reader;          /* the request came from here... */
     dds_instance_handle_t pub;    /* ...written by this writer */
+    double t_taken;               /* set by on_request */
 } request_head;
 
 /* 1 if the request's writer belongs to the participant that made the
@@ -174,7 +240,7 @@ typedef struct {
 static int sender_is_client(fvs_client *c, fvs_job_kind kind, const request_head *h)
 {
     if (!c->has_participant)
-        return 1;  /* discovery data not available: nothing to compare */
+        return 0;  /* no participant to compare with: an unverifiable claim (hellos without one are refused) */
     if (c->verified_pub[kind] == h->pub)
         return 1;
     dds_guid_t p;
@@ -182,46 +248,6 @@ static int sender_is_client(fvs_client *c, fvs_job_kind kind, const request_head
         return 0;
     c->verified_pub[kind] = h->pub;
     return 1;
-}
-
-/* Checks common to every request; on success returns the client with a
- * reference taken (lock held by caller), else replies and returns NULL. */
-static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h, int *cached)
-{
-    *cached = 0;
-    fvs_client *c = fvs_client_find(s, h->client_id);
-    if (!c || c->gone) {
-        char hex[33];
-        fvw_id_hex(h->client_id, hex);
-        fvs_log(FVS_LOG_WARN, "request from unknown client %.8s seq=%llu dropped (no ClientHello)", hex,
-                (unsigned long long)h->seq);
-        return NULL;
-    }
-    if (!sender_is_client(c, kind, h)) {
-        fvs_log(FVS_LOG_WARN, "request claiming client %.8s seq=%llu from another participant dropped", c->hex,
-                (unsigned long long)h->seq);
-        s->count.errors++;
-        return NULL;
-    }
-    const fvs_cached_reply *hit = fvs_client_cache_find(c, h->seq);
-    if (hit && hit->kind == kind) {
-        if (kind == FVS_JOB_LOADS)
-            ((flexvlm_LoadsReply *)hit->reply)->from_cache = true;
-        dds_write(kind == FVS_JOB_OPEN ? c->w_open : kind == FVS_JOB_LOADS ? c->w_loads : c->w_close, hit->reply);
-        s->count.cache_hits++;
-        *cached = 1;
-        fvs_log(FVS_LOG_INFO, "cache client=%.8s seq=%llu answered from the reply cache", c->hex,
-                (unsigned long long)h->seq);
-        return NULL;
-    }
-    if (fvs_client_inflight_has(c, h->seq)) {
-        fvs_log(FVS_LOG_DEBUG, "client %.8s seq=%llu: retry of a request in progress, dropped", c->hex,
-                (unsigned long long)h->seq);
-        *cached = 1;
-        return NULL;
-    }
-    fvs_client_ref(c);
-    return c;
 }
 
 /* Token bucket: max_request_rate tokens per second, at most one second's
@@ -245,13 +271,67 @@ static int within_rate(fvs_server *s, fvs_client *c, double now)
     return 1;
 }
 
+/* Checks common to every request; on success returns the client with a
+ * reference taken (lock held by caller), else replies and returns NULL. */
+static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h, int *cached, int *limited)
+{
+    *cached = *limited = 0;
+    fvs_client *c = fvs_client_find(s, h->client_id);
+    if (!c || c->gone) {
+        char hex[33];
+        fvw_id_hex(h->client_id, hex);
+        fvs_log(FVS_LOG_WARN, "request from unknown client %.8s seq=%llu dropped (no ClientHello)", hex,
+                (unsigned long long)h->seq);
+        return NULL;
+    }
+    if (!sender_is_client(c, kind, h)) {
+        fvs_log(FVS_LOG_WARN, "request claiming client %.8s seq=%llu from another participant dropped", c->hex,
+                (unsigned long long)h->seq);
+        s->count.errors++;
+        return NULL;
+    }
+    if (!c->accepted) {
+        /* Its rejection was answered in the HelloReply; the record has no
+         * reply writers for requests. */
+        fvs_log(FVS_LOG_DEBUG, "request from rejected client %.8s seq=%llu dropped", c->hex,
+                (unsigned long long)h->seq);
+        return NULL;
+    }
+    /* The rate limit comes before the reply cache: a tiny resend of one seq
+     * must not buy unlimited multi-MB cached replies. */
+    if (!within_rate(s, c, h->t_taken)) {
+        *limited = 1;
+        fvs_client_ref(c);
+        return c;
+    }
+    const fvs_cached_reply *hit = fvs_client_cache_find(c, h->seq);
+    if (hit && hit->kind == kind) {
+        if (kind == FVS_JOB_LOADS)
+            ((flexvlm_LoadsReply *)hit->reply)->from_cache = true;
+        dds_write(kind == FVS_JOB_OPEN ? c->w_open : kind == FVS_JOB_LOADS ? c->w_loads : c->w_close, hit->reply);
+        s->count.cache_hits++;
+        *cached = 1;
+        fvs_log(FVS_LOG_INFO, "cache client=%.8s seq=%llu answered from the reply cache", c->hex,
+                (unsigned long long)h->seq);
+        return NULL;
+    }
+    if (fvs_client_inflight_has(c, h->seq)) {
+        fvs_log(FVS_LOG_DEBUG, "client %.8s seq=%llu: retry of a request in progress, dropped", c->hex,
+                (unsigned long long)h->seq);
+        *cached = 1;
+        return NULL;
+    }
+    fvs_client_ref(c);
+    return c;
+}
+
 static void reject(fvs_server *s, fvs_client *c, fvs_job_kind kind, const request_head *h, int status,
-                   const char *msg)
+                   const char *msg, int transient)
 {
     fvs_log(FVS_LOG_INFO, "%-5s client=%.8s seq=%llu case=%016llx status=%d error: %s",
             kind == FVS_JOB_OPEN ? "open" : kind == FVS_JOB_LOADS ? "loads" : "close", c->hex,
             (unsigned long long)h->seq, (unsigned long long)h->handle, status, msg);
-    fvs_reply_error(s, c, kind, h->seq, h->handle, status, msg);
+    fvs_reply_error_opt(s, c, kind, h->seq, h->handle, status, msg, !transient);
     fvs_client *graveyard = NULL;
     pthread_mutex_lock(&s->lock);
     s->count.errors++;
@@ -264,21 +344,23 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
 {
     double t_taken = fvs_now();
     char msg[FV_ERROR_MSG_LEN];
-    int status = FV_OK, cached;
+    int status = FV_OK, cached, limited;
     size_t limit = (size_t)(s->cfg.max_message_kb * 1024.0);
+    request_head hh = *h;
+    hh.t_taken = t_taken;
+    h = &hh;
     pthread_mutex_lock(&s->lock);
     s->count.requests++;
-    fvs_client *c = admit(s, kind, h, &cached);
+    fvs_client *c = admit(s, kind, h, &cached, &limited);
     if (!c) {
         pthread_mutex_unlock(&s->lock);
         fvs_request_free(kind, sample);
         return;
     }
     fvs_case *cs = NULL;
-    if (!c->accepted) {
-        status = flexvlm_STATUS_HANDSHAKE;
-        snprintf(msg, sizeof msg, "client %.8s: handshake was rejected (protocol version or client limit)", c->hex);
-    } else if (!within_rate(s, c, t_taken)) {
+    int transient = 0;
+    if (limited) {
+        transient = 1;
         status = FV_ERR_LIMIT;
         snprintf(msg, sizeof msg, "client %.8s exceeds max_request_rate = %g requests/s", c->hex,
                  s->cfg.max_request_rate);
@@ -311,6 +393,7 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     }
     if (!status && !fvs_client_inflight_add(s, c, h->seq)) {
         status = FV_ERR_LIMIT;
+        transient = 1;
         snprintf(msg, sizeof msg, "client %.8s has max_inflight = %d requests outstanding", c->hex,
                  s->cfg.max_inflight);
         if (kind == FVS_JOB_OPEN && cs) {
@@ -323,7 +406,7 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     if (status) {
         pthread_mutex_unlock(&s->lock);
         fvs_request_free(kind, sample);
-        reject(s, c, kind, h, status, msg);
+        reject(s, c, kind, h, status, msg, transient);
         return;
     }
     fvs_job *j = calloc(1, sizeof *j);
@@ -331,7 +414,7 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
         fvs_client_inflight_remove(c, h->seq);
         pthread_mutex_unlock(&s->lock);
         fvs_request_free(kind, sample);
-        reject(s, c, kind, h, FV_ERR_NOMEM, "job: out of memory");
+        reject(s, c, kind, h, FV_ERR_NOMEM, "job: out of memory", 1);
         return;
     }
     j->kind = kind;
@@ -369,18 +452,18 @@ static void take_requests(fvs_server *s, fvs_job_kind kind)
         case FVS_JOB_OPEN: {
             flexvlm_OpenCaseRequest *r = sample;
             h = (request_head){ r->client_id, r->seq, 0, r->case_json ? strlen(r->case_json) : 0, rd,
-                                info.publication_handle };
+                                info.publication_handle, 0 };
             break;
         }
         case FVS_JOB_LOADS: {
             flexvlm_LoadsRequest *r = sample;
             h = (request_head){ r->client_id, r->seq, r->case_handle, (size_t)r->nodes._length * sizeof(double), rd,
-                                info.publication_handle };
+                                info.publication_handle, 0 };
             break;
         }
         case FVS_JOB_CLOSE: {
             flexvlm_CloseCaseRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, r->case_handle, 0, rd, info.publication_handle };
+            h = (request_head){ r->client_id, r->seq, r->case_handle, 0, rd, info.publication_handle, 0 };
             break;
         }
         }
@@ -398,17 +481,28 @@ void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag)
         dds_read_guardcondition(s->gc_wake, &woken);
         if (woken)
             dds_take_guardcondition(s->gc_wake, &woken);
-        take_hellos(s);
+        take_hellos(s, 0);
+        take_hellos(s, 1);
         take_requests(s, FVS_JOB_OPEN);
         take_requests(s, FVS_JOB_LOADS);
         take_requests(s, FVS_JOB_CLOSE);
+        fvs_pool_take(s);
+        if (s->duplicate_id)
+            break;
+        reap_rejected(s);
         double now = fvs_now();
         /* Changes (a case opened or freed) are published promptly, but at
-         * most every 50 ms so that a busy server does not flood monitors. */
-        if ((woken && now - last_status >= 0.05) || now >= next_status) {
+         * most every 50 ms so that a busy server does not flood monitors; a
+         * client joining or leaving at once, because clients choose their
+         * server by this count. */
+        if (s->status_dirty || (woken && now - last_status >= 0.05) || now >= next_status) {
+            s->status_dirty = 0;
             fvs_publish_status(s);
             last_status = now;
             next_status = now + period;
+            fvs_pool_publish(s);
+        } else if (s->peers_changed) {
+            fvs_pool_publish(s);
         }
     }
 }

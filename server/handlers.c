@@ -50,26 +50,42 @@ static dds_entity_t writer_for(const fvs_client *c, fvs_job_kind kind)
 
 void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply)
 {
+    fvs_reply_send_opt(s, c, kind, seq, reply, 1);
+}
+
+void fvs_reply_send_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply, int cache)
+{
     /* Every reply type starts with the client id; set it here once. */
     memcpy(reply, c->id, 16);
-    /* Write, cache and leave the in-flight set in one step under the lock: a
-     * client that resends seq right after this reply arrived must find it
-     * in the cache (not in flight, which would drop the resend). Writes are
-     * KEEP_LAST, so dds_write never blocks here. */
-    pthread_mutex_lock(&s->lock);
+    /* Written outside the server lock: a write that blocks (a reliable
+     * writer throttled by a reader that stopped acknowledging) holds up only
+     * this worker, never the dispatcher or another client's reply. The job
+     * holds a reference to c, so its writers exist until we are done. A
+     * resend of seq arriving before the cache_put below finds seq still in
+     * flight and is dropped: the reply is already on its way. */
     if (!c->gone) {
         dds_return_t r = dds_write(writer_for(c, kind), reply);
         if (r < 0)
             fvs_log(FVS_LOG_WARN, "client %.8s seq %llu: reply write failed: %s", c->hex,
                     (unsigned long long)seq, dds_strretcode(r));
     }
-    fvs_client_cache_put(s, c, seq, kind, reply);
+    pthread_mutex_lock(&s->lock);
+    if (cache)
+        fvs_client_cache_put(s, c, seq, kind, reply);
+    else
+        fvs_reply_free(kind, reply);
     fvs_client_inflight_remove(c, seq);
     pthread_mutex_unlock(&s->lock);
 }
 
 void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
                      uint64_t handle, int status, const char *msg)
+{
+    fvs_reply_error_opt(s, c, kind, seq, handle, status, msg, 1);
+}
+
+void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
+                         uint64_t handle, int status, const char *msg, int cache)
 {
     void *reply = NULL;
     switch (kind) {
@@ -94,7 +110,7 @@ void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t s
     }
     if (!reply)
         return;
-    fvs_reply_send(s, c, kind, seq, reply);
+    fvs_reply_send_opt(s, c, kind, seq, reply, cache);
 }
 
 /* ---- OpenCase ------------------------------------------------------------ */

@@ -37,6 +37,7 @@ static void free_everything(fvs_server *s)
     }
     pthread_mutex_unlock(&s->lock);
     fvs_client_bury(s, graveyard);
+    fvs_pool_free(s);
 }
 
 int main(int argc, char **argv)
@@ -107,5 +108,5 @@ int main(int argc, char **argv)
     fvs_dds_close(&srv);
     pthread_cond_destroy(&srv.wake);
     pthread_mutex_destroy(&srv.lock);
-    return rc ? 1 : 0;
+    return rc || srv.duplicate_id ? 1 : 0;
 }

@@ -46,6 +46,7 @@ struct fvs_client {
     char name[64];
     int refs;
     int accepted;                /* handshake succeeded */
+    double reap_at;              /* rejected: freed at this time (fvs_now) */
     int gone;                    /* liveliness lost or disposed */
     dds_instance_handle_t hello_ih;
     uint64_t session;            /* of the ClientHello that created the record */
@@ -88,8 +89,22 @@ struct fvs_case {
 };
 
 typedef struct {
-    uint64_t requests, solves, cache_hits, evictions, errors;
+    uint64_t requests, solves, cache_hits, evictions, errors, hellos_dropped;
 } fvs_counters;
+
+/* Rejected handshakes: the record that carries the HelloReply lives this
+ * long (the client reads the TRANSIENT_LOCAL reply once its reader matched),
+ * and at most this many exist (a hello flood beyond it gets no reply). */
+#define FVS_REJECT_LINGER_SEC 10.0
+#define FVS_MAX_REJECTED 64
+
+/* Another server of the pool, as seen in its ServerStatus. */
+typedef struct fvs_peer {
+    char id[128];
+    unsigned protocol;
+    int clients;
+    struct fvs_peer *next;
+} fvs_peer;
 
 typedef struct fvs_server {
     fvs_config cfg;
@@ -118,8 +133,17 @@ typedef struct fvs_server {
     dds_entity_t participant, domain;
     dds_domainid_t domain_id;    /* effective */
     dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
-    dds_entity_t t_close, t_close_reply, t_status;
+    dds_entity_t t_close, t_close_reply, t_status, t_peers;
     dds_entity_t r_hello, r_open, r_loads, r_close, w_status;
+    dds_entity_t r_hello_legacy;  /* hellos in the service partition: protocol-1 clients */
+    dds_entity_t r_status, w_peers;  /* the pool: other servers' status, ours seen by them */
+    dds_instance_handle_t own_status_writer;
+    char request_partition[FVW_PARTITION_LEN];
+    fvs_peer *peers;
+    int n_peers, peers_changed;
+    int duplicate_id;              /* another live server has our id: we stop */
+    int status_dirty;              /* publish ServerStatus now (dispatcher only) */
+    double t_flood_log;
     dds_entity_t waitset, gc_wake;
 } fvs_server;
 
@@ -132,8 +156,9 @@ void fvs_publish_status(fvs_server *s);
 
 /* clients.c (lock held unless said otherwise) */
 fvs_client *fvs_client_find(fvs_server *s, const uint8_t id[16]);
-/* Creates the record and its reply writers (lock NOT held: DDS calls). */
-fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *name, fv_error *err);
+/* Creates the record and its reply writers (lock NOT held: DDS calls); a
+ * record for a rejected handshake (full = 0) gets only the HelloReply writer. */
+fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *name, int full, fv_error *err);
 void fvs_client_ref(fvs_client *c);
 /* Drops one reference; a gone client with none left is unlinked and put on
  * *graveyard for fvs_client_bury outside the lock. */
@@ -179,8 +204,18 @@ void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j);
 /* Writes an error reply for a request that never reaches a case. */
 void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
                      uint64_t handle, int status, const char *msg);
+/* The same, cache = 0 for a transient refusal (rate, in-flight limit) that
+ * a resend of the seq must not be answered with. */
+void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
+                         uint64_t handle, int status, const char *msg, int cache);
 /* Writes reply and stores it in the client's reply cache (takes ownership). */
 void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply);
+void fvs_reply_send_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply, int cache);
+
+/* pool.c: the other servers of the service (dispatcher thread only). */
+void fvs_pool_take(fvs_server *s);
+void fvs_pool_publish(fvs_server *s);
+void fvs_pool_free(fvs_server *s);
 
 /* dispatcher.c: the DDS loop; returns when *stop_flag is set. */
 void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag);

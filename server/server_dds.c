@@ -49,6 +49,7 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
         { &s->t_close, &flexvlm_CloseCaseRequest_desc, FVW_TOPIC_CLOSE, fvw_qos_request() },
         { &s->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
         { &s->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
+        { &s->t_peers, &flexvlm_ServerPeers_desc, FVW_TOPIC_PEERS, fvw_qos_presence() },
     };
     int rc = FV_OK;
     for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++) {
@@ -61,28 +62,41 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     if (rc)
         return rc;
 
+    /* Hellos and requests addressed to this server (its own partition: the
+     * pool's addressing); the service partition for what every member
+     * shares (status, peers) and for the hellos of protocol-1 clients, which
+     * are only answered with STATUS_VERSION. */
+    fvw_server_partition(s->cfg.server_id, s->request_partition);
+    dds_entity_t sub_mine = fvw_subscriber(p, s->request_partition);
     dds_entity_t sub = fvw_subscriber(p, fvw_service()), pub = fvw_publisher(p, fvw_service());
-    if (dds_check(sub, "subscriber (service partition)", err) || dds_check(pub, "publisher (service partition)", err))
+    if (dds_check(sub_mine, "subscriber (server partition)", err) || dds_check(sub, "subscriber (service partition)", err) ||
+        dds_check(pub, "publisher (service partition)", err))
         return err->code;
     dds_qos_t *qreq = fvw_qos_request(), *qpres = fvw_qos_presence();
-    s->r_open = dds_create_reader(sub, s->t_open, qreq, NULL);
-    s->r_loads = dds_create_reader(sub, s->t_loads, qreq, NULL);
-    s->r_close = dds_create_reader(sub, s->t_close, qreq, NULL);
-    s->r_hello = dds_create_reader(sub, s->t_hello, qpres, NULL);
+    s->r_open = dds_create_reader(sub_mine, s->t_open, qreq, NULL);
+    s->r_loads = dds_create_reader(sub_mine, s->t_loads, qreq, NULL);
+    s->r_close = dds_create_reader(sub_mine, s->t_close, qreq, NULL);
+    s->r_hello = dds_create_reader(sub_mine, s->t_hello, qpres, NULL);
+    s->r_hello_legacy = dds_create_reader(sub, s->t_hello, qpres, NULL);
+    s->r_status = dds_create_reader(sub, s->t_status, qpres, NULL);
     s->w_status = dds_create_writer(pub, s->t_status, qpres, NULL);
+    s->w_peers = dds_create_writer(pub, s->t_peers, qpres, NULL);
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
     if (dds_check(s->r_open, "reader OpenCaseRequest", err) || dds_check(s->r_loads, "reader LoadsRequest", err) ||
         dds_check(s->r_close, "reader CloseCaseRequest", err) || dds_check(s->r_hello, "reader ClientHello", err) ||
-        dds_check(s->w_status, "writer ServerStatus", err))
+        dds_check(s->r_hello_legacy, "reader ClientHello (service partition)", err) ||
+        dds_check(s->r_status, "reader ServerStatus", err) || dds_check(s->w_status, "writer ServerStatus", err) ||
+        dds_check(s->w_peers, "writer ServerPeers", err))
         return err->code;
+    dds_get_instance_handle(s->w_status, &s->own_status_writer);
 
     s->waitset = dds_create_waitset(p);
     s->gc_wake = dds_create_guardcondition(p);
     if (dds_check(s->waitset, "waitset", err) || dds_check(s->gc_wake, "guard condition", err))
         return err->code;
-    dds_entity_t readers[] = { s->r_hello, s->r_open, s->r_loads, s->r_close };
-    for (size_t i = 0; i < 4; i++) {
+    dds_entity_t readers[] = { s->r_hello, s->r_open, s->r_loads, s->r_close, s->r_hello_legacy, s->r_status };
+    for (size_t i = 0; i < sizeof readers / sizeof readers[0]; i++) {
         dds_entity_t rc_ = dds_create_readcondition(readers[i], DDS_ANY_STATE);
         if (dds_check(rc_, "read condition", err))
             return err->code;
@@ -103,6 +117,12 @@ void fvs_dds_close(fvs_server *s)
         memset(&st, 0, sizeof st);
         st.server_id = s->cfg.server_id;
         dds_unregister_instance(s->w_status, &st);
+    }
+    if (s->w_peers > 0) {
+        flexvlm_ServerPeers pe;
+        memset(&pe, 0, sizeof pe);
+        pe.server_id = s->cfg.server_id;
+        dds_unregister_instance(s->w_peers, &pe);
     }
     if (s->participant > 0)
         dds_delete(s->participant);
@@ -126,7 +146,10 @@ void fvs_publish_status(fvs_server *s)
         for (fvs_job *j = c->head; j; j = j->next)
             queued++;
     st.queued = (int32_t)queued;
-    st.clients = s->n_clients;
+    int clients = 0;
+    for (fvs_client *c = s->clients; c; c = c->next)
+        clients += c->accepted && !c->gone;
+    st.clients = clients;
     st.cases = s->n_cases;
     st.requests = s->count.requests;
     st.solves = s->count.solves;

@@ -87,19 +87,27 @@ static int call(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq
     fvc_call_defaults(call_in, &cl);
     reply_key k = { c->id, seq };
     for (int a = 0; a <= cl.retries; a++) {
-        double t0 = fvc_now();
+        double t0 = fvc_now(), until = t0 + cl.timeout;
         dds_return_t r = dds_write(w, request);
         if (r < 0)
             return fvc_dds_fail(err, r, what);
         if (attempts)
             *attempts = a + 1;
-        if (fvc_wait_sample(c, rd, desc, reply, accept_reply, &k, cl.timeout) == FV_OK) {
-            if (t_last)
-                *t_last = fvc_now() - t0;
-            return FV_OK;
+        /* Wait in slices, watching our server's liveliness: a dead server
+         * is noticed within its lease, not after every attempt's timeout. */
+        for (;;) {
+            double left = until - fvc_now();
+            if (left <= 0)
+                break;
+            if (fvc_wait_sample(c, rd, desc, reply, accept_reply, &k, left < 0.25 ? left : 0.25) == FV_OK) {
+                if (t_last)
+                    *t_last = fvc_now() - t0;
+                return FV_OK;
+            }
+            if (!fvc_server_alive(c))
+                return fv_fail(err, FV_ERR_IO, "%s seq %llu: server %s is gone (its liveliness lapsed)", what,
+                               (unsigned long long)seq, c->server_id);
         }
-        if (!fvc_server_alive(c) && a == cl.retries)
-            break;
     }
     return fv_fail(err, FV_ERR_IO, "%s seq %llu: no reply from %s after %d attempt(s) of %.1f s%s", what,
                    (unsigned long long)seq, c->server_id, cl.retries + 1, cl.timeout,
@@ -296,68 +304,4 @@ int fvc_publish_iteration(fvc_client *c, const fvc_iteration *it, fv_error *err)
     }
     dds_return_t r = dds_write(c->w_iteration, &s);
     return r < 0 ? fvc_dds_fail(err, r, "IterationStatus write") : FV_OK;
-}
-
-int fvc_server_alive(fvc_client *c)
-{
-    dds_liveliness_changed_status_t st;
-    if (dds_get_liveliness_changed_status(c->r_status, &st) < 0)
-        return 0;
-    return st.alive_count > 0;
-}
-
-static int accept_newer(const void *sample, void *arg)
-{
-    (void)sample;
-    (void)arg;
-    return 1;
-}
-
-int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, double timeout, fv_error *err)
-{
-    memset(out, 0, sizeof *out);
-    flexvlm_ServerStatus st;
-    memset(&st, 0, sizeof st);
-    int rc;
-    if (wait_newer) {
-        /* Drop what is already here: only a sample published from now on. */
-        for (;;) {
-            void *buf[1] = { NULL };
-            dds_sample_info_t info;
-            dds_return_t n = dds_take(c->r_status, buf, &info, 1, 1);
-            if (n <= 0)
-                break;
-            dds_return_loan(c->r_status, buf, n);
-        }
-        rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_newer, NULL, timeout);
-    } else {
-        /* read (not take) the latest: KEEP_LAST 1 per server. */
-        void *buf[1] = { &st };
-        dds_sample_info_t info;
-        dds_return_t n = dds_read(c->r_status, buf, &info, 1, 1);
-        rc = n > 0 && info.valid_data ? FV_OK : FV_ERR_IO;
-        if (rc && n > 0)
-            dds_sample_free(&st, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
-        if (rc)
-            rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_newer, NULL, timeout);
-    }
-    if (rc)
-        return fv_fail(err, FV_ERR_IO, "no ServerStatus within %.1f s", timeout);
-    snprintf(out->server_id, sizeof out->server_id, "%s", st.server_id ? st.server_id : "");
-    snprintf(out->version, sizeof out->version, "%s", st.version ? st.version : "");
-    out->protocol_version = st.protocol_version;
-    out->workers = st.workers;
-    out->busy_workers = st.busy_workers;
-    out->queued = st.queued;
-    out->clients = st.clients;
-    out->cases = st.cases;
-    out->requests = st.requests;
-    out->solves = st.solves;
-    out->cache_hits = st.cache_hits;
-    out->evictions = st.evictions;
-    out->cache_bytes = st.cache_bytes;
-    out->cache_budget = st.cache_budget;
-    out->uptime = st.uptime;
-    dds_sample_free(&st, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
-    return FV_OK;
 }

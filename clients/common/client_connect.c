@@ -66,13 +66,6 @@ static int fixed_id(const char *hex, uint8_t id[16])
 const char *fvc_client_id_hex(const fvc_client *c) { return c->hex; }
 const char *fvc_server_id(const fvc_client *c) { return c->server_id; }
 
-static int accept_any(const void *sample, void *arg)
-{
-    (void)sample;
-    (void)arg;
-    return 1;
-}
-
 static int accept_my_hello(const void *sample, void *arg)
 {
     const flexvlm_HelloReply *r = sample;
@@ -127,6 +120,7 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
         { &c->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
         { &c->t_iteration, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, fvw_qos_iteration() },
         { &c->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
+        { &c->t_peers, &flexvlm_ServerPeers_desc, FVW_TOPIC_PEERS, fvw_qos_presence() },
     };
     int rc = FV_OK;
     for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++) {
@@ -151,29 +145,26 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
     c->r_open_reply = dds_create_reader(sub_mine, c->t_open_reply, qrep, NULL);
     c->r_loads_reply = dds_create_reader(sub_mine, c->t_loads_reply, qrep, NULL);
     c->r_close_reply = dds_create_reader(sub_mine, c->t_close_reply, qrep, NULL);
-    /* Shared topics live in the service partition (default: none). */
+    /* Shared topics live in the service partition (default: none). The
+     * hello and request writers are made once a server is chosen
+     * (open_server_writers): they are in that server's partition. */
     dds_entity_t sub = fvw_subscriber(p, fvw_service()), pub = fvw_publisher(p, fvw_service());
     c->r_status = dds_create_reader(sub, c->t_status, qpres, NULL);
-    c->w_open = dds_create_writer(pub, c->t_open, qreq, NULL);
-    c->w_loads = dds_create_writer(pub, c->t_loads, qreq, NULL);
-    c->w_close = dds_create_writer(pub, c->t_close, qreq, NULL);
+    c->r_peers = dds_create_reader(sub, c->t_peers, qpres, NULL);
     c->w_iteration = dds_create_writer(pub, c->t_iteration, qit, NULL);
-    /* Keep the hello alive only as long as this process: no autodispose on
-     * a crash is needed, the lease runs out by itself. */
-    c->w_hello = dds_create_writer(pub, c->t_hello, qpres, NULL);
     dds_delete_qos(qrep);
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
     dds_delete_qos(qit);
     dds_entity_t all[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_status,
-                           c->w_open, c->w_loads, c->w_close, c->w_iteration, c->w_hello };
+                           c->r_peers, c->w_iteration };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         if (all[i] < 0)
             return fvc_dds_fail(err, all[i], "reader/writer creation");
     c->ws = dds_create_waitset(p);
     if (c->ws < 0)
         return fvc_dds_fail(err, c->ws, "waitset");
-    dds_entity_t waited[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_status };
+    dds_entity_t waited[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply };
     for (size_t i = 0; i < sizeof waited / sizeof waited[0]; i++) {
         dds_entity_t ws = dds_create_waitset(p);
         dds_entity_t cond = ws < 0 ? ws : dds_create_readcondition(waited[i], DDS_ANY_STATE);
@@ -183,6 +174,33 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
         c->wait_rd[c->n_wait] = waited[i];
         c->wait_ws[c->n_wait++] = ws;
     }
+    return FV_OK;
+}
+
+/* The hello and request writers in the chosen server's partition; with
+ * legacy (tests: a protocol-1 client) the hello goes to the service
+ * partition, where every server reads it. */
+static int open_server_writers(fvc_client *c, int legacy, fv_error *err)
+{
+    char part[FVW_PARTITION_LEN];
+    fvw_server_partition(c->server_id, part);
+    dds_entity_t pub = fvw_publisher(c->participant, part);
+    if (pub < 0)
+        return fvc_dds_fail(err, pub, "publisher in the server partition");
+    dds_entity_t pub_hello = legacy ? fvw_publisher(c->participant, fvw_service()) : pub;
+    dds_qos_t *qreq = fvw_qos_request(), *qpres = fvw_qos_presence();
+    c->w_open = dds_create_writer(pub, c->t_open, qreq, NULL);
+    c->w_loads = dds_create_writer(pub, c->t_loads, qreq, NULL);
+    c->w_close = dds_create_writer(pub, c->t_close, qreq, NULL);
+    /* Keep the hello alive only as long as this process: no autodispose on
+     * a crash is needed, the lease runs out by itself. */
+    c->w_hello = pub_hello < 0 ? pub_hello : dds_create_writer(pub_hello, c->t_hello, qpres, NULL);
+    dds_delete_qos(qreq);
+    dds_delete_qos(qpres);
+    dds_entity_t all[] = { c->w_open, c->w_loads, c->w_close, c->w_hello };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        if (all[i] < 0)
+            return fvc_dds_fail(err, all[i], "request writer creation");
     return FV_OK;
 }
 
@@ -245,15 +263,14 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
         fvc_disconnect(c);
         return rc;
     }
-    flexvlm_ServerStatus st;
-    memset(&st, 0, sizeof st);
-    rc = fvc_wait_sample(c, c->r_status, &flexvlm_ServerStatus_desc, &st, accept_any, NULL, timeout);
+    const char *wanted = opts->server && *opts->server ? opts->server : getenv("FLEXVLM_SERVER");
+    rc = fvc_choose_server(c, wanted && *wanted ? wanted : NULL, (int)dom, timeout, err);
+    if (!rc)
+        rc = open_server_writers(c, opts->legacy_hello, err);
     if (rc) {
         fvc_disconnect(c);
-        return fv_fail(err, FV_ERR_IO, "no flexvlm-server answered within %.1f s (domain %d, ServerStatus)",
-                       timeout, (int)dom);
+        return rc;
     }
-    dds_sample_free(&st, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
 
     flexvlm_ClientHello h;
     memset(&h, 0, sizeof h);

@@ -15,9 +15,10 @@ struct fvc_client {
     uint64_t session;
     dds_entity_t participant;
     dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
-    dds_entity_t t_close, t_close_reply, t_iteration, t_status;
+    dds_entity_t t_close, t_close_reply, t_iteration, t_status, t_peers;
     dds_entity_t w_hello, w_open, w_loads, w_close, w_iteration;
-    dds_entity_t r_hello_reply, r_open_reply, r_loads_reply, r_close_reply, r_status;
+    dds_entity_t r_hello_reply, r_open_reply, r_loads_reply, r_close_reply, r_status, r_peers;
+    dds_instance_handle_t server_ih;     /* the chosen server's ServerStatus instance */
     dds_entity_t ws;                     /* spare waitset (readers without their own) */
     /* One waitset with a read condition per reader we wait on, made once at
      * connect: creating them per call costs more than a cached solve. */
@@ -36,5 +37,9 @@ int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t
 void fvc_call_defaults(const fvc_call *in, fvc_call *out);
 /* Loads reply -> fv_results (allocating res when it is zeroed). */
 int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err);
+/* client_pool.c: picks the server (wanted = its id, NULL = the least loaded
+ * live one of our protocol) from the ServerStatus samples; sets server_id
+ * and server_ih. */
+int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double timeout, fv_error *err);
 
 #endif

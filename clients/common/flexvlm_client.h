@@ -21,12 +21,19 @@ typedef struct {
     int domain_id;               /* -1: FLEXVLM_DOMAIN_ID or the DDS default domain */
     double connect_timeout;      /* s to find a server and finish the handshake (default 10) */
     unsigned protocol_version;   /* 0: this build's; tests set another to be rejected */
+    /* The server of the pool to use (its server_id); NULL: FLEXVLM_SERVER,
+     * else the least loaded live server (docs/SERVER.md, placement). */
+    const char *server;
+    /* Tests only: write the hello where protocol-1 clients wrote it (the
+     * service partition) to check that such clients are told to upgrade. */
+    int legacy_hello;
 } fvc_options;
 
 void fvc_options_init(fvc_options *o);
 
-/* Creates the DDS entities, waits for a ServerStatus, sends the hello and
- * waits for the server's answer. A rejected handshake (protocol version) is
+/* Creates the DDS entities, chooses a server of the pool from their
+ * ServerStatus (the named one, or the least loaded), sends the hello to that
+ * server only and waits for its answer. A rejected handshake (protocol version) is
  * FV_ERR_INVALID with the server's message. The client id is random unless
  * FLEXVLM_CLIENT_ID gives one (32 hex digits; needed with DDS Security, whose
  * permissions name the client's reply partition: docs/SECURITY.md). */
@@ -46,13 +53,16 @@ typedef struct {
     int workers, busy_workers, queued, clients, cases;
     uint64_t requests, solves, cache_hits, evictions, cache_bytes, cache_budget;
     double uptime;
+    char peers[512];             /* fvc_pool_list only: the other servers it sees, "A,B" */
 } fvc_server_info;
 
-/* 1 while the server's status writer is alive (liveliness), else 0. */
+/* 1 while this client's server's status writer is alive (liveliness), else 0. */
 int fvc_server_alive(fvc_client *c);
-/* Latest status sample (waits up to timeout s for a newer one than the last
- * seen when wait_newer is set). */
+/* Latest status sample of this client's server (with wait_newer: the first
+ * one published after the call, waiting up to timeout s). */
 int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, double timeout, fv_error *err);
+/* Every live server of the pool (at most max), with the peers each reports. */
+int fvc_pool_list(fvc_client *c, fvc_server_info *out, int max, int *n);
 
 /* ---- Cases --------------------------------------------------------------- */
 
@@ -69,7 +79,9 @@ typedef struct {
 
 void fvc_case_info_free(fvc_case_info *ci);
 
-/* Per-call timing; a NULL fvc_call means 30 s per attempt and 2 retries. A
+/* Per-call timing; a NULL fvc_call means 30 s per attempt and 2 retries.
+ * A call whose server's liveliness lapses while it waits fails at once with
+ * FV_ERR_IO (no retry goes to a dead server): the caller moves to another. A
  * timeout <= 0 means 30 s; retries are taken as given (0 = one attempt). */
 typedef struct {
     double timeout;              /* s per attempt */

@@ -19,6 +19,7 @@ typedef struct {
     double call_timeout;        /* s per server request attempt, > 0 overrides */
     double connect_timeout;     /* s to find the server, > 0 overrides */
     int domain_id;              /* -1 = FLEXVLM_DOMAIN_ID or the DDS default */
+    const char *server;         /* server of the pool to use; NULL = FLEXVLM_SERVER or least loaded */
     double reconnect_timeout;   /* s to wait for a restarted server; 0 = give up at once */
     const char *checkpoint;     /* checkpoint file (default DIR/<case>.checkpoint.json with --out) */
     int resume;                 /* continue from the checkpoint's converged increment */
@@ -39,7 +40,7 @@ typedef struct {
 /* The options every structural client shares (--json, --out, --name,
  * --domain, timeouts, --checkpoint, --resume, --quiet), targets in a; the
  * coupling overrides are fva_coupling_table(&a->overrides, ...). */
-enum { FVCOSIM_TABLE_LEN = 11 };
+enum { FVCOSIM_TABLE_LEN = 12 };
 void fvcosim_args_init(fvcosim_args *a);
 void fvcosim_option_table(fvcosim_args *a, fva_option out[FVCOSIM_TABLE_LEN]);
 /* Parses argv for a client: its own options (may be NULL), the shared ones

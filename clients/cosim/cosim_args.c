@@ -23,6 +23,8 @@ void fvcosim_option_table(fvcosim_args *a, fva_option out[FVCOSIM_TABLE_LEN])
                             .help = "client name for the server and the monitor"};
     out[k++] = (fva_option){.name = "--domain", .kind = FVA_INT, .target = &a->domain_id, .metavar = "N",
                             .lo = 0, .hi = 232, .help = "DDS domain id, 0..232 (default FLEXVLM_DOMAIN_ID or 0)"};
+    out[k++] = (fva_option){.name = "--server", .kind = FVA_STRING, .target = &a->server, .metavar = "ID",
+                            .help = "use this server of the pool (default FLEXVLM_SERVER, else the least loaded)"};
     out[k++] = (fva_option){.name = "--connect-timeout", .kind = FVA_DOUBLE, .target = &a->connect_timeout,
                             .metavar = "S", .lo = 0, .hi = 86400, .flags = FVA_LO_OPEN,
                             .help = "to find the server (default 10)"};
@@ -31,7 +33,7 @@ void fvcosim_option_table(fvcosim_args *a, fva_option out[FVCOSIM_TABLE_LEN])
                             .help = "per loads request attempt (default 30)"};
     out[k++] = (fva_option){.name = "--reconnect-timeout", .kind = FVA_DOUBLE, .target = &a->reconnect_timeout,
                             .metavar = "S", .lo = 0, .hi = 86400,
-                            .help = "wait this long for a restarted server (default 60, 0 = fail)"};
+                            .help = "wait this long for a live server when ours died (default 60, 0 = fail)"};
     out[k++] = (fva_option){.name = "--checkpoint", .kind = FVA_STRING, .target = &a->checkpoint, .metavar = "FILE",
                             .help = "written after every converged increment\n"
                                     "(default DIR/<case>.checkpoint.json with --out)"};

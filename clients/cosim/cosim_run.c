@@ -1,10 +1,13 @@
 /* One run of a structural client (see cosim.h). The aerodynamics go through
  * a wrapper around the client library's adapter that (a) remembers the last
  * loads so each published iteration carries its span loading for the
- * monitor and (b) survives a server restart: when a request times out and
- * the server's liveliness is gone, it reconnects, re-opens the case on the
- * new server and repeats the request. The solver is deterministic, so the
- * run ends with the result an uninterrupted run would have given. */
+ * monitor and (b) survives the loss of its server: when the server's
+ * liveliness lapses it connects to another live server of the pool (or the
+ * same one back), re-opens the case there and repeats the request of the
+ * increment/iteration it was at. The solver is deterministic, so the run
+ * ends with the result an uninterrupted run would have given. A server that
+ * answers "unknown case" was restarted (handles carry a per-start prefix):
+ * the case is re-opened on it. The two are counted and reported apart. */
 #include "cosim.h"
 #include "report.h"
 #include "flexvlm_client.h"
@@ -27,7 +30,9 @@ typedef struct {
     fvc_call call;
     fvc_aero_ctx aero;
     const fv_results *last;      /* loads of the latest aero call */
-    int reconnects;
+    int moves;                   /* server died, moved to another one */
+    int restarts;                /* the same server id again, or "unknown case": a restart */
+    char first_server[128], moved_from[128];
     double reconnect_timeout;    /* s; 0 = no reconnection */
     const char *program;
 } aero_link;
@@ -80,28 +85,45 @@ static int link_open(aero_link *l, fv_error *err)
     return rc;
 }
 
-/* A new server (or the old one back): connect, re-open the case. */
+/* Our server is gone: connect to a live one of the pool (another server, or
+ * the same id back after a restart), re-open the case there. */
 static int link_reconnect(aero_link *l, fv_error *err)
 {
     double deadline = now_s() + l->reconnect_timeout;
+    char lost[128];
+    snprintf(lost, sizeof lost, "%s", l->client ? fvc_server_id(l->client) : "?");
     fvc_disconnect(l->client);
     l->client = NULL;
-    fprintf(stderr, "%s: server lost; waiting up to %.0f s for a server\n", l->program, l->reconnect_timeout);
+    fprintf(stderr, "%s: server %s died (liveliness lost); looking for a live server for up to %.0f s\n", l->program,
+            lost, l->reconnect_timeout);
     int rc = FV_ERR_IO;
     while (now_s() < deadline && !fvcosim_signal()) {
         fvc_options o = l->copts;
-        o.connect_timeout = 5.0;
+        double left = deadline - now_s();
+        o.connect_timeout = left < 5.0 ? (left > 0.5 ? left : 0.5) : 5.0;
         rc = fvc_connect(&o, &l->client, err);
         if (!rc)
             break;
     }
-    if (rc)
-        return fv_fail(err, FV_ERR_IO, "server gone and none came back within %.0f s", l->reconnect_timeout);
+    if (rc) {
+        char last[FV_ERROR_MSG_LEN];
+        snprintf(last, sizeof last, "%s", err->msg);
+        return fv_fail(err, FV_ERR_IO, "server %s died and no live flexvlm-server took over within %.0f s (%.300s)",
+                       lost, l->reconnect_timeout, last);
+    }
     rc = link_open(l, err);
     if (!rc) {
-        l->reconnects++;
-        fprintf(stderr, "%s: reconnected to %s, case re-opened (handle %llu)\n", l->program,
-                fvc_server_id(l->client), (unsigned long long)l->ci.handle);
+        const char *now_on = fvc_server_id(l->client);
+        if (strcmp(now_on, lost) == 0) {
+            l->restarts++;
+            fprintf(stderr, "%s: server %s restarted; case re-opened (handle %llu)\n", l->program, now_on,
+                    (unsigned long long)l->ci.handle);
+        } else {
+            l->moves++;
+            snprintf(l->moved_from, sizeof l->moved_from, "%s", lost);
+            fprintf(stderr, "%s: server %s died, moved to %s; case re-opened (handle %llu)\n", l->program, lost,
+                    now_on, (unsigned long long)l->ci.handle);
+        }
     }
     return rc;
 }
@@ -123,9 +145,9 @@ static int resilient_aero(void *ctx, const double *xyz, const fv_flow *flow, int
             l->reconnect_timeout > 0) {
             fv_error oerr;
             if (link_open(l, &oerr) == FV_OK) {
-                l->reconnects++;
-                fprintf(stderr, "%s: server %s no longer knows the case: re-opened (handle %llu)\n", l->program,
-                        fvc_server_id(l->client), (unsigned long long)l->ci.handle);
+                l->restarts++;
+                fprintf(stderr, "%s: server %s restarted (it no longer knows the case); case re-opened (handle %llu)\n",
+                        l->program, fvc_server_id(l->client), (unsigned long long)l->ci.handle);
                 continue;
             }
         }
@@ -192,14 +214,19 @@ static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
 }
 
 static void print_summary(const char *program, const fv_case *c, const char *model, const fv_coupled_result *res,
-                          int reconnects)
+                          const aero_link *l)
 {
     printf("\ncase %s (%s, %s, via flexvlm-server): %s, %d increment(s), %d iterations\n", c->name, model,
            fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
            res->n_increments, res->total_iterations);
     fva_print_coupled_result(stdout, res, 0.5 * c->b_ref);
-    if (reconnects)
-        printf("  %s reconnected %d time(s) after the server went away\n", program, reconnects);
+    (void)program;
+    if (l->moves)
+        printf("  server died: moved %d time(s), last from %s to %s (case re-opened, run continued)\n", l->moves,
+               l->moved_from, l->client ? fvc_server_id(l->client) : "?");
+    if (l->restarts)
+        printf("  server restarted: case re-opened %d time(s) on %s\n", l->restarts,
+               l->client ? fvc_server_id(l->client) : "?");
 }
 
 /* Output paths, checked before anything is computed or connected: the
@@ -305,6 +332,7 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
         fvc_options_init(&link.copts);
         link.copts.name = a->name ? a->name : s->program;
         link.copts.domain_id = a->domain_id;
+        link.copts.server = a->server;
         if (a->connect_timeout > 0)
             link.copts.connect_timeout = a->connect_timeout;
         rc = fvc_connect(&link.copts, &link.client, &err);
@@ -312,8 +340,11 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     link.call = (fvc_call){.timeout = a->call_timeout > 0 ? a->call_timeout : 30.0, .retries = 2};
     link.case_json = text;
     link.mesh = &m;
-    if (!rc)
+    if (!rc) {
         rc = link_open(&link, &err);
+        if (!rc && !a->quiet)
+            printf("connected to server %s\n", fvc_server_id(link.client));
+    }
     if (!rc && a->out_dir)
         rc = fv_vtk_series_create(a->out_dir, c.name, &ctx.vtk, &err);
     if (!rc && a->resume) {
@@ -334,7 +365,7 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
                                   .increment_ctx = &ctx, .start_increment = start_increment, .start_xyz = start_xyz};
         rc = fv_coupled_run(&c, &m, resilient_aero, &link, &st, &hooks, &res, &err);
         ran = 1;
-        print_summary(s->program, &c, s->model_name, &res, link.reconnects);
+        print_summary(s->program, &c, s->model_name, &res, &link);
         if (s->summary)
             s->summary(s->ctx, &st);
     }

@@ -56,7 +56,7 @@ REQUEST_TOPICS=${FLEXVLM_SEC_REQUEST_TOPICS:-"flexvlm_ClientHello flexvlm_OpenCa
 # Reply topics (written by the server, each client reads its own partition).
 REPLY_TOPICS=${FLEXVLM_SEC_REPLY_TOPICS:-"flexvlm_HelloReply flexvlm_OpenCaseReply flexvlm_LoadsReply flexvlm_CloseCaseReply"}
 # Status topics: the server's and the clients' iteration status.
-SERVER_STATUS_TOPICS=${FLEXVLM_SEC_SERVER_STATUS_TOPICS:-"flexvlm_ServerStatus"}
+SERVER_STATUS_TOPICS=${FLEXVLM_SEC_SERVER_STATUS_TOPICS:-"flexvlm_ServerStatus flexvlm_ServerPeers"}
 ITER_STATUS_TOPICS=${FLEXVLM_SEC_ITER_STATUS_TOPICS:-"flexvlm_IterationStatus"}
 # Partition of the shared (request and status) topics: "" is the default one,
 # or the service partition when FLEXVLM_SERVICE names one (fvw_service()),
@@ -64,6 +64,8 @@ ITER_STATUS_TOPICS=${FLEXVLM_SEC_ITER_STATUS_TOPICS:-"flexvlm_IterationStatus"}
 SVC=${FLEXVLM_SERVICE:-}
 SHARED_PARTITIONS=${FLEXVLM_SEC_SHARED_PARTITIONS:-"$SVC"}
 CLIENT_PARTITION_PREFIX=${FLEXVLM_SEC_CLIENT_PARTITION_PREFIX:-"${SVC:-flexvlm}.client."}
+# hellos and requests are addressed to one server of the pool: its partition
+SERVER_PARTITION_PREFIX=${FLEXVLM_SEC_SERVER_PARTITION_PREFIX:-"${SVC:-flexvlm}.server."}
 ORG=flexvlm-test
 DAYS=3650
 PLUGIN_DIR=${FLEXVLM_SEC_PLUGIN_DIR:-}
@@ -309,7 +311,10 @@ all_status=($SERVER_STATUS_TOPICS $ITER_STATUS_TOPICS)
 
 # server: reads requests, writes replies in every client partition and its status
 d="$out/server"; make_identity "$d" server "$ca" identity_ca
-rules=$(rule subscribe $REQUEST_TOPICS -- "${shared_parts[@]}"
+# (hellos also in the shared partitions: protocol-1 clients write them there
+# and are told to upgrade; status also read: the server sees its pool peers)
+rules=$(rule subscribe $REQUEST_TOPICS -- "${SERVER_PARTITION_PREFIX}*"
+        rule subscribe flexvlm_ClientHello $SERVER_STATUS_TOPICS -- "${shared_parts[@]}"
         rule publish $REPLY_TOPICS -- "${CLIENT_PARTITION_PREFIX}*"
         rule publish $SERVER_STATUS_TOPICS -- "${shared_parts[@]}")
 permissions_doc "$d/permissions.xml" server "$rules"
@@ -326,7 +331,8 @@ for spec in "${clients[@]}"; do
   d="$out/$name"; make_identity "$d" "$name" "$ca" identity_ca
   echo "$id" > "$d/client_id"
   echo "$name $id" >> "$out/clients.txt"
-  rules=$(rule publish $REQUEST_TOPICS $ITER_STATUS_TOPICS -- "${shared_parts[@]}"
+  rules=$(rule publish $REQUEST_TOPICS -- "${SERVER_PARTITION_PREFIX}*"
+          rule publish $ITER_STATUS_TOPICS -- "${shared_parts[@]}"
           rule subscribe $SERVER_STATUS_TOPICS -- "${shared_parts[@]}"
           rule subscribe $REPLY_TOPICS -- "${CLIENT_PARTITION_PREFIX}${id}")
   permissions_doc "$d/permissions.xml" "$name" "$rules"
@@ -346,7 +352,8 @@ config_doc "$d" "$IDCA" "$PERMCA" "$GOV" "$CRL"
 # configuration has no CRL so that its participant starts and tries.
 rid=$(client_id_of revoked)
 echo "$rid" > "$out/revoked/client_id"
-rules=$(rule publish $REQUEST_TOPICS $ITER_STATUS_TOPICS -- "${shared_parts[@]}"
+rules=$(rule publish $REQUEST_TOPICS -- "${SERVER_PARTITION_PREFIX}*"
+        rule publish $ITER_STATUS_TOPICS -- "${shared_parts[@]}"
         rule subscribe $SERVER_STATUS_TOPICS -- "${shared_parts[@]}"
         rule subscribe $REPLY_TOPICS -- "${CLIENT_PARTITION_PREFIX}${rid}")
 permissions_doc "$out/revoked/permissions.xml" revoked "$rules"

@@ -144,7 +144,9 @@ int main(void)
     if (f) {
         const cJSON *e = cJSON_GetObjectItemCaseSensitive(f, "error");
         printf("partial JSON error: %s\n", cJSON_IsString(e) ? e->valuestring : "(none)");
-        FVT_CHECK(cJSON_IsString(e) && strstr(e->valuestring, "no reply") != NULL);
+        /* timed out, or noticed the server gone (liveliness), whichever first */
+        FVT_CHECK(cJSON_IsString(e) &&
+                  (strstr(e->valuestring, "no reply") != NULL || strstr(e->valuestring, "is gone") != NULL));
         FVT_CHECK(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(f, "converged")));
         FVT_CHECK(num(f, "CL_rigid") > 0.4);
     }

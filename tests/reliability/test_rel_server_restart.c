@@ -7,9 +7,12 @@
  * case is tests/reliability/ae249_flexible_4x10.json, the flexible AE-249
  * example on a coarser mesh with two increments.
  *
+ * The new server has the killed one's id (a restarted service keeps its
+ * --id): the client must report a restart, not a move to another server.
+ *
  * argv[1]: seconds between the kill and the new server (default 5: longer
- * than the client's 3 x 1 s request attempts, so it sees the server gone and
- * reconnects). test_rel_quick_restart runs it with 1 s: then the retried
+ * than the server's 3 s liveliness lease, so the client sees it gone and
+ * waits for a server). test_rel_quick_restart runs it with 1 s: then the retried
  * request reaches the NEW server, which answers "unknown case", and the
  * client must take that as a restart too (fixed in clients/cosim, 7d5cdbd,
  * after this test first failed). */
@@ -108,21 +111,23 @@ int main(int argc, char **argv)
     FVT_CHECK(fvp_wait(&srv, 10.0) == 128 + SIGKILL);
     struct timespec pause = { (time_t)delay, (long)(1e9 * (delay - (double)(time_t)delay)) };
     nanosleep(&pause, NULL);
-    FVT_CHECK(fvd_start_server(&srv, "rel-restart-3", NULL));
+    FVT_CHECK(fvd_start_server(&srv, "rel-restart-2", NULL));
     double t_restart = rel_now() - t_kill, t_next = -1;
     int reconnected = 0;
     while (fvp_read_line(&cl, line, sizeof line, 120.0)) {
         if (t_next < 0 && strncmp(line, "inc ", 4) == 0)
             t_next = rel_now() - t_kill;
-        if (strstr(line, "reconnected 1 time"))
+        if (strstr(line, "server restarted: case re-opened 1 time(s) on rel-restart-2"))
             reconnected = 1;
+        if (strstr(line, "moved") || strstr(line, "went away"))
+            reconnected = -1;  /* a restart is not a move */
     }
     st = fvp_wait(&cl, 60.0);
     printf("killed run: server killed at inc 1 it 3, new server %.2f s later, next iteration %.2f s after the "
            "kill, client exit %d after %.2f s, reconnect reported %d\n",
            t_restart, t_next, st, rel_now() - t_kill, reconnected);
     FVT_CHECK(st == 0);
-    FVT_CHECK(reconnected);
+    FVT_CHECK(reconnected == 1);
     FVT_CHECK(fvd_stop_server(&srv) == 0);
 
     cJSON *a = fvt_load_json(out1), *b = fvt_load_json(out2);

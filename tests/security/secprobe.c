@@ -95,12 +95,21 @@ struct client_slot {
     long requests;
 };
 
+/* Requests are addressed to one server of the pool (its partition,
+ * docs/SERVER.md); the probe server calls itself "probe". */
+static const char *request_partition(void)
+{
+    static char part[FVW_PARTITION_LEN];
+    fvw_server_partition("probe", part);
+    return part;
+}
+
 static int run_server(int domain, double secs)
 {
     dds_entity_t pp = make_participant(domain);
     if (pp < 0)
         return 3;
-    dds_entity_t rd = make_reader(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_reader");
+    dds_entity_t rd = make_reader(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, request_partition(), fvw_qos_request(), "request_reader");
     dds_entity_t st = make_writer(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_writer");
     dds_entity_t reply_topic = dds_create_topic(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, NULL, NULL);
     if (rd < 0 || st < 0 || reply_topic < 0) {
@@ -218,7 +227,7 @@ static int run_client(int domain, const char *hex, int n, double timeout)
     dds_entity_t pp = make_participant(domain);
     if (pp < 0)
         return 3;
-    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_writer");
+    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, request_partition(), fvw_qos_request(), "request_writer");
     dds_entity_t rd = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, part, fvw_qos_reply(), "reply_reader");
     if (wr < 0 || rd < 0) {
         dds_delete(pp);
@@ -300,7 +309,7 @@ static int run_snoop(int domain, const char *read_hex, const char *write_hex, do
     char wild[FVW_PARTITION_LEN];
     snprintf(wild, sizeof wild, "%s.client.*", fvw_service() ? fvw_service() : "flexvlm");
     dds_entity_t rd_all = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, wild, fvw_qos_reply(), "wildcard_reader");
-    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_writer");
+    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, request_partition(), fvw_qos_request(), "request_writer");
     dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_reader");
     long received = 0, status_seen = 0, written = 0, wmatched = 0;
     double t0 = now_s();
@@ -354,7 +363,7 @@ static int run_monitor(int domain, double secs)
         return 3;
     dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_reader");
     dds_entity_t it = make_reader(pp, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, fvw_service(), fvw_qos_iteration(), "iteration_reader");
-    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_service(), fvw_qos_request(), "request_writer");
+    dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, request_partition(), fvw_qos_request(), "request_writer");
     dds_entity_t sw = make_writer(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_writer");
     char part[FVW_PARTITION_LEN];
     uint8_t zero[16] = { 0 };
