@@ -67,6 +67,7 @@ static void on_status(fvs_server *s, const flexvlm_ServerStatus *st, const dds_s
             fvs_log(FVS_LOG_WARN, "pool: server %s speaks protocol %u, this one %u: a client can use only the "
                     "servers of its own version", p->id, st->protocol_version, flexvlm_PROTOCOL_VERSION);
     }
+    p->ih = info->instance_handle;
     p->protocol = st->protocol_version;
     p->clients = st->clients;
 }
@@ -83,15 +84,14 @@ void fvs_pool_take(fvs_server *s)
         if (info.valid_data && info.instance_state == DDS_IST_ALIVE) {
             on_status(s, st, &info);
         } else if (info.instance_state != DDS_IST_ALIVE) {
-            /* The key of an instance that lost its writers. */
-            flexvlm_ServerStatus key;
-            memset(&key, 0, sizeof key);
-            if (dds_instance_get_key(s->r_status, info.instance_handle, &key) == DDS_RETCODE_OK) {
-                if (key.server_id && strcmp(key.server_id, s->cfg.server_id) != 0)
-                    drop_peer(s, key.server_id,
-                              info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED ? "stopped" : "liveliness lost");
-                dds_sample_free(&key, &flexvlm_ServerStatus_desc, DDS_FREE_CONTENTS);
-            }
+            /* By instance handle: the reader may drop an instance without
+             * writers as soon as its last sample is taken, key and all. */
+            char id[128] = "";
+            for (fvs_peer *p = s->peers; p; p = p->next)
+                if (p->ih == info.instance_handle)
+                    snprintf(id, sizeof id, "%s", p->id);
+            if (id[0])
+                drop_peer(s, id, info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED ? "stopped" : "liveliness lost");
         }
         dds_return_loan(s->r_status, buf, n);
     }

@@ -101,6 +101,7 @@ typedef struct {
 /* Another server of the pool, as seen in its ServerStatus. */
 typedef struct fvs_peer {
     char id[128];
+    dds_instance_handle_t ih;    /* of its ServerStatus instance in our reader */
     unsigned protocol;
     int clients;
     struct fvs_peer *next;

@@ -79,6 +79,10 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     s->r_hello = dds_create_reader(sub_mine, s->t_hello, qpres, NULL);
     s->r_hello_legacy = dds_create_reader(sub, s->t_hello, qpres, NULL);
     s->r_status = dds_create_reader(sub, s->t_status, qpres, NULL);
+    /* No auto-dispose: a server that stops (or a duplicate id that stops
+     * itself) must not dispose an instance another live writer of the same
+     * key still holds; readers see NOT_ALIVE_NO_WRITERS when the last goes. */
+    dds_qset_writer_data_lifecycle(qpres, false);
     s->w_status = dds_create_writer(pub, s->t_status, qpres, NULL);
     s->w_peers = dds_create_writer(pub, s->t_peers, qpres, NULL);
     dds_delete_qos(qreq);

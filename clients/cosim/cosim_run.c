@@ -12,6 +12,7 @@
 #include "report.h"
 #include "flexvlm_client.h"
 #include "flexvlm_types.h"
+#include "flexvlm_wire.h"
 
 #include <errno.h>
 #include <math.h>
@@ -151,8 +152,17 @@ static int resilient_aero(void *ctx, const double *xyz, const fv_flow *flow, int
                 continue;
             }
         }
+        /* Calls shorter than the server's lease can time out before its
+         * liveliness lapses: give it one lease to show whether it is gone. */
+        if (rc == FV_ERR_IO && attempt < 3 && l->reconnect_timeout > 0) {
+            double until = now_s() + FVW_LEASE_SEC + 1.0;
+            while (fvc_server_alive(l->client) && now_s() < until) {
+                struct timespec pause = {0, 50000000};
+                nanosleep(&pause, NULL);
+            }
+        }
         /* Only a transport failure with the server's liveliness gone means
-         * "server restarted"; an error reply is the answer and stands. */
+         * "server lost"; an error reply is the answer and stands. */
         if (rc != FV_ERR_IO || attempt >= 3 || l->reconnect_timeout <= 0 || fvc_server_alive(l->client))
             return rc;
         fv_error rerr;

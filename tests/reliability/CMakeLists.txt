@@ -16,7 +16,7 @@ add_executable(fvrel_client relclient.c)
 target_link_libraries(fvrel_client PRIVATE fvrel_common flexvlm_client fvtest)
 
 add_library(fvrel_driver STATIC reldriver.c)
-target_link_libraries(fvrel_driver PUBLIC fvs_test_driver fvrel_common)
+target_link_libraries(fvrel_driver PUBLIC fvs_test_driver fvrel_common PkgConfig::CJSON)
 target_compile_definitions(fvrel_driver PRIVATE FVREL_CLIENT_EXE="$<TARGET_FILE:fvrel_client>")
 
 function(fv_rel_test name)
@@ -35,6 +35,10 @@ target_compile_definitions(test_rel_server_restart PRIVATE FVREL_BEAM_EXE="$<TAR
 add_test(NAME test_rel_quick_restart COMMAND test_rel_server_restart 1.0)
 set_tests_properties(test_rel_quick_restart PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 240
                      LABELS "reliability-fast;cosim")
+# A pool of three servers, one killed under its client: the client moves
+# and finishes with the uninterrupted run's numbers; then all killed.
+fv_rel_test(test_rel_failover TIMEOUT 240 LIBS PkgConfig::CJSON DEPENDS flexvlm_beam_client)
+target_compile_definitions(test_rel_failover PRIVATE FVREL_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>")
 fv_rel_test(test_rel_stalled_reader TIMEOUT 240)
 fv_rel_test(test_rel_load TIMEOUT 300)
 if(FLEXVLM_RELIABILITY_FULL)

@@ -1,5 +1,7 @@
 /* Driver-side helpers of the reliability tests (reldriver.h). */
 #include "reldriver.h"
+
+#include <cjson/cJSON.h>
 #include "relcommon.h"
 
 #include <stdio.h>
@@ -68,4 +70,41 @@ int rel_read_done(fvp_child *c, rel_done *d, double timeout)
             return 1;
     }
     return 0;
+}
+
+/* 1 if a and b are equal, numbers bitwise, skipping keys "t_*"; *where
+ * names the first difference. */
+int rel_same_json(const cJSON *a, const cJSON *b, char *where, size_t n)
+{
+    if (!a || !b || a->type != b->type) {
+        snprintf(where, n, "%s (type)", a && a->string ? a->string : "?");
+        return 0;
+    }
+    if (cJSON_IsNumber(a)) {
+        if (memcmp(&a->valuedouble, &b->valuedouble, sizeof(double))) {
+            snprintf(where, n, "%s: %.17g vs %.17g", a->string ? a->string : "[]", a->valuedouble, b->valuedouble);
+            return 0;
+        }
+        return 1;
+    }
+    if (cJSON_IsString(a))
+        return strcmp(a->valuestring, b->valuestring) == 0 || (snprintf(where, n, "%s", a->string), 0);
+    if (cJSON_IsArray(a) || cJSON_IsObject(a)) {
+        const cJSON *x = a->child, *y = b->child;
+        for (; x && y; x = x->next, y = y->next) {
+            if (x->string && strncmp(x->string, "t_", 2) == 0)
+                continue;
+            if ((x->string || y->string) && (!x->string || !y->string || strcmp(x->string, y->string))) {
+                snprintf(where, n, "key %s vs %s", x->string ? x->string : "-", y->string ? y->string : "-");
+                return 0;
+            }
+            if (!rel_same_json(x, y, where, n))
+                return 0;
+        }
+        if (x || y) {
+            snprintf(where, n, "%s: lengths", a->string ? a->string : "[]");
+            return 0;
+        }
+    }
+    return 1;
 }

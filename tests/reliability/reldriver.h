@@ -6,6 +6,8 @@
 #include "driver.h"
 #include "proc.h"
 
+#include <stddef.h>
+
 typedef struct {
     int n, bad;
     double p50, p90, p99, max;  /* ms */
@@ -25,5 +27,10 @@ int rel_read_latencies(const char *lat_path, double **v, int *n);
 int rel_read_done(fvp_child *c, rel_done *d, double timeout);
 /* Waits for the line `want` (other lines skipped). */
 int rel_wait_line(fvp_child *c, const char *want, double timeout);
+
+/* 1 if two JSON documents are equal, numbers bitwise, keys "t_*" (timings)
+ * skipped; *where names the first difference. */
+struct cJSON;
+int rel_same_json(const struct cJSON *a, const struct cJSON *b, char *where, size_t n);
 
 #endif

@@ -28,43 +28,6 @@
 #include <time.h>
 #include <unistd.h>
 
-/* 1 if a and b are equal, numbers bitwise, skipping keys "t_*"; *where
- * names the first difference. */
-static int same_json(const cJSON *a, const cJSON *b, char *where, size_t n)
-{
-    if (!a || !b || a->type != b->type) {
-        snprintf(where, n, "%s (type)", a && a->string ? a->string : "?");
-        return 0;
-    }
-    if (cJSON_IsNumber(a)) {
-        if (memcmp(&a->valuedouble, &b->valuedouble, sizeof(double))) {
-            snprintf(where, n, "%s: %.17g vs %.17g", a->string ? a->string : "[]", a->valuedouble, b->valuedouble);
-            return 0;
-        }
-        return 1;
-    }
-    if (cJSON_IsString(a))
-        return strcmp(a->valuestring, b->valuestring) == 0 || (snprintf(where, n, "%s", a->string), 0);
-    if (cJSON_IsArray(a) || cJSON_IsObject(a)) {
-        const cJSON *x = a->child, *y = b->child;
-        for (; x && y; x = x->next, y = y->next) {
-            if (x->string && strncmp(x->string, "t_", 2) == 0)
-                continue;
-            if ((x->string || y->string) && (!x->string || !y->string || strcmp(x->string, y->string))) {
-                snprintf(where, n, "key %s vs %s", x->string ? x->string : "-", y->string ? y->string : "-");
-                return 0;
-            }
-            if (!same_json(x, y, where, n))
-                return 0;
-        }
-        if (x || y) {
-            snprintf(where, n, "%s: lengths", a->string ? a->string : "[]");
-            return 0;
-        }
-    }
-    return 1;
-}
-
 static double num(const cJSON *o, const char *k)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, k);
@@ -134,7 +97,7 @@ int main(int argc, char **argv)
     FVT_CHECK(a && b);
     if (a && b) {
         char where[256] = "";
-        int same = same_json(a, b, where, sizeof where);
+        int same = rel_same_json(a, b, where, sizeof where);
         const cJSON *tip = cJSON_GetObjectItemCaseSensitive(b, "tip_displacement");
         printf("CL %.17g / %.17g, iterations %g / %g, tip dz %.6f m: %s%s\n", num(a, "CL"), num(b, "CL"),
                num(a, "iterations"), num(b, "iterations"),
