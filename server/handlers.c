@@ -57,19 +57,19 @@ void fvs_reply_send_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_
 {
     /* Every reply type starts with the client id; set it here once. */
     memcpy(reply, c->id, 16);
-    /* Written outside the server lock: a write that blocks (a reliable
-     * writer throttled by a reader that stopped acknowledging) holds up only
-     * this worker, never the dispatcher or another client's reply. The job
-     * holds a reference to c, so its writers exist until we are done. A
-     * resend of seq arriving before the cache_put below finds seq still in
-     * flight and is dropped: the reply is already on its way. */
+    /* Write, cache and leave the in-flight set in one step under the lock: a
+     * client that resends seq right after this reply arrived must find it
+     * in the cache (not in flight, which would drop the resend; writing
+     * first and caching after lost exactly that race in test_server_interleaved).
+     * Writes are KEEP_LAST: test_rel_stalled_reader shows a frozen reader's
+     * writes do not hold up another client. */
+    pthread_mutex_lock(&s->lock);
     if (!c->gone) {
         dds_return_t r = dds_write(writer_for(c, kind), reply);
         if (r < 0)
             fvs_log(FVS_LOG_WARN, "client %.8s seq %llu: reply write failed: %s", c->hex,
                     (unsigned long long)seq, dds_strretcode(r));
     }
-    pthread_mutex_lock(&s->lock);
     if (cache)
         fvs_client_cache_put(s, c, seq, kind, reply);
     else
