@@ -5,6 +5,10 @@
  * bitwise (client-server against in-process) must compare equal from their
  * files. Non-finite values become null. Keys: docs/COUPLING.md. */
 #include "flexvlm/coupling.h"
+#include "flexvlm/section_loads.h"
+
+#include <math.h>
+#include <stdlib.h>
 #include "flexvlm/io.h"
 
 #include <cjson/cJSON.h>
@@ -132,6 +136,41 @@ static int add_span(cJSON *root, const fv_coupled_result *r)
              add(s, "load", darray(f->strip_load, n))));
 }
 
+static cJSON *section_array(const fv_mesh *m, const double *xyz, const fv_results *res, double f)
+{
+    fv_section_load *sl = calloc((size_t)m->nb + 1, sizeof *sl);
+    fv_error e;
+    if (!sl || fv_section_loads(m, xyz, res, f, sl, &e) != FV_OK) {
+        free(sl);
+        return cJSON_CreateNull(); /* not computable (failed run): null, not zeros */
+    }
+    cJSON *a = cJSON_CreateArray();
+    for (int i = 0; a && i <= m->nb; i++) {
+        cJSON *o = cJSON_CreateObject();
+        if (!o || !cJSON_AddItemToArray(a, o)) {
+            cJSON_Delete(o);
+            cJSON_Delete(a);
+            a = NULL;
+            break;
+        }
+        put(o, "y", sl[i].y);
+        put(o, "shear", sl[i].shear);
+        put(o, "bending", sl[i].bending);
+        put(o, "torque", sl[i].torque);
+    }
+    free(sl);
+    return a;
+}
+
+/* Aerodynamic section loads, body axes, flexible and rigid side by side. */
+static int add_section_loads(cJSON *root, const fv_case *c, const fv_mesh *m, const fv_coupled_result *r)
+{
+    double f = fv_section_axis_fraction(c);
+    put(root, "section_axis_chord_fraction", m->ea_row >= 0 ? NAN : f);
+    return add(root, "section_loads", section_array(m, r->xyz, &r->results, f)) &&
+           add(root, "section_loads_rigid", section_array(m, m->xyz, &r->rigid, f));
+}
+
 static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result *r,
                     const fv_iteration_log *h, const char *error_msg)
 {
@@ -175,6 +214,8 @@ static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result 
         ok = cJSON_AddItemToArray(incs, increment_entry(&r->increments[i]));
     if (ok && r->has_results)
         ok = add_span(root, r);
+    if (ok && r->has_results && m && r->xyz && r->n_nodes == m->n_nodes)
+        ok = add_section_loads(root, c, m, r);
     if (ok && r->xyz && m && r->n_nodes == m->n_nodes) {
         cJSON *nodes = add_array(root, "nodes");
         ok = nodes != NULL;

@@ -20,5 +20,6 @@
 #include "dynamics.h"
 #include "flutter.h"
 #include "dlm.h"
+#include "section_loads.h"
 
 #endif
