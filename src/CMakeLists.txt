@@ -20,3 +20,5 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/biot_savart.c PROPE
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dynamics/dlm_kernel.c
   ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/dlm_line.c PROPERTIES
   COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fcx-limited-range")
+# The GMRES matrix products stream the N x N matrix: -O3 vectorises them.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/krylov.c PROPERTIES COMPILE_OPTIONS "-O3")

@@ -1,4 +1,4 @@
-/* `flexvlm bench [--panels N] [--json FILE]`: speed and memory of the
+/* `flexvlm bench [--panels N] [--threads T] [--json FILE]`: speed and memory of the
  * solver on a rectangular wing (chord 1 m, semi-span 8 m, 16 chordwise
  * panels) at N = 256 .. 8192 panels, or the N given. Each size also times
  * LAPACK dgetrf alone on a random N x N matrix in the same run, so that the
@@ -6,13 +6,18 @@
  * carry over between machines. Memory is the solver's own accounting of
  * what it holds (peak_bytes) and the process high-water mark (max_rss).
  *
- * The handle solves three node sets in turn (each a small deformation of
- * the last): the first two each touch a fresh N x N buffer, whose page
- * faults cost here as much as the assembly (first_solve_s reports the
- * first), the third and fourth reuse a buffer, as every later step of a
- * coupling loop does; the faster of them gives the table's figures. On a
- * shared machine the minimum of repeats is the least noisy figure, so
- * dgetrf alone is also timed twice and the minimum kept. */
+ * The full-solve figures come from a handle with solver.resolve "refactor"
+ * solving four node sets in turn (each bent 1e-4 y^2 more than the last):
+ * the first touches a fresh N x N buffer, whose page faults cost here as
+ * much as the assembly (first_solve_s reports it), the third and fourth
+ * reuse it, as every later step of a coupling loop does; the faster of them
+ * gives the table's figures. The deformed figures are late-coupling-like
+ * changes (1e-7 y^2 more, 6.4 um at the tip): deformed_refactor_s on the
+ * same handle, deformed_resolve_s on an "auto" handle whose factors are of
+ * the first full solve (GMRES steps in krylov_iterations). On a shared
+ * machine the minimum of repeats is the least noisy figure, so dgetrf alone
+ * is also timed twice and the minimum kept. --threads sets solver.threads
+ * (0 = online cores). */
 #include "commands.h"
 #include "fvargs.h"
 #include "flexvlm/flexvlm.h"
@@ -28,8 +33,11 @@ typedef struct {
     int n_panels, nb, npc;
     double geometry, assembly, factorisation, solve, loads, drag, total;
     double flow_resolve, dgetrf, first_solve;
-    double CL;
-    size_t peak_bytes;
+    double deformed_resolve, deformed_refactor, krylov_time, deformed_assembly, deformed_loads;
+    double krylov_residual;
+    int krylov_iterations, krylov_path;
+    double CL, deformed_CL;
+    size_t peak_bytes, deformed_peak_bytes;
     long max_rss;
 } bench_row;
 
@@ -74,7 +82,95 @@ static int time_dgetrf(int n, double *seconds)
     return info != 0;
 }
 
-static int bench_one(int n_panels, bench_row *row)
+/* The benchmark wing: rectangular, chord 1 m, semi-span 8 m. */
+static void bench_case(fv_case *c, fv_region *reg, int nb, int npc, fv_resolve_mode mode, int threads)
+{
+    fv_case_init(c);
+    memset(reg, 0, sizeof *reg);
+    reg->root_te[0] = 1.0;
+    reg->tip_le[1] = 8.0;
+    reg->tip_te[0] = 1.0;
+    reg->tip_te[1] = 8.0;
+    reg->n_span = nb;
+    c->n_regions = 1;
+    c->regions = reg;
+    c->n_chord = npc;
+    c->s_ref = 16.0;
+    c->c_ref = 1.0;
+    c->b_ref = 16.0;
+    c->flow.speed = 10.0;
+    c->flow.density = 1.225;
+    c->flow.alpha_deg = 3.0;
+    c->solver.resolve = mode;
+    c->solver.threads = threads;
+}
+
+typedef struct {
+    fv_solver *s;
+    fv_results r;
+    double *x;
+    size_t nx;
+} bench_handle;
+
+static int handle_open(bench_handle *h, int nb, int npc, fv_resolve_mode mode, int threads)
+{
+    fv_case c;
+    fv_region reg;
+    fv_mesh m;
+    fv_error err;
+    memset(h, 0, sizeof *h);
+    bench_case(&c, &reg, nb, npc, mode, threads);
+    int rc = fv_mesh_build(&c, &m, &err);
+    if (!rc) {
+        rc = fv_solver_create(&c, &m, &h->s, &err);
+        fv_mesh_free(&m);
+    }
+    if (!rc)
+        rc = fv_solver_results_alloc(h->s, &h->r, &err);
+    if (!rc) {
+        h->nx = 3 * (size_t)fv_solver_mesh(h->s)->n_nodes;
+        h->x = malloc(h->nx * sizeof *h->x);
+        if (h->x)
+            memcpy(h->x, fv_solver_mesh(h->s)->xyz, h->nx * sizeof *h->x);
+        else
+            rc = fv_fail(&err, FV_ERR_NOMEM, "bench nodes");
+    }
+    if (rc) {
+        fprintf(stderr, "bench: %s\n", err.msg);
+        if (h->s)
+            fv_results_free(&h->r);
+        fv_solver_destroy(h->s);
+        free(h->x);
+        memset(h, 0, sizeof *h);
+    }
+    return rc != 0;
+}
+
+static void handle_close(bench_handle *h)
+{
+    free(h->x);
+    fv_results_free(&h->r);
+    fv_solver_destroy(h->s);
+}
+
+/* Bend the wing by k y^2 more and solve; stats of that solve. */
+static int bend_solve(bench_handle *h, double k, fv_solver_stats *st)
+{
+    fv_error err;
+    for (size_t j = 2; j < h->nx; j += 3)
+        h->x[j] += k * h->x[j - 1] * h->x[j - 1];
+    int rc = fv_solver_solve(h->s, h->x, NULL, &h->r, &err);
+    if (rc)
+        fprintf(stderr, "bench: %s\n", err.msg);
+    fv_solver_get_stats(h->s, st);
+    return rc != 0;
+}
+
+/* A late coupling iteration moves the nodes by micrometres: 1e-7 y^2 is
+ * 6.4 um at the tip, on top of the 1e-4 y^2 steps of the full solves. */
+#define BENCH_LATE_BEND 1e-7
+
+static int bench_one(int n_panels, int threads, bench_row *row)
 {
     int npc = n_panels >= 256 ? 16 : 4;
     if (n_panels % npc)
@@ -93,94 +189,77 @@ static int bench_one(int n_panels, bench_row *row)
         fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
         return 1;
     }
-
-    fv_case c;
-    fv_case_init(&c);
-    fv_region reg;
-    memset(&reg, 0, sizeof reg);
-    reg.root_te[0] = 1.0;
-    reg.tip_le[1] = 8.0;
-    reg.tip_te[0] = 1.0;
-    reg.tip_te[1] = 8.0;
-    reg.n_span = nb;
-    c.n_regions = 1;
-    c.regions = &reg;
-    c.n_chord = npc;
-    c.s_ref = 16.0;
-    c.c_ref = 1.0;
-    c.b_ref = 16.0;
-    c.flow.speed = 10.0;
-    c.flow.density = 1.225;
-    c.flow.alpha_deg = 3.0;
-
-    fv_error err;
-    fv_mesh m;
-    fv_solver *s = NULL;
-    fv_results r;
-    int rc = fv_mesh_build(&c, &m, &err);
-    if (!rc) {
-        rc = fv_solver_create(&c, &m, &s, &err);
-        fv_mesh_free(&m);
-    }
-    c.regions = NULL; /* reg is on the stack; the solver took a copy */
     row->dgetrf = again < row->dgetrf ? again : row->dgetrf;
-    if (!rc)
-        rc = fv_solver_results_alloc(s, &r, &err);
-    if (rc) {
-        fprintf(stderr, "bench: %s\n", err.msg);
-        fv_solver_destroy(s);
+
+    /* Full solves: forced refactorisation (today's figures). */
+    bench_handle h;
+    if (handle_open(&h, nb, npc, FV_RESOLVE_REFACTOR, threads))
         return 1;
-    }
-    size_t nx = 3 * (size_t)fv_solver_mesh(s)->n_nodes;
-    double *x = malloc(nx * sizeof *x);
-    if (!x) {
-        fv_results_free(&r);
-        fv_solver_destroy(s);
-        return 1;
-    }
-    memcpy(x, fv_solver_mesh(s)->xyz, nx * sizeof *x);
-    fv_solver_stats st;
-    memset(&st, 0, sizeof st);
-    fv_solver_stats best;
+    fv_solver_stats st, best;
     memset(&best, 0, sizeof best);
+    int rc = 0;
     for (int step = 0; step < 4 && !rc; step++) {
-        for (size_t k = 2; k < nx; k += 3) /* bend the wing a little more */
-            x[k] += 1e-4 * x[k - 1] * x[k - 1];
-        rc = fv_solver_solve(s, x, NULL, &r, &err);
-        fv_solver_get_stats(s, &st);
+        rc = bend_solve(&h, 1e-4, &st);
         if (step == 0)
             row->first_solve = st.t_total;
         if (step >= 2 && (step == 2 || st.t_total < best.t_total))
             best = st;
     }
-    st = best;
-    row->geometry = st.t_geometry;
-    row->assembly = st.t_assemble;
-    row->factorisation = st.t_factorise;
-    row->solve = st.t_solve;
-    row->loads = st.t_loads;
-    row->drag = st.t_drag;
-    row->total = st.t_total;
-    row->peak_bytes = st.bytes;
-    row->CL = r.CL;
+    row->geometry = best.t_geometry;
+    row->assembly = best.t_assemble;
+    row->factorisation = best.t_factorise;
+    row->solve = best.t_solve;
+    row->loads = best.t_loads;
+    row->drag = best.t_drag;
+    row->total = best.t_total;
+    row->peak_bytes = best.bytes;
+    row->CL = h.r.CL;
     if (!rc) {
-        fv_flow f = c.flow;
+        fv_flow f = fv_solver_case(h.s)->flow;
         f.alpha_deg = 4.0;
         f.speed = 12.0;
+        fv_error err;
         double t0 = now_s();
-        rc = fv_solver_solve(s, x, &f, &r, &err); /* same nodes: no refactorisation */
+        rc = fv_solver_solve(h.s, h.x, &f, &h.r, &err); /* same nodes: no refactorisation */
         row->flow_resolve = now_s() - t0;
+        if (rc)
+            fprintf(stderr, "bench: %s\n", err.msg);
     }
-    free(x);
-    row->max_rss = max_rss_bytes();
+    /* a late-iteration deformation, forced refactorisation */
+    for (int k = 0; k < 2 && !rc; k++) {
+        rc = bend_solve(&h, BENCH_LATE_BEND, &st);
+        if (k == 0 || st.t_total < row->deformed_refactor)
+            row->deformed_refactor = st.t_total;
+    }
+    handle_close(&h);
     if (rc)
-        fprintf(stderr, "bench: %s\n", err.msg);
-    fv_results_free(&r);
-    fv_solver_destroy(s);
+        return 1;
+
+    /* The same late deformations, automatic path (GMRES on the factors of
+     * the first, full solve). */
+    if (handle_open(&h, nb, npc, FV_RESOLVE_AUTO, threads))
+        return 1;
+    rc = bend_solve(&h, 1e-4, &st);
+    for (int k = 0; k < 3 && !rc; k++) {
+        rc = bend_solve(&h, BENCH_LATE_BEND, &st);
+        if (k == 0 || st.t_total < row->deformed_resolve) {
+            row->deformed_resolve = st.t_total;
+            row->krylov_time = st.t_krylov;
+            row->deformed_assembly = st.t_assemble;
+            row->deformed_loads = st.t_loads;
+        }
+        row->krylov_iterations = st.last_krylov_steps;
+        row->krylov_path = st.last_path == FV_PATH_KRYLOV;
+        row->krylov_residual = st.last_residual;
+    }
+    row->deformed_peak_bytes = st.bytes;
+    row->deformed_CL = h.r.CL;
+    handle_close(&h);
+    row->max_rss = max_rss_bytes();
     return rc != 0;
 }
 
-static void write_json(FILE *f, const bench_row *rows, int n)
+static void write_json(FILE *f, const bench_row *rows, int n, int threads)
 {
     fprintf(f, "{\n  \"benchmark\": \"rectangular wing, chord 1 m, semi-span 8 m\",\n  \"sizes\": [\n");
     for (int k = 0; k < n; k++) {
@@ -191,12 +270,20 @@ static void write_json(FILE *f, const bench_row *rows, int n)
                 "\"loads_s\": %.6f, \"drag_s\": %.6f, \"total_s\": %.6f, \"dgetrf_s\": %.6f, "
                 "\"total_over_dgetrf\": %.4f, \"flow_resolve_s\": %.6f, "
                 "\"flow_resolve_over_total\": %.6f, \"first_solve_s\": %.6f, \"peak_bytes\": %zu, "
-                "\"peak_over_n2_doubles\": %.4f, \"max_rss_bytes\": %ld, \"CL\": %.8f}%s\n",
+                "\"peak_over_n2_doubles\": %.4f, \"max_rss_bytes\": %ld, \"CL\": %.8f, "
+                "\"deformed_resolve_s\": %.6f, \"deformed_refactor_s\": %.6f, "
+                "\"deformed_resolve_over_total\": %.4f, \"krylov_iterations\": %d, "
+                "\"krylov_path\": %s, \"krylov_s\": %.6f, \"krylov_residual\": %.3e, "
+                "\"deformed_assembly_s\": %.6f, \"deformed_loads_s\": %.6f, "
+                "\"deformed_peak_bytes\": %zu, \"threads\": %d}%s\n",
                 b->n_panels, b->nb, b->npc, b->geometry, b->assembly, b->factorisation, b->solve,
                 b->loads, b->drag, b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve,
                 b->flow_resolve / b->total, b->first_solve, b->peak_bytes,
                 (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels), b->max_rss, b->CL,
-                k + 1 < n ? "," : "");
+                b->deformed_resolve, b->deformed_refactor, b->deformed_resolve / b->total,
+                b->krylov_iterations, b->krylov_path ? "true" : "false", b->krylov_time,
+                b->krylov_residual, b->deformed_assembly, b->deformed_loads, b->deformed_peak_bytes,
+                threads, k + 1 < n ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
 }
@@ -211,11 +298,11 @@ int fv_cmd_bench(int argc, char **argv)
         {.name = "--json", .kind = FVA_STRING, .target = &json, .metavar = "FILE", .help = "also write the table as JSON"},
         {.name = "--dlm", .kind = FVA_FLAG, .target = &dlm,
          .help = "doublet-lattice Q(k) at 12 reduced frequencies against 12 zgetrf (default 2000 panels)"},
-        {.name = "--threads", .kind = FVA_INT, .target = &threads, .metavar = "T", .lo = 1, .hi = 256,
-         .help = "--dlm: kernel assembly threads (default: online cores)"},
+        {.name = "--threads", .kind = FVA_INT, .target = &threads, .metavar = "T", .lo = 0, .hi = FV_MAX_THREADS,
+         .help = "threads: solver.threads of the benchmark handles, or the --dlm kernel assembly (default 0 = online cores)"},
         {.kind = FVA_END},
     };
-    const fva_spec spec = {.program = "flexvlm bench", .synopsis = "[--panels N] [--json FILE] [--dlm [--threads T]]",
+    const fva_spec spec = {.program = "flexvlm bench", .synopsis = "[--panels N] [--threads T] [--json FILE] [--dlm]",
                            .about = "Speed and memory of the solver on a rectangular wing, against LAPACK dgetrf alone.",
                            .groups = {opts}};
     fv_error err0;
@@ -238,13 +325,19 @@ int fv_cmd_bench(int argc, char **argv)
            "fact_s", "solve_s", "loads_s", "drag_s", "total_s", "dgetrf_s", "tot/getrf",
            "flow_s", "flow/tot", "mem/N2", "first_s");
     for (int k = 0; k < n_sizes; k++) {
-        if (bench_one(sizes[k], &rows[k]))
+        if (bench_one(sizes[k], threads, &rows[k]))
             return 1;
         const bench_row *b = &rows[k];
         printf("%7d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.5f %9.5f %8.3f %8.4f\n",
                b->n_panels, b->geometry, b->assembly, b->factorisation, b->solve, b->loads, b->drag,
                b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve, b->flow_resolve / b->total,
                (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels), b->first_solve);
+        printf("%7s deformed: resolve_s %.4f (%.3f of total, %s, %d GMRES steps, residual %.1e, "
+               "asm %.4f krylov %.4f loads %.4f), refactor_s %.4f, mem/N2 %.3f\n",
+               "", b->deformed_resolve, b->deformed_resolve / b->total,
+               b->krylov_path ? "krylov" : "refactorised", b->krylov_iterations, b->krylov_residual,
+               b->deformed_assembly, b->krylov_time, b->deformed_loads, b->deformed_refactor,
+               (double)b->deformed_peak_bytes / (8.0 * b->n_panels * (double)b->n_panels));
         fflush(stdout);
     }
     if (json) {
@@ -254,7 +347,7 @@ int fv_cmd_bench(int argc, char **argv)
             fprintf(stderr, "flexvlm bench: %s\n", err.msg);
             return 1;
         }
-        write_json(f, rows, n_sizes);
+        write_json(f, rows, n_sizes, threads);
         int bad = to_stdout ? fflush(stdout) != 0 || ferror(stdout) : fv_output_close(f, json, &err) != FV_OK;
         if (bad) {
             fprintf(stderr, "flexvlm bench: %s\n", to_stdout ? "standard output: write failed" : err.msg);

@@ -24,6 +24,8 @@ void fv_case_init(fv_case *c)
     c->solver.tip_correction = 1;
     c->solver.geometry_tolerance = 0.0;
     c->solver.span_spacing = FV_SPACING_UNIFORM;
+    c->solver.resolve = FV_RESOLVE_AUTO;
+    c->solver.threads = 0;
 
     c->structure.model = FV_STRUCT_NONE;
     c->structure.elements = 0;              /* the reader sets it to nb */

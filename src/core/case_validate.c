@@ -242,6 +242,11 @@ static int check_flow(const fv_case *c, fv_error *err)
         return fv_fail(err, FV_ERR_INVALID, "wing.span_spacing: unknown spacing %d", (int)c->solver.span_spacing);
     if (c->solver.tip_correction != 0 && c->solver.tip_correction != 1)
         return fv_fail(err, FV_ERR_INVALID, "solver.tip_correction: must be 0 or 1");
+    if ((unsigned)c->solver.resolve > FV_RESOLVE_KRYLOV)
+        return fv_fail(err, FV_ERR_INVALID, "solver.resolve: unknown mode %d", (int)c->solver.resolve);
+    if (c->solver.threads < 0 || c->solver.threads > FV_MAX_THREADS)
+        return fv_fail(err, FV_ERR_INVALID, "solver.threads: %d is not in 0..%d (0 = online cores)",
+                       c->solver.threads, FV_MAX_THREADS);
     return nonnegative(c->solver.geometry_tolerance, "solver.geometry_tolerance", err);
 }
 

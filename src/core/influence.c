@@ -3,6 +3,7 @@
  * cache logic and the numerics can be read (and tested) separately. */
 #include "influence.h"
 #include "biot_savart.h"
+#include "parallel.h"
 
 #include <string.h>
 
@@ -22,8 +23,12 @@ static fv_bs_row row_of(const fv_panels *g, int j)
 
 /* Targets are swept in blocks so that the target arrays, the columns or
  * accumulators and the 1/|r| of the previous line stay in the L1/L2 cache
- * while a block meets every horseshoe. */
-#define FV_TARGET_BLOCK 512
+ * while a block meets every horseshoe. The blocks are also the chunks of the
+ * parallel sweeps: each block writes only its own targets' rows (matrix) or
+ * entries (fields), and every target's arithmetic is the same whichever
+ * block or thread it falls in, so the results do not depend on the thread
+ * count, nor on the block size. */
+#define FV_TARGET_BLOCK 256
 
 static fv_bs_targets block_of(const fv_bs_targets *t, int m0, int n)
 {
@@ -36,17 +41,38 @@ static fv_bs_targets block_of(const fv_bs_targets *t, int m0, int n)
     return b;
 }
 
-void fv_influence_assemble(const fv_panels *g, double *a, double *work)
+typedef struct {
+    const fv_panels *g;
+    fv_bs_targets t;
+    double *a;                  /* assembly: the matrix */
+    const double *gam0, *gam1;  /* fields: circulations and the output */
+    double *u;
+} sweep_job;
+
+static void assemble_blocks(void *p, int begin, int end, int worker)
 {
-    fv_bs_targets t = {g->n_sys, g->cx, g->cy, g->cz, g->nx, g->ny, g->nz, NULL, NULL};
-    for (int m0 = 0; m0 < t.n; m0 += FV_TARGET_BLOCK) {
-        int nbk = t.n - m0 < FV_TARGET_BLOCK ? t.n - m0 : FV_TARGET_BLOCK;
-        fv_bs_targets b = block_of(&t, m0, nbk);
+    (void)worker;
+    const sweep_job *J = p;
+    const fv_panels *g = J->g;
+    double work[3 * FV_TARGET_BLOCK];
+    for (int m0 = begin; m0 < end; m0 += FV_TARGET_BLOCK) {
+        int nbk = end - m0 < FV_TARGET_BLOCK ? end - m0 : FV_TARGET_BLOCK;
+        fv_bs_targets b = block_of(&J->t, m0, nbk);
         for (int j = 0; j < g->npc; j++) {
             fv_bs_row r = row_of(g, j);
-            fv_bs_row_columns(&r, &b, a + (size_t)j * g->ns * g->n_sys + m0, g->n_sys, work);
+            fv_bs_row_columns(&r, &b, J->a + (size_t)j * g->ns * g->n_sys + m0, g->n_sys, work);
         }
     }
+}
+
+void fv_influence_assemble(const fv_panels *g, double *a, int n_threads)
+{
+    sweep_job J;
+    memset(&J, 0, sizeof J);
+    J.g = g;
+    J.t = (fv_bs_targets){g->n_sys, g->cx, g->cy, g->cz, g->nx, g->ny, g->nz, NULL, NULL};
+    J.a = a;
+    fv_parallel_for(g->n_sys, FV_TARGET_BLOCK, n_threads, assemble_blocks, &J);
 }
 
 int fv_field_size(const fv_panels *g, fv_field_kind kind)
@@ -54,33 +80,49 @@ int fv_field_size(const fv_panels *g, fv_field_kind kind)
     return kind == FV_FIELD_PIECES ? g->n_piece : g->n_wing;
 }
 
-void fv_influence_field(const fv_panels *g, fv_field_kind kind, const double *gam0,
-                        const double *gam1, double *u, double *work)
+static void field_blocks(void *p, int begin, int end, int worker)
 {
-    fv_bs_targets t;
-    memset(&t, 0, sizeof t);
-    switch (kind) {
-    case FV_FIELD_BACKWASH:
-        t.n = g->n_wing; t.x = g->mx; t.y = g->my; t.z = g->mz; t.row = g->row_mask;
-        break;
-    case FV_FIELD_SIDEWASH:
-        t.n = g->n_wing; t.x = g->sx; t.y = g->sy; t.z = g->sz; t.line = g->edge_line;
-        break;
-    case FV_FIELD_BOUND_MID:
-        t.n = g->n_wing; t.x = g->mx; t.y = g->my; t.z = g->mz;
-        break;
-    case FV_FIELD_PIECES:
-        t.n = g->n_piece; t.x = g->px; t.y = g->py; t.z = g->pz; t.line = g->piece_line;
-        break;
-    }
-    memset(u, 0, sizeof(double) * 6 * (size_t)t.n);
-    for (int m0 = 0; m0 < t.n; m0 += FV_TARGET_BLOCK) {
-        int nbk = t.n - m0 < FV_TARGET_BLOCK ? t.n - m0 : FV_TARGET_BLOCK;
-        fv_bs_targets b = block_of(&t, m0, nbk);
+    (void)worker;
+    const sweep_job *J = p;
+    const fv_panels *g = J->g;
+    const int n = J->t.n;
+    double work[2 * FV_TARGET_BLOCK];
+    for (int c = 0; c < 6; c++)
+        memset(J->u + (size_t)c * n + begin, 0, sizeof(double) * (size_t)(end - begin));
+    for (int m0 = begin; m0 < end; m0 += FV_TARGET_BLOCK) {
+        int nbk = end - m0 < FV_TARGET_BLOCK ? end - m0 : FV_TARGET_BLOCK;
+        fv_bs_targets b = block_of(&J->t, m0, nbk);
         for (int j = 0; j < g->npc; j++) {
             fv_bs_row r = row_of(g, j);
             size_t o = (size_t)j * g->ns;
-            fv_bs_row_field(&r, &b, gam0 + o, gam1 + o, u + m0, t.n, work);
+            fv_bs_row_field(&r, &b, J->gam0 + o, J->gam1 + o, J->u + m0, n, work);
         }
     }
+}
+
+void fv_influence_field(const fv_panels *g, fv_field_kind kind, const double *gam0,
+                        const double *gam1, double *u, int n_threads)
+{
+    sweep_job J;
+    memset(&J, 0, sizeof J);
+    fv_bs_targets *t = &J.t;
+    switch (kind) {
+    case FV_FIELD_BACKWASH:
+        t->n = g->n_wing; t->x = g->mx; t->y = g->my; t->z = g->mz; t->row = g->row_mask;
+        break;
+    case FV_FIELD_SIDEWASH:
+        t->n = g->n_wing; t->x = g->sx; t->y = g->sy; t->z = g->sz; t->line = g->edge_line;
+        break;
+    case FV_FIELD_BOUND_MID:
+        t->n = g->n_wing; t->x = g->mx; t->y = g->my; t->z = g->mz;
+        break;
+    case FV_FIELD_PIECES:
+        t->n = g->n_piece; t->x = g->px; t->y = g->py; t->z = g->pz; t->line = g->piece_line;
+        break;
+    }
+    J.g = g;
+    J.gam0 = gam0;
+    J.gam1 = gam1;
+    J.u = u;
+    fv_parallel_for(t->n, FV_TARGET_BLOCK, n_threads, field_blocks, &J);
 }

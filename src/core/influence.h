@@ -8,8 +8,9 @@
 
 /* a: n_sys x n_sys, column-major (LAPACK), a[m + n n_sys] = normal velocity
  * at control point m due to the unit horseshoe n, image included.
- * work: 3 n_sys doubles. */
-void fv_influence_assemble(const fv_panels *g, double *a, double *work);
+ * The targets are split over n_threads threads (fv_parallel_for): the
+ * matrix is bitwise the same for any thread count. */
+void fv_influence_assemble(const fv_panels *g, double *a, int n_threads);
 
 /* Which target set a field is evaluated on. */
 typedef enum {
@@ -21,9 +22,9 @@ typedef enum {
 
 int fv_field_size(const fv_panels *g, fv_field_kind kind);
 /* u: 6 n doubles (two circulation sets x three components, see
- * fv_bs_row_field), zeroed here. gam0/gam1: n_sys circulations.
- * work: 2 n doubles. */
+ * fv_bs_row_field), zeroed here. gam0/gam1: n_sys circulations. Threads
+ * as for the assembly, bitwise independent of n_threads. */
 void fv_influence_field(const fv_panels *g, fv_field_kind kind, const double *gam0,
-                        const double *gam1, double *u, double *work);
+                        const double *gam1, double *u, int n_threads);
 
 #endif

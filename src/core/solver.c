@@ -3,13 +3,11 @@
  * solutions and fields (solver_internal.h says why two bases suffice).
  * The cache rule is the whole point of this file: unchanged nodes reuse
  * everything, a flow change only recombines the bases, changed nodes
- * rebuild the geometry, reassemble and refactorise, and the previous
- * factorisation stays reachable for a later stale-factor preconditioner. */
-#define _DEFAULT_SOURCE /* madvise */
+ * rebuild the geometry and reassemble, then refactorise or solve by GMRES
+ * on the older factors (solver_resolve.c). */
 #include "solver_internal.h"
+#include "parallel.h"
 
-#include <lapacke.h>
-#include <sys/mman.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,42 +20,14 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* The N x N buffers: first touching 8 N^2 bytes of fresh 4 KiB pages costs
- * as much as the whole assembly here, so ask for transparent huge pages
- * (Linux; elsewhere, or if refused, this is a plain aligned allocation). */
-static double *alloc_matrix(size_t n)
-{
-    void *p = NULL;
-    size_t bytes = n * n * sizeof(double);
-    if (posix_memalign(&p, (size_t)2 << 20, bytes) != 0)
-        return NULL;
-#ifdef MADV_HUGEPAGE
-    madvise(p, bytes, MADV_HUGEPAGE);
-#endif
-    return p;
-}
-
-static void free_factors(fv_solver *s)
-{
-    for (int k = 0; k < 2; k++) {
-        free(s->lu[k]);
-        free(s->ipiv[k]);
-        s->lu[k] = NULL;
-        s->ipiv[k] = NULL;
-    }
-    s->cur = -1;
-    s->prev_valid = 0;
-}
-
 static void free_basis(fv_solver *s)
 {
     free(s->g_basis);
     free(s->field_a);
     free(s->field_b);
-    free(s->work);
-    s->g_basis = s->field_a = s->field_b = s->work = NULL;
-    s->work_len = 0;
+    s->g_basis = s->field_a = s->field_b = NULL;
     s->basis_valid = 0;
+    s->have_solution = 0;
 }
 
 int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err)
@@ -76,7 +46,7 @@ int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_err
     fv_solver *s = calloc(1, sizeof *s);
     if (!s)
         return fv_fail(err, FV_ERR_NOMEM, "solver handle");
-    s->cur = -1;
+    s->n_threads = c->solver.threads > 0 ? c->solver.threads : fv_parallel_online_cores();
     int rc = fv_case_copy(&s->c, c, err);
     if (rc) {
         free(s);
@@ -101,7 +71,7 @@ void fv_solver_destroy(fv_solver *s)
 {
     if (!s)
         return;
-    free_factors(s);
+    fv_solver_free_matrices(s);
     free_basis(s);
     fv_solver_free_geometry(s);
     free(s->geo_xyz);
@@ -129,81 +99,13 @@ static int ensure_basis_arrays(fv_solver *s, fv_error *err)
     const fv_panels *g = &s->g;
     size_t na = (size_t)g->n_wing;
     size_t nb = s->c.solver.loads == FV_LOADS_KJ ? (size_t)g->n_piece : (size_t)g->n_wing;
-    size_t nw = 3 * (size_t)(g->n_sys > g->n_piece ? g->n_sys : g->n_piece);
     s->g_basis = malloc(sizeof(double) * 2 * (size_t)g->n_sys);
     s->field_a = malloc(sizeof(double) * 6 * na);
     s->field_b = malloc(sizeof(double) * 6 * nb);
-    s->work = malloc(sizeof(double) * nw);
-    s->work_len = nw;
-    if (!s->g_basis || !s->field_a || !s->field_b || !s->work) {
+    if (!s->g_basis || !s->field_a || !s->field_b) {
         free_basis(s);
         return fv_fail(err, FV_ERR_NOMEM, "solver basis arrays (%zu panels)", na);
     }
-    return FV_OK;
-}
-
-/* Assemble into the free LU buffer, factorise, make it current. */
-static int refactorise(fv_solver *s, fv_error *err)
-{
-    const int n = s->g.n_sys;
-    int k = s->cur < 0 ? 0 : 1 - s->cur;
-    if (!s->lu[k]) {
-        s->lu[k] = alloc_matrix((size_t)n);
-        s->ipiv[k] = malloc(sizeof(int) * (size_t)n);
-        if (!s->lu[k] || !s->ipiv[k]) {
-            free(s->lu[k]);
-            free(s->ipiv[k]);
-            s->lu[k] = NULL;
-            s->ipiv[k] = NULL;
-            return fv_fail(err, FV_ERR_NOMEM, "influence matrix %d x %d", n, n);
-        }
-    }
-    double t0 = now_s();
-    fv_influence_assemble(&s->g, s->lu[k], s->work);
-    s->st.n_assemble++;
-    double t1 = now_s();
-    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, s->lu[k], n, s->ipiv[k]);
-    s->st.n_factorise++;
-    double t2 = now_s();
-    s->st.t_assemble = t1 - t0;
-    s->st.t_factorise = t2 - t1;
-    if (info != 0) {
-        /* the buffer is garbage now; the previous factorisation is untouched */
-        return fv_fail(err, FV_ERR_SINGULAR, "influence matrix: singular (dgetrf info %d)", (int)info);
-    }
-    s->prev_valid = s->cur >= 0;
-    s->cur = k;
-    return FV_OK;
-}
-
-/* Basis solutions (one dgetrs with two right-hand sides) and fields. */
-static int solve_basis(fv_solver *s, fv_error *err)
-{
-    const fv_panels *g = &s->g;
-    const int n = g->n_sys;
-    double t0 = now_s();
-    double *gx = s->g_basis, *gz = s->g_basis + n;
-    for (int m = 0; m < n; m++) {
-        gx[m] = -g->nx[m];
-        gz[m] = -g->nz[m];
-    }
-    lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2, s->lu[s->cur], n,
-                                     s->ipiv[s->cur], s->g_basis, n);
-    s->st.n_solve++;
-    if (info != 0)
-        return fv_fail(err, FV_ERR_SINGULAR, "influence system: dgetrs info %d", (int)info);
-    for (int m = 0; m < 2 * n; m++)
-        if (!isfinite(s->g_basis[m]))
-            return fv_fail(err, FV_ERR_SINGULAR, "influence system: non-finite circulation at panel %d",
-                           m % n);
-    double t1 = now_s();
-    int kj = s->c.solver.loads == FV_LOADS_KJ;
-    fv_influence_field(g, kj ? FV_FIELD_BOUND_MID : FV_FIELD_BACKWASH, gx, gz, s->field_a, s->work);
-    fv_influence_field(g, kj ? FV_FIELD_PIECES : FV_FIELD_SIDEWASH, gx, gz, s->field_b, s->work);
-    double t2 = now_s();
-    s->st.t_solve = t1 - t0;
-    s->st.t_loads = t2 - t1; /* the O(N^2) part of the loads; loads.c adds its O(N) part */
-    s->basis_valid = 1;
     return FV_OK;
 }
 
@@ -239,8 +141,10 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
     const double *nodes = xyz ? xyz : s->m.xyz;
     double t_start = now_s();
     s->st.t_geometry = s->st.t_assemble = s->st.t_factorise = 0.0;
-    s->st.t_solve = s->st.t_loads = s->st.t_drag = 0.0;
-    int refactored = 0;
+    s->st.t_solve = s->st.t_krylov = s->st.t_loads = s->st.t_drag = 0.0;
+    s->st.last_path = FV_PATH_REUSED;
+    s->st.last_krylov_steps = 0;
+    s->st.last_residual = 0.0;
 
     /* The stretched lattice depends on Mach: a Mach change is a geometry change. */
     if (!s->have_geo || fl->mach != s->geo_mach || !same_nodes(s, nodes)) {
@@ -259,12 +163,9 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
     if (!s->basis_valid) {
         int rc = ensure_basis_arrays(s, err);
         if (!rc)
-            rc = refactorise(s, err);
-        if (!rc)
-            rc = solve_basis(s, err);
+            rc = fv_solver_update_basis(s, err);
         if (rc)
             return rc;
-        refactored = 1;
     }
     double t_drag = 0.0, t0 = now_s();
     int rc = fv_loads_compute(s, fl, res, err, &t_drag);
@@ -275,7 +176,10 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         return rc;
     s->st.t_loads += now_s() - t0 - t_drag;
     s->st.t_drag = t_drag;
-    res->refactorised = refactored;
+    res->refactorised = s->st.last_path == FV_PATH_REFACTORISED ||
+                        s->st.last_path == FV_PATH_KRYLOV_REFACTORISED;
+    res->krylov = s->st.last_path == FV_PATH_KRYLOV;
+    res->krylov_iterations = s->st.last_krylov_steps;
     s->st.t_total = now_s() - t_start;
     return FV_OK;
 }
@@ -289,12 +193,19 @@ size_t fv_solver_bytes(const fv_solver *s)
 {
     size_t b = sizeof *s + fv_solver_geometry_bytes(s) + sizeof(double) * 6 * (size_t)s->m.n_nodes;
     size_t n = (size_t)s->g.n_sys;
-    for (int k = 0; k < 2; k++)
-        if (s->lu[k])
-            b += n * n * sizeof(double) + n * sizeof(int);
+    b += fv_solver_matrix_bytes(s);
     if (s->g_basis)
-        b += sizeof(double) * (2 * n + 6 * (size_t)s->g.n_wing + 6 * (size_t)s->g.n_piece + s->work_len);
+        b += sizeof(double) * (2 * n + 6 * (size_t)s->g.n_wing + 6 * (size_t)s->g.n_piece);
     return b;
+}
+
+size_t fv_solver_peak_bytes(const fv_solver *s)
+{
+    /* the N x N buffers dominate; the O(N) arrays are counted as held now */
+    size_t n = (size_t)s->m.n_panels + (s->c.root_gap == FV_ROOT_GAP_DUMMY ? (size_t)s->m.npc : 0);
+    size_t one = n * n * sizeof(double) + n * sizeof(int);
+    size_t b = fv_solver_bytes(s) - fv_solver_matrix_bytes(s);
+    return b + (s->c.solver.resolve == FV_RESOLVE_REFACTOR ? one : 2 * one);
 }
 
 void fv_solver_get_stats(const fv_solver *s, fv_solver_stats *st)
@@ -310,20 +221,6 @@ void fv_solver_release(fv_solver *s)
 {
     if (!s)
         return;
-    free_factors(s);
+    fv_solver_free_matrices(s);
     free_basis(s);
-}
-
-int fv_solver_previous_factor(const fv_solver *s, const double **lu, const int **ipiv, int *n)
-{
-    if (!s || s->cur < 0 || !s->prev_valid)
-        return 0;
-    int k = 1 - s->cur;
-    if (lu)
-        *lu = s->lu[k];
-    if (ipiv)
-        *ipiv = s->ipiv[k];
-    if (n)
-        *n = s->g.n_sys;
-    return 1;
 }

@@ -29,19 +29,22 @@ struct fv_solver {
     fv_panels g_real;
     double *pg_xyz;       /* 3 n_nodes stretched nodes */
 
-    /* Two LU buffers: the current factorisation and the previous one (kept
-     * reachable after a geometry change, for a stale-factor preconditioner). */
-    double *lu[2];
-    int *ipiv[2];
-    int cur;              /* index of the current factorisation, -1 none */
-    int prev_valid;       /* lu[1 - cur] holds the previous geometry's factors */
+    /* The LU factors of the last factorised geometry (solver_resolve.c):
+     * the current geometry's, or, after a Krylov solve, the preconditioner
+     * of the next one. amat holds the assembled matrix of a geometry solved
+     * by GMRES: it exists only in the "auto" and "krylov" modes, the only
+     * place a second N x N buffer is used. */
+    double *lu, *amat;
+    int *ipiv, *amat_ipiv;
+    int lu_valid;         /* lu holds factors (cleared when dgetrf fails) */
+    int krylov_stale;     /* the last GMRES solve nearly ran out of steps */
+    int n_threads;        /* of the O(N^2) sweeps (case solver.threads, 0 = cores) */
 
     int basis_valid;      /* g_basis and the fields belong to the current geometry */
+    int have_solution;    /* g_basis solves some earlier geometry (GMRES start) */
     double *g_basis;      /* 2 n_sys: solutions for V_inf = x and V_inf = z */
     double *field_a;      /* 6 n: backwash (tnd) or bound mid-points (kj) */
     double *field_b;      /* 6 n: sidewash (tnd) or leg pieces (kj) */
-    double *work;         /* scratch, max(2 n_sys, 2 n_piece) + ... */
-    size_t work_len;
 
     fv_solver_stats st;
 };
@@ -55,6 +58,12 @@ static inline const fv_panels *fv_solver_real_panels(const fv_solver *s)
 {
     return s->stretched ? &s->g_real : &s->g;
 }
+
+/* Changed geometry (solver_resolve.c): matrix, basis solutions by
+ * refactorisation or preconditioned GMRES, basis fields. */
+int fv_solver_update_basis(fv_solver *s, fv_error *err);
+void fv_solver_free_matrices(fv_solver *s);
+size_t fv_solver_matrix_bytes(const fv_solver *s);
 
 /* Loads of one solve from the basis and the flow (loads.c). */
 int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_error *err,

@@ -123,8 +123,8 @@ static void sweep_vs_direct(fv_root_gap gap)
     memset(&g, 0, sizeof g);
     FVT_CHECK(fv_panels_build(&g, &c, &m, m.xyz, &err) == FV_OK);
     int n = g.n_sys;
-    double *a = calloc((size_t)n * n, sizeof *a), *work = calloc(3 * (size_t)n, sizeof *work);
-    fv_influence_assemble(&g, a, work);
+    double *a = calloc((size_t)n * n, sizeof *a);
+    fv_influence_assemble(&g, a, 1);
     double maxdiff = 0.0, maxval = 0.0;
     for (int col = 0; col < n; col++) {
         int is = col % g.ns, j = col / g.ns;
@@ -143,7 +143,6 @@ static void sweep_vs_direct(fv_root_gap gap)
     FVT_CHECK(maxdiff <= 1e-13 * maxval);
     FVT_CHECK(g.n_sys == (gap == FV_ROOT_GAP_DUMMY ? 6 * 3 : 5 * 3));
     free(a);
-    free(work);
     fv_panels_free(&g);
     fv_mesh_free(&m);
     fv_case_free(&c);

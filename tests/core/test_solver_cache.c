@@ -1,5 +1,6 @@
-/* The solver handle's cache: same nodes -> one factorisation, a flow change
- * -> none, changed nodes -> a new one with the previous kept reachable,
+/* The solver handle's cache (resolve "refactor"): same nodes -> one
+ * factorisation, a flow change -> none, changed nodes -> a new one in the
+ * same single N x N buffer (the Krylov modes are tests/core/test_krylov.c),
  * geometry tolerance, release; and deformed-geometry validation (NaN node,
  * collapsed panel) failing with FV_ERR_GEOMETRY naming the panel while the
  * handle stays usable. */
@@ -31,6 +32,7 @@ int main(void)
 {
     fv_case c;
     wc_ae249(&c, 4, 10);
+    c.solver.resolve = FV_RESOLVE_REFACTOR;
     fv_mesh m;
     fv_error err;
     fv_solver *s;
@@ -50,7 +52,6 @@ int main(void)
     FVT_CHECK(st.n_factorise == 1 && st.n_assemble == 1 && st.n_geometry == 1);
     FVT_CHECK(r.refactorised == 0);
     FVT_NEAR(r.CL, cl0, 0.0);
-    FVT_CHECK(!fv_solver_previous_factor(s, NULL, NULL, NULL));
 
     /* Flow only: no factorisation, and CL scales as sin(alpha) (planar). */
     fv_flow f = c.flow;
@@ -61,16 +62,15 @@ int main(void)
     FVT_CHECK(st.n_factorise == 1 && st.n_solve == 1);
     FVT_REL(r.CL, cl0 * sin(2.0 * 3.14159265358979 / 180) / sin(7.90194 * 3.14159265358979 / 180), 1e-12);
 
-    /* Changed nodes: a new factorisation; the old one stays reachable. */
+    /* Changed nodes: a new factorisation, and only one N x N buffer held. */
+    size_t bytes_before = fv_solver_bytes(s);
     for (int k = 0; k < m.n_nodes; k++)
         x[3 * k + 2] += 0.01 * x[3 * k + 1] * x[3 * k + 1];
     FVT_CHECK(fv_solver_solve(s, x, NULL, &r, &err) == FV_OK);
     st = stats(s);
     FVT_CHECK(st.n_factorise == 2 && st.n_geometry == 2 && r.refactorised == 1);
-    const double *lu = NULL;
-    const int *ipiv = NULL;
-    int n = 0;
-    FVT_CHECK(fv_solver_previous_factor(s, &lu, &ipiv, &n) == 1 && lu && ipiv && n == m.n_panels);
+    FVT_CHECK(fv_solver_bytes(s) == bytes_before);
+    FVT_CHECK(fv_solver_peak_bytes(s) == fv_solver_bytes(s));
 
     /* Within the geometry tolerance: reused. */
     fv_solver *t;

@@ -19,6 +19,11 @@ typedef struct {
 typedef enum { FV_ROOT_GAP_NONE = 0, FV_ROOT_GAP_DUMMY, FV_ROOT_GAP_OFFSET } fv_root_gap;
 typedef enum { FV_LOADS_TND6142 = 0, FV_LOADS_KJ } fv_loads_method;
 typedef enum { FV_SPACING_UNIFORM = 0, FV_SPACING_COSINE } fv_spacing;
+/* How a solve on changed nodes is done (docs/PERFORMANCE.md): automatic,
+ * always a fresh LU factorisation, or GMRES preconditioned by the factors of
+ * the last factorised geometry (refactorising only if it fails). */
+#define FV_MAX_THREADS 256
+typedef enum { FV_RESOLVE_AUTO = 0, FV_RESOLVE_REFACTOR, FV_RESOLVE_KRYLOV } fv_resolve_mode;
 
 typedef struct {
     double speed;      /* m/s, > 0 */
@@ -47,6 +52,8 @@ typedef struct {
     int tip_correction;          /* KGR tip/root correction (corraitip) */
     double geometry_tolerance;   /* max |dx| [m] treated as unchanged; 0 = bitwise */
     fv_spacing span_spacing;
+    fv_resolve_mode resolve;     /* changed nodes: auto / refactor / krylov */
+    int threads;                 /* threads of the O(N^2) sweeps, 0 = online cores (<= FV_MAX_THREADS) */
 } fv_solver_options;
 
 typedef enum { FV_STRUCT_NONE = 0, FV_STRUCT_BEAM, FV_STRUCT_CALCULIX } fv_struct_model;

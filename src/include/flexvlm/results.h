@@ -9,6 +9,9 @@
 typedef struct {
     int n_panels, n_strips, n_nodes;
     int refactorised;       /* 1: this solve assembled and factorised */
+    int krylov;             /* 1: this solve assembled and used GMRES on older factors */
+    int krylov_iterations;  /* GMRES steps of this solve (also of an attempt
+                             * that ended in a refactorisation), 0 if none */
 
     /* Whole wing (both semi-wings), wind axes unless said otherwise. */
     double CL, CL_alpha;    /* CL_alpha = CL / alpha [1/rad] */

@@ -3,7 +3,9 @@
  * A solve with the same nodes (within the case's geometry tolerance) reuses
  * the factorisation; a flow change (speed, density, alpha) only re-solves;
  * a node change or a Mach change (the compressible lattice is stretched by
- * 1/beta) rebuilds the geometry, reassembles and refactorises. The counters in fv_solver_stats let
+ * 1/beta) rebuilds the geometry and reassembles, then either refactorises
+ * or solves by GMRES preconditioned by the last factors (case
+ * solver.resolve). The counters in fv_solver_stats let
  * callers see which happened. Not thread-safe per handle; different handles
  * may be used from different threads at once. */
 #ifndef FLEXVLM_SOLVER_H
@@ -16,13 +18,26 @@
 
 typedef struct fv_solver fv_solver;
 
+/* How the last solve got its circulations. */
+typedef enum {
+    FV_PATH_REUSED = 0,          /* same nodes: factors, solutions and fields reused */
+    FV_PATH_REFACTORISED,        /* assembled, dgetrf, dgetrs */
+    FV_PATH_KRYLOV,              /* assembled, GMRES preconditioned by older factors */
+    FV_PATH_KRYLOV_REFACTORISED  /* GMRES gave up (too slow or stalled): dgetrf of that matrix */
+} fv_solve_path;
+
 typedef struct {
     long n_geometry;    /* panel geometry builds */
     long n_assemble;    /* influence matrix assemblies */
     long n_factorise;   /* dgetrf calls */
-    long n_solve;       /* dgetrs calls */
+    long n_solve;       /* dgetrs calls of direct solves (GMRES's own are in krylov_steps) */
+    long n_krylov;      /* GMRES solves attempted */
+    long krylov_steps;  /* GMRES steps in all (each one A product and one dgetrs) */
+    fv_solve_path last_path;
+    int last_krylov_steps;  /* steps of the last solve's GMRES attempt, 0 if none */
+    double last_residual;   /* its final relative residual (0 if none) */
     /* Seconds spent in the last fv_solver_solve, by phase. */
-    double t_geometry, t_assemble, t_factorise, t_solve, t_loads, t_drag, t_total;
+    double t_geometry, t_assemble, t_factorise, t_solve, t_krylov, t_loads, t_drag, t_total;
     size_t bytes;       /* memory currently held by the handle */
 } fv_solver_stats;
 
@@ -44,15 +59,13 @@ const fv_case *fv_solver_case(const fv_solver *s);
 
 /* Memory held (matrix, factors, geometry). */
 size_t fv_solver_bytes(const fv_solver *s);
+/* The most the handle's N x N buffers will hold once it has solved, plus
+ * what else it holds now (bytes): for a budget check before the first
+ * solve. Counts the second N x N buffer of the "auto" and "krylov" resolve
+ * modes. */
+size_t fv_solver_peak_bytes(const fv_solver *s);
 /* Drops the matrix and factorisation (cache eviction); the next solve
  * rebuilds them. Geometry-independent data is kept. */
 void fv_solver_release(fv_solver *s);
-
-/* The factorisation of the geometry before the current one (kept after a
- * geometry change so that a later solve can use it as a preconditioner):
- * column-major LU factors of the n x n system and LAPACK pivots. Returns 1
- * and fills the pointers (owned by the handle, valid until the next solve
- * or release) if there is one, else 0. */
-int fv_solver_previous_factor(const fv_solver *s, const double **lu, const int **ipiv, int *n);
 
 #endif

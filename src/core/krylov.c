@@ -1,0 +1,285 @@
+/* fv_gmres (krylov.h): lockstep restarted GMRES, right-preconditioned by
+ * LU factors, modified Gram-Schmidt, Givens rotations. */
+#include "krylov.h"
+#include "parallel.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FV_MATVEC_ROWS 256
+
+typedef struct {
+    const double *a;
+    size_t n;
+    int nrhs;
+    const double *z;
+    double *y;
+} matvec_job;
+
+/* Row block [b, e) of y = A z: each y[r] sums its row in column order, so
+ * the bits do not depend on the block. Two vectors share one pass over A. */
+static void matvec_rows(void *p, int b, int e, int worker)
+{
+    (void)worker;
+    const matvec_job *J = p;
+    const size_t n = J->n;
+    double *restrict y0 = J->y, *restrict y1 = J->y + n;
+    const double *z0 = J->z, *z1 = J->z + n;
+    for (int r = b; r < e; r++)
+        y0[r] = 0.0;
+    if (J->nrhs == 2)
+        for (int r = b; r < e; r++)
+            y1[r] = 0.0;
+    for (size_t c = 0; c < n; c++) {
+        const double *restrict ac = J->a + c * n;
+        const double s0 = z0[c];
+        if (J->nrhs == 2) {
+            const double s1 = z1[c];
+            for (int r = b; r < e; r++) {
+                y0[r] += ac[r] * s0;
+                y1[r] += ac[r] * s1;
+            }
+        } else {
+            for (int r = b; r < e; r++)
+                y0[r] += ac[r] * s0;
+        }
+    }
+}
+
+void fv_matvec(const double *a, int n, int nrhs, const double *z, double *y, int n_threads)
+{
+    matvec_job J = {a, (size_t)n, nrhs, z, y};
+    fv_parallel_for(n, FV_MATVEC_ROWS, n_threads, matvec_rows, &J);
+}
+
+static double dot(const double *u, const double *v, int n)
+{
+    double s = 0.0;
+    for (int i = 0; i < n; i++)
+        s += u[i] * v[i];
+    return s;
+}
+
+static double norm2(const double *u, int n)
+{
+    return sqrt(dot(u, u, n));
+}
+
+/* One right-hand side's Krylov state within a cycle. */
+typedef struct {
+    double *v;        /* n x (m + 1) Arnoldi basis */
+    double *zp;       /* n x m: M^-1 v_j, kept so that x += Z y needs no dgetrs */
+    double *h;        /* (m + 1) x m Hessenberg, column-major */
+    double *cs, *sn;  /* m Givens rotations */
+    double *g;        /* m + 1: rotated residual vector */
+    int steps;        /* basis vectors added in this cycle */
+    int inner;        /* still extending its basis in this cycle */
+    int done;         /* true residual <= rtol ||b|| */
+    double bnorm, res0, res;
+} rhs_state;
+
+static int precondition(const fv_gmres_system *S, int ncols, double *w, fv_error *err)
+{
+    lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', S->n, ncols, S->lu, S->n, S->ipiv, w, S->n);
+    if (info != 0)
+        return fv_fail(err, FV_ERR_SINGULAR, "GMRES preconditioner: dgetrs info %d", (int)info);
+    return FV_OK;
+}
+
+/* r = b - A x for every right-hand side; sets res (relative) and done. */
+static void true_residuals(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs,
+                           const double *b, const double *x, double *r, rhs_state *st)
+{
+    const int n = S->n;
+    fv_matvec(S->a, n, nrhs, x, r, S->n_threads);
+    for (int k = 0; k < nrhs; k++) {
+        double *rk = r + (size_t)k * n;
+        const double *bk = b + (size_t)k * n;
+        for (int i = 0; i < n; i++)
+            rk[i] = bk[i] - rk[i];
+        double rn = norm2(rk, n);
+        st[k].res = st[k].bnorm > 0.0 ? rn / st[k].bnorm : 0.0;
+        st[k].done = st[k].res <= o->rtol;
+    }
+}
+
+/* Adds the new vector w = A M^-1 v_j to the basis of st; updates the
+ * rotated residual. Returns 0, or -1 if a number is not finite. */
+static int arnoldi_step(rhs_state *st, int n, int m, double *w, double rtol)
+{
+    const int j = st->steps;
+    double *hj = st->h + (size_t)j * (m + 1);
+    for (int i = 0; i <= j; i++) {
+        const double *vi = st->v + (size_t)i * n;
+        double hij = dot(w, vi, n);
+        for (int l = 0; l < n; l++)
+            w[l] -= hij * vi[l];
+        hj[i] = hij;
+    }
+    double hn = norm2(w, n);
+    hj[j + 1] = hn;
+    if (!isfinite(hn))
+        return -1;
+    double *vn = st->v + (size_t)(j + 1) * n;
+    if (hn > 0.0)
+        for (int l = 0; l < n; l++)
+            vn[l] = w[l] / hn;
+    for (int i = 0; i < j; i++) {
+        double t = st->cs[i] * hj[i] + st->sn[i] * hj[i + 1];
+        hj[i + 1] = -st->sn[i] * hj[i] + st->cs[i] * hj[i + 1];
+        hj[i] = t;
+    }
+    double d = hypot(hj[j], hj[j + 1]);
+    double c = d > 0.0 ? hj[j] / d : 1.0, s = d > 0.0 ? hj[j + 1] / d : 0.0;
+    st->cs[j] = c;
+    st->sn[j] = s;
+    hj[j] = d;
+    hj[j + 1] = 0.0;
+    st->g[j + 1] = -s * st->g[j];
+    st->g[j] = c * st->g[j];
+    st->steps = j + 1;
+    double est = fabs(st->g[j + 1]) / st->bnorm;
+    if (!isfinite(est))
+        return -1;
+    st->res = est;
+    if (est <= rtol || hn == 0.0 || st->steps == m)
+        st->inner = 0;
+    return 0;
+}
+
+/* u = Z y = M^-1 V y, y solving the leading triangle of H: the cycle's
+ * correction. A zero pivot (breakdown on a singular system) gives 0. */
+static void correction(const rhs_state *st, int n, int m, double *u, double *y)
+{
+    const int k = st->steps;
+    for (int i = k - 1; i >= 0; i--) {
+        double s = st->g[i];
+        for (int l = i + 1; l < k; l++)
+            s -= st->h[i + (size_t)l * (m + 1)] * y[l];
+        double d = st->h[i + (size_t)i * (m + 1)];
+        y[i] = d != 0.0 ? s / d : 0.0;
+    }
+    memset(u, 0, sizeof(double) * (size_t)n);
+    for (int i = 0; i < k; i++) {
+        const double *zi = st->zp + (size_t)i * n;
+        for (int l = 0; l < n; l++)
+            u[l] += y[i] * zi[l];
+    }
+}
+
+/* Could the residual observed so far reach rtol within the step budget? */
+static int hopeless(const rhs_state *st, int taken, int max_steps, double rtol)
+{
+    if (taken < 3 || st->res <= rtol)
+        return 0;
+    if (!(st->res < st->res0))
+        return 1;
+    double rate = log(st->res / st->res0) / taken; /* < 0 */
+    double need = log(rtol / st->res0) / rate;
+    return need > max_steps;
+}
+
+int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, const double *b,
+             double *x, fv_gmres_report *rep, fv_error *err)
+{
+    const int n = S->n, m = o->restart < 1 ? 1 : o->restart;
+    memset(rep, 0, sizeof *rep);
+    if (nrhs < 1 || nrhs > 2 || n < 1)
+        return fv_fail(err, FV_ERR_INVALID, "fv_gmres: %d right-hand sides of size %d", nrhs, n);
+    size_t per = (size_t)n * (2 * m + 1) + (size_t)(m + 1) * m + 3 * (size_t)m + 1;
+    double *mem = malloc(sizeof(double) * (per * nrhs + 3 * (size_t)n * nrhs + (size_t)m));
+    if (!mem)
+        return fv_fail(err, FV_ERR_NOMEM, "GMRES work arrays (%d x %d)", n, m + 1);
+    rhs_state st[2];
+    memset(st, 0, sizeof st);
+    double *p = mem;
+    for (int k = 0; k < nrhs; k++) {
+        st[k].v = p; p += (size_t)n * (m + 1);
+        st[k].zp = p; p += (size_t)n * m;
+        st[k].h = p; p += (size_t)(m + 1) * m;
+        st[k].cs = p; p += m;
+        st[k].sn = p; p += m;
+        st[k].g = p; p += m + 1;
+        st[k].bnorm = norm2(b + (size_t)k * n, n);
+    }
+    double *r = p, *w = p + (size_t)n * nrhs, *z = p + 2 * (size_t)n * nrhs;
+    double *y = p + 3 * (size_t)n * nrhs;
+    int rc = FV_OK, taken = 0, gave_up = 0, slot[2];
+
+    for (int k = 0; k < nrhs; k++)
+        if (st[k].bnorm == 0.0)
+            memset(x + (size_t)k * n, 0, sizeof(double) * (size_t)n);
+    true_residuals(S, o, nrhs, b, x, r, st);
+    for (int k = 0; k < nrhs; k++)
+        st[k].res0 = st[k].res;
+    for (;;) {
+        int open = 0;
+        for (int k = 0; k < nrhs; k++)
+            open += !st[k].done;
+        if (!open || taken >= o->max_steps || gave_up)
+            break;
+        for (int k = 0; k < nrhs; k++) {
+            rhs_state *s = &st[k];
+            s->steps = 0;
+            s->inner = !s->done;
+            if (s->done)
+                continue;
+            double beta = s->res * s->bnorm;
+            const double *rk = r + (size_t)k * n;
+            for (int l = 0; l < n; l++)
+                s->v[l] = rk[l] / beta;
+            memset(s->g, 0, sizeof(double) * (size_t)(m + 1));
+            s->g[0] = beta;
+        }
+        for (;;) {
+            int nc = 0;
+            for (int k = 0; k < nrhs; k++)
+                if (st[k].inner) {
+                    memcpy(w + (size_t)nc * n, st[k].v + (size_t)st[k].steps * n, sizeof(double) * (size_t)n);
+                    slot[nc++] = k;
+                }
+            if (!nc || taken >= o->max_steps)
+                break;
+            if ((rc = precondition(S, nc, w, err)))
+                goto out;
+            for (int c = 0; c < nc; c++)
+                memcpy(st[slot[c]].zp + (size_t)st[slot[c]].steps * n, w + (size_t)c * n,
+                       sizeof(double) * (size_t)n);
+            fv_matvec(S->a, n, nc, w, z, S->n_threads);
+            taken++;
+            for (int c = 0; c < nc; c++) {
+                rhs_state *s = &st[slot[c]];
+                if (arnoldi_step(s, n, m, z + (size_t)c * n, o->rtol)) {
+                    s->inner = 0;
+                    gave_up = 1; /* not finite: the system is (numerically) singular */
+                }
+                if (o->abandon_early && s->inner && hopeless(s, taken, o->max_steps, o->rtol))
+                    gave_up = 1;
+            }
+            if (gave_up)
+                break;
+        }
+        if (gave_up)
+            break;
+        /* x += Z y for every right-hand side that moved */
+        for (int k = 0; k < nrhs; k++)
+            if (!st[k].done && st[k].steps > 0) {
+                correction(&st[k], n, m, w, y);
+                double *xk = x + (size_t)k * n;
+                for (int l = 0; l < n; l++)
+                    xk[l] += w[l];
+            }
+        true_residuals(S, o, nrhs, b, x, r, st);
+    }
+    rep->converged = 1;
+    for (int k = 0; k < nrhs; k++) {
+        rep->converged &= st[k].done && !gave_up;
+        rep->rel_residual[k] = st[k].res;
+    }
+out:
+    rep->steps = taken;
+    free(mem);
+    return rc;
+}

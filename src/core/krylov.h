@@ -1,0 +1,54 @@
+/* Restarted GMRES for the influence system of a changed geometry,
+ * right-preconditioned by the LU factors of a nearby (the last factorised)
+ * geometry (internal header; docs/PERFORMANCE.md).
+ *
+ * Right preconditioning (solve A M^-1 y = b, x = M^-1 y) makes the residual
+ * GMRES minimises the true residual of A x = b, so the stopping test is the
+ * one we promise: ||b - A x|| <= rtol ||b||, checked on the recomputed
+ * residual at the end of every cycle, never on the recurrence alone.
+ * Arnoldi by modified Gram-Schmidt, Givens rotations on the Hessenberg
+ * matrix. Up to two right-hand sides (the two basis solutions) run in
+ * lockstep so that each matrix product and each dgetrs reads the N x N
+ * arrays once for both. Every operation has a fixed order: the result is a
+ * function of the inputs alone (the products are partitioned by row over
+ * fv_parallel_for, so not even the thread count matters; dgetrs is
+ * OpenBLAS's, deterministic for a fixed OPENBLAS_NUM_THREADS). */
+#ifndef FV_KRYLOV_H
+#define FV_KRYLOV_H
+
+#include "flexvlm/error.h"
+
+typedef struct {
+    int n;
+    const double *a;    /* n x n, column-major: the matrix */
+    const double *lu;   /* dgetrf factors of the preconditioning matrix */
+    const int *ipiv;
+    int n_threads;      /* of the matrix products */
+} fv_gmres_system;
+
+typedef struct {
+    double rtol;        /* relative true residual to reach */
+    int restart;        /* Arnoldi steps per cycle (>= 1) */
+    int max_steps;      /* lockstep steps in all (each: one M^-1 and one A product) */
+    /* > 0: give up early once the observed rate of residual reduction could
+     * not reach rtol within max_steps (the caller refactorises instead). */
+    int abandon_early;
+} fv_gmres_options;
+
+typedef struct {
+    int steps;          /* lockstep steps taken */
+    int converged;      /* every right-hand side reached rtol */
+    double rel_residual[2]; /* final ||b - A x|| / ||b|| */
+} fv_gmres_report;
+
+/* Solves A x_k = b_k for k < nrhs (1 or 2; b and x are n x nrhs,
+ * column-major). x holds the initial guess on entry and the last iterate on
+ * return. Returns FV_OK (see rep->converged), FV_ERR_NOMEM, or
+ * FV_ERR_SINGULAR if dgetrs fails. */
+int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, const double *b,
+             double *x, fv_gmres_report *rep, fv_error *err);
+
+/* y = A z for nrhs vectors (n x nrhs each), rows split over the threads. */
+void fv_matvec(const double *a, int n, int nrhs, const double *z, double *y, int n_threads);
+
+#endif
