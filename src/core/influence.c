@@ -29,6 +29,9 @@ static fv_bs_row row_of(const fv_panels *g, int j)
  * block or thread it falls in, so the results do not depend on the thread
  * count, nor on the block size. */
 #define FV_TARGET_BLOCK 256
+/* Target-horseshoe pairs a thread should get at least (a few ms of work):
+ * below that starting and waiting for threads costs more than it saves. */
+#define FV_PAIRS_PER_THREAD (1 << 19)
 
 static fv_bs_targets block_of(const fv_bs_targets *t, int m0, int n)
 {
@@ -72,7 +75,9 @@ void fv_influence_assemble(const fv_panels *g, double *a, int n_threads)
     J.g = g;
     J.t = (fv_bs_targets){g->n_sys, g->cx, g->cy, g->cz, g->nx, g->ny, g->nz, NULL, NULL};
     J.a = a;
-    fv_parallel_for(g->n_sys, FV_TARGET_BLOCK, n_threads, assemble_blocks, &J);
+    double pairs = (double)g->n_sys * (double)g->n_sys;
+    fv_parallel_for(g->n_sys, FV_TARGET_BLOCK, fv_parallel_threads_for(n_threads, pairs, FV_PAIRS_PER_THREAD),
+                    assemble_blocks, &J);
 }
 
 int fv_field_size(const fv_panels *g, fv_field_kind kind)
@@ -124,5 +129,7 @@ void fv_influence_field(const fv_panels *g, fv_field_kind kind, const double *ga
     J.gam0 = gam0;
     J.gam1 = gam1;
     J.u = u;
-    fv_parallel_for(t->n, FV_TARGET_BLOCK, n_threads, field_blocks, &J);
+    double pairs = (double)t->n * (double)g->n_sys;
+    fv_parallel_for(t->n, FV_TARGET_BLOCK, fv_parallel_threads_for(n_threads, pairs, FV_PAIRS_PER_THREAD),
+                    field_blocks, &J);
 }

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #define FV_MATVEC_ROWS 256
+#define FV_MATVEC_MIN_PER_THREAD (1 << 18) /* matrix entries: ~0.3 ms of streaming */
 
 typedef struct {
     const double *a;
@@ -51,7 +52,8 @@ static void matvec_rows(void *p, int b, int e, int worker)
 void fv_matvec(const double *a, int n, int nrhs, const double *z, double *y, int n_threads)
 {
     matvec_job J = {a, (size_t)n, nrhs, z, y};
-    fv_parallel_for(n, FV_MATVEC_ROWS, n_threads, matvec_rows, &J);
+    int nt = fv_parallel_threads_for(n_threads, (double)n * (double)n, FV_MATVEC_MIN_PER_THREAD);
+    fv_parallel_for(n, FV_MATVEC_ROWS, nt, matvec_rows, &J);
 }
 
 static double dot(const double *u, const double *v, int n)

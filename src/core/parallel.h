@@ -12,16 +12,24 @@
  * two concurrent calls of fn share a worker index.
  *
  * n_threads is the caller's explicit choice (no global setting); values < 1
- * mean 1. The calling thread is worker 0 and takes chunks too. If a thread
- * cannot be started, the threads that did start (at least the caller) run
- * every chunk: the results are the same, only slower. */
+ * mean 1. The calling thread is worker 0 and takes chunks too, and returns
+ * once every chunk is done (helper threads that started too late to take
+ * one end on their own). If a thread cannot be started, the threads that
+ * did start (at least the caller) run every chunk: the results are the
+ * same, only slower. */
 #ifndef FV_PARALLEL_H
 #define FV_PARALLEL_H
 
 typedef void (*fv_range_fn)(void *ctx, int begin, int end, int worker);
 
-/* Returns the number of threads that took part (>= 1). */
+/* Returns the number of threads started (>= 1, the caller included). */
 int fv_parallel_for(int n, int chunk, int n_threads, fv_range_fn fn, void *ctx);
+
+/* Threads worth starting for `work` units when each thread should get at
+ * least `min_work` (a thread costs tens of microseconds to start, and on a
+ * loaded machine far more to wait for): min(n_threads, work / min_work),
+ * at least 1. */
+int fv_parallel_threads_for(int n_threads, double work, double min_work);
 
 /* Online processors (>= 1): the default a caller may offer its users. */
 int fv_parallel_online_cores(void);

@@ -29,6 +29,27 @@ typedef struct {
     double alpha;                /* current angle of attack [deg] */
 } loop;
 
+/* Every aero call of the run (trim iterations included) goes through this
+ * adapter, which counts how each one got its circulations in out->timing. */
+typedef struct {
+    fv_aero_fn fn;
+    void *ctx;
+    fv_coupled_result *out;
+} counted_aero;
+
+static int counted_aero_fn(void *ctx, const double *xyz, const fv_flow *flow, int increment,
+                           int iteration, fv_results *res, fv_error *err)
+{
+    counted_aero *a = ctx;
+    int rc = a->fn(a->ctx, xyz, flow, increment, iteration, res, err);
+    if (rc == FV_OK) {
+        a->out->timing.factorisations += res->refactorised != 0;
+        a->out->timing.krylov_solves += res->krylov != 0;
+        a->out->timing.krylov_iterations += res->krylov_iterations;
+    }
+    return rc;
+}
+
 /* Loads on xyz at this flow: one aero call, or a trim at ramp x target. */
 static int aero_loads(loop *L, const double *xyz, const fv_flow *flow, double ramp, int inc, int iter,
                       fv_results *res, fv_error *err)
@@ -131,6 +152,13 @@ static int alloc_result(loop *L, fv_error *err)
     return FV_OK;
 }
 
+/* Adds one evaluation's aero and structure seconds to out->timing. */
+static void count_time(loop *L, double t_aero, double t_struct)
+{
+    L->out->timing.aero_s += t_aero;
+    L->out->timing.structure_s += t_struct;
+}
+
 static void report_iteration(loop *L, const fv_iteration_info *it)
 {
     if (L->hooks && L->hooks->on_iteration)
@@ -168,9 +196,11 @@ static int rigid_solve(loop *L, fv_error *err)
     fv_iteration_info it = {
         .increment = 0, .n_increments = L->c->coupling.increments, .iteration = 0,
         .ramp = 1.0, .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift, .alpha_deg = L->alpha,
-        .refactorised = o->rigid.refactorised, .t_aero = now_s() - t0,
+        .refactorised = o->rigid.refactorised, .krylov = o->rigid.krylov,
+        .krylov_iterations = o->rigid.krylov_iterations, .t_aero = now_s() - t0,
         .omega = 0.0, .converged = 1,
     };
+    count_time(L, it.t_aero, 0.0);
     report_iteration(L, &it);
     fv_increment_summary s = {
         .increment = 0, .iterations = 0, .converged = 1, .ramp = 1.0,
@@ -199,6 +229,7 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
     if (rc != FV_OK)
         return pass_on(err, rc, L->st->name ? L->st->name : "structure", inc, iter);
     double t2 = now_s();
+    count_time(L, t1 - t0, t2 - t1);
     int bad = first_nonfinite(L->n, L->sx);
     if (bad >= 0)
         return fv_fail(err, FV_ERR_CONVERGENCE,
@@ -224,6 +255,7 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
         .increment = inc, .n_increments = k->increments, .iteration = iter, .ramp = ramp,
         .residual = r, .rel_residual = s->rel_residual, .CL = s->CL, .CDi = s->CDi,
         .lift = s->lift, .alpha_deg = s->alpha_deg, .refactorised = o->results.refactorised,
+        .krylov = o->results.krylov, .krylov_iterations = o->results.krylov_iterations,
         .t_aero = t1 - t0, .t_struct = t2 - t1,
         .converged = iter >= k->min_iterations && r <= lim,
     };
@@ -325,7 +357,8 @@ int fv_coupled_run(const fv_case *c, const fv_mesh *m,
     int rc = check_inputs(c, m, aero, st, err);
     if (rc != FV_OK)
         return rc;
-    loop L = { .c = c, .m = m, .aero = aero, .aero_ctx = aero_ctx, .st = st,
+    counted_aero counted = {aero, aero_ctx, out};
+    loop L = { .c = c, .m = m, .aero = counted_aero_fn, .aero_ctx = &counted, .st = st,
                .hooks = hooks, .out = out, .n = 3 * m->n_nodes, .alpha = c->flow.alpha_deg };
     L.trimmed = c->trim.kind != FV_TRIM_NONE;
     out->trimmed = L.trimmed;

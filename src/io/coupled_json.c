@@ -110,6 +110,8 @@ static cJSON *history_entry(const fv_iteration_info *it)
     put(e, "alpha_deg", it->alpha_deg);
     put(e, "omega", it->omega);
     cJSON_AddBoolToObject(e, "refactorised", it->refactorised);
+    cJSON_AddBoolToObject(e, "krylov", it->krylov);
+    cJSON_AddNumberToObject(e, "krylov_iterations", it->krylov_iterations);
     put(e, "t_aero", it->t_aero);
     put(e, "t_struct", it->t_struct);
     if (!add(e, "tip_displacement", vec3(it->tip))) {
@@ -206,6 +208,15 @@ static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result 
         put(root, "alpha_trim_deg", r->alpha_deg);
         put(root, "alpha_trim_rigid_deg", r->alpha_rigid_deg);
         put(root, "load_factor", r->load_factor);
+    }
+    cJSON *tm = ok ? cJSON_CreateObject() : NULL;
+    ok = ok && add(root, "timing", tm);
+    if (ok) {
+        put(tm, "aero_s", r->timing.aero_s);
+        put(tm, "structure_s", r->timing.structure_s);
+        cJSON_AddNumberToObject(tm, "factorisations", r->timing.factorisations);
+        cJSON_AddNumberToObject(tm, "krylov_solves", r->timing.krylov_solves);
+        cJSON_AddNumberToObject(tm, "krylov_iterations", r->timing.krylov_iterations);
     }
 
     cJSON *incs = ok ? add_array(root, "per_increment") : NULL;

@@ -13,6 +13,7 @@
 #include "fvtest.h"
 #include "wing_cases.h"
 #include "krylov.h"
+#include "parallel.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -54,7 +55,7 @@ static void dense_case(int n, double eps, double *a, double *lu, int *ipiv)
 
 static void test_dense(void)
 {
-    const int n = 300;
+    const int n = 1100; /* 1.2 M entries: the products run on 3 threads when asked */
     double *a = malloc(sizeof(double) * n * n), *lu = malloc(sizeof(double) * n * n);
     int *ipiv = malloc(sizeof(int) * n);
     double *b = malloc(sizeof(double) * 2 * n), *x = malloc(sizeof(double) * 2 * n);
@@ -77,6 +78,7 @@ static void test_dense(void)
     FVT_CHECK(fv_gmres(&S, &o, 2, b, x, &rep, &err) == FV_OK);
     FVT_CHECK(rep.converged);
     FVT_CHECK(rep.steps > 1 && rep.steps < 30);
+    FVT_CHECK(fv_parallel_threads_for(3, (double)n * n, 1 << 18) == 3);
     printf("dense n %d, preconditioner 1e-3 off: %d steps, residual %.2e %.2e\n", n, rep.steps,
            rep.rel_residual[0], rep.rel_residual[1]);
     FVT_CHECK(rel_residual(a, n, x, b) <= 1e-13);
@@ -318,7 +320,7 @@ static void test_wing(fv_loads_method loads)
 static void test_threads(void)
 {
     fv_case c;
-    wc_ae249(&c, 16, 40); /* 640 panels: three target blocks */
+    wc_ae249(&c, 16, 80); /* 1280 panels: enough pairs for three threads */
     fv_mesh m;
     fv_error err;
     FVT_CHECK(fv_mesh_build(&c, &m, &err) == FV_OK);
@@ -326,6 +328,8 @@ static void test_threads(void)
     handle h[3];
     for (int t = 0; t < 3; t++)
         open_handle(&c, &m, FV_RESOLVE_AUTO, t + 1, &h[t]);
+    /* the sweeps do split: 1280^2 pairs is three threads' worth */
+    FVT_CHECK(fv_parallel_threads_for(3, 1280.0 * 1280.0, 1 << 19) == 3);
     fv_flow f2 = c.flow;
     f2.alpha_deg = 4.0;
     for (int step = 0; step < 3; step++) {

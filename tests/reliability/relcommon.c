@@ -63,7 +63,8 @@ char *rel_plate_json(const char *name, int n_chord, int n_span)
         "    \"n_chord\": %d\n"
         "  },\n"
         "  \"reference\": { \"area\": 0.028, \"chord\": 0.04, \"span\": 0.7 },\n"
-        "  \"flow\": { \"speed\": 10.0, \"density\": 1.225, \"alpha_deg\": 5.0 }\n"
+        "  \"flow\": { \"speed\": 10.0, \"density\": 1.225, \"alpha_deg\": 5.0 },\n"
+        "  \"solver\": { \"resolve\": \"refactor\" }\n"
         "}\n";
     size_t n = strlen(fmt) + strlen(name) + 64;
     char *s = malloc(n);

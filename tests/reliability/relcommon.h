@@ -16,7 +16,10 @@ double rel_now(void);
 void rel_single_thread_blas(char **argv);
 char *rel_read_file(const char *path);
 /* A flat rectangular plate (AE-249-like: chord 0.04 m, semi-span 0.35 m,
- * 10 m/s, alpha 5 deg) with n_chord x n_span panels; malloc'ed JSON. */
+ * 10 m/s, alpha 5 deg) with n_chord x n_span panels; malloc'ed JSON.
+ * solver.resolve "refactor": its answers depend on the nodes alone, so they
+ * stay bitwise equal to an in-process solve after the server evicted the
+ * case (the Krylov modes' last bits depend on which factors were kept). */
 char *rel_plate_json(const char *name, int n_chord, int n_span);
 /* Deformed nodes number k of a run tagged seed: a small bend and twist that
  * differs for every (k, seed), bitwise reproducible in every process. */

@@ -163,8 +163,8 @@ static int run_interleave(char *json, const char *tag, int n_iter)
             expect_refact = 0;
         } else {
             deform(ci.nodes, nn, 1e-3 * (k + seed / 100.0), span, x);
-            xyz = x;                         /* changed nodes: refactorise */
-            expect_refact = 1;
+            xyz = x;                         /* changed nodes: refactorise or GMRES */
+            expect_refact = -1;              /* whatever the in-process solver did */
         }
         int rc = fvc_request_loads(c, ci.handle, 1, k, xyz, xyz ? 3 * nn : 0, fl, NULL, &r, &info, &err);
         if (rc) {
@@ -180,12 +180,14 @@ static int run_interleave(char *json, const char *tag, int n_iter)
         if (diff)
             fprintf(stderr, "[%s] iteration %d: results differ from in-process in %s\n", tag, k, diff);
         FVT_CHECK(diff == NULL);
+        if (expect_refact < 0)
+            expect_refact = lc.res.refactorised; /* same path as in-process (solver.resolve auto) */
         FVT_CHECK(info.refactorised == expect_refact);
         FVT_CHECK(info.from_cache == 0);
         FVT_CHECK(info.attempts == 1);  /* no reply was lost */
         if (k > 0) {
             FVT_CHECK(info.n_factorise == prev.n_factorise + expect_refact);
-            FVT_CHECK(info.n_geometry == prev.n_geometry + expect_refact);
+            FVT_CHECK(info.n_geometry == prev.n_geometry + (k >= 3));
         } else {
             FVT_CHECK(info.n_factorise == 1);
         }

@@ -76,6 +76,8 @@ typedef struct {
     double alpha_deg;            /* angle of attack of these loads (trimmed when the case trims) */
     double tip[3];               /* tip displacement of x [m] */
     int refactorised;            /* the aero solve refactorised its matrix */
+    int krylov;                  /* ... or solved it by GMRES on older factors */
+    int krylov_iterations;       /* GMRES steps of that solve */
     double t_aero, t_struct;
     double omega;                /* relaxation factor applied after this one (0 for IQN-ILS) */
     int converged;               /* this iteration met the criterion */
@@ -141,6 +143,12 @@ typedef struct {
     fv_results results;          /* loads on xyz, owned */
     fv_results rigid;            /* loads on the undeformed mesh, owned (has_results) */
     int resumed_from;            /* hooks->start_increment (0: a run from the start) */
+    /* Where the time went, rigid solve included (wall-clock seconds of the
+     * aero calls and the structural solves; counts from the aero results). */
+    struct {
+        double aero_s, structure_s;
+        int factorisations, krylov_solves, krylov_iterations;
+    } timing;
 } fv_coupled_result;
 
 /* c->coupling is used as given (fv_case_init sets its defaults); with
