@@ -129,13 +129,7 @@ int fv_dlm_steady(const fv_mesh *m, const double *xyz, const fv_dlm_boxes *bx, d
     }
     const int n = g.n_sys;
     if (mirror) {
-        double *work = malloc(sizeof(double) * 3 * (size_t)n);
-        if (!work) {
-            fv_panels_free(&g);
-            return fv_fail(err, FV_ERR_NOMEM, "doublet lattice: steady work");
-        }
-        fv_influence_assemble(&g, d0, work);
-        free(work);
+        fv_influence_assemble(&g, d0, 1); /* one thread, as before: bitwise the same for any count */
     } else {
         /* full-span lattice: the same horseshoes without an image */
         for (int s = 0; s < n; s++) {
