@@ -26,7 +26,8 @@ int fv_cli_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, f
 int fv_cli_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err)
 {
     if (c->structure.model == FV_STRUCT_BEAM)
-        return fv_beam_structure_modes(st, n_modes, out, err);
+        return fv_beam_structure_modes_kind(st, c->flutter.prestress ? FV_BEAM_K_TANGENT : FV_BEAM_K_DEFORMED_LINEAR,
+                                            n_modes, out, err);
 #ifdef FLEXVLM_HAVE_CCX
     return fvccx_structure_modes(st, NULL, n_modes, out, NULL, err);
 #else

@@ -155,6 +155,7 @@ int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_f
     cJSON_AddStringToObject(o, "method", c->flutter.method == 1 ? "g" : "pk");
     cJSON_AddBoolToObject(o, "deformed", f->deformed);
     cJSON_AddBoolToObject(o, "matched", f->matched);
+    cJSON_AddBoolToObject(o, "prestress", c->flutter.prestress);
     cJSON_AddNumberToObject(o, "density", c->flutter.density > 0 ? c->flutter.density : c->flow.density);
     cJSON_AddNumberToObject(o, "semichord", f->gaf.b_ref);
     cJSON_AddNumberToObject(o, "mach", f->gaf.mach);

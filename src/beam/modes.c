@@ -2,7 +2,9 @@
  * the last converged equilibrium (the element tangents carry the geometric
  * stiffness of the current internal forces, the applied loads their load
  * stiffness) and a consistent mass matrix, then K phi = omega^2 M phi by
- * LAPACK dsygvx for the lowest modes.
+ * LAPACK dsygvx for the lowest modes. FV_BEAM_K_DEFORMED_LINEAR swaps the
+ * tangent for the stress-free stiffness of the current shape (what a linear
+ * modal analysis of the deformed geometry sees); the mass is the same.
  *
  * Mass model. A section point at arm r from the axis (r = mass_offset e2,
  * or a point mass's arm turned with its node) moves with u + theta x r, so
@@ -152,11 +154,71 @@ static void point_mass(const fv_beam *b, int p, double Ms[36])
     rigid_mass(pm->mass, r, J, Ms);
 }
 
+/* The stress-free stiffness of the current shape: every element rebuilt
+ * straight between its current end points in its corotated frame (the
+ * chord of the deformed beam, as a mesh exported in that shape would be),
+ * unstrained, and its tangent taken there. With no internal forces and no
+ * applied loads the tangent is the linear material stiffness alone: no
+ * geometric stiffness of the preload, no load stiffness. */
+static int deformed_linear_stiffness(const fv_beam *b, double *K, fv_error *err)
+{
+    int n = b->n, nd = 6 * (n - 1);
+    static const double zero[3] = {0, 0, 0}, id[4] = {1, 0, 0, 0};
+    double Ke[144];
+    for (int e = 0; e < n - 1; e++) {
+        const fvb_element *el = &b->el[e];
+        double xa[3], xb[3], Rr[9];
+        for (int i = 0; i < 3; i++) {
+            xa[i] = b->X[3 * e + i] + b->u[3 * e + i];
+            xb[i] = b->X[3 * e + 3 + i] + b->u[3 * e + 3 + i];
+        }
+        fvb_element_frame(el, &b->u[3 * e], &b->u[3 * e + 3], &b->q[4 * e], &b->q[4 * e + 4], Rr);
+        double chord[3] = {Rr[1], Rr[4], Rr[7]};
+        fvb_element fresh;
+        if (fvb_element_init(&fresh, xa, xb, chord))
+            return fv_fail(err, FV_ERR_INVALID, "beam modes: element %d has collapsed in the current state", e + 1);
+        fresh.EA = el->EA;
+        fresh.GJ = el->GJ;
+        fresh.EI2 = el->EI2;
+        fresh.EI3 = el->EI3;
+        fvb_element_tangent(&fresh, zero, zero, id, id, Ke);
+        for (int i = 0; i < 12; i++) {
+            int gi = 6 * e + i - 6;
+            if (gi < 0)
+                continue;
+            for (int j = 0; j < 12; j++) {
+                int gj = 6 * e + j - 6;
+                if (gj >= 0)
+                    K[(size_t)gj * nd + gi] += Ke[12 * i + j];
+            }
+        }
+    }
+    return FV_OK;
+}
+
 int fv_beam_modal_matrices(fv_beam *b, double *K, double *M, fv_error *err)
+{
+    return fv_beam_modal_matrices_kind(b, FV_BEAM_K_TANGENT, K, M, err);
+}
+
+int fv_beam_modal_matrices_kind(fv_beam *b, fv_beam_modal_stiffness kind, double *K, double *M, fv_error *err)
 {
     int n = b->n, nd = 6 * (n - 1);
     size_t nn = (size_t)nd * (size_t)nd;
-    if (K) {
+    if (kind != FV_BEAM_K_TANGENT && kind != FV_BEAM_K_DEFORMED_LINEAR)
+        return fv_fail(err, FV_ERR_INVALID, "beam modes: unknown stiffness kind %d", (int)kind);
+    if (K && kind == FV_BEAM_K_DEFORMED_LINEAR) {
+        memset(K, 0, sizeof(double) * nn);
+        int rc = deformed_linear_stiffness(b, K, err);
+        if (rc)
+            return rc;
+        /* symmetric up to the finite-difference error of the element tangent */
+        for (int j = 0; j < nd; j++)
+            for (int i = 0; i < j; i++) {
+                double s = 0.5 * (K[(size_t)j * nd + i] + K[(size_t)i * nd + j]);
+                K[(size_t)j * nd + i] = K[(size_t)i * nd + j] = s;
+            }
+    } else if (K) {
         double res = fvb_tangent_at_state(b);
         if (!isfinite(res))
             return fv_fail(err, FV_ERR_INVALID, "beam modes: the current state is not finite");
@@ -207,6 +269,12 @@ static const char *const dof_name[6] = {"x translation", "y translation", "z tra
 
 int fv_beam_modes(fv_beam *b, int n_modes, double *omega, double *phi, fv_error *err)
 {
+    return fv_beam_modes_kind(b, FV_BEAM_K_TANGENT, n_modes, omega, phi, err);
+}
+
+int fv_beam_modes_kind(fv_beam *b, fv_beam_modal_stiffness kind, int n_modes, double *omega, double *phi,
+                       fv_error *err)
+{
     int n = b->n, nd = 6 * (n - 1);
     if (n_modes < 1 || n_modes > nd)
         return fv_fail(err, FV_ERR_INVALID, "beam modes: n_modes %d must be in 1..%d (the beam's degrees of freedom)",
@@ -220,7 +288,7 @@ int fv_beam_modes(fv_beam *b, int n_modes, double *omega, double *phi, fv_error 
         rc = fv_fail(err, FV_ERR_NOMEM, "beam modes: %d dof", nd);
         goto done;
     }
-    if ((rc = fv_beam_modal_matrices(b, K, M, err)))
+    if ((rc = fv_beam_modal_matrices_kind(b, kind, K, M, err)))
         goto done;
     lapack_int found = 0;
     double abstol = 2.0 * LAPACKE_dlamch('S');

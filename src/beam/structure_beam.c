@@ -280,6 +280,12 @@ int fv_beam_structure_nodal_loads(const fv_structure_solver *s, const fv_struct_
 
 int fv_beam_structure_modes(const fv_structure_solver *s, int n_modes, fv_modes *out, fv_error *err)
 {
+    return fv_beam_structure_modes_kind(s, FV_BEAM_K_TANGENT, n_modes, out, err);
+}
+
+int fv_beam_structure_modes_kind(const fv_structure_solver *s, fv_beam_modal_stiffness kind, int n_modes,
+                                 fv_modes *out, fv_error *err)
+{
     fv_beam *beam = fv_beam_structure_beam(s);
     if (!beam)
         return fv_fail(err, FV_ERR_INVALID, "structure solver: not a beam");
@@ -295,7 +301,7 @@ int fv_beam_structure_modes(const fv_structure_solver *s, int n_modes, fv_modes 
     double *rarm = malloc(sizeof(double) * 3 * (size_t)b->n_aero);
     int rc = !omega || !phi || !rarm ? fv_fail(err, FV_ERR_NOMEM, "beam modes") : FV_OK;
     if (!rc)
-        rc = fv_beam_modes(beam, n_modes, omega, phi, err);
+        rc = fv_beam_modes_kind(beam, kind, n_modes, omega, phi, err);
     if (!rc)
         rc = fv_modes_alloc(out, n_modes, b->n_aero, err);
     if (!rc) {

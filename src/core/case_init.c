@@ -46,6 +46,7 @@ void fv_case_init(fv_case *c)
     c->flutter.aero = FV_FLUTTER_AERO_STRIP;
     c->flutter.method = 0;
     c->flutter.modes = 8;
+    c->flutter.prestress = 1;
 }
 
 void fv_section_defaults(fv_section *s)

@@ -49,7 +49,7 @@ static int parse_k_list(const cJSON *f, fv_flutter_case *fl, fv_error *err)
 int fv_case_json_flutter(const cJSON *root, fv_case *c, fv_error *err)
 {
     static const char *const keys[] = { "aero", "method", "modes", "speeds", "density", "reduced_frequencies",
-                                        "structural_damping", "deformed", "compare", "matched", "semichord", "mach", NULL };
+                                        "structural_damping", "deformed", "compare", "matched", "semichord", "mach", "prestress", NULL };
     static const char *const aeros[] = { "strip", "dlm", NULL };
     static const char *const methods[] = { "pk", "g", NULL };
     const cJSON *f;
@@ -72,7 +72,8 @@ int fv_case_json_flutter(const cJSON *root, fv_case *c, fv_error *err)
         (rc = fvj_bool(f, "flutter", "compare", FVJ_OPTIONAL, &fl->compare, err)) ||
         (rc = fvj_bool(f, "flutter", "matched", FVJ_OPTIONAL, &fl->matched, err)) ||
         (rc = fvj_number(f, "flutter", "semichord", FVJ_OPTIONAL, &fl->semichord, err)) ||
-        (rc = fvj_number(f, "flutter", "mach", FVJ_OPTIONAL, &fl->mach, err)))
+        (rc = fvj_number(f, "flutter", "mach", FVJ_OPTIONAL, &fl->mach, err)) ||
+        (rc = fvj_bool(f, "flutter", "prestress", FVJ_OPTIONAL, &fl->prestress, err)))
         return rc;
     if (f && cJSON_GetObjectItemCaseSensitive(f, "density") && fl->density <= 0.0)
         return fv_fail(err, FV_ERR_INVALID, "flutter.density: must be > 0 (got %g)", fl->density);

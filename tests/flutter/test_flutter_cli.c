@@ -200,6 +200,7 @@ static void test_bad_input(void)
     bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"density\":-1}", NULL, "flutter.density");
     bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10}}", "{\"structure\":{\"mass_per_length\":-1}}",
         "mass_per_length");
+    bad("{\"speeds\":{\"min\":10,\"max\":100,\"step\":10},\"prestress\":0}", NULL, "flutter.prestress");
     bad(NULL, NULL, "flutter");
 }
 

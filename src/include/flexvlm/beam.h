@@ -119,6 +119,16 @@ int fv_beam_n_dof(const fv_beam *b);
  * 3..5 spin, global axes). Either pointer may be NULL. At the undeformed,
  * unloaded state K is the linear stiffness. */
 int fv_beam_modal_matrices(fv_beam *b, double *K, double *M, fv_error *err);
+/* Which stiffness the modes use. TANGENT: the tangent at the current state
+ * (above; the prestressed modes). DEFORMED_LINEAR: the linear material
+ * stiffness of the current shape without its stress, i.e. every element
+ * rebuilt straight and unstrained between its current end points in its
+ * current frame: no geometric stiffness of the internal forces, no load
+ * stiffness (a linear modal analysis, Nastran SOL 103 style, of the
+ * deformed geometry). Both equal the linear stiffness at the undeformed,
+ * unloaded state; the mass matrix is the same for both. */
+typedef enum { FV_BEAM_K_TANGENT = 0, FV_BEAM_K_DEFORMED_LINEAR = 1 } fv_beam_modal_stiffness;
+int fv_beam_modal_matrices_kind(fv_beam *b, fv_beam_modal_stiffness kind, double *K, double *M, fv_error *err);
 /* The lowest n_modes normal modes of K phi = omega^2 M phi (LAPACK dsygvx):
  * omega[n_modes] ascending [rad/s] (an unstable mode, omega^2 < 0, is given
  * as -sqrt(-omega^2)), phi[m * 6 n_nodes + 6 k + i] mass-normalised
@@ -126,6 +136,9 @@ int fv_beam_modal_matrices(fv_beam *b, double *K, double *M, fv_error *err);
  * largest magnitude is positive. FV_ERR_INVALID when n_modes is outside
  * 1..nd, FV_ERR_SINGULAR naming the dof when M is not positive definite. */
 int fv_beam_modes(fv_beam *b, int n_modes, double *omega, double *phi, fv_error *err);
+/* fv_beam_modes with the stiffness of kind (fv_beam_modes = TANGENT). */
+int fv_beam_modes_kind(fv_beam *b, fv_beam_modal_stiffness kind, int n_modes, double *omega, double *phi,
+                       fv_error *err);
 
 /* ---- the fv_structure_solver on an aerodynamic mesh ---- */
 
@@ -156,6 +169,9 @@ int fv_beam_structure_nodal_loads(const fv_structure_solver *s, const fv_struct_
  * nodes through the linearised rigid link du + dtheta x (R arm): out is
  * allocated here (fv_modes_free it), gen_mass = 1. */
 int fv_beam_structure_modes(const fv_structure_solver *s, int n_modes, fv_modes *out, fv_error *err);
+/* The same with the stiffness of kind (fv_beam_structure_modes = TANGENT). */
+int fv_beam_structure_modes_kind(const fv_structure_solver *s, fv_beam_modal_stiffness kind, int n_modes,
+                                 fv_modes *out, fv_error *err);
 /* Displacement of the elastic-axis tip (last beam node) [m]. */
 void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3]);
 

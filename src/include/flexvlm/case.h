@@ -125,6 +125,8 @@ typedef struct {
     int deformed, compare, matched;
     double semichord;            /* reference semichord [m], 0 = reference.chord / 2 */
     double mach;                 /* Mach number of the doublet lattice, [0, 1) */
+    int prestress;               /* 1 (default): modes from the tangent at the equilibrium;
+                                  * 0: linear modes of the deformed shape (beam only) */
 } fv_flutter_case;
 
 typedef struct {
