@@ -138,6 +138,21 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
     memset(r->strip_cdi, 0, sizeof(double) * (size_t)nb);
     /* A CL whose square underflows (alpha ~ 1e-190 deg) carries no drag
      * and would make the normalised load overflow. */
+    /* The Trefftz-plane (KGR) drag needs a wake with span: a wing whose
+     * projection on y is ~0 (vertical) has none, and the strip integrals
+     * would return absurd finite numbers. */
+    double span_y = 0.0, span_arc = 0.0;
+    for (int i = 0; i < nb; i++) {
+        span_arc += sw[i];
+        for (int j = 0; j < npc; j++)
+            span_y += fabs(gr->aby[i + j * nb]) / npc;
+    }
+    if (!(span_y > 1e-6 * span_arc)) {
+        free(buf);
+        return fv_fail(err, FV_ERR_GEOMETRY,
+                       "wing: projected semi-span %.3g m is ~0 against its length %.3g m (a vertical wing): the "
+                       "Trefftz-plane induced drag (Kalman-Giesing-Rodden) is not defined for it", span_y, span_arc);
+    }
     if (isnormal(r->CL * r->CL)) {
         fv_drag_input din;
         memset(&din, 0, sizeof din);

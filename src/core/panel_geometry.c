@@ -82,6 +82,18 @@ static void lerp(const double a[3], const double b[3], double t, double o[3])
 
 static double norm3(const double a[3]) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
+/* Region of real strip i (regions in order, n_span strips each). */
+static int region_of_strip(const fv_case *c, int i)
+{
+    int first = 0;
+    for (int r = 0; r < c->n_regions; r++) {
+        first += c->regions[r].n_span;
+        if (i < first)
+            return r;
+    }
+    return c->n_regions - 1;
+}
+
 static int check_nodes(const fv_panels *g, const double *xyz, double *extent, fv_error *err)
 {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -182,6 +194,15 @@ int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
                 what = "collapsed (zero area)";
             else if (!(sAB > tol))
                 what = "bound vortex parallel to the x axis";
+            /* A panel whose control point lies on the symmetry plane (to 1e-6
+             * of its size) coincides with its own mirror image: the system is
+             * singular, or nearly so and its answers absurd. */
+            if (!what && i >= 0 && fabs(cp[1] - g->ysym) <= 1e-6 * fmin(0.5 * (cA + cB), norm3(ab)))
+                return fv_fail(err, FV_ERR_GEOMETRY,
+                               "wing.regions[%d]: panel %d (strip %d, row %d) lies on the symmetry plane y = %g "
+                               "(control point %.3g m off it): it coincides with its mirror image, which the "
+                               "symmetric half-model cannot solve (move the surface off the plane or use root_gap)",
+                               region_of_strip(c, i), i + j * nb, i, j, g->ysym, fabs(cp[1] - g->ysym));
             if (what) {
                 if (i < 0)
                     return fv_fail(err, FV_ERR_GEOMETRY, "dummy root panel (row %d): %s", j, what);
