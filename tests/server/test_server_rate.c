@@ -1,7 +1,10 @@
 /* The per-client request rate limit: a client that sends faster than
  * max_request_rate gets FV_ERR_LIMIT naming the limit once its one-second
  * burst is used up, and is served again after a pause; another client is
- * not affected by the first one's bucket. */
+ * not affected by the first one's bucket. The limit comes before the reply
+ * cache (issue 10): 30 quick resends of one seq are answered from the cache
+ * only while the bucket lasts, the rest refused (before the fix all 30 came
+ * from the cache: a tiny request buying unlimited cached replies). */
 #include "driver.h"
 #include "fvtest.h"
 
@@ -57,6 +60,24 @@ int main(void)
     sleep(1);
     burst(a, ca.handle, 2, &ok, &limited);
     FVT_CHECK(ok == 2);
+
+    /* resends of one seq: cached replies only within the rate */
+    sleep(1);
+    fv_results res;
+    memset(&res, 0, sizeof res);
+    FVT_CHECK(fvc_request_loads(a, ca.handle, 2, 0, NULL, 0, NULL, &call, &res, NULL, &err) == FV_OK);
+    int cached = 0, refused = 0;
+    for (int k = 0; k < 30; k++) {
+        fvc_loads_info li;
+        int rc = fvc_resend_last_loads(a, &call, &res, &li, &err);
+        cached += rc == FV_OK && li.from_cache;
+        refused += rc == FV_ERR_LIMIT && strstr(err.msg, "max_request_rate = 5") != NULL;
+    }
+    printf("30 resends of one seq at rate 5/s: %d answered from the reply cache, %d refused by the rate limit\n",
+           cached, refused);
+    FVT_CHECK(cached <= 6);
+    FVT_CHECK(cached + refused == 30);
+    fv_results_free(&res);
 
     fvc_case_info_free(&ca);
     fvc_case_info_free(&cb);
