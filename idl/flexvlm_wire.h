@@ -20,6 +20,8 @@
 #define FVW_TOPIC_LOADS_REPLY  "flexvlm_LoadsReply"
 #define FVW_TOPIC_CLOSE        "flexvlm_CloseCaseRequest"
 #define FVW_TOPIC_CLOSE_REPLY  "flexvlm_CloseCaseReply"
+#define FVW_TOPIC_GAF          "flexvlm_GafRequest"
+#define FVW_TOPIC_GAF_REPLY    "flexvlm_GafReply"
 #define FVW_TOPIC_ITERATION    "flexvlm_IterationStatus"
 #define FVW_TOPIC_STATUS       "flexvlm_ServerStatus"
 #define FVW_TOPIC_PEERS        "flexvlm_ServerPeers"

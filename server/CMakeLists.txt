@@ -2,8 +2,8 @@
 # The admission checks of a loads request are a library of their own so that
 # the fuzzer (tests/fuzz/fuzz_loads.c) links the server's very function.
 file(GLOB FVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-list(REMOVE_ITEM FVS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/loads_admit.c)
-add_library(flexvlm_server_admit STATIC loads_admit.c)
+list(REMOVE_ITEM FVS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/loads_admit.c ${CMAKE_CURRENT_SOURCE_DIR}/gaf_admit.c)
+add_library(flexvlm_server_admit STATIC loads_admit.c gaf_admit.c)
 target_include_directories(flexvlm_server_admit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexvlm_server_admit PUBLIC flexvlm flexvlm_idl)
 add_executable(flexvlm-server ${FVS_SOURCES})

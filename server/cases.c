@@ -16,6 +16,8 @@ void fvs_request_free(fvs_job_kind kind, void *request)
     case FVS_JOB_OPEN: flexvlm_OpenCaseRequest_free(request, DDS_FREE_ALL); break;
     case FVS_JOB_LOADS: flexvlm_LoadsRequest_free(request, DDS_FREE_ALL); break;
     case FVS_JOB_CLOSE: flexvlm_CloseCaseRequest_free(request, DDS_FREE_ALL); break;
+    case FVS_JOB_GAF: flexvlm_GafRequest_free(request, DDS_FREE_ALL); break;
+    case FVS_JOB_KINDS: break;
     }
 }
 
@@ -27,6 +29,8 @@ void fvs_reply_free(fvs_job_kind kind, void *reply)
     case FVS_JOB_OPEN: flexvlm_OpenCaseReply_free(reply, DDS_FREE_ALL); break;
     case FVS_JOB_LOADS: flexvlm_LoadsReply_free(reply, DDS_FREE_ALL); break;
     case FVS_JOB_CLOSE: flexvlm_CloseCaseReply_free(reply, DDS_FREE_ALL); break;
+    case FVS_JOB_GAF: flexvlm_GafReply_free(reply, DDS_FREE_ALL); break;
+    case FVS_JOB_KINDS: break;
     }
 }
 
@@ -36,6 +40,17 @@ void fvs_job_free(fvs_job *j)
         return;
     fvs_request_free(j->kind, j->request);
     free(j);
+}
+
+size_t fvs_case_bytes(const fvs_case *cs)
+{
+    size_t b = cs->solver ? fv_solver_bytes(cs->solver) : 0;
+    if (cs->dlm) {
+        fv_dlm_stats st;
+        fv_dlm_get_stats(cs->dlm, &st);
+        b += st.bytes;
+    }
+    return b;
 }
 
 fvs_case *fvs_case_find(fvs_server *s, uint64_t handle)
@@ -127,6 +142,7 @@ void fvs_case_free(fvs_case *cs)
     if (!cs)
         return;
     fv_solver_destroy(cs->solver);
+    fv_dlm_destroy(cs->dlm);
     fv_results_free(&cs->res);
     free(cs);
 }
@@ -159,7 +175,10 @@ void fvs_cache_enforce(fvs_server *s, fvs_client **graveyard)
         victim->busy = 1;
         pthread_mutex_unlock(&s->lock);
         fv_solver_release(victim->solver);
-        size_t now = fv_solver_bytes(victim->solver);
+        /* the doublet-lattice factorisations go too: rebuilt on the next GafRequest */
+        fv_dlm_destroy(victim->dlm);
+        victim->dlm = NULL;
+        size_t now = fvs_case_bytes(victim);
         pthread_mutex_lock(&s->lock);
         fvs_log(FVS_LOG_DEBUG, "evict case %016llx: %zu -> %zu bytes",
                 (unsigned long long)victim->handle, victim->bytes, now);

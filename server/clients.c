@@ -70,10 +70,12 @@ fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *n
             c->w_open = dds_create_writer(c->publisher, s->t_open_reply, q, NULL);
             c->w_loads = dds_create_writer(c->publisher, s->t_loads_reply, q, NULL);
             c->w_close = dds_create_writer(c->publisher, s->t_close_reply, q, NULL);
+            c->w_gaf = dds_create_writer(c->publisher, s->t_gaf_reply, q, NULL);
         }
     }
     dds_delete_qos(q);
-    if (c->publisher < 0 || c->w_hello < 0 || c->w_open < 0 || c->w_loads < 0 || c->w_close < 0) {
+    if (c->publisher < 0 || c->w_hello < 0 || c->w_open < 0 || c->w_loads < 0 || c->w_close < 0 ||
+        c->w_gaf < 0) {
         fv_fail(err, FV_ERR_EXTERNAL, "dds: reply writers for client %s could not be created", c->hex);
         if (c->publisher > 0)
             dds_delete(c->publisher);

@@ -28,6 +28,8 @@ void fvs_config_defaults(fvs_config *c)
     c->log_level = FVS_LOG_INFO;
     c->status_period_ms = 1000;
     c->max_panels = 20000;
+    c->max_modes = 64;
+    c->max_reduced_frequencies = 64;
     c->max_cases_per_client = 16;
     c->max_clients = 64;
     c->max_message_kb = 64 * 1024;
@@ -138,6 +140,8 @@ static int apply_limits(fvs_config *c, const cJSON *obj, fv_error *err)
         const char *k = it->string;
         int rc;
         if (!strcmp(k, "max_panels")) rc = json_int(it, "limits.max_panels", 1, INT_MAX / 8, &c->max_panels, err);
+        else if (!strcmp(k, "max_modes")) rc = json_int(it, "limits.max_modes", 1, 4096, &c->max_modes, err);
+        else if (!strcmp(k, "max_reduced_frequencies")) rc = json_int(it, "limits.max_reduced_frequencies", 1, 4096, &c->max_reduced_frequencies, err);
         else if (!strcmp(k, "max_cases_per_client")) rc = json_int(it, "limits.max_cases_per_client", 1, 100000, &c->max_cases_per_client, err);
         else if (!strcmp(k, "max_clients")) rc = json_int(it, "limits.max_clients", 1, 100000, &c->max_clients, err);
         else if (!strcmp(k, "max_message_kb")) rc = json_num(it, "limits.max_message_kb", 1, &c->max_message_kb, err);
@@ -234,6 +238,8 @@ void fvs_config_usage(FILE *f, const char *prog)
             "  --log-level L             error|warn|info|debug (default info)\n"
             "  --status-period-ms N      ServerStatus period (default 1000)\n"
             "  --max-panels N            per case (default 20000)\n"
+            "  --max-modes N             mode shapes per GafRequest (default 64)\n"
+            "  --max-reduced-frequencies N  k values per GafRequest (default 64)\n"
             "  --max-cases-per-client N  (default 16)\n"
             "  --max-clients N           (default 64)\n"
             "  --max-message-kb X        largest case JSON / node array (default 65536)\n"
@@ -286,6 +292,8 @@ int fvs_config_from_args(fvs_config *c, int argc, char **argv, int *show_help, f
         else if (!strcmp(a, "--log-level")) ok = parse_level(v, &c->log_level);
         else if (!strcmp(a, "--status-period-ms")) ok = parse_int(v, 50, 60000, &c->status_period_ms);
         else if (!strcmp(a, "--max-panels")) ok = parse_int(v, 1, INT_MAX / 8, &c->max_panels);
+        else if (!strcmp(a, "--max-modes")) ok = parse_int(v, 1, 4096, &c->max_modes);
+        else if (!strcmp(a, "--max-reduced-frequencies")) ok = parse_int(v, 1, 4096, &c->max_reduced_frequencies);
         else if (!strcmp(a, "--max-cases-per-client")) ok = parse_int(v, 1, 100000, &c->max_cases_per_client);
         else if (!strcmp(a, "--max-clients")) ok = parse_int(v, 1, 100000, &c->max_clients);
         else if (!strcmp(a, "--max-message-kb")) ok = parse_double(v, 1, &c->max_message_kb);

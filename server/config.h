@@ -21,6 +21,8 @@ typedef struct {
     int status_period_ms;
     /* Limits: requests beyond them get an error reply naming the limit. */
     int max_panels;             /* per case */
+    int max_modes;              /* mode shapes of one GafRequest */
+    int max_reduced_frequencies; /* k values of one GafRequest */
     int max_cases_per_client;
     int max_clients;
     double max_message_kb;      /* case JSON or node array of one request */

@@ -87,8 +87,9 @@ static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_h
     if (h->protocol_version != flexvlm_PROTOCOL_VERSION) {
         status = flexvlm_STATUS_VERSION;
         snprintf(msg, sizeof msg,
-                 "protocol version mismatch: client speaks %u, server %s speaks %u; upgrade the client",
-                 h->protocol_version, s->cfg.server_id, flexvlm_PROTOCOL_VERSION);
+                 "protocol version mismatch: client speaks %u, server %s speaks %u; upgrade the %s",
+                 h->protocol_version, s->cfg.server_id, flexvlm_PROTOCOL_VERSION,
+                 h->protocol_version < flexvlm_PROTOCOL_VERSION ? "client" : "server");
     } else if (legacy) {
         status = flexvlm_STATUS_VERSION;
         snprintf(msg, sizeof msg, "server %s: protocol %u hellos are addressed to one server (its partition %s)",
@@ -308,7 +309,9 @@ static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h
     if (hit && hit->kind == kind) {
         if (kind == FVS_JOB_LOADS)
             ((flexvlm_LoadsReply *)hit->reply)->from_cache = true;
-        dds_write(kind == FVS_JOB_OPEN ? c->w_open : kind == FVS_JOB_LOADS ? c->w_loads : c->w_close, hit->reply);
+        if (kind == FVS_JOB_GAF)
+            ((flexvlm_GafReply *)hit->reply)->from_cache = true;
+        dds_write(fvs_reply_writer(c, kind), hit->reply);
         s->count.cache_hits++;
         *cached = 1;
         fvs_log(FVS_LOG_INFO, "cache client=%.8s seq=%llu answered from the reply cache", c->hex,
@@ -328,8 +331,7 @@ static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h
 static void reject(fvs_server *s, fvs_client *c, fvs_job_kind kind, const request_head *h, int status,
                    const char *msg, int transient)
 {
-    fvs_log(FVS_LOG_INFO, "%-5s client=%.8s seq=%llu case=%016llx status=%d error: %s",
-            kind == FVS_JOB_OPEN ? "open" : kind == FVS_JOB_LOADS ? "loads" : "close", c->hex,
+    fvs_log(FVS_LOG_INFO, "%-5s client=%.8s seq=%llu case=%016llx status=%d error: %s", fvs_kind_name(kind), c->hex,
             (unsigned long long)h->seq, (unsigned long long)h->handle, status, msg);
     fvs_reply_error_opt(s, c, kind, h->seq, h->handle, status, msg, !transient);
     fvs_client *graveyard = NULL;
@@ -367,7 +369,8 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     } else if (h->payload_bytes > limit) {
         status = FV_ERR_LIMIT;
         snprintf(msg, sizeof msg, "%s: %zu bytes exceed the server limit max_message_kb = %g",
-                 kind == FVS_JOB_OPEN ? "case_json" : "nodes", h->payload_bytes, s->cfg.max_message_kb);
+                 kind == FVS_JOB_OPEN ? "case_json" : kind == FVS_JOB_GAF ? "nodes + shapes + k" : "nodes",
+                 h->payload_bytes, s->cfg.max_message_kb);
     } else if (kind == FVS_JOB_OPEN) {
         if (c->n_cases >= s->cfg.max_cases_per_client) {
             status = FV_ERR_LIMIT;
@@ -428,13 +431,16 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
 
 static void take_requests(fvs_server *s, fvs_job_kind kind)
 {
-    dds_entity_t rd = kind == FVS_JOB_OPEN ? s->r_open : kind == FVS_JOB_LOADS ? s->r_loads : s->r_close;
+    dds_entity_t rd = kind == FVS_JOB_OPEN ? s->r_open : kind == FVS_JOB_LOADS ? s->r_loads
+                      : kind == FVS_JOB_GAF ? s->r_gaf : s->r_close;
     for (;;) {
         void *sample = NULL;
         switch (kind) {
         case FVS_JOB_OPEN: sample = flexvlm_OpenCaseRequest__alloc(); break;
         case FVS_JOB_LOADS: sample = flexvlm_LoadsRequest__alloc(); break;
         case FVS_JOB_CLOSE: sample = flexvlm_CloseCaseRequest__alloc(); break;
+        case FVS_JOB_GAF: sample = flexvlm_GafRequest__alloc(); break;
+        case FVS_JOB_KINDS: break;
         }
         if (!sample)
             return;
@@ -466,6 +472,14 @@ static void take_requests(fvs_server *s, fvs_job_kind kind)
             h = (request_head){ r->client_id, r->seq, r->case_handle, 0, rd, info.publication_handle, 0 };
             break;
         }
+        case FVS_JOB_GAF: {
+            flexvlm_GafRequest *r = sample;
+            size_t n = (size_t)r->nodes._length + r->shapes._length + r->k._length;
+            h = (request_head){ r->client_id, r->seq, r->case_handle, n * sizeof(double), rd,
+                                info.publication_handle, 0 };
+            break;
+        }
+        case FVS_JOB_KINDS: break;
         }
         on_request(s, kind, sample, &h);
     }
@@ -486,6 +500,7 @@ void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag)
         take_requests(s, FVS_JOB_OPEN);
         take_requests(s, FVS_JOB_LOADS);
         take_requests(s, FVS_JOB_CLOSE);
+        take_requests(s, FVS_JOB_GAF);
         fvs_pool_take(s);
         if (s->duplicate_id)
             break;

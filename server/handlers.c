@@ -38,14 +38,28 @@ static char *dup_string(const char *s)
     return dds_string_dup(s ? s : "");
 }
 
-static dds_entity_t writer_for(const fvs_client *c, fvs_job_kind kind)
+dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind)
 {
     switch (kind) {
     case FVS_JOB_OPEN: return c->w_open;
     case FVS_JOB_LOADS: return c->w_loads;
     case FVS_JOB_CLOSE: return c->w_close;
+    case FVS_JOB_GAF: return c->w_gaf;
+    case FVS_JOB_KINDS: break;
     }
     return 0;
+}
+
+const char *fvs_kind_name(fvs_job_kind kind)
+{
+    switch (kind) {
+    case FVS_JOB_OPEN: return "open";
+    case FVS_JOB_LOADS: return "loads";
+    case FVS_JOB_CLOSE: return "close";
+    case FVS_JOB_GAF: return "gaf";
+    case FVS_JOB_KINDS: break;
+    }
+    return "?";
 }
 
 void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply)
@@ -65,7 +79,7 @@ void fvs_reply_send_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_
      * writes do not hold up another client. */
     pthread_mutex_lock(&s->lock);
     if (!c->gone) {
-        dds_return_t r = dds_write(writer_for(c, kind), reply);
+        dds_return_t r = dds_write(fvs_reply_writer(c, kind), reply);
         if (r < 0)
             fvs_log(FVS_LOG_WARN, "client %.8s seq %llu: reply write failed: %s", c->hex,
                     (unsigned long long)seq, dds_strretcode(r));
@@ -107,6 +121,13 @@ void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64
         reply = r;
         break;
     }
+    case FVS_JOB_GAF: {
+        flexvlm_GafReply *r = flexvlm_GafReply__alloc();
+        if (r) { r->seq = seq; r->case_handle = handle; r->status = status; r->message = dup_string(msg); }
+        reply = r;
+        break;
+    }
+    case FVS_JOB_KINDS: break;
     }
     if (!reply)
         return;
@@ -279,5 +300,7 @@ void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j)
     case FVS_JOB_OPEN: run_open(s, cs, j); break;
     case FVS_JOB_LOADS: run_loads(s, cs, j); break;
     case FVS_JOB_CLOSE: run_close(s, cs, j); break;
+    case FVS_JOB_GAF: fvs_run_gaf(s, cs, j); break;
+    case FVS_JOB_KINDS: break;
     }
 }

@@ -20,7 +20,7 @@
 #include "flexvlm_wire.h"
 #include "config.h"
 
-typedef enum { FVS_JOB_OPEN = 0, FVS_JOB_LOADS, FVS_JOB_CLOSE } fvs_job_kind;
+typedef enum { FVS_JOB_OPEN = 0, FVS_JOB_LOADS, FVS_JOB_CLOSE, FVS_JOB_GAF, FVS_JOB_KINDS } fvs_job_kind;
 
 typedef struct fvs_client fvs_client;
 typedef struct fvs_case fvs_case;
@@ -57,9 +57,9 @@ struct fvs_client {
      * request kind. */
     dds_guid_t participant;
     int has_participant;
-    dds_instance_handle_t verified_pub[3];
+    dds_instance_handle_t verified_pub[FVS_JOB_KINDS];
     dds_entity_t publisher;      /* in the client's partition */
-    dds_entity_t w_hello, w_open, w_loads, w_close;
+    dds_entity_t w_hello, w_open, w_loads, w_close, w_gaf;
     int n_cases;
     fvs_cached_reply *cache;     /* ring of cache_size entries */
     int cache_size;
@@ -76,13 +76,14 @@ struct fvs_case {
     char name[128];
     fv_solver *solver;           /* NULL until the OpenCase job ran */
     fv_results res;              /* reused for every solve */
+    fv_dlm *dlm;                 /* doublet-lattice context of GafRequests ("dlm"), NULL until one */
     int n_nodes, n_panels;
     fvs_job *head, *tail;
     int busy;                    /* a worker holds it */
     int in_ready;                /* on the ready queue */
     int doomed;                  /* closed, failed to open, or owner gone */
     int released;                /* factorisation dropped by the budget since the last solve */
-    size_t bytes;                /* fv_solver_bytes after the last solve */
+    size_t bytes;                /* fv_solver_bytes + the dlm's bytes after the last job */
     uint64_t last_used;          /* LRU stamp */
     fvs_case *next;              /* registry list */
     fvs_case *next_ready;
@@ -134,8 +135,8 @@ typedef struct fvs_server {
     dds_entity_t participant, domain;
     dds_domainid_t domain_id;    /* effective */
     dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
-    dds_entity_t t_close, t_close_reply, t_status, t_peers;
-    dds_entity_t r_hello, r_open, r_loads, r_close, w_status;
+    dds_entity_t t_close, t_close_reply, t_gaf, t_gaf_reply, t_status, t_peers;
+    dds_entity_t r_hello, r_open, r_loads, r_close, r_gaf, w_status;
     dds_entity_t r_hello_legacy;  /* hellos in the service partition: protocol-1 clients */
     dds_entity_t r_status, w_peers;  /* the pool: other servers' status, ours seen by them */
     dds_instance_handle_t own_status_writer;
@@ -196,12 +197,17 @@ void fvs_case_done(fvs_server *s, fvs_case *cs, fvs_client **graveyard);
  * budget holds. Lock held; releases it around fv_solver_release. */
 void fvs_cache_enforce(fvs_server *s, fvs_client **graveyard);
 
+/* Memory a case holds now: its solver and its doublet-lattice context. */
+size_t fvs_case_bytes(const fvs_case *cs);
+
 /* workers.c */
 int fvs_workers_start(fvs_server *s, fv_error *err);
 void fvs_workers_stop(fvs_server *s);
 
 /* handlers.c: run one job (lock NOT held, case busy). */
 void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j);
+/* gaf_handler.c: a GafRequest (lock NOT held, case busy). */
+void fvs_run_gaf(fvs_server *s, fvs_case *cs, fvs_job *j);
 /* Writes an error reply for a request that never reaches a case. */
 void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
                      uint64_t handle, int status, const char *msg);
@@ -209,6 +215,9 @@ void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t s
  * a resend of the seq must not be answered with. */
 void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
                          uint64_t handle, int status, const char *msg, int cache);
+/* The client's reply writer of a request kind; the kind's name for logs. */
+dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind);
+const char *fvs_kind_name(fvs_job_kind kind);
 /* Writes reply and stores it in the client's reply cache (takes ownership). */
 void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply);
 void fvs_reply_send_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply, int cache);

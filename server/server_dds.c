@@ -48,6 +48,8 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
         { &s->t_loads_reply, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, fvw_qos_reply() },
         { &s->t_close, &flexvlm_CloseCaseRequest_desc, FVW_TOPIC_CLOSE, fvw_qos_request() },
         { &s->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
+        { &s->t_gaf, &flexvlm_GafRequest_desc, FVW_TOPIC_GAF, fvw_qos_request() },
+        { &s->t_gaf_reply, &flexvlm_GafReply_desc, FVW_TOPIC_GAF_REPLY, fvw_qos_reply() },
         { &s->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
         { &s->t_peers, &flexvlm_ServerPeers_desc, FVW_TOPIC_PEERS, fvw_qos_presence() },
     };
@@ -76,6 +78,7 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     s->r_open = dds_create_reader(sub_mine, s->t_open, qreq, NULL);
     s->r_loads = dds_create_reader(sub_mine, s->t_loads, qreq, NULL);
     s->r_close = dds_create_reader(sub_mine, s->t_close, qreq, NULL);
+    s->r_gaf = dds_create_reader(sub_mine, s->t_gaf, qreq, NULL);
     s->r_hello = dds_create_reader(sub_mine, s->t_hello, qpres, NULL);
     s->r_hello_legacy = dds_create_reader(sub, s->t_hello, qpres, NULL);
     s->r_status = dds_create_reader(sub, s->t_status, qpres, NULL);
@@ -88,7 +91,7 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
     if (dds_check(s->r_open, "reader OpenCaseRequest", err) || dds_check(s->r_loads, "reader LoadsRequest", err) ||
-        dds_check(s->r_close, "reader CloseCaseRequest", err) || dds_check(s->r_hello, "reader ClientHello", err) ||
+        dds_check(s->r_close, "reader CloseCaseRequest", err) || dds_check(s->r_gaf, "reader GafRequest", err) || dds_check(s->r_hello, "reader ClientHello", err) ||
         dds_check(s->r_hello_legacy, "reader ClientHello (service partition)", err) ||
         dds_check(s->r_status, "reader ServerStatus", err) || dds_check(s->w_status, "writer ServerStatus", err) ||
         dds_check(s->w_peers, "writer ServerPeers", err))
@@ -99,7 +102,7 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     s->gc_wake = dds_create_guardcondition(p);
     if (dds_check(s->waitset, "waitset", err) || dds_check(s->gc_wake, "guard condition", err))
         return err->code;
-    dds_entity_t readers[] = { s->r_hello, s->r_open, s->r_loads, s->r_close, s->r_hello_legacy, s->r_status };
+    dds_entity_t readers[] = { s->r_hello, s->r_open, s->r_loads, s->r_close, s->r_gaf, s->r_hello_legacy, s->r_status };
     for (size_t i = 0; i < sizeof readers / sizeof readers[0]; i++) {
         dds_entity_t rc_ = dds_create_readcondition(readers[i], DDS_ANY_STATE);
         if (dds_check(rc_, "read condition", err))

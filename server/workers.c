@@ -39,7 +39,7 @@ static void *worker_main(void *arg)
         fvs_client_inflight_remove(j->client, j->seq);
         fvs_client_unref(s, j->client, &graveyard);
         if (!cs->doomed && cs->solver) {
-            size_t b = fv_solver_bytes(cs->solver);
+            size_t b = fvs_case_bytes(cs);
             s->cache_bytes = s->cache_bytes - cs->bytes + b;
             cs->bytes = b;
             cs->last_used = ++s->lru_clock;

@@ -78,10 +78,9 @@ static int accept_reply(const void *sample, void *arg)
     return memcmp(h->client_id, k->id, 16) == 0 && h->seq == k->seq;
 }
 
-/* Writes request (already carrying seq) and waits for its reply. */
-static int call(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq, dds_entity_t rd,
-                const dds_topic_descriptor_t *desc, void *reply, const fvc_call *call_in, const char *what,
-                int *attempts, double *t_last, fv_error *err)
+int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq, dds_entity_t rd,
+                   const dds_topic_descriptor_t *desc, void *reply, const fvc_call *call_in, const char *what,
+                   int *attempts, double *t_last, fv_error *err)
 {
     fvc_call cl;
     fvc_call_defaults(call_in, &cl);
@@ -114,7 +113,7 @@ static int call(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq
                    fvc_server_alive(c) ? "" : " (server not alive)");
 }
 
-static int status_error(int status, const char *msg, const char *what, fv_error *err)
+int fvc_status_error(int status, const char *msg, const char *what, fv_error *err)
 {
     return fv_fail(err, status > 0 && status < 100 ? status : FV_ERR_INVALID, "%s: server error %d: %s", what,
                    status, msg ? msg : "");
@@ -140,12 +139,12 @@ int fvc_open_case(fvc_client *c, const char *case_json, const fvc_call *cl, fvc_
     req.case_json = (char *)(case_json ? case_json : "");
     flexvlm_OpenCaseReply rep;
     memset(&rep, 0, sizeof rep);
-    int rc = call(c, c->w_open, &req, req.seq, c->r_open_reply, &flexvlm_OpenCaseReply_desc, &rep, cl,
+    int rc = fvc_call_reply(c, c->w_open, &req, req.seq, c->r_open_reply, &flexvlm_OpenCaseReply_desc, &rep, cl,
                   "OpenCaseRequest", NULL, NULL, err);
     if (rc)
         return rc;
     if (rep.status) {
-        rc = status_error(rep.status, rep.message, "open case", err);
+        rc = fvc_status_error(rep.status, rep.message, "open case", err);
     } else {
         out->handle = rep.case_handle;
         snprintf(out->name, sizeof out->name, "%s", rep.case_name ? rep.case_name : "");
@@ -189,10 +188,10 @@ int fvc_close_case(fvc_client *c, uint64_t handle, const fvc_call *cl, fv_error 
     req.case_handle = handle;
     flexvlm_CloseCaseReply rep;
     memset(&rep, 0, sizeof rep);
-    int rc = call(c, c->w_close, &req, req.seq, c->r_close_reply, &flexvlm_CloseCaseReply_desc, &rep, cl,
+    int rc = fvc_call_reply(c, c->w_close, &req, req.seq, c->r_close_reply, &flexvlm_CloseCaseReply_desc, &rep, cl,
                   "CloseCaseRequest", NULL, NULL, err);
     if (!rc && rep.status)
-        rc = status_error(rep.status, rep.message, "close case", err);
+        rc = fvc_status_error(rep.status, rep.message, "close case", err);
     dds_sample_free(&rep, &flexvlm_CloseCaseReply_desc, DDS_FREE_CONTENTS);
     return rc;
 }
@@ -207,7 +206,7 @@ static int loads_call(fvc_client *c, const fvc_call *cl, fv_results *res, fvc_lo
         info = &local;
     memset(info, 0, sizeof *info);
     info->seq = req->seq;
-    int rc = call(c, c->w_loads, req, req->seq, c->r_loads_reply, &flexvlm_LoadsReply_desc, &rep, cl,
+    int rc = fvc_call_reply(c, c->w_loads, req, req->seq, c->r_loads_reply, &flexvlm_LoadsReply_desc, &rep, cl,
                   "LoadsRequest", &info->attempts, &info->t_round_trip, err);
     if (rc)
         return rc;
@@ -224,7 +223,7 @@ static int loads_call(fvc_client *c, const fvc_call *cl, fv_results *res, fvc_lo
     info->t_factorise = rep.t_factorise;
     info->t_server = rep.t_total;
     if (rep.status)
-        rc = status_error(rep.status, rep.message, "loads", err);
+        rc = fvc_status_error(rep.status, rep.message, "loads", err);
     else
         rc = fvc_reply_to_results(&rep, res, err);
     dds_sample_free(&rep, &flexvlm_LoadsReply_desc, DDS_FREE_CONTENTS);

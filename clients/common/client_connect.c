@@ -118,6 +118,8 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
         { &c->t_loads_reply, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, fvw_qos_reply() },
         { &c->t_close, &flexvlm_CloseCaseRequest_desc, FVW_TOPIC_CLOSE, fvw_qos_request() },
         { &c->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
+        { &c->t_gaf, &flexvlm_GafRequest_desc, FVW_TOPIC_GAF, fvw_qos_request() },
+        { &c->t_gaf_reply, &flexvlm_GafReply_desc, FVW_TOPIC_GAF_REPLY, fvw_qos_reply() },
         { &c->t_iteration, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, fvw_qos_iteration() },
         { &c->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
         { &c->t_peers, &flexvlm_ServerPeers_desc, FVW_TOPIC_PEERS, fvw_qos_presence() },
@@ -145,6 +147,7 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
     c->r_open_reply = dds_create_reader(sub_mine, c->t_open_reply, qrep, NULL);
     c->r_loads_reply = dds_create_reader(sub_mine, c->t_loads_reply, qrep, NULL);
     c->r_close_reply = dds_create_reader(sub_mine, c->t_close_reply, qrep, NULL);
+    c->r_gaf_reply = dds_create_reader(sub_mine, c->t_gaf_reply, qrep, NULL);
     /* Shared topics live in the service partition (default: none). The
      * hello and request writers are made once a server is chosen
      * (open_server_writers): they are in that server's partition. */
@@ -156,15 +159,15 @@ static int create_entities(fvc_client *c, dds_domainid_t dom, fv_error *err)
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
     dds_delete_qos(qit);
-    dds_entity_t all[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_status,
-                           c->r_peers, c->w_iteration };
+    dds_entity_t all[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_gaf_reply,
+                           c->r_status, c->r_peers, c->w_iteration };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         if (all[i] < 0)
             return fvc_dds_fail(err, all[i], "reader/writer creation");
     c->ws = dds_create_waitset(p);
     if (c->ws < 0)
         return fvc_dds_fail(err, c->ws, "waitset");
-    dds_entity_t waited[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply };
+    dds_entity_t waited[] = { c->r_hello_reply, c->r_open_reply, c->r_loads_reply, c->r_close_reply, c->r_gaf_reply };
     for (size_t i = 0; i < sizeof waited / sizeof waited[0]; i++) {
         dds_entity_t ws = dds_create_waitset(p);
         dds_entity_t cond = ws < 0 ? ws : dds_create_readcondition(waited[i], DDS_ANY_STATE);
@@ -192,12 +195,13 @@ static int open_server_writers(fvc_client *c, int legacy, fv_error *err)
     c->w_open = dds_create_writer(pub, c->t_open, qreq, NULL);
     c->w_loads = dds_create_writer(pub, c->t_loads, qreq, NULL);
     c->w_close = dds_create_writer(pub, c->t_close, qreq, NULL);
+    c->w_gaf = dds_create_writer(pub, c->t_gaf, qreq, NULL);
     /* Keep the hello alive only as long as this process: no autodispose on
      * a crash is needed, the lease runs out by itself. */
     c->w_hello = pub_hello < 0 ? pub_hello : dds_create_writer(pub_hello, c->t_hello, qpres, NULL);
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
-    dds_entity_t all[] = { c->w_open, c->w_loads, c->w_close, c->w_hello };
+    dds_entity_t all[] = { c->w_open, c->w_loads, c->w_close, c->w_gaf, c->w_hello };
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         if (all[i] < 0)
             return fvc_dds_fail(err, all[i], "request writer creation");
@@ -304,7 +308,8 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
     if (!wait_matched(c->w_open, deadline) || !wait_matched(c->w_loads, deadline) ||
         !wait_matched(c->w_close, deadline) || !wait_reader_matched(c->r_open_reply, deadline) ||
-        !wait_reader_matched(c->r_loads_reply, deadline) || !wait_reader_matched(c->r_close_reply, deadline)) {
+        !wait_reader_matched(c->r_loads_reply, deadline) || !wait_reader_matched(c->r_close_reply, deadline) ||
+        !wait_matched(c->w_gaf, deadline) || !wait_reader_matched(c->r_gaf_reply, deadline)) {
         fvc_disconnect(c);
         return fv_fail(err, FV_ERR_IO, "server %s did not match the request writers within %.1f s",
                        c->server_id, timeout);

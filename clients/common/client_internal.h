@@ -15,9 +15,9 @@ struct fvc_client {
     uint64_t session;
     dds_entity_t participant;
     dds_entity_t t_hello, t_hello_reply, t_open, t_open_reply, t_loads, t_loads_reply;
-    dds_entity_t t_close, t_close_reply, t_iteration, t_status, t_peers;
-    dds_entity_t w_hello, w_open, w_loads, w_close, w_iteration;
-    dds_entity_t r_hello_reply, r_open_reply, r_loads_reply, r_close_reply, r_status, r_peers;
+    dds_entity_t t_close, t_close_reply, t_gaf, t_gaf_reply, t_iteration, t_status, t_peers;
+    dds_entity_t w_hello, w_open, w_loads, w_close, w_gaf, w_iteration;
+    dds_entity_t r_hello_reply, r_open_reply, r_loads_reply, r_close_reply, r_gaf_reply, r_status, r_peers;
     dds_instance_handle_t server_ih;     /* the chosen server's ServerStatus instance */
     dds_entity_t ws;                     /* spare waitset (readers without their own) */
     /* One waitset with a read condition per reader we wait on, made once at

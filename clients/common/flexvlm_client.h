@@ -125,6 +125,41 @@ int fvc_request_loads(fvc_client *c, uint64_t handle, int increment, int iterati
 int fvc_resend_last_loads(fvc_client *c, const fvc_call *call, fv_results *res, fvc_loads_info *info,
                           fv_error *err);
 
+/* ---- Generalized aerodynamic forces (GafRequest) ------------------------- */
+
+typedef struct {
+    uint64_t seq;
+    int status;                  /* 0, an fv_code or a flexvlm_STATUS_* code */
+    int from_cache, attempts;
+    double t_queue, t_gaf, t_server;   /* server side [s] */
+    double t_round_trip;         /* client side, last attempt [s] */
+} fvc_gaf_info;
+
+/* Q(k) of the case's lattice at xyz (n_values = 3 n_nodes, or 0/NULL for the
+ * undeformed mesh) for modes->shape, with the server's model aero ("strip"
+ * or "dlm") at gaf->mach, gaf->k[] and gaf->b_ref (the semichord); fills
+ * gaf->Q (allocated for modes->n_modes and gaf->n_k). The server calls the
+ * same library fv_gaf_fn an in-process analysis would, so Q is bit for bit
+ * the in-process one. Server errors name the field (FV_ERR_INVALID or
+ * FV_ERR_LIMIT with the server's message). info may be NULL. */
+int fvc_request_gaf(fvc_client *c, uint64_t handle, const char *aero, const double *xyz, int n_values,
+                    const fv_modes *modes, fv_gaf *gaf, const fvc_call *call, fvc_gaf_info *info, fv_error *err);
+
+/* fv_gaf_fn over the service: ctx is an fvc_gaf_ctx; the mesh argument only
+ * gives the node count (the server has the case's own mesh). Plugged into
+ * a flutter analysis in place of fv_strip_gaf / fv_dlm_gaf, as fvc_aero_eval
+ * replaces the in-process solver in the static loop. */
+typedef struct {
+    fvc_client *client;
+    uint64_t handle;
+    const char *aero;            /* "strip" or "dlm" */
+    fvc_call call;
+    fvc_gaf_info last;           /* of the latest call */
+} fvc_gaf_ctx;
+
+int fvc_gaf_eval(void *ctx, const fv_mesh *m, const double *xyz, const fv_modes *modes, fv_gaf *gaf,
+                 fv_error *err);
+
 /* ---- Monitor ------------------------------------------------------------- */
 
 typedef struct {
