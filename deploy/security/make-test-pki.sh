@@ -52,9 +52,9 @@ clients=("$@")
 
 # --- names the permissions refer to: idl/flexvlm_wire.h (FVW_TOPIC_*) -------
 # Shared request-side topics (written by clients, read by the server).
-REQUEST_TOPICS=${FLEXVLM_SEC_REQUEST_TOPICS:-"flexvlm_ClientHello flexvlm_OpenCaseRequest flexvlm_LoadsRequest flexvlm_CloseCaseRequest"}
+REQUEST_TOPICS=${FLEXVLM_SEC_REQUEST_TOPICS:-"flexvlm_ClientHello flexvlm_OpenCaseRequest flexvlm_LoadsRequest flexvlm_CloseCaseRequest flexvlm_GafRequest"}
 # Reply topics (written by the server, each client reads its own partition).
-REPLY_TOPICS=${FLEXVLM_SEC_REPLY_TOPICS:-"flexvlm_HelloReply flexvlm_OpenCaseReply flexvlm_LoadsReply flexvlm_CloseCaseReply"}
+REPLY_TOPICS=${FLEXVLM_SEC_REPLY_TOPICS:-"flexvlm_HelloReply flexvlm_OpenCaseReply flexvlm_LoadsReply flexvlm_CloseCaseReply flexvlm_GafReply"}
 # Status topics: the server's and the clients' iteration status.
 SERVER_STATUS_TOPICS=${FLEXVLM_SEC_SERVER_STATUS_TOPICS:-"flexvlm_ServerStatus flexvlm_ServerPeers"}
 ITER_STATUS_TOPICS=${FLEXVLM_SEC_ITER_STATUS_TOPICS:-"flexvlm_IterationStatus"}
