@@ -32,6 +32,13 @@ double fvc_now(void);
 int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what);
 /* Waits until a sample on rd passes accept(sample, arg) and copies it into
  * out (own memory, caller frees contents); others are taken and dropped. */
+/* Writes request (already carrying seq) and waits for the reply carrying
+ * seq on rd, resending on timeout (client_calls.c). */
+int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq, dds_entity_t rd,
+                   const dds_topic_descriptor_t *desc, void *reply, const fvc_call *call_in, const char *what,
+                   int *attempts, double *t_last, fv_error *err);
+/* A server error reply as an fv_code and message. */
+int fvc_status_error(int status, const char *msg, const char *what, fv_error *err);
 int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
                     int (*accept)(const void *sample, void *arg), void *arg, double timeout);
 void fvc_call_defaults(const fvc_call *in, fvc_call *out);
