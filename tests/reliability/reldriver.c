@@ -92,7 +92,9 @@ int rel_same_json(const cJSON *a, const cJSON *b, char *where, size_t n)
     if (cJSON_IsArray(a) || cJSON_IsObject(a)) {
         const cJSON *x = a->child, *y = b->child;
         for (; x && y; x = x->next, y = y->next) {
-            if (x->string && strncmp(x->string, "t_", 2) == 0)
+            /* timings, and the "timing" block (seconds and the solver's
+             * work counters: a re-opened case factorises again) */
+            if (x->string && (strncmp(x->string, "t_", 2) == 0 || strcmp(x->string, "timing") == 0))
                 continue;
             if ((x->string || y->string) && (!x->string || !y->string || strcmp(x->string, y->string))) {
                 snprintf(where, n, "key %s vs %s", x->string ? x->string : "-", y->string ? y->string : "-");

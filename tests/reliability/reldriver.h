@@ -28,8 +28,9 @@ int rel_read_done(fvp_child *c, rel_done *d, double timeout);
 /* Waits for the line `want` (other lines skipped). */
 int rel_wait_line(fvp_child *c, const char *want, double timeout);
 
-/* 1 if two JSON documents are equal, numbers bitwise, keys "t_*" (timings)
- * skipped; *where names the first difference. */
+/* 1 if two JSON documents are equal, numbers bitwise, keys "t_*" and the
+ * "timing" object (seconds, work counters) skipped; *where names the first
+ * difference. */
 struct cJSON;
 int rel_same_json(const struct cJSON *a, const struct cJSON *b, char *where, size_t n);
 
