@@ -17,8 +17,15 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/biot_savart.c PROPE
 # The doublet-lattice kernel and line integrals carry the O(N^2) work per k:
 # complex products and quotients inline (values are finite by construction),
 # no errno on the transcendental calls.
+# (-fcx-limited-range is GCC's; clang, used for the fuzz build, lacks it.)
+include(CheckCCompilerFlag)
+check_c_compiler_flag(-fcx-limited-range FLEXVLM_HAS_CX_LIMITED_RANGE)
+set(_dlm_opts "-O3;-fno-math-errno;-fno-trapping-math")
+if(FLEXVLM_HAS_CX_LIMITED_RANGE)
+  list(APPEND _dlm_opts "-fcx-limited-range")
+endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/dynamics/dlm_kernel.c
   ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/dlm_line.c PROPERTIES
-  COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fcx-limited-range")
+  COMPILE_OPTIONS "${_dlm_opts}")
 # The GMRES matrix products stream the N x N matrix: -O3 vectorises them.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/krylov.c PROPERTIES COMPILE_OPTIONS "-O3")
