@@ -5,7 +5,7 @@
 add_executable(fvs_test_client test_client.c)
 target_link_libraries(fvs_test_client PRIVATE flexvlm_client fvtest)
 
-add_library(fvs_test_driver STATIC proc.c driver.c)
+add_library(fvs_test_driver STATIC proc.c driver.c netns.c pool_check.c)
 target_link_libraries(fvs_test_driver PUBLIC flexvlm_client fvtest)
 target_compile_definitions(fvs_test_driver PRIVATE
   FVS_SERVER_EXE="$<TARGET_FILE:flexvlm-server>" FVS_CLIENT_EXE="$<TARGET_FILE:fvs_test_client>")
@@ -23,6 +23,9 @@ add_dependencies(test_server_large flexvlm-server fvs_test_client)
 fv_add_test(test_server_multihost test_server_multihost.c LIBS fvs_test_driver LABELS server TIMEOUT 300)
 add_dependencies(test_server_multihost flexvlm-server fvs_test_client)
 set_tests_properties(test_server_multihost PROPERTIES SKIP_RETURN_CODE 77)
+fv_add_test(test_server_pool_netns test_server_pool_netns.c LIBS fvs_test_driver LABELS server TIMEOUT 120)
+add_dependencies(test_server_pool_netns flexvlm-server)
+set_tests_properties(test_server_pool_netns PROPERTIES SKIP_RETURN_CODE 77)
 
 # A participant claiming another client's id (the probe lives with the
 # security tests; no DDS Security is needed for this check).

@@ -15,6 +15,7 @@
  *    drop it from their peers, and the survivors still answer. */
 #include "driver.h"
 #include "fvtest.h"
+#include "pool_check.h"
 
 #include <dds/dds.h>
 #include <math.h>
@@ -27,6 +28,10 @@
 
 #define MAXC 12
 
+static const char *json;
+static int n_requests_sent;
+static double worst_gamma;
+
 static double now_s(void)
 {
     struct timespec ts;
@@ -34,88 +39,7 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static const char *json;
-static int n_requests_sent;
-static double worst_gamma;
-
-/* Open the case and 3 loads requests (undeformed, the same again, a flow
- * change), each compared bitwise with the in-process solve. */
-static void work(fvc_client *c)
-{
-    fvt_local_case lc;
-    fv_error err;
-    FVT_CHECK(fvt_local_open(json, &lc, &err) == FV_OK);
-    fvc_case_info ci;
-    fvc_call call = {.timeout = 20.0, .retries = 0};
-    FVT_CHECK(fvc_open_case(c, json, &call, &ci, &err) == FV_OK);
-    n_requests_sent++;
-    fv_results res;
-    memset(&res, 0, sizeof res);
-    for (int k = 0; k < 3; k++) {
-        fvc_flow f = {.alpha_deg = lc.cs.flow.alpha_deg + 1.0, .speed = lc.cs.flow.speed, .density = lc.cs.flow.density};
-        fv_flow lf = lc.cs.flow;
-        if (k == 2)
-            lf.alpha_deg = f.alpha_deg;
-        int rc = fvc_request_loads(c, ci.handle, 1, k, NULL, 0, k == 2 ? &f : NULL, &call, &res, NULL, &err);
-        n_requests_sent++;
-        FVT_CHECK(rc == FV_OK);
-        FVT_CHECK(fv_solver_solve(lc.solver, NULL, &lf, &lc.res, &err) == FV_OK);
-        if (rc == FV_OK) {
-            FVT_CHECK(fabs(res.CL - lc.res.CL) < 1e-13);
-            /* This process's OpenBLAS was loaded before fvp_test_env set
-             * OPENBLAS_NUM_THREADS=1, so it may factorise with other kernels
-             * than the single-threaded servers: agreement to round-off here;
-             * the bitwise client/server agreement is test_server_interleaved's. */
-            double dg = 0, df = 0;
-            for (int p = 0; p < res.n_panels; p++)
-                dg = fmax(dg, fabs(res.gamma[p] - lc.res.gamma[p]) / (fabs(lc.res.gamma[p]) + 1e-300));
-            for (int q = 0; q < 3 * res.n_nodes; q++)
-                df = fmax(df, fabs(res.node_force[q] - lc.res.node_force[q]));
-            if (dg > worst_gamma)
-                worst_gamma = dg;
-            FVT_CHECK(dg < 1e-12);
-            FVT_CHECK(df < 1e-9 * fabs(lc.res.lift));
-        }
-    }
-    fv_results_free(&res);
-    fvc_case_info_free(&ci);
-    fvt_local_free(&lc);
-}
-
-static int pool_size(fvc_client *c, fvc_server_info *pool, int max)
-{
-    int n = 0;
-    fvc_pool_list(c, pool, max, &n);
-    return n;
-}
-
-/* Waits until c sees exactly want servers (and, if peers_each >= 0, each
- * reports that many peers). */
-static int wait_pool(fvc_client *c, int want, int peers_each, double timeout, fvc_server_info *pool)
-{
-    double deadline = now_s() + timeout;
-    while (now_s() < deadline) {
-        int n = pool_size(c, pool, 8), ok = n == want;
-        for (int i = 0; ok && peers_each >= 0 && i < n; i++) {
-            int commas = 0;
-            for (const char *p = pool[i].peers; *p; p++)
-                commas += *p == ',';
-            ok = (peers_each == 0 && !pool[i].peers[0]) || (pool[i].peers[0] && commas + 1 == peers_each);
-        }
-        if (ok)
-            return 1;
-        dds_sleepfor(DDS_MSECS(50));
-    }
-    return 0;
-}
-
-static int count_on(fvc_client **cl, int n, const char *id)
-{
-    int k = 0;
-    for (int i = 0; i < n; i++)
-        k += cl[i] && strcmp(fvc_server_id(cl[i]), id) == 0;
-    return k;
-}
+static void work(fvc_client *c) { fvpc_work(c, json, &n_requests_sent, &worst_gamma); }
 
 int main(void)
 {
@@ -141,7 +65,7 @@ int main(void)
     fvc_client *probe = NULL;
     fv_error err;
     FVT_CHECK(fvc_connect(&o, &probe, &err) == FV_OK);
-    FVT_CHECK(probe && wait_pool(probe, 2, 1, 20.0, pool));
+    FVT_CHECK(probe && fvpc_wait_pool(probe, 2, 1, 20.0, pool));
     FVT_CHECK(probe && strcmp(fvc_server_id(probe), "pool-B") == 0);
     /* probe counts as a client of pool-B: place 3 more, then B 2 and A 2 */
     cl[0] = probe;
@@ -151,7 +75,7 @@ int main(void)
         cl[i] = fvd_connect(name, 20.0);
         FVT_CHECK(cl[i] != NULL);
     }
-    int on_a = count_on(cl, 4, "pool-A"), on_b = count_on(cl, 4, "pool-B");
+    int on_a = fvpc_count_on(cl, 4, "pool-A"), on_b = fvpc_count_on(cl, 4, "pool-B");
     printf("2 servers, 4 clients: pool-A %d, pool-B %d\n", on_a, on_b);
     FVT_CHECK(on_a == 2 && on_b == 2);
     for (int i = 0; i < 4; i++)
@@ -159,7 +83,7 @@ int main(void)
             work(cl[i]);
     /* every request processed by exactly one server */
     dds_sleepfor(DDS_MSECS(500));  /* a status period (200 ms) or two */
-    int n = pool_size(probe, pool, 8);
+    int n = fvpc_pool_size(probe, pool, 8);
     unsigned long long req = 0, solves = 0;
     for (int i = 0; i < n; i++) {
         req += pool[i].requests;
@@ -173,7 +97,7 @@ int main(void)
 
     /* a third server joins: the next client goes there, 9 end 3/3/3 */
     FVT_CHECK(fvd_start_server(&c3, "pool-C", NULL));
-    FVT_CHECK(wait_pool(probe, 3, 2, 20.0, pool));
+    FVT_CHECK(fvpc_wait_pool(probe, 3, 2, 20.0, pool));
     cl[4] = fvd_connect("c4", 20.0);
     FVT_CHECK(cl[4] && strcmp(fvc_server_id(cl[4]), "pool-C") == 0);
     for (int i = 5; i < 9; i++) {
@@ -182,12 +106,12 @@ int main(void)
         cl[i] = fvd_connect(name, 20.0);
         FVT_CHECK(cl[i] != NULL);
     }
-    on_a = count_on(cl, 9, "pool-A");
-    on_b = count_on(cl, 9, "pool-B");
-    int on_c = count_on(cl, 9, "pool-C");
+    on_a = fvpc_count_on(cl, 9, "pool-A");
+    on_b = fvpc_count_on(cl, 9, "pool-B");
+    int on_c = fvpc_count_on(cl, 9, "pool-C");
     printf("3 servers (pool-C joined later), 9 clients: pool-A %d, pool-B %d, pool-C %d\n", on_a, on_b, on_c);
     FVT_CHECK(on_a == 3 && on_b == 3 && on_c == 3);
-    n = pool_size(probe, pool, 8);
+    n = fvpc_pool_size(probe, pool, 8);
     for (int i = 0; i < n; i++) {
         printf("  %s sees peers %s\n", pool[i].server_id, pool[i].peers);
         FVT_CHECK(strstr(pool[i].peers, pool[i].server_id) == NULL);
@@ -247,8 +171,8 @@ int main(void)
     printf("request to the killed server: rc %d after %.2f s: %s\n", rc, t_fail, err.msg);
     FVT_CHECK(rc == FV_ERR_IO && strstr(err.msg, "pool-B is gone") && t_fail < 10.0);
     fv_results_free(&res);
-    int after = wait_pool(cl[1] ? cl[1] : probe, 2, 1, 20.0, pool);
-    n = pool_size(cl[1] ? cl[1] : probe, pool, 8);
+    int after = fvpc_wait_pool(cl[1] ? cl[1] : probe, 2, 1, 20.0, pool);
+    n = fvpc_pool_size(cl[1] ? cl[1] : probe, pool, 8);
     for (int i = 0; i < n; i++)
         printf("  after the kill: %s sees peers %s\n", pool[i].server_id, pool[i].peers);
     FVT_CHECK(after);
