@@ -12,6 +12,12 @@
  * Figures are printed, nothing is asserted on time.
  *
  *   CYCLONEDDS_URI=file://$PWD/deploy/dds/loopback.xml build/bench/bench_server [--quick]
+ *
+ * --pool [workers] instead measures  the server pool: the same 8 clients
+ * against 1, 2 and 3 servers (each with that many worker threads, default
+ * 1), placed by the pool's policy; it prints the aggregate replies/s and
+ * each server's CPU time (utime + stime from /proc/<pid>/stat) to show
+ * how the work is split.
  */
 #include "flexvlm_client.h"
 #include "flexvlm_wire.h"
@@ -275,8 +281,8 @@ static int run_client(int k, int m)
             wrong++;
         t[n_t++] = info.t_round_trip;
     }
-    printf("client %d: %d requests, %d lost/retried, %d wrong, median %.3f ms, p95 %.3f ms\n", k, m, lost, wrong,
-           1e3 * median(t, n_t), 1e3 * pct(t, n_t, 0.95));
+    printf("client %d (on %s): %d requests, %d lost/retried, %d wrong, median %.3f ms, p95 %.3f ms\n", k,
+           fvc_server_id(c), m, lost, wrong, 1e3 * median(t, n_t), 1e3 * pct(t, n_t, 0.95));
     fflush(stdout);
     fvc_close_case(c, ci.handle, NULL, &err);
     fvc_case_info_free(&ci);
@@ -461,6 +467,108 @@ static void bench_size(fvc_client *c, int n_chord, int n_span, int quick, row *o
     free(json);
 }
 
+/* ---- Pool ---------------------------------------------------------------- */
+
+/* CPU seconds (user + system) a live process has used so far. */
+static double cpu_seconds(pid_t pid)
+{
+    char path[64], buf[1024];
+    snprintf(path, sizeof path, "/proc/%ld/stat", (long)pid);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1.0;
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    /* fields after the command name (which may hold spaces): state is 3,
+     * utime 14 and stime 15 */
+    const char *p = strrchr(buf, ')');
+    unsigned long long ut = 0, st = 0;
+    if (!p || sscanf(p + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &ut, &st) != 2)
+        return -1.0;
+    return (double)(ut + st) / (double)sysconf(_SC_CLK_TCK);
+}
+
+static int pool_round(const char *self, int n_servers, const char *workers, int n_clients, int m)
+{
+    char svc[80];
+    snprintf(svc, sizeof svc, "flexvlm.bench.%ld.pool%d", (long)getpid(), n_servers);
+    setenv("FLEXVLM_SERVICE", svc, 1);
+    pid_t srv[3];
+    char ids[3][16];
+    for (int s = 0; s < n_servers; s++) {
+        snprintf(ids[s], sizeof ids[s], "bench-%c", 'A' + s);
+        char *a[] = { FVS_SERVER_EXE, "--id", ids[s], "--workers", (char *)workers, "--status-period-ms", "200",
+                      "--log-level", "warn", NULL };
+        srv[s] = spawn(a);
+    }
+    /* All servers seen before the clients come (a client arriving while
+     * only one is known rightly picks that one); the probe then leaves so
+     * it does not count as a client. */
+    fvc_options o;
+    fvc_options_init(&o);
+    o.name = "pool-probe";
+    o.connect_timeout = 20;
+    fvc_client *c = NULL;
+    fv_error err;
+    int seen = 0, failed = 0;
+    if (fvc_connect(&o, &c, &err) == FV_OK) {
+        fvc_server_info pool[8];
+        for (double t_end = now_s() + 20.0; now_s() < t_end && seen != n_servers;) {
+            fvc_pool_list(c, pool, 8, &seen);
+            if (seen != n_servers)
+                dds_sleepfor(DDS_MSECS(50));
+        }
+        fvc_disconnect(c);
+        dds_sleepfor(DDS_MSECS(500));  /* the servers publish the leave */
+    }
+    if (seen != n_servers) {
+        fprintf(stderr, "bench --pool: %d of %d servers seen\n", seen, n_servers);
+        failed = 1;
+    }
+    double cpu0[3];
+    for (int s = 0; s < n_servers; s++)
+        cpu0[s] = cpu_seconds(srv[s]);
+    pid_t kids[8];
+    double t0 = now_s();
+    for (int k = 0; !failed && k < n_clients; k++) {
+        char ks[8], ms[16];
+        snprintf(ks, sizeof ks, "%d", k);
+        snprintf(ms, sizeof ms, "%d", m);
+        char *a[] = { (char *)self, "--client", ks, ms, NULL };
+        kids[k] = spawn(a);
+    }
+    for (int k = 0; !failed && k < n_clients; k++) {
+        int st;
+        waitpid(kids[k], &st, 0);
+        failed += !(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+    }
+    double dt = now_s() - t0;
+    printf("%d server(s): %d clients x %d requests in %.2f s = %.0f replies/s (incl. client start-up); "
+           "failed clients %d; server CPU s:", n_servers, n_clients, m, dt, n_clients * m / dt, failed);
+    for (int s = 0; s < n_servers; s++)
+        printf(" %s %.2f", ids[s], cpu_seconds(srv[s]) - cpu0[s]);
+    printf("\n");
+    fflush(stdout);
+    for (int s = 0; s < n_servers; s++) {
+        int st;
+        kill(srv[s], SIGTERM);
+        waitpid(srv[s], &st, 0);
+    }
+    return failed;
+}
+
+static int run_pool(const char *self, const char *workers, int quick)
+{
+    int n_clients = 8, m = quick ? 20 : 200, failed = 0;
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    printf("server pool: %d client processes, %d requests each (1000 panels, each client its own alpha), servers with "
+           "--workers %s, %ld CPU(s) online\n", n_clients, m, workers, ncpu);
+    for (int n = 1; n <= 3; n++)
+        failed += pool_round(self, n, workers, n_clients, m);
+    return failed ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 2 && !strcmp(argv[1], "--echo"))
@@ -469,7 +577,8 @@ int main(int argc, char **argv)
         return run_hog(atoi(argv[2]));
     if (argc >= 4 && !strcmp(argv[1], "--client"))
         return run_client(atoi(argv[2]), atoi(argv[3]));
-    int quick = argc >= 2 && !strcmp(argv[1], "--quick");
+    int pool = argc >= 2 && !strcmp(argv[1], "--pool");
+    int quick = argc >= 2 && !strcmp(argv[argc - 1], "--quick");
     if (!getenv("CYCLONEDDS_URI")) {
         fprintf(stderr, "set CYCLONEDDS_URI (e.g. file://$PWD/deploy/dds/loopback.xml) first\n");
         return 2;
@@ -480,6 +589,8 @@ int main(int argc, char **argv)
     setenv("OPENBLAS_NUM_THREADS", "1", 1);
     if (!getenv("FLEXVLM_DOMAIN_ID"))
         setenv("FLEXVLM_DOMAIN_ID", "77", 1);
+    if (pool)
+        return run_pool(argv[0], argc >= 3 && strcmp(argv[2], "--quick") ? argv[2] : "1", quick);
     char *srv_argv[] = { FVS_SERVER_EXE, "--id", "bench", "--workers", "2", "--log-level", "warn", NULL };
     pid_t srv = spawn(srv_argv);
     char *echo_argv[] = { argv[0], "--echo", NULL };
