@@ -34,8 +34,12 @@ void fvns_cleanup(void)
     if (!net)
         return;
     active = NULL;
-    /* Deleting a namespace deletes the links in it and their veth peers. */
+    /* Deleting a namespace deletes the links in it and their veth peers.
+     * Processes still inside (a test stopped half-way, e.g. by the ctest
+     * timeout) would keep it alive unnamed: they are this test's children,
+     * stopped first. */
     for (int i = 0; i < net->n; i++) {
+        sh("ip netns pids %s 2>/dev/null | xargs -r kill -KILL 2>/dev/null; true", net->ns[i]);
         sh("ip netns del %s 2>/dev/null; true", net->ns[i]);
         unlink(net->cfg[i]);
     }

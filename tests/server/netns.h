@@ -26,7 +26,8 @@ int fvns_permitted(void);
  * success. Registers the cleanup (atexit, SIGTERM, SIGINT) before creating
  * anything, so a failure half-way still deletes what was made. */
 int fvns_setup(fvns_net *net, const char *tag, int n);
-/* Deletes the namespaces (their links go with them) and the configs. */
+/* Kills what still runs in the namespaces, deletes them (their links go
+ * with them) and the configs. */
 void fvns_cleanup(void);
 /* 1 if none of this process's namespaces is listed any more. */
 int fvns_gone(void);
