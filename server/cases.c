@@ -122,14 +122,17 @@ void fvs_case_unlink(fvs_server *s, fvs_case *cs, fvs_client **graveyard)
             }
         cs->in_ready = 0;
     }
-    while (cs->head) {
-        fvs_job *j = cs->head;
-        cs->head = j->next;
-        fvs_client_inflight_remove(j->client, j->seq);
-        fvs_client_unref(s, j->client, graveyard);
-        fvs_job_free(j);
+    /* Queued jobs were accepted: they keep their client reference and
+     * in-flight seq until fvs_answer_dropped replies (outside the lock). */
+    for (fvs_job *j = cs->head; j; j = j->next) {
+        j->handle = cs->handle;
+        j->dropped_why = cs->doomed_why ? cs->doomed_why : "case closed while this request was queued";
     }
-    cs->tail = NULL;
+    if (cs->head) {
+        cs->tail->next = s->dropped;
+        s->dropped = cs->head;
+    }
+    cs->head = cs->tail = NULL;
     s->cache_bytes -= cs->bytes;
     cs->bytes = 0;
     cs->owner->n_cases--;

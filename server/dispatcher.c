@@ -190,6 +190,7 @@ static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_
         if (cs->owner != c)
             continue;
         cs->doomed = 1;
+        cs->doomed_why = "the client is gone";
         freed++;
         if (!cs->busy) {
             fvs_case_unlink(s, cs, &graveyard);
@@ -204,6 +205,7 @@ static void on_client_gone(fvs_server *s, dds_instance_handle_t ih, const uint8_
     }
     fvs_client_unref(s, c, &graveyard);  /* the registry's reference */
     pthread_mutex_unlock(&s->lock);
+    fvs_answer_dropped(s);  /* to a gone client: not written, but the records are released */
     fvs_client_bury(s, graveyard);
 }
 

@@ -134,6 +134,33 @@ void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64
     fvs_reply_send_opt(s, c, kind, seq, reply, cache);
 }
 
+void fvs_answer_dropped(fvs_server *s)
+{
+    for (;;) {
+        pthread_mutex_lock(&s->lock);
+        fvs_job *j = s->dropped;
+        if (j)
+            s->dropped = j->next;
+        pthread_mutex_unlock(&s->lock);
+        if (!j)
+            return;
+        char msg[256];
+        snprintf(msg, sizeof msg, "case_handle %016llx: %s", (unsigned long long)j->handle, j->dropped_why);
+        fvs_log(FVS_LOG_INFO, "%-5s client=%.8s seq=%llu case=%016llx status=%d error: %s", fvs_kind_name(j->kind),
+                j->client->hex, (unsigned long long)j->seq, (unsigned long long)j->handle,
+                flexvlm_STATUS_UNKNOWN_CASE, msg);
+        fvs_reply_error(s, j->client, j->kind, j->seq, j->handle, flexvlm_STATUS_UNKNOWN_CASE, msg);
+        fvs_client *graveyard = NULL;
+        pthread_mutex_lock(&s->lock);
+        s->count.errors++;
+        fvs_client_inflight_remove(j->client, j->seq);  /* if the reply could not be built */
+        fvs_client_unref(s, j->client, &graveyard);
+        pthread_mutex_unlock(&s->lock);
+        fvs_client_bury(s, graveyard);
+        fvs_job_free(j);
+    }
+}
+
 /* ---- OpenCase ------------------------------------------------------------ */
 
 static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest *req,
@@ -153,6 +180,20 @@ static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest 
                      m.n_panels, s->cfg.max_panels);
     if (!rc)
         rc = fv_solver_create(&c, &m, &cs->solver, err);
+    if (!rc) {
+        /* Every case must fit the budget alone (others can be evicted for
+         * it): a case that cannot is refused now, not thrashed at each solve. */
+        size_t need = fv_solver_peak_bytes(cs->solver);
+        size_t budget = (size_t)(s->cfg.cache_budget_mb * 1048576.0);
+        if (need > budget) {
+            rc = fv_fail(err, FV_ERR_LIMIT,
+                         "case: %d panels need %zu bytes (%.2f MB) of solver memory, more than the server's cache "
+                         "budget cache_budget_mb (--cache-mb) = %g MB (%zu bytes)",
+                         m.n_panels, need, need / 1048576.0, s->cfg.cache_budget_mb, budget);
+            fv_solver_destroy(cs->solver);
+            cs->solver = NULL;
+        }
+    }
     if (!rc)
         rc = fv_solver_results_alloc(cs->solver, &cs->res, err);
     if (!rc) {
@@ -206,6 +247,7 @@ static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
     if (rc) {
         pthread_mutex_lock(&s->lock);
         cs->doomed = 1;
+        cs->doomed_why = "the case failed to open while this request was queued";
         s->count.errors++;
         pthread_mutex_unlock(&s->lock);
         rep->case_handle = 0;
@@ -288,6 +330,7 @@ static void run_close(fvs_server *s, fvs_case *cs, fvs_job *j)
     rep->message = dup_string("ok");
     pthread_mutex_lock(&s->lock);
     cs->doomed = 1;
+    cs->doomed_why = "case closed while this request was queued";
     pthread_mutex_unlock(&s->lock);
     fvs_log(FVS_LOG_INFO, "close client=%.8s seq=%llu case=%016llx status=0", j->client->hex,
             (unsigned long long)j->seq, (unsigned long long)cs->handle);

@@ -26,9 +26,13 @@ static void free_everything(fvs_server *s)
     while (s->cases) {
         fvs_case *cs = s->cases;
         cs->doomed = 1;
+        cs->doomed_why = "the server is shutting down";
         fvs_case_unlink(s, cs, &graveyard);
         fvs_case_free(cs);
     }
+    pthread_mutex_unlock(&s->lock);
+    fvs_answer_dropped(s);
+    pthread_mutex_lock(&s->lock);
     while (s->clients) {
         fvs_client *c = s->clients;
         c->gone = 1;

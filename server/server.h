@@ -31,6 +31,8 @@ typedef struct fvs_job {
     uint64_t seq;
     void *request;               /* owned sample: OpenCase/Loads/CloseCaseRequest */
     double t_taken;              /* monotonic seconds when taken from DDS */
+    uint64_t handle;             /* dropped jobs: the case they were queued on */
+    const char *dropped_why;     /* dropped jobs: why, for the error reply */
     struct fvs_job *next;
 } fvs_job;
 
@@ -82,6 +84,7 @@ struct fvs_case {
     int busy;                    /* a worker holds it */
     int in_ready;                /* on the ready queue */
     int doomed;                  /* closed, failed to open, or owner gone */
+    const char *doomed_why;      /* told to the requests still queued when it is freed */
     int released;                /* factorisation dropped by the budget since the last solve */
     size_t bytes;                /* fv_solver_bytes + the dlm's bytes after the last job */
     uint64_t last_used;          /* LRU stamp */
@@ -131,6 +134,7 @@ typedef struct fvs_server {
     int reaper_running, reaper_stop;
     pthread_cond_t reap_wake;
     fvs_client *reap_list;
+    fvs_job *dropped;            /* jobs of freed cases waiting for their error reply */
 
     dds_entity_t participant, domain;
     dds_domainid_t domain_id;    /* effective */
@@ -184,7 +188,9 @@ fvs_case *fvs_case_find(fvs_server *s, uint64_t handle);
 fvs_case *fvs_case_new(fvs_server *s, fvs_client *owner);
 /* Appends a job and schedules the case if it is idle. */
 void fvs_case_push(fvs_server *s, fvs_case *cs, fvs_job *j);
-/* Unlinks a doomed, idle case; frees its jobs; returns it for fvs_case_free. */
+/* Unlinks a doomed, idle case; moves its queued jobs to s->dropped (each is
+ * answered by fvs_answer_dropped once the lock is released); returns it for
+ * fvs_case_free. */
 void fvs_case_unlink(fvs_server *s, fvs_case *cs, fvs_client **graveyard);
 void fvs_case_free(fvs_case *cs);
 void fvs_job_free(fvs_job *j);
@@ -215,6 +221,9 @@ void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t s
  * a resend of the seq must not be answered with. */
 void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
                          uint64_t handle, int status, const char *msg, int cache);
+/* Answers every job on s->dropped with an error naming why its case went
+ * (lock NOT held): an accepted request always gets a reply. */
+void fvs_answer_dropped(fvs_server *s);
 /* The client's reply writer of a request kind; the kind's name for logs. */
 dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind);
 const char *fvs_kind_name(fvs_job_kind kind);

@@ -49,6 +49,7 @@ static void *worker_main(void *arg)
         fvs_cache_enforce(s, &graveyard);
         pthread_mutex_unlock(&s->lock);
         fvs_job_free(j);
+        fvs_answer_dropped(s);
         fvs_client_bury(s, graveyard);
         dds_set_guardcondition(s->gc_wake, true);  /* status changed */
         pthread_mutex_lock(&s->lock);

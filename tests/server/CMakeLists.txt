@@ -15,6 +15,9 @@ foreach(t interleaved errors liveliness cache config coupled rate pool hello_flo
   fv_add_test(test_server_${t} test_server_${t}.c LIBS fvs_test_driver LABELS server TIMEOUT 300)
   add_dependencies(test_server_${t} flexvlm-server fvs_test_client)
 endforeach()
+# Replies to requests queued behind a close; the budget refusal at open.
+fv_add_test(test_server_replies test_server_replies.c LIBS fvs_test_driver fvrel_common LABELS server TIMEOUT 120)
+add_dependencies(test_server_replies flexvlm-server)
 fv_add_test(test_results_map test_results_map.c LIBS flexvlm_idl LABELS server TIMEOUT 30)
 fv_add_test(test_server_large test_server_large.c LIBS fvs_test_driver LABELS "server;slow" TIMEOUT 900)
 add_dependencies(test_server_large flexvlm-server fvs_test_client)

@@ -387,8 +387,8 @@ static int run_bad(const char *path)
     return fvt_finish("bad requests") ? 1 : 0;
 }
 
-/* With a cache budget smaller than one factorisation (server started with
- * --cache-mb 0.01), alternating between two cases evicts the idle one: a
+/* With a cache budget that holds one case but not two (test_server_cache),
+ * alternating between two cases evicts the idle one: a
  * repeat of unchanged nodes then refactorises, and the answer stays exact. */
 static int run_evict(const char *path)
 {
