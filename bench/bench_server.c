@@ -532,7 +532,7 @@ static int pool_round(const char *self, int n_servers, const char *workers, int 
     pid_t kids[8];
     double t0 = now_s();
     for (int k = 0; !failed && k < n_clients; k++) {
-        char ks[8], ms[16];
+        char ks[16], ms[16];
         snprintf(ks, sizeof ks, "%d", k);
         snprintf(ms, sizeof ms, "%d", m);
         char *a[] = { (char *)self, "--client", ks, ms, NULL };
@@ -633,7 +633,7 @@ int main(int argc, char **argv)
     pid_t kids[8];
     double t0 = now_s();
     for (int k = 0; k < n_clients; k++) {
-        char ks[8], ms[16];
+        char ks[16], ms[16];
         snprintf(ks, sizeof ks, "%d", k);
         snprintf(ms, sizeof ms, "%d", m);
         char *a[] = { argv[0], "--client", ks, ms, NULL };
