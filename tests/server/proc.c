@@ -132,3 +132,34 @@ const char *fvp_example(const char *name, char *buf, int n)
     snprintf(rel, sizeof rel, "examples/%s", name);
     return fvt_source_path(rel, buf, (size_t)n);
 }
+
+void fvp_single_blas_thread(char **argv)
+{
+    const char *bt = getenv("OPENBLAS_NUM_THREADS");
+    if (bt && strcmp(bt, "1") == 0)
+        return;
+    setenv("OPENBLAS_NUM_THREADS", "1", 1);
+    execv("/proc/self/exe", argv);
+    perror("re-exec");
+    exit(1);
+}
+
+char *fvp_load_example(const char *name, fv_case *c, fv_mesh *m)
+{
+    char path[1024];
+    fvp_example(name, path, sizeof path);
+    fv_case_init(c);
+    memset(m, 0, sizeof *m);
+    char *json = fvt_read_file(path);
+    if (!json) {
+        fprintf(stderr, "%s: cannot read\n", path);
+        return NULL;
+    }
+    fv_error err;
+    if (fv_case_parse_json(json, c, &err) || fv_mesh_build(c, m, &err)) {
+        fprintf(stderr, "%s: cannot load: %s\n", path, err.msg);
+        free(json);
+        return NULL;
+    }
+    return json;
+}

@@ -7,6 +7,8 @@
 
 #include <sys/types.h>
 
+#include "flexvlm/flexvlm.h"
+
 typedef struct {
     pid_t pid;
     int out_fd;        /* child's stdout (-1 if not captured) */
@@ -30,5 +32,14 @@ const char *fvp_server_exe(void);
 const char *fvp_client_exe(void);
 /* Source-tree path of a file under examples/. */
 const char *fvp_example(const char *name, char *buf, int n);
+/* OpenBLAS reads its thread count when the library loads, before main: a
+ * test whose in-process reference must factorise exactly like the server's
+ * single-threaded workers re-executes itself once with one thread. Returns
+ * only when OPENBLAS_NUM_THREADS is already 1 (exits 1 if exec fails). */
+void fvp_single_blas_thread(char **argv);
+/* Reads examples/<name> into c and builds its mesh m; returns the case's
+ * JSON text (the caller frees it; tests open the same case on a server), or
+ * NULL after saying why (c and m are then safe to free). */
+char *fvp_load_example(const char *name, fv_case *c, fv_mesh *m);
 
 #endif

@@ -31,29 +31,14 @@ static int coupled(const fv_case *c, const fv_mesh *m, fv_aero_fn fn, void *ctx,
 int main(int argc, char **argv)
 {
     (void)argc;
-    /* OpenBLAS reads its thread count when the library loads, before main:
-     * re-exec with one thread so the in-process reference factorises
-     * exactly like the server's single-threaded workers. */
-    const char *bt = getenv("OPENBLAS_NUM_THREADS");
-    if (!bt || strcmp(bt, "1") != 0) {
-        setenv("OPENBLAS_NUM_THREADS", "1", 1);
-        execv("/proc/self/exe", argv);
-        perror("re-exec");
-        return 1;
-    }
+    fvp_single_blas_thread(argv);
     fvp_test_env(79);
-    char path[1024];
-    fvp_example("ae249_flexible.json", path, sizeof path);
-    char *json = fvt_read_file(path);
     fv_case c;
     fv_mesh m;
     fv_error err;
-    fv_case_init(&c);
-    memset(&m, 0, sizeof m);
-    if (!json || fv_case_parse_json(json, &c, &err) || fv_mesh_build(&c, &m, &err)) {
-        fprintf(stderr, "%s: cannot load\n", path);
+    char *json = fvp_load_example("ae249_flexible.json", &c, &m);
+    if (!json)
         return 1;
-    }
     fv_solver *s = NULL;
     fv_coupled_result local, remote;
     FVT_CHECK(fv_solver_create(&c, &m, &s, &err) == 0);

@@ -49,26 +49,14 @@ static void expect_error(fvc_client *cl, uint64_t h, const char *aero, const fv_
 int main(int argc, char **argv)
 {
     (void)argc;
-    const char *bt = getenv("OPENBLAS_NUM_THREADS");
-    if (!bt || strcmp(bt, "1") != 0) {
-        setenv("OPENBLAS_NUM_THREADS", "1", 1);
-        execv("/proc/self/exe", argv);
-        perror("re-exec");
-        return 1;
-    }
+    fvp_single_blas_thread(argv);
     fvp_test_env(111);
-    char path[1024];
-    fvp_example("goland.json", path, sizeof path);
-    char *json = fvt_read_file(path);
     fv_case c;
     fv_mesh m;
     fv_error err;
-    fv_case_init(&c);
-    memset(&m, 0, sizeof m);
-    if (!json || fv_case_parse_json(json, &c, &err) || fv_mesh_build(&c, &m, &err)) {
-        fprintf(stderr, "%s: cannot load\n", path);
+    char *json = fvp_load_example("goland.json", &c, &m);
+    if (!json)
         return 1;
-    }
     /* In process: linear beam modes, strip and doublet-lattice Q(k). */
     fv_structure_solver st;
     fv_modes md;
