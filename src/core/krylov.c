@@ -8,8 +8,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define FV_MATVEC_ROWS 256
+/* Rows per chunk: 512 rows of y (4 KiB per vector) stay in L1 while eight
+ * column streams of A pass by; smaller chunks start a prefetch stream per
+ * 2 KiB segment and ran at a third of the speed (docs/PERFORMANCE.md). */
+#define FV_MATVEC_ROWS 512
 #define FV_MATVEC_MIN_PER_THREAD (1 << 18) /* matrix entries: ~0.3 ms of streaming */
+#define FV_MATVEC_GROUP 8
 
 typedef struct {
     const double *a;
@@ -20,32 +24,58 @@ typedef struct {
 } matvec_job;
 
 /* Row block [b, e) of y = A z: each y[r] sums its row in column order, so
- * the bits do not depend on the block. Two vectors share one pass over A. */
+ * the bits depend neither on the block nor on the grouping. Columns go
+ * eight at a time (one load and store of y per eight columns instead of
+ * per column) and two vectors share one pass over A. */
 static void matvec_rows(void *p, int b, int e, int worker)
 {
     (void)worker;
     const matvec_job *J = p;
     const size_t n = J->n;
+    const int two = J->nrhs == 2;
     double *restrict y0 = J->y, *restrict y1 = J->y + n;
     const double *z0 = J->z, *z1 = J->z + n;
     for (int r = b; r < e; r++)
         y0[r] = 0.0;
-    if (J->nrhs == 2)
+    if (two)
         for (int r = b; r < e; r++)
             y1[r] = 0.0;
-    for (size_t c = 0; c < n; c++) {
-        const double *restrict ac = J->a + c * n;
-        const double s0 = z0[c];
-        if (J->nrhs == 2) {
-            const double s1 = z1[c];
+    size_t c = 0;
+    for (; c + FV_MATVEC_GROUP <= n; c += FV_MATVEC_GROUP) {
+        const double *restrict ac[FV_MATVEC_GROUP];
+        double s0[FV_MATVEC_GROUP], s1[FV_MATVEC_GROUP];
+        for (int k = 0; k < FV_MATVEC_GROUP; k++) {
+            ac[k] = J->a + (c + (size_t)k) * n;
+            s0[k] = z0[c + (size_t)k];
+            s1[k] = two ? z1[c + (size_t)k] : 0.0;
+        }
+        if (two) {
             for (int r = b; r < e; r++) {
-                y0[r] += ac[r] * s0;
-                y1[r] += ac[r] * s1;
+                double u = y0[r], v = y1[r];
+                for (int k = 0; k < FV_MATVEC_GROUP; k++) {
+                    u += ac[k][r] * s0[k];
+                    v += ac[k][r] * s1[k];
+                }
+                y0[r] = u;
+                y1[r] = v;
             }
         } else {
-            for (int r = b; r < e; r++)
-                y0[r] += ac[r] * s0;
+            for (int r = b; r < e; r++) {
+                double u = y0[r];
+                for (int k = 0; k < FV_MATVEC_GROUP; k++)
+                    u += ac[k][r] * s0[k];
+                y0[r] = u;
+            }
         }
+    }
+    for (; c < n; c++) {
+        const double *restrict ac = J->a + c * n;
+        const double s0 = z0[c], s1 = two ? z1[c] : 0.0;
+        for (int r = b; r < e; r++)
+            y0[r] += ac[r] * s0;
+        if (two)
+            for (int r = b; r < e; r++)
+                y1[r] += ac[r] * s1;
     }
 }
 
@@ -83,11 +113,50 @@ typedef struct {
     double bnorm, res0, res;
 } rhs_state;
 
-static int precondition(const fv_gmres_system *S, int ncols, double *w, fv_error *err)
+/* One dgetrs per vector: with one right-hand side OpenBLAS takes the
+ * triangular-solve path that streams the factors once, with two it packs
+ * them for dtrsm, which cost more than the two streams (4096: 6 ms per
+ * vector against 15 ms for the pair). The _work entry skips LAPACKE's
+ * scan of the whole N x N array for NaNs on every call (7 ms at 4096):
+ * the factors are ours, made by a dgetrf that succeeded. */
+int fv_lu_solve(const double *lu, const int *ipiv, int n, int nrhs, double *b)
 {
-    lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', S->n, ncols, S->lu, S->n, S->ipiv, w, S->n);
+    for (int c = 0; c < nrhs; c++) {
+        lapack_int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, lu, n, ipiv, b + (size_t)c * n, n);
+        if (info != 0)
+            return (int)info;
+    }
+    return 0;
+}
+
+/* Single-precision factors stream half the bytes of double ones (4096:
+ * 2.6 ms per vector against 6 ms). A preconditioner applied in single
+ * precision is a slightly different operator on every vector; GMRES here
+ * keeps every M^-1 v_j it used (rhs_state.zp) and the exact products
+ * A M^-1 v_j, so the iterate and its true residual are exact whatever M^-1
+ * did (the flexible form of GMRES): rounding M^-1 costs convergence speed
+ * (cond(M) x 6e-8 per step), never accuracy. */
+int fv_lu32_solve(const float *lu, const int *ipiv, int n, int nrhs, double *b, float *work)
+{
+    for (int c = 0; c < nrhs; c++) {
+        double *bc = b + (size_t)c * n;
+        for (int i = 0; i < n; i++)
+            work[i] = (float)bc[i];
+        lapack_int info = LAPACKE_sgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, lu, n, ipiv, work, n);
+        if (info != 0)
+            return (int)info;
+        for (int i = 0; i < n; i++)
+            bc[i] = (double)work[i];
+    }
+    return 0;
+}
+
+static int precondition(const fv_gmres_system *S, int ncols, double *w, float *work, fv_error *err)
+{
+    int info = S->lu ? fv_lu_solve(S->lu, S->ipiv, S->n, ncols, w)
+                     : fv_lu32_solve(S->lu32, S->ipiv32, S->n, ncols, w, work);
     if (info != 0)
-        return fv_fail(err, FV_ERR_SINGULAR, "GMRES preconditioner: dgetrs info %d", (int)info);
+        return fv_fail(err, FV_ERR_SINGULAR, "GMRES preconditioner: dgetrs info %d", info);
     return FV_OK;
 }
 
@@ -217,7 +286,10 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
     if (nrhs < 1 || nrhs > 2 || n < 1)
         return fv_fail(err, FV_ERR_INVALID, "fv_gmres: %d right-hand sides of size %d", nrhs, n);
     size_t per = (size_t)n * (3 * m + 1) + (size_t)(m + 1) * m + 3 * (size_t)m + 1;
-    double *mem = malloc(sizeof(double) * (per * nrhs + 3 * (size_t)n * nrhs + (size_t)m));
+    if (!S->lu && !S->lu32)
+        return fv_fail(err, FV_ERR_INVALID, "fv_gmres: no preconditioning factors");
+    size_t nf = (size_t)n / 2 + 1; /* n floats of single-precision scratch */
+    double *mem = malloc(sizeof(double) * (per * nrhs + 3 * (size_t)n * nrhs + (size_t)m + nf));
     if (!mem)
         return fv_fail(err, FV_ERR_NOMEM, "GMRES work arrays (%d x %d)", n, m + 1);
     rhs_state st[2];
@@ -235,6 +307,7 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
     }
     double *r = p, *w = p + (size_t)n * nrhs, *z = p + 2 * (size_t)n * nrhs;
     double *y = p + 3 * (size_t)n * nrhs;
+    float *work32 = (float *)(y + m);
     int rc = FV_OK, taken = 0, gave_up = 0, slot[2];
 
     for (int k = 0; k < nrhs; k++)
@@ -271,7 +344,7 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
                 }
             if (!nc || taken >= o->max_steps)
                 break;
-            if ((rc = precondition(S, nc, w, err)))
+            if ((rc = precondition(S, nc, w, work32, err)))
                 goto out;
             for (int c = 0; c < nc; c++)
                 memcpy(st[slot[c]].zp + (size_t)st[slot[c]].steps * n, w + (size_t)c * n,

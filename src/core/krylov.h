@@ -27,10 +27,12 @@
 typedef struct {
     int n;
     const double *a;    /* n x n, column-major: the matrix */
-    const double *lu;   /* dgetrf factors of the preconditioning matrix */
+    const double *lu;   /* dgetrf factors of the preconditioning matrix, or NULL: */
     const int *ipiv;
     int n_threads;      /* of the matrix products */
     const double *ax0;  /* A x for the initial guess (n x nrhs), or NULL: computed */
+    const float *lu32;  /* sgetrf factors instead (used when lu is NULL) */
+    const int *ipiv32;
 } fv_gmres_system;
 
 typedef struct {
@@ -54,6 +56,14 @@ typedef struct {
  * FV_ERR_SINGULAR if dgetrs fails. */
 int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, const double *b,
              double *x, fv_gmres_report *rep, fv_error *err);
+
+/* b := A^-1 b for nrhs vectors (n x nrhs) with dgetrf factors; returns
+ * dgetrs' info (0: done). */
+int fv_lu_solve(const double *lu, const int *ipiv, int n, int nrhs, double *b);
+
+/* The same with sgetrf factors: each vector is rounded to single
+ * precision, solved, and widened back (work: n floats). */
+int fv_lu32_solve(const float *lu, const int *ipiv, int n, int nrhs, double *b, float *work);
 
 /* y = A z for nrhs vectors (n x nrhs each), rows split over the threads. */
 void fv_matvec(const double *a, int n, int nrhs, const double *z, double *y, int n_threads);

@@ -217,7 +217,9 @@ size_t fv_solver_peak_bytes(const fv_solver *s)
     size_t n = (size_t)s->m.n_panels + (s->c.root_gap == FV_ROOT_GAP_DUMMY ? (size_t)s->m.npc : 0);
     size_t one = n * n * sizeof(double) + n * sizeof(int);
     size_t b = fv_solver_bytes(s) - fv_solver_matrix_bytes(s);
-    return b + (s->c.solver.resolve == FV_RESOLVE_REFACTOR ? one : 2 * one);
+    /* "auto"/"krylov": the matrix and, at worst, double factors (normally
+     * single ones: 4 N^2 bytes fewer) */
+    return b + (s->c.solver.resolve == FV_RESOLVE_REFACTOR ? one : one + n * n * sizeof(double));
 }
 
 void fv_solver_get_stats(const fv_solver *s, fv_solver_stats *st)

@@ -31,14 +31,20 @@ struct fv_solver {
     fv_panels g_real;
     double *pg_xyz;       /* 3 n_nodes stretched nodes */
 
-    /* The LU factors of the last factorised geometry (solver_resolve.c):
-     * the current geometry's, or, after a Krylov solve, the preconditioner
-     * of the next one. amat holds the assembled matrix of a geometry solved
-     * by GMRES: it exists only in the "auto" and "krylov" modes, the only
-     * place a second N x N buffer is used. */
+    /* The factors of the last factorised geometry (solver_resolve.c): the
+     * current geometry's, or, after a Krylov solve, the preconditioner of
+     * the next one. "refactor" holds double factors in lu. "auto" and
+     * "krylov" keep the assembled matrix in amat and solve every change by
+     * GMRES on it, preconditioned by single-precision factors lu32 (half
+     * the bytes and half the factorisation time); a matrix those cannot
+     * precondition (single_refused) gets double factors in lu instead. */
     double *lu, *amat;
-    int *ipiv, *amat_ipiv;
+    int *ipiv;
+    float *lu32;
+    int *ipiv32;
     int lu_valid;         /* lu holds factors (cleared when dgetrf fails) */
+    int lu32_valid;       /* lu32 holds factors (cleared when sgetrf fails) */
+    int single_refused;   /* single precision failed once on this handle: double from then on */
     int krylov_stale;     /* the factors now cost more steps than a refactorisation saves */
     int krylov_first;     /* GMRES steps of the first solve on these factors, -1 before it */
     int n_threads;        /* of the O(N^2) sweeps (case solver.threads, 0 = cores) */

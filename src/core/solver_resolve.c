@@ -1,18 +1,23 @@
 /* The changed-geometry step of fv_solver_solve: the influence matrix, the two
  * basis solutions and the basis fields of new nodes (docs/PERFORMANCE.md).
  *
- * Two ways to the basis solutions:
- * - refactorise: assemble into the factor buffer, dgetrf, dgetrs;
- * - Krylov: assemble into a second buffer and solve by GMRES preconditioned
- *   by the factors of the last factorised geometry, starting from the last
- *   solutions. Nodes that moved a little (a late coupling iteration) cost an
- *   O(N^2) assembly and a few O(N^2) steps instead of an O(N^3) dgetrf.
- * "auto" takes the Krylov way while it pays and refactorises when GMRES
- * needs more steps than a factorisation is worth (or stalls); "krylov"
- * insists (refactorising only if GMRES fails); "refactor" never keeps the
- * second buffer. The choice depends only on the numbers, never on timings,
- * so that the same sequence of solves gives the same bits in every process
- * (client and server). */
+ * "refactor": assemble into the factor buffer, dgetrf, dgetrs, as LAPACK's
+ * dgesv would.
+ * "auto" and "krylov": assemble into the matrix buffer and solve by GMRES
+ * on that matrix, preconditioned by factors of the last factorised
+ * geometry, starting from the last solutions. Nodes that moved a little (a
+ * late coupling iteration) cost an O(N^2) assembly and a few O(N^2) steps
+ * instead of an O(N^3) factorisation. When there are no factors yet, or
+ * "auto" finds them stale, or GMRES on them fails, the matrix is factorised
+ * in single precision (sgetrf, half of dgetrf's time) and GMRES refines to
+ * the same 1e-14 residual in a few steps: mixed-precision iterative
+ * refinement (the idea of LAPACK's dsgesv, with GMRES as the refinement).
+ * A matrix single precision cannot handle (sgetrf fails, or the refinement
+ * does not converge within FV_REFINE_STEPS) gets a double dgetrf, and the
+ * handle stays with double factors. "auto" takes the Krylov way while it
+ * pays; "krylov" insists. The choice depends only on the numbers, never on
+ * timings, so that the same sequence of solves gives the same bits in every
+ * process (client and server). */
 #define _DEFAULT_SOURCE /* madvise */
 #include "solver_internal.h"
 #include "krylov.h"
@@ -41,10 +46,9 @@ static double now_s(void)
 /* The N x N buffers: first touching 8 N^2 bytes of fresh 4 KiB pages costs
  * as much as the whole assembly here, so ask for transparent huge pages
  * (Linux; elsewhere, or if refused, this is a plain aligned allocation). */
-static double *alloc_matrix(size_t n)
+static void *alloc_matrix(size_t bytes)
 {
     void *p = NULL;
-    size_t bytes = n * n * sizeof(double);
     if (posix_memalign(&p, (size_t)2 << 20, bytes) != 0)
         return NULL;
 #ifdef MADV_HUGEPAGE
@@ -53,13 +57,14 @@ static double *alloc_matrix(size_t n)
     return p;
 }
 
-static int alloc_pair(double **a, int **ipiv, int n, const char *what, fv_error *err)
+/* A factor buffer of elem-byte entries and its pivots, kept if present. */
+static int alloc_factors(void **a, int **ipiv, int n, size_t elem, const char *what, fv_error *err)
 {
     if (*a && *ipiv)
         return FV_OK;
     free(*a);
     free(*ipiv);
-    *a = alloc_matrix((size_t)n);
+    *a = alloc_matrix((size_t)n * (size_t)n * elem);
     *ipiv = malloc(sizeof(int) * (size_t)n);
     if (!*a || !*ipiv) {
         free(*a);
@@ -71,22 +76,38 @@ static int alloc_pair(double **a, int **ipiv, int n, const char *what, fv_error 
     return FV_OK;
 }
 
+static void free_single(fv_solver *s)
+{
+    free(s->lu32);
+    free(s->ipiv32);
+    s->lu32 = NULL;
+    s->ipiv32 = NULL;
+    s->lu32_valid = 0;
+}
+
 void fv_solver_free_matrices(fv_solver *s)
 {
     free(s->lu);
     free(s->ipiv);
     free(s->amat);
-    free(s->amat_ipiv);
+    free_single(s);
     s->lu = s->amat = NULL;
-    s->ipiv = s->amat_ipiv = NULL;
+    s->ipiv = NULL;
     s->lu_valid = 0;
     s->krylov_stale = 0;
 }
 
 size_t fv_solver_matrix_bytes(const fv_solver *s)
 {
-    size_t n = (size_t)s->g.n_sys, one = n * n * sizeof(double) + n * sizeof(int);
-    return (s->lu ? one : 0) + (s->amat ? one : 0);
+    size_t n = (size_t)s->g.n_sys, nn = n * n;
+    return (s->lu ? nn * sizeof(double) + n * sizeof(int) : 0) + (s->amat ? nn * sizeof(double) : 0) +
+           (s->lu32 ? nn * sizeof(float) + n * sizeof(int) : 0);
+}
+
+static void factors_fresh(fv_solver *s)
+{
+    s->krylov_stale = 0;
+    s->krylov_first = -1;
 }
 
 /* dgetrf of s->lu (already assembled); a failure leaves no valid factor. */
@@ -95,14 +116,13 @@ static int factorise(fv_solver *s, fv_error *err)
     const int n = s->g.n_sys;
     double t0 = now_s();
     s->lu_valid = 0;
-    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, s->lu, n, s->ipiv);
+    lapack_int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n, n, s->lu, n, s->ipiv);
     s->st.n_factorise++;
     s->st.t_factorise += now_s() - t0;
     if (info != 0)
         return fv_fail(err, FV_ERR_SINGULAR, "influence matrix: singular (dgetrf info %d)", (int)info);
     s->lu_valid = 1;
-    s->krylov_stale = 0;
-    s->krylov_first = -1;
+    factors_fresh(s);
     return FV_OK;
 }
 
@@ -120,17 +140,17 @@ static int direct_solve(fv_solver *s, fv_error *err)
     const int n = s->g.n_sys;
     double t0 = now_s();
     basis_rhs(&s->g, s->g_basis);
-    lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 2, s->lu, n, s->ipiv, s->g_basis, n);
+    int info = fv_lu_solve(s->lu, s->ipiv, n, 2, s->g_basis);
     s->st.n_solve++;
     s->st.t_solve += now_s() - t0;
     if (info != 0)
-        return fv_fail(err, FV_ERR_SINGULAR, "influence system: dgetrs info %d", (int)info);
+        return fv_fail(err, FV_ERR_SINGULAR, "influence system: dgetrs info %d", info);
     return FV_OK;
 }
 
 static int refactorise(fv_solver *s, fv_error *err)
 {
-    int rc = alloc_pair(&s->lu, &s->ipiv, s->g.n_sys, "influence matrix", err);
+    int rc = alloc_factors((void **)&s->lu, &s->ipiv, s->g.n_sys, sizeof(double), "influence matrix", err);
     if (rc)
         return rc;
     s->lu_valid = 0;
@@ -145,58 +165,68 @@ static int refactorise(fv_solver *s, fv_error *err)
 }
 
 /* Steps a Krylov solve may take in "auto" before a factorisation is the
- * cheaper way. A step reads the N x N matrix and its factors once (two
- * memory-bound passes), a dgetrf does 2/3 N^3 flops: their cost ratio grows
- * like N. Measured on the reference machine (docs/PERFORMANCE.md) one step
- * costs about a 1/150 N-th of a dgetrf; half of that budget is allowed, so a
- * failed attempt costs at most half a factorisation. */
+ * cheaper way. A step reads the N x N matrix and the single-precision
+ * factors once (memory-bound passes), a factorisation does 2/3 N^3 flops:
+ * their cost ratio grows like N. Measured on the reference machine
+ * (docs/PERFORMANCE.md) one step costs about a 1/100 N-th of an sgetrf
+ * with its refinement; half of that budget is allowed, so a failed attempt
+ * costs at most half a factorisation. */
 static int auto_step_budget(int n)
 {
-    int k = n / 300;
+    int k = n / 200;
     return k < 4 ? 4 : (k > 60 ? 60 : k);
 }
 
-static int krylov_solve(fv_solver *s, int *solved, fv_error *err)
+/* GMRES steps allowed on fresh single-precision factors of the matrix
+ * itself: each step gains a factor of about cond(A) x 6e-8 (3 steps for
+ * the lattices measured, 4096 panels included); a matrix that needs more
+ * is too ill-conditioned for single precision and gets double factors. */
+#define FV_REFINE_STEPS 12
+
+/* The right-hand sides and the start of the GMRES solves of one change. */
+typedef struct {
+    double *b;   /* 2n basis right-hand sides */
+    double *x0;  /* 2n initial guess (the last solutions, or 0) */
+    double *ax0; /* 2n: A x0 */
+} krylov_start;
+
+/* GMRES on s->amat from k->x0 into g_basis, with the factors held. */
+static int gmres_solve(fv_solver *s, const krylov_start *k, int max_steps, int abandon, fv_gmres_report *rep,
+                       int *ok, fv_error *err)
 {
-    const int n = s->g.n_sys, forced = s->c.solver.resolve == FV_RESOLVE_KRYLOV;
-    *solved = 0;
-    int rc = alloc_pair(&s->amat, &s->amat_ipiv, n, "influence matrix (Krylov)", err);
-    if (rc)
-        return rc;
-    double *b = malloc(sizeof(double) * 4 * (size_t)n), *ax0 = b + 2 * (size_t)n;
-    if (!b)
-        return fv_fail(err, FV_ERR_NOMEM, "Krylov right-hand sides (%d)", n);
-    /* the initial residual's product A x0 is formed by the assembly */
+    const int n = s->g.n_sys;
+    fv_gmres_system S = {.n = n, .a = s->amat, .lu = s->lu_valid ? s->lu : NULL, .ipiv = s->ipiv,
+                         .n_threads = s->n_threads, .ax0 = k->ax0,
+                         .lu32 = s->lu32_valid ? s->lu32 : NULL, .ipiv32 = s->ipiv32};
+    fv_gmres_options o = {.rtol = FV_KRYLOV_RTOL, .restart = FV_KRYLOV_RESTART, .max_steps = max_steps,
+                          .abandon_early = abandon};
+    memcpy(s->g_basis, k->x0, sizeof(double) * 2 * (size_t)n);
     double t0 = now_s();
-    fv_influence_assemble_product(&s->g, s->amat, s->g_basis, ax0, s->n_threads);
-    s->st.n_assemble++;
-    double t1 = now_s();
-    s->st.t_assemble += t1 - t0;
-    basis_rhs(&s->g, b);
-    fv_gmres_system S = {n, s->amat, s->lu, s->ipiv, s->n_threads, ax0};
-    fv_gmres_options o;
-    o.rtol = FV_KRYLOV_RTOL;
-    o.restart = FV_KRYLOV_RESTART;
-    o.max_steps = forced ? 10 * FV_KRYLOV_RESTART : auto_step_budget(n);
-    o.abandon_early = !forced;
-    fv_gmres_report rep;
-    /* the last solutions are the initial guess; a failed attempt leaves
-     * g_basis to the refactorisation, which overwrites it */
-    rc = fv_gmres(&S, &o, 2, b, s->g_basis, &rep, err);
-    free(b);
-    s->st.n_krylov++;
-    s->st.krylov_steps += rep.steps;
-    s->st.last_krylov_steps = rep.steps;
-    s->st.last_residual = fmax(rep.rel_residual[0], rep.rel_residual[1]);
-    s->st.t_krylov += now_s() - t1;
-    if (rc)
+    int rc = fv_gmres(&S, &o, 2, k->b, s->g_basis, rep, err);
+    s->st.t_krylov += now_s() - t0;
+    s->st.last_krylov_steps += rep->steps;
+    s->st.last_residual = fmax(rep->rel_residual[0], rep->rel_residual[1]);
+    *ok = 0;
+    if (rc || !rep->converged)
         return rc;
-    if (!rep.converged)
-        return FV_OK;
     for (int m = 0; m < 2 * n; m++)
         if (!isfinite(s->g_basis[m]))
             return FV_OK;
-    *solved = 1;
+    *ok = 1;
+    return FV_OK;
+}
+
+/* GMRES on the factors of an earlier geometry ("auto" and "krylov"). */
+static int krylov_attempt(fv_solver *s, const krylov_start *k, int *ok, fv_error *err)
+{
+    const int n = s->g.n_sys, forced = s->c.solver.resolve == FV_RESOLVE_KRYLOV;
+    const int budget = forced ? 10 * FV_KRYLOV_RESTART : auto_step_budget(n);
+    fv_gmres_report rep;
+    int rc = gmres_solve(s, k, budget, !forced, &rep, ok, err);
+    s->st.n_krylov++;
+    s->st.krylov_steps += rep.steps;
+    if (rc || !*ok)
+        return rc;
     /* The first solve on new factors says what a change costs with fresh
      * factors; steps beyond that are what the factors' age costs. Once that
      * excess passes half the budget (a quarter of a factorisation per
@@ -207,25 +237,108 @@ static int krylov_solve(fv_solver *s, int *solved, fv_error *err)
      * exceed the budget has already given up above. */
     if (s->krylov_first < 0)
         s->krylov_first = rep.steps;
-    if (!forced && 2 * (rep.steps - s->krylov_first) > o.max_steps)
+    if (!forced && 2 * (rep.steps - s->krylov_first) > budget)
         s->krylov_stale = 1;
     return FV_OK;
 }
 
-/* The Krylov attempt failed: factorise the matrix it assembled (the
- * buffers swap roles) instead of assembling it again. */
-static int refactorise_assembled(fv_solver *s, fv_error *err)
+/* sgetrf of the assembled matrix and GMRES refinement to full accuracy.
+ * *ok = 0 (and the handle turned to double factors) if single precision
+ * cannot do it. */
+static int refactorise_single(fv_solver *s, const krylov_start *k, int *ok, fv_error *err)
 {
-    double *a = s->lu;
-    int *p = s->ipiv;
-    s->lu = s->amat;
-    s->ipiv = s->amat_ipiv;
-    s->amat = a;
-    s->amat_ipiv = p;
-    int rc = factorise(s, err);
-    if (!rc)
+    const int n = s->g.n_sys;
+    *ok = 0;
+    int rc = alloc_factors((void **)&s->lu32, &s->ipiv32, n, sizeof(float), "influence factors (single)", err);
+    if (rc)
+        return rc;
+    double t0 = now_s();
+    const size_t nn = (size_t)n * (size_t)n;
+    for (size_t i = 0; i < nn; i++)
+        s->lu32[i] = (float)s->amat[i];
+    lapack_int info = LAPACKE_sgetrf_work(LAPACK_COL_MAJOR, n, n, s->lu32, n, s->ipiv32);
+    s->st.n_factorise++;
+    s->st.n_factorise_single++;
+    s->st.t_factorise += now_s() - t0;
+    s->lu32_valid = info == 0;
+    if (s->lu32_valid) {
+        factors_fresh(s);
+        fv_gmres_report rep;
+        rc = gmres_solve(s, k, FV_REFINE_STEPS, 1, &rep, ok, err);
+        s->st.n_refine++;
+        s->st.refine_steps += rep.steps;
+        if (rc)
+            return rc;
+    }
+    if (!*ok) {
+        s->single_refused = 1;
+        free_single(s);
+    }
+    return FV_OK;
+}
+
+/* dgetrf of a copy of the assembled matrix (kept for the next changes). */
+static int refactorise_double(fv_solver *s, fv_error *err)
+{
+    const int n = s->g.n_sys;
+    int rc = alloc_factors((void **)&s->lu, &s->ipiv, n, sizeof(double), "influence matrix", err);
+    if (rc)
+        return rc;
+    free_single(s);
+    memcpy(s->lu, s->amat, sizeof(double) * (size_t)n * (size_t)n);
+    if (!(rc = factorise(s, err)))
         rc = direct_solve(s, err);
-    s->st.last_path = FV_PATH_KRYLOV_REFACTORISED;
+    s->st.last_residual = 0.0; /* a direct solve, as in "refactor" */
+    return rc;
+}
+
+/* "auto" and "krylov": every change is solved on the assembled matrix. */
+static int resolve_on_matrix(fv_solver *s, fv_error *err)
+{
+    const int n = s->g.n_sys;
+    const size_t n2 = 2 * (size_t)n;
+    if (!s->amat && !(s->amat = alloc_matrix((size_t)n * (size_t)n * sizeof(double))))
+        return fv_fail(err, FV_ERR_NOMEM, "influence matrix (Krylov) %d x %d", n, n);
+    krylov_start k;
+    double *mem = malloc(sizeof(double) * 3 * n2);
+    if (!mem)
+        return fv_fail(err, FV_ERR_NOMEM, "Krylov right-hand sides (%d)", n);
+    k.b = mem;
+    k.x0 = mem + n2;
+    k.ax0 = mem + 2 * n2;
+    basis_rhs(&s->g, k.b);
+    /* the initial residual's product A x0 is formed by the assembly */
+    double t0 = now_s();
+    if (s->have_solution) {
+        memcpy(k.x0, s->g_basis, sizeof(double) * n2);
+        fv_influence_assemble_product(&s->g, s->amat, k.x0, k.ax0, s->n_threads);
+    } else {
+        memset(k.x0, 0, sizeof(double) * n2);
+        memset(k.ax0, 0, sizeof(double) * n2);
+        fv_influence_assemble(&s->g, s->amat, s->n_threads);
+    }
+    s->st.n_assemble++;
+    s->st.t_assemble += now_s() - t0;
+
+    int have_factors = s->lu_valid || s->lu32_valid;
+    int attempt = have_factors && s->have_solution &&
+                  !(s->c.solver.resolve == FV_RESOLVE_AUTO && s->krylov_stale);
+    int ok = 0, rc = FV_OK;
+    if (attempt && (rc = krylov_attempt(s, &k, &ok, err)))
+        goto out;
+    if (ok) {
+        s->st.last_path = FV_PATH_KRYLOV;
+        goto out;
+    }
+    s->st.last_path = attempt ? FV_PATH_KRYLOV_REFACTORISED : FV_PATH_REFACTORISED;
+    s->lu_valid = 0;
+    s->lu32_valid = 0;
+    if (!s->single_refused && (rc = refactorise_single(s, &k, &ok, err)))
+        goto out;
+    if (!ok)
+        rc = refactorise_double(s, err);
+out:
+    free(mem);
     return rc;
 }
 
@@ -235,22 +348,10 @@ int fv_solver_update_basis(fv_solver *s, fv_error *err)
     s->st.last_path = FV_PATH_REUSED;
     s->st.last_krylov_steps = 0;
     s->st.last_residual = 0.0;
-    fv_resolve_mode mode = s->c.solver.resolve;
-    int krylov = mode != FV_RESOLVE_REFACTOR && s->lu_valid && s->have_solution &&
-                 !(mode == FV_RESOLVE_AUTO && s->krylov_stale);
-    int rc, solved = 0;
+    int rc = s->c.solver.resolve == FV_RESOLVE_REFACTOR ? refactorise(s, err) : resolve_on_matrix(s, err);
     s->have_solution = 0;
-    if (krylov) {
-        rc = krylov_solve(s, &solved, err);
-        if (rc)
-            return rc;
-        if (solved)
-            s->st.last_path = FV_PATH_KRYLOV;
-        else if ((rc = refactorise_assembled(s, err)))
-            return rc;
-    } else if ((rc = refactorise(s, err))) {
+    if (rc)
         return rc;
-    }
     const int n = g->n_sys;
     for (int m = 0; m < 2 * n; m++)
         if (!isfinite(s->g_basis[m]))

@@ -72,7 +72,7 @@ static void test_dense(void)
     memcpy(xd, b, sizeof(double) * 2 * n);
     LAPACKE_dgesv(LAPACK_COL_MAJOR, n, 2, ad, n, pd, xd, n);
 
-    fv_gmres_system S = {n, a, lu, ipiv, 1, NULL};
+    fv_gmres_system S = {.n = n, .a = a, .lu = lu, .ipiv = ipiv, .n_threads = 1};
     fv_gmres_options o = {1e-14, 30, 200, 0};
     fv_gmres_report rep;
     memset(x, 0, sizeof(double) * 2 * n);
@@ -284,13 +284,16 @@ static void test_wing(fv_loads_method loads)
     }
     fv_solver_get_stats(ka.s, &st);
     FVT_CHECK(st.n_factorise <= 2 && st.n_krylov >= 4);
-    /* memory: the Krylov modes hold a second N x N buffer, "refactor" does not */
-    size_t nn = (size_t)m.n_panels * m.n_panels * 8 + (size_t)m.n_panels * 4;
-    FVT_CHECK(fv_solver_bytes(ka.s) == fv_solver_bytes(fr.s) + nn);
-    FVT_CHECK(fv_solver_peak_bytes(ka.s) == fv_solver_bytes(ka.s));
+    /* memory: the Krylov modes hold the matrix (8 N^2 bytes) and single
+     * factors (4 N^2 and the pivots) where "refactor" holds double factors
+     * (8 N^2 and the pivots); their peak allows for double factors */
+    size_t nn = (size_t)m.n_panels * m.n_panels;
+    FVT_CHECK(fv_solver_bytes(ka.s) == fv_solver_bytes(fr.s) + 4 * nn);
+    FVT_CHECK(fv_solver_peak_bytes(ka.s) == fv_solver_bytes(ka.s) + 4 * nn);
+    FVT_CHECK(st.n_factorise_single == st.n_factorise && st.n_refine == st.n_factorise);
 
     /* a large change: auto gives up on GMRES and refactorises the matrix it
-     * assembled, which is the refactor mode's answer bit for bit */
+     * assembled (single precision, refined) */
     deform(&m, 0.3, 0.2, x);
     FVT_CHECK(solve(&ka, x, NULL) == 0 && solve(&fr, x, NULL) == 0 && solve(&kf, x, NULL) == 0);
     fv_solver_get_stats(ka.s, &st);
@@ -298,7 +301,7 @@ static void test_wing(fv_loads_method loads)
            st.last_krylov_steps, kf.r.krylov_iterations);
     FVT_CHECK(ka.r.refactorised && !ka.r.krylov);
     FVT_CHECK(st.last_path == FV_PATH_KRYLOV_REFACTORISED || st.last_path == FV_PATH_REFACTORISED);
-    FVT_CHECK(same_bits(&ka.r, &fr.r));
+    compare(&ka.r, &fr.r, "auto, large change");
     compare(&kf.r, &fr.r, "krylov mode, large change");
     /* ... and the next small change is cheap again, on the new factors */
     deform(&m, 0.3001, 0.2001, x);
@@ -391,6 +394,86 @@ static void test_threads(void)
     fv_case_free(&c);
 }
 
+/* Near-singular lattices: a vertical wing close to the symmetry plane
+ * faces its own image (cond grows like 1 / distance). Whatever single
+ * precision can do there, "auto" must give the refactor mode's answer: by
+ * refinement on single factors while they precondition at all, by double
+ * factors (for the rest of the handle's life) once they do not. */
+/* Near-singular lattices: the outer half of a flat wing folded back over
+ * the inner half, `gap` above it (two vortex sheets that nearly coincide:
+ * cond grows like 1 / gap). "auto" factorises in single precision and
+ * refines by GMRES while that converges within its step budget (gap 1e-3:
+ * 5 steps here); past that (1e-7) it refactorises in double and stays with
+ * double factors. Either way its answers are the refactor mode's. */
+static void fold(const fv_mesh *m, double gap, double shift, double *x)
+{
+    for (int i = 0; i < m->n_nodes; i++) {
+        const double *p = m->xyz + 3 * i;
+        int outer = p[1] > 0.5;
+        x[3 * i] = p[0];
+        x[3 * i + 1] = outer ? 1.0 - p[1] : p[1];
+        x[3 * i + 2] = (outer ? gap : 0.0) + shift * p[1] * p[1];
+    }
+}
+
+static void test_ill_conditioned(void)
+{
+    const double gap[] = {1e-3, 1e-7};
+    for (int k = 0; k < 2; k++) {
+        fv_case c;
+        wc_rect(&c, 1.0, 1.0, 0.0, 4, 16, 2.0, 2.0, 1.0, 2.0);
+        fv_mesh m;
+        fv_error err;
+        FVT_CHECK(fv_mesh_build(&c, &m, &err) == FV_OK);
+        double *x = malloc(sizeof(double) * 3 * (size_t)m.n_nodes);
+        handle ka, fr;
+        open_handle(&c, &m, FV_RESOLVE_AUTO, 1, &ka);
+        open_handle(&c, &m, FV_RESOLVE_REFACTOR, 1, &fr);
+        fv_solver_stats st;
+        for (int step = 0; step < 2; step++) {
+            fold(&m, gap[k], 0.01 * gap[k] * step, x);
+            FVT_CHECK(solve(&ka, x, NULL) == 0 && solve(&fr, x, NULL) == 0);
+            fv_solver_get_stats(ka.s, &st);
+            printf("fold %g, step %d: path %s, %d GMRES steps, %ld factorisations (%ld single), "
+                   "refinement %ld steps\n", gap[k], step, fv_solve_path_name(st.last_path),
+                   st.last_krylov_steps, st.n_factorise, st.n_factorise_single, st.refine_steps);
+            if (k == 0) {
+                compare(&ka.r, &fr.r, "  auto vs refactor");
+            } else {
+                /* gap 1e-7: the two sheets' difference mode is determined
+                 * only to cond x eps (two fresh double factorisations of
+                 * the two node sets differ there by 1e-2 in gamma); the
+                 * loads, which that mode does not carry, must agree */
+                double dcl = fabs(ka.r.CL - fr.r.CL) / fabs(fr.r.CL);
+                printf("  auto vs refactor: CL %.10f vs %.10f (rel %.1e), residual %.1e\n", ka.r.CL, fr.r.CL,
+                       dcl, st.last_residual);
+                FVT_CHECK(dcl <= 1e-10 && st.last_residual <= 1e-12);
+                if (step == 0)
+                    FVT_CHECK(same_bits(&ka.r, &fr.r)); /* the same dgetrf of the same matrix */
+            }
+        }
+        size_t nn = (size_t)m.n_panels * m.n_panels;
+        if (k == 0) {
+            /* single factors, refined; then a Krylov solve on them */
+            FVT_CHECK(st.n_factorise == 1 && st.n_factorise_single == 1 && st.refine_steps >= 3);
+            FVT_CHECK(st.last_path == FV_PATH_KRYLOV);
+            FVT_CHECK(fv_solver_bytes(ka.s) == fv_solver_bytes(fr.s) + 4 * nn);
+        } else {
+            /* single refused once, double since: the second change is a
+             * Krylov solve on the double factors, no second sgetrf */
+            FVT_CHECK(st.n_factorise == 2 && st.n_factorise_single == 1);
+            FVT_CHECK(st.last_path == FV_PATH_KRYLOV);
+            FVT_CHECK(fv_solver_bytes(ka.s) == fv_solver_bytes(fr.s) + 8 * nn);
+        }
+        FVT_CHECK(fv_solver_peak_bytes(ka.s) == fv_solver_bytes(fr.s) + 8 * nn);
+        close_handle(&ka);
+        close_handle(&fr);
+        free(x);
+        fv_mesh_free(&m);
+        fv_case_free(&c);
+    }
+}
+
 int main(void)
 {
     test_dense();
@@ -398,5 +481,6 @@ int main(void)
     test_wing(FV_LOADS_KJ);
     test_stale();
     test_threads();
+    test_ill_conditioned();
     return fvt_finish("core_krylov");
 }

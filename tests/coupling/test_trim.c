@@ -44,7 +44,7 @@ static void rigid(void)
     FVT_NEAR(r.alpha_deg, tr.alpha_deg, 0.0);
     fv_solver_stats st;
     fv_solver_get_stats(s, &st);
-    FVT_CHECK(st.n_geometry == 1 && st.n_assemble == 1 && st.n_factorise == 1 && st.n_solve == 1);
+    FVT_CHECK(st.n_geometry == 1 && st.n_assemble == 1 && st.n_factorise == 1 && st.n_solve + st.n_refine == 1);
     FVT_CHECK(tr.evaluations >= 3 && tr.evaluations <= 8);
     /* An independent solve at the trimmed alpha on a fresh handle. */
     fv_solver *s2 = NULL;

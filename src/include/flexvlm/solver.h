@@ -22,12 +22,15 @@ typedef struct fv_solver fv_solver;
 typedef struct {
     long n_geometry;    /* panel geometry builds */
     long n_assemble;    /* influence matrix assemblies */
-    long n_factorise;   /* dgetrf calls */
+    long n_factorise;   /* factorisations: dgetrf, or sgetrf in "auto"/"krylov" */
+    long n_factorise_single; /* of those, sgetrf (single precision, refined by GMRES) */
     long n_solve;       /* dgetrs calls of direct solves (GMRES's own are in krylov_steps) */
-    long n_krylov;      /* GMRES solves attempted */
-    long krylov_steps;  /* GMRES steps in all (each one A product and one dgetrs) */
+    long n_krylov;      /* GMRES solves attempted on the factors of an earlier geometry */
+    long krylov_steps;  /* their steps (each one A product and one solve with the factors) */
+    long n_refine;      /* GMRES refinements on fresh single-precision factors */
+    long refine_steps;  /* their steps */
     fv_solve_path last_path;
-    int last_krylov_steps;  /* steps of the last solve's GMRES attempt, 0 if none */
+    int last_krylov_steps;  /* GMRES steps of the last solve (attempt and refinement), 0 if none */
     double last_residual;   /* its final relative residual (0 if none) */
     /* Seconds spent in the last fv_solver_solve, by phase. */
     double t_geometry, t_assemble, t_factorise, t_solve, t_krylov, t_loads, t_drag, t_total;
