@@ -14,7 +14,9 @@
  * gives the table's figures. The deformed figures are late-coupling-like
  * changes (1e-7 y^2 more, 6.4 um at the tip): deformed_refactor_s on the
  * same handle, deformed_resolve_s on an "auto" handle whose factors are of
- * the first full solve (GMRES steps in krylov_iterations). On a shared
+ * the first full solve (GMRES steps in krylov_iterations), which is
+ * auto_first_solve_s (single-precision factorisation refined by GMRES,
+ * fresh buffers: compare with first_solve_s). On a shared
  * machine the minimum of repeats is the least noisy figure, so dgetrf alone
  * is also timed twice and the minimum kept. --threads sets solver.threads
  * (0 = online cores). */
@@ -32,7 +34,8 @@
 typedef struct {
     int n_panels, nb, npc;
     double geometry, assembly, factorisation, solve, loads, drag, total;
-    double flow_resolve, dgetrf, first_solve;
+    double flow_resolve, dgetrf, first_solve, auto_first_solve, auto_first_factorise;
+    int auto_first_refine;
     double deformed_resolve, deformed_refactor, krylov_time, deformed_assembly, deformed_loads;
     double krylov_residual;
     int krylov_iterations, krylov_path;
@@ -213,6 +216,9 @@ static int bench_one(int n_panels, int threads, bench_row *row)
     if (handle_open(&h, nb, npc, FV_RESOLVE_AUTO, threads))
         return 1;
     rc = bend_solve(&h, 1e-4, &st);
+    row->auto_first_solve = st.t_total;
+    row->auto_first_factorise = st.t_factorise;
+    row->auto_first_refine = st.last_krylov_steps;
     for (int k = 0; k < 3 && !rc; k++) {
         rc = bend_solve(&h, BENCH_LATE_BEND, &st);
         if (k == 0 || st.t_total < row->deformed_resolve) {
@@ -248,7 +254,8 @@ static void write_json(FILE *f, const bench_row *rows, int n, int threads)
                 "\"deformed_resolve_over_total\": %.4f, \"deformed_resolve_over_dgetrf\": %.4f, \"krylov_iterations\": %d, "
                 "\"krylov_path\": %s, \"krylov_s\": %.6f, \"krylov_residual\": %.3e, "
                 "\"deformed_assembly_s\": %.6f, \"deformed_loads_s\": %.6f, "
-                "\"deformed_peak_bytes\": %zu, \"threads\": %d}%s\n",
+                "\"deformed_peak_bytes\": %zu, \"auto_first_solve_s\": %.6f, \"auto_first_factorisation_s\": %.6f, "
+                "\"auto_first_refine_steps\": %d, \"threads\": %d}%s\n",
                 b->n_panels, b->nb, b->npc, b->geometry, b->assembly, b->factorisation, b->solve,
                 b->loads, b->drag, b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve,
                 b->flow_resolve / b->total, b->first_solve, b->peak_bytes,
@@ -256,7 +263,7 @@ static void write_json(FILE *f, const bench_row *rows, int n, int threads)
                 b->deformed_resolve, b->deformed_refactor, b->deformed_resolve / b->total,
                 b->deformed_resolve / b->dgetrf, b->krylov_iterations, b->krylov_path ? "true" : "false", b->krylov_time,
                 b->krylov_residual, b->deformed_assembly, b->deformed_loads, b->deformed_peak_bytes,
-                threads, k + 1 < n ? "," : "");
+                b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine, threads, k + 1 < n ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
 }
@@ -328,6 +335,8 @@ int fv_cmd_bench(int argc, char **argv)
                b->krylov_path ? "krylov" : "refactorised", b->krylov_iterations, b->krylov_residual,
                b->deformed_assembly, b->krylov_time, b->deformed_loads, b->deformed_refactor,
                (double)b->deformed_peak_bytes / (8.0 * b->n_panels * (double)b->n_panels));
+        printf("%7s first solve, fresh buffers: refactor %.4f s, auto %.4f s (sgetrf %.4f s + %d GMRES steps)\n", "",
+               b->first_solve, b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine);
         printf("%7s memory: refactor %.1f MB, auto %.1f MB, process high-water %.1f MB\n", "",
                b->peak_bytes / 1048576.0, b->deformed_peak_bytes / 1048576.0, b->max_rss / 1048576.0);
         fflush(stdout);
