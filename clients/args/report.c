@@ -151,7 +151,12 @@ const char *fva_path_text(fv_solve_path path, int krylov_iterations, char *buf, 
     switch (path) {
     case FV_PATH_REUSED: snprintf(buf, n, "same geometry"); break;
     case FV_PATH_FLOW_ONLY: snprintf(buf, n, "flow only"); break;
-    case FV_PATH_REFACTORISED: snprintf(buf, n, "refactorised"); break;
+    case FV_PATH_REFACTORISED: /* with steps: single-precision factors refined by GMRES */
+        if (krylov_iterations > 0)
+            snprintf(buf, n, "refactorised, %d it", krylov_iterations);
+        else
+            snprintf(buf, n, "refactorised");
+        break;
     case FV_PATH_KRYLOV: snprintf(buf, n, "krylov %d it", krylov_iterations); break;
     case FV_PATH_KRYLOV_REFACTORISED: snprintf(buf, n, "krylov %d it, refactorised", krylov_iterations); break;
     default: snprintf(buf, n, "path %d?", (int)path); break;

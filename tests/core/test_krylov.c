@@ -441,9 +441,10 @@ static void test_ill_conditioned(void)
                 compare(&ka.r, &fr.r, "  auto vs refactor");
             } else {
                 /* gap 1e-7: the two sheets' difference mode is determined
-                 * only to cond x eps (two fresh double factorisations of
-                 * the two node sets differ there by 1e-2 in gamma); the
-                 * loads, which that mode does not carry, must agree */
+                 * only to cond x eps (the Krylov answer of the second node
+                 * set and a fresh dgetrf's differ by 7e-3 in gamma, both
+                 * with residuals below 1e-14); the loads, which that mode
+                 * does not carry, must agree */
                 double dcl = fabs(ka.r.CL - fr.r.CL) / fabs(fr.r.CL);
                 printf("  auto vs refactor: CL %.10f vs %.10f (rel %.1e), residual %.1e\n", ka.r.CL, fr.r.CL,
                        dcl, st.last_residual);
