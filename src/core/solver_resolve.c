@@ -242,6 +242,21 @@ static int krylov_attempt(fv_solver *s, const krylov_start *k, int *ok, fv_error
     return FV_OK;
 }
 
+typedef struct {
+    const double *a;
+    float *f;
+    size_t n;
+} round_job;
+
+/* Columns [b, e) of the matrix rounded to single precision. */
+static void round_columns(void *p, int b, int e, int worker)
+{
+    (void)worker;
+    const round_job *J = p;
+    for (size_t i = (size_t)b * J->n, end = (size_t)e * J->n; i < end; i++)
+        J->f[i] = (float)J->a[i];
+}
+
 /* sgetrf of the assembled matrix and GMRES refinement to full accuracy.
  * *ok = 0 (and the handle turned to double factors) if single precision
  * cannot do it. */
@@ -253,9 +268,11 @@ static int refactorise_single(fv_solver *s, const krylov_start *k, int *ok, fv_e
     if (rc)
         return rc;
     double t0 = now_s();
-    const size_t nn = (size_t)n * (size_t)n;
-    for (size_t i = 0; i < nn; i++)
-        s->lu32[i] = (float)s->amat[i];
+    /* threaded: the first pass over a fresh buffer is mostly page faults,
+     * which this machine's hypervisor serves about as fast per thread */
+    round_job J = {s->amat, s->lu32, (size_t)n};
+    fv_parallel_for(n, 256, fv_parallel_threads_for(s->n_threads, (double)n * (double)n, 1 << 18),
+                    round_columns, &J);
     lapack_int info = LAPACKE_sgetrf_work(LAPACK_COL_MAJOR, n, n, s->lu32, n, s->ipiv32);
     s->st.n_factorise++;
     s->st.n_factorise_single++;
