@@ -37,25 +37,56 @@ static void band_add(double *ab, int i, int j, double v)
     ab[(size_t)j * LDAB + KL + KU + i - j] += v;
 }
 
-/* Residual into b->rhs (free dofs, node k >= 1 at 6 (k - 1)), tangent into
- * b->ab when want_k; returns the infinity norm of the residual and the load
- * scale in *scale. */
-static double assemble(fv_beam *b, int want_k, double *scale)
+/* Residual into b->rhs (free dofs, node k >= 1 at 6 (k - 1)); returns its
+ * infinity norm and the load scale in *scale. */
+static double eval_residual(fv_beam *b, double *scale)
 {
-    int n = b->n, ndof = 6 * (n - 1);
+    int n = b->n;
     memset(b->fint, 0, sizeof(double) * 6 * (size_t)n);
-    if (want_k)
-        memset(b->ab, 0, sizeof(double) * LDAB * (size_t)ndof);
-    double f[12], K[144];
+    double f[12];
     for (int e = 0; e < n - 1; e++) {
-        const double *ua = &b->u[3 * e], *ub = &b->u[3 * e + 3];
-        const double *qa = &b->q[4 * e], *qb = &b->q[4 * e + 4];
-        fvb_element_force(&b->el[e], ua, ub, qa, qb, f, NULL);
+        fvb_element_force(&b->el[e], &b->u[3 * e], &b->u[3 * e + 3], &b->q[4 * e], &b->q[4 * e + 4], f, NULL);
         for (int i = 0; i < 12; i++)
             b->fint[6 * e + i] += f[i];
-        if (!want_k)
-            continue;
-        fvb_element_tangent(&b->el[e], ua, ub, qa, qb, K);
+    }
+    /* consistent end moments of the weight: external, so they enter f_int
+     * with a minus sign (r = f_int - f_ext) */
+    if (b->path.g != 0.0)
+        for (int e = 0; e < n - 1; e++) {
+            double ma[3];
+            fvb_gravity_end_moment(b, &b->path, e, ma, NULL);
+            for (int i = 0; i < 3; i++) {
+                b->fint[6 * e + 3 + i] -= ma[i];
+                b->fint[6 * e + 9 + i] += ma[i];
+            }
+        }
+    double res = 0, sc = 0;
+    for (int k = 1; k < n; k++) {
+        double m[3];
+        fvb_set_moment(b, &b->path, k, m);
+        for (int i = 0; i < 3; i++) {
+            double fe = b->path.F[3 * k + i], fi = b->fint[6 * k + i], mi = b->fint[6 * k + 3 + i];
+            double r1 = fi - fe, r2 = mi - m[i];
+            b->rhs[6 * (k - 1) + i] = -r1;
+            b->rhs[6 * (k - 1) + 3 + i] = -r2;
+            res = fmax(res, fmax(fabs(r1), fabs(r2)));
+            sc = fmax(sc, fmax(fmax(fabs(fe), fabs(m[i])), fmax(fabs(fi), fabs(mi))));
+        }
+    }
+    *scale = sc;
+    return res;
+}
+
+/* The tangent d r / d (du, dw) into b->ab. Kept apart from the residual
+ * because it costs ~25 residuals (a differenced element tangent) and the
+ * residual that ends a Newton solve needs none. */
+static void eval_tangent(fv_beam *b)
+{
+    int n = b->n, ndof = 6 * (n - 1);
+    memset(b->ab, 0, sizeof(double) * LDAB * (size_t)ndof);
+    double K[144];
+    for (int e = 0; e < n - 1; e++) {
+        fvb_element_tangent(&b->el[e], &b->u[3 * e], &b->u[3 * e + 3], &b->q[4 * e], &b->q[4 * e + 4], K);
         for (int i = 0; i < 12; i++) {
             int gi = 6 * e + i - 6;
             if (gi < 0)
@@ -67,18 +98,10 @@ static double assemble(fv_beam *b, int want_k, double *scale)
             }
         }
     }
-    /* consistent end moments of the weight: external, so they enter f_int
-     * with a minus sign (r = f_int - f_ext) */
     if (b->path.g != 0.0)
         for (int e = 0; e < n - 1; e++) {
             double ma[3], dm[9];
-            fvb_gravity_end_moment(b, &b->path, e, ma, want_k ? dm : NULL);
-            for (int i = 0; i < 3; i++) {
-                b->fint[6 * e + 3 + i] -= ma[i];
-                b->fint[6 * e + 9 + i] += ma[i];
-            }
-            if (!want_k)
-                continue;
+            fvb_gravity_end_moment(b, &b->path, e, ma, dm);
             /* d r_wa / d ub = -dm, d r_wa / d ua = +dm; node b the opposite */
             int wa = 6 * e + 3 - 6, wb = 6 * e + 9 - 6, xa = 6 * e - 6, xb = 6 * e;
             for (int i = 0; i < 3; i++)
@@ -94,32 +117,17 @@ static double assemble(fv_beam *b, int want_k, double *scale)
                         band_add(b->ab, wb + i, xa + j, -v);
                 }
         }
-    double res = 0, sc = 0;
     for (int k = 1; k < n; k++) {
-        double m[3];
-        fvb_set_moment(b, &b->path, k, m);
-        for (int i = 0; i < 3; i++) {
-            double fe = b->path.F[3 * k + i], fi = b->fint[6 * k + i], mi = b->fint[6 * k + 3 + i];
-            double r1 = fi - fe, r2 = mi - m[i];
-            b->rhs[6 * (k - 1) + i] = -r1;
-            b->rhs[6 * (k - 1) + 3 + i] = -r2;
-            res = fmax(res, fmax(fabs(r1), fabs(r2)));
-            sc = fmax(sc, fmax(fmax(fabs(fe), fabs(m[i])), fmax(fabs(fi), fabs(mi))));
-        }
-        if (want_k) {
-            /* d r / d w = -d (R B) x / d w = tr(C) I - C, C = R B */
-            double R[9], C[9];
-            fvb_quat_to_matrix(&b->q[4 * k], R);
-            fvb_mat_mul(R, &b->path.B[9 * k], C);
-            double tr = C[0] + C[4] + C[8];
-            int g = 6 * (k - 1) + 3;
-            for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++)
-                    band_add(b->ab, g + i, g + j, (i == j ? tr : 0.0) - C[3 * i + j]);
-        }
+        /* d r / d w = -d (R B) x / d w = tr(C) I - C, C = R B */
+        double R[9], C[9];
+        fvb_quat_to_matrix(&b->q[4 * k], R);
+        fvb_mat_mul(R, &b->path.B[9 * k], C);
+        double tr = C[0] + C[4] + C[8];
+        int g = 6 * (k - 1) + 3;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                band_add(b->ab, g + i, g + j, (i == j ? tr : 0.0) - C[3 * i + j]);
     }
-    *scale = sc;
-    return res;
 }
 
 double fvb_tangent_at_state(fv_beam *b)
@@ -129,8 +137,9 @@ double fvb_tangent_at_state(fv_beam *b)
     memcpy(b->path.M, b->applied.M, sizeof(double) * 3 * (size_t)n);
     memcpy(b->path.B, b->applied.B, sizeof(double) * 9 * (size_t)n);
     b->path.g = b->applied.g;
-    double sc;
-    return assemble(b, 1, &sc);
+    double sc, res = eval_residual(b, &sc);
+    eval_tangent(b);
+    return res;
 }
 
 /* Newton at fixed loads b->path; 0 on convergence, -1 on failure. */
@@ -140,7 +149,7 @@ static int newton(fv_beam *b, int *iterations, double *residual)
     const fv_beam_options *o = &b->opt;
     int inc_small = 0;
     for (int it = 0;; it++) {
-        double scale, res = assemble(b, 1, &scale);
+        double scale, res = eval_residual(b, &scale);
         *residual = res;
         if (!isfinite(res))
             return -1;
@@ -156,6 +165,7 @@ static int newton(fv_beam *b, int *iterations, double *residual)
         if (it == o->max_iterations)
             return -1;
         ++*iterations;
+        eval_tangent(b);
         lapack_int info = LAPACKE_dgbsv(LAPACK_COL_MAJOR, ndof, KL, KU, 1, b->ab, LDAB, b->ipiv, b->rhs, ndof);
         if (info != 0)
             return -1;
@@ -210,7 +220,7 @@ int fv_beam_solve(fv_beam *b, const fv_beam_loads *loads, fv_error *err)
             /* keep the loads of the state we stay in, for the next warm start */
             path_at(b, lam);
             double sc;
-            rep->residual = assemble(b, 0, &sc);
+            rep->residual = eval_residual(b, &sc);
             fvb_nodal_set tmp = b->applied;
             b->applied = b->path;
             b->path = tmp;

@@ -7,14 +7,10 @@
 #ifndef FLEXVLM_BEAM_ROTATION_H
 #define FLEXVLM_BEAM_ROTATION_H
 
-void fvb_cross(const double a[3], const double b[3], double out[3]);
-double fvb_dot(const double a[3], const double b[3]);
-double fvb_norm(const double a[3]);
+#include <math.h>
 
 /* q = (w, x, y, z), unit. */
 void fvb_quat_from_rotvec(const double th[3], double q[4]);
-void fvb_quat_mul(const double a[4], const double b[4], double out[4]);
-void fvb_quat_to_matrix(const double q[4], double R[9]);
 /* q <- exp(dw) q, renormalised. */
 void fvb_quat_spin(double q[4], const double dw[3]);
 /* Rotation vector of q (angle in [0, pi]). */
@@ -26,10 +22,91 @@ void fvb_matrix_to_rotvec(const double R[9], double th[3]);
 /* out = J^{-T}(th) m, J the left Jacobian of exp: exp(th + d) = exp(J d) exp(th). */
 void fvb_jinv_t(const double th[3], const double m[3], double out[3]);
 
-/* Matrix helpers (row-major 3x3). */
-void fvb_mat_mul(const double A[9], const double B[9], double C[9]);     /* C = A B */
-void fvb_mat_tmul(const double A[9], const double B[9], double C[9]);    /* C = A^T B */
-void fvb_mat_vec(const double A[9], const double v[3], double out[3]);   /* A v */
-void fvb_mat_tvec(const double A[9], const double v[3], double out[3]);  /* A^T v */
+/* The small vector, quaternion and matrix (row-major 3x3) helpers are
+ * inline: the element calls them tens of times per force evaluation, and a
+ * call costs about as much as the arithmetic. */
+static inline void fvb_cross(const double a[3], const double b[3], double out[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1];
+    double y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+
+static inline double fvb_dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static inline double fvb_norm(const double a[3]) { return sqrt(fvb_dot(a, a)); }
+
+static inline void fvb_quat_mul(const double a[4], const double b[4], double out[4])
+{
+    double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+    double x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+    double y = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+    double z = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+    out[0] = w;
+    out[1] = x;
+    out[2] = y;
+    out[3] = z;
+}
+
+static inline void fvb_quat_to_matrix(const double q[4], double R[9])
+{
+    double w = q[0], x = q[1], y = q[2], z = q[3];
+    R[0] = 1 - 2 * (y * y + z * z);
+    R[1] = 2 * (x * y - w * z);
+    R[2] = 2 * (x * z + w * y);
+    R[3] = 2 * (x * y + w * z);
+    R[4] = 1 - 2 * (x * x + z * z);
+    R[5] = 2 * (y * z - w * x);
+    R[6] = 2 * (x * z - w * y);
+    R[7] = 2 * (y * z + w * x);
+    R[8] = 1 - 2 * (x * x + y * y);
+}
+
+/* C = A B */
+static inline void fvb_mat_mul(const double A[9], const double B[9], double C[9])
+{
+    double T[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            T[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
+    for (int k = 0; k < 9; k++)
+        C[k] = T[k];
+}
+
+/* C = A^T B */
+static inline void fvb_mat_tmul(const double A[9], const double B[9], double C[9])
+{
+    double T[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            T[3 * i + j] = A[i] * B[j] + A[3 + i] * B[3 + j] + A[6 + i] * B[6 + j];
+    for (int k = 0; k < 9; k++)
+        C[k] = T[k];
+}
+
+/* A v */
+static inline void fvb_mat_vec(const double A[9], const double v[3], double out[3])
+{
+    double x = A[0] * v[0] + A[1] * v[1] + A[2] * v[2];
+    double y = A[3] * v[0] + A[4] * v[1] + A[5] * v[2];
+    double z = A[6] * v[0] + A[7] * v[1] + A[8] * v[2];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+
+/* A^T v */
+static inline void fvb_mat_tvec(const double A[9], const double v[3], double out[3])
+{
+    double x = A[0] * v[0] + A[3] * v[1] + A[6] * v[2];
+    double y = A[1] * v[0] + A[4] * v[1] + A[7] * v[2];
+    double z = A[2] * v[0] + A[5] * v[1] + A[8] * v[2];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
 
 #endif
