@@ -38,24 +38,31 @@ int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], con
     return 0;
 }
 
-/* The corotated frame Rr (columns e1, e2, e3), the nodal rotations Ra, Rb,
- * the nodal chord vectors pa, pb, their mean q and the current length l. */
-static void frame(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
-                  const double qb[4], double Ra[9], double Rb[9], double pa[3], double pb[3], double q[3],
+/* What the element needs of one node's rotation: its matrix R and its turned
+ * chord vector p = R e2(0). Kept apart so that the differenced tangent
+ * builds it once for the node it does not perturb. */
+typedef struct {
+    double R[9], p[3];
+} node_frame;
+
+static void node_frame_of(const fvb_element *e, const double qn[4], node_frame *nf)
+{
+    double e20[3] = {e->E0[1], e->E0[4], e->E0[7]};
+    fvb_quat_to_matrix(qn, nf->R);
+    fvb_mat_vec(nf->R, e20, nf->p);
+}
+
+/* The corotated frame Rr (columns e1, e2, e3), the mean q of the nodal chord
+ * vectors and the current length l, at the translation difference du = ub - ua. */
+static void frame(const fvb_element *e, const double du[3], const node_frame *A, const node_frame *B, double q[3],
                   double Rr[9], double *l)
 {
-    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
     double d[3] = {e->D0[0] + du[0], e->D0[1] + du[1], e->D0[2] + du[2]};
     *l = fvb_norm(d);
-    fvb_quat_to_matrix(qa, Ra);
-    fvb_quat_to_matrix(qb, Rb);
-    double e20[3] = {e->E0[1], e->E0[4], e->E0[7]};
     double e1[3], e2[3], e3[3];
-    fvb_mat_vec(Ra, e20, pa);
-    fvb_mat_vec(Rb, e20, pb);
     for (int k = 0; k < 3; k++) {
         e1[k] = d[k] / *l;
-        q[k] = 0.5 * (pa[k] + pb[k]);
+        q[k] = 0.5 * (A->p[k] + B->p[k]);
     }
     fvb_cross(e1, q, e3);
     double nc = fvb_norm(e3);
@@ -72,25 +79,29 @@ static void frame(const fvb_element *e, const double ua[3], const double ub[3], 
 void fvb_element_frame(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
                        const double qb[4], double Rr[9])
 {
-    double Ra[9], Rb[9], pa[3], pb[3], q[3], l;
-    frame(e, ua, ub, qa, qb, Ra, Rb, pa, pb, q, Rr, &l);
+    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]}, q[3], l;
+    node_frame A, B;
+    node_frame_of(e, qa, &A);
+    node_frame_of(e, qb, &B);
+    frame(e, du, &A, &B, q, Rr, &l);
 }
 
-/* with_axial = 0 leaves out the bar force N e1, whose tangent is added in
+/* The force depends on the translations only through du = ub - ua.
+ * with_axial = 0 leaves out the bar force N e1, whose tangent is added in
  * closed form (see fvb_element_tangent) */
-static void force_parts(const fvb_element *e, const double ua[3], const double ub[3], const double qa[4],
-                        const double qb[4], double f[12], double *energy, int with_axial)
+static void force_parts(const fvb_element *e, const double du[3], const node_frame *A, const node_frame *B,
+                        double f[12], double *energy, int with_axial)
 {
-    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
-    double Ra[9], Rb[9], pa[3], pb[3], q[3], Rr[9], l;
-    frame(e, ua, ub, qa, qb, Ra, Rb, pa, pb, q, Rr, &l);
+    double q[3], Rr[9], l;
+    frame(e, du, A, B, q, Rr, &l);
+    const double *pa = A->p, *pb = B->p;
     double e1[3] = {Rr[0], Rr[3], Rr[6]}, e2[3] = {Rr[1], Rr[4], Rr[7]}, e3[3] = {Rr[2], Rr[5], Rr[8]};
     double q1 = fvb_dot(q, e1), q2 = fvb_dot(q, e2); /* q2 = |e1 x q| > 0 */
     /* local rotations: rotation vectors of Rr^T R E0 */
     double Qa[9], Qb[9], ta[3], tb[3];
-    fvb_mat_tmul(Rr, Ra, Qa);
+    fvb_mat_tmul(Rr, A->R, Qa);
     fvb_mat_mul(Qa, e->E0, Qa);
-    fvb_mat_tmul(Rr, Rb, Qb);
+    fvb_mat_tmul(Rr, B->R, Qb);
     fvb_mat_mul(Qb, e->E0, Qb);
     fvb_matrix_to_rotvec(Qa, ta);
     fvb_matrix_to_rotvec(Qb, tb);
@@ -133,7 +144,11 @@ static void force_parts(const fvb_element *e, const double ua[3], const double u
 void fvb_element_force(const fvb_element *e, const double ua[3], const double ub[3],
                        const double qa[4], const double qb[4], double f[12], double *energy)
 {
-    force_parts(e, ua, ub, qa, qb, f, energy, 1);
+    double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
+    node_frame A, B;
+    node_frame_of(e, qa, &A);
+    node_frame_of(e, qb, &B);
+    force_parts(e, du, &A, &B, f, energy, 1);
 }
 
 void fvb_element_tangent(const fvb_element *e, const double ua[3], const double ub[3],
@@ -147,33 +162,45 @@ void fvb_element_tangent(const fvb_element *e, const double ua[3], const double 
     double l = fvb_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
     double N = e->EA / e->l0 * (2.0 * fvb_dot(e->D0, du) + fvb_dot(du, du)) / (l + e->l0);
     /* step of the rest: relative to the element length for translations,
-     * absolute (radians) for spins */
+     * absolute (radians) for spins. The translation columns come from
+     * differencing in du = ub - ua, on which alone the force depends: the
+     * columns of ua are minus those of ub. */
     const double hr = 1e-6;
     double fp[12], fm[12];
-    for (int j = 0; j < 12; j++) {
-        double ua_p[3], ub_p[3], qa_p[4], qb_p[4], ua_m[3], ub_m[3], qa_m[4], qb_m[4];
-        memcpy(ua_p, ua, sizeof ua_p);
-        memcpy(ub_p, ub, sizeof ub_p);
-        memcpy(qa_p, qa, sizeof qa_p);
-        memcpy(qb_p, qb, sizeof qb_p);
-        memcpy(ua_m, ua, sizeof ua_m);
-        memcpy(ub_m, ub, sizeof ub_m);
-        memcpy(qa_m, qa, sizeof qa_m);
-        memcpy(qb_m, qb, sizeof qb_m);
-        int blk = j / 3, c = j % 3;
-        double h = (blk == 0 || blk == 2) ? hr * e->l0 : hr;
-        double dw[3] = {0, 0, 0};
-        switch (blk) {
-        case 0: ua_p[c] += h; ua_m[c] -= h; break;
-        case 2: ub_p[c] += h; ub_m[c] -= h; break;
-        case 1: dw[c] = h; fvb_quat_spin(qa_p, dw); dw[c] = -h; fvb_quat_spin(qa_m, dw); break;
-        default: dw[c] = h; fvb_quat_spin(qb_p, dw); dw[c] = -h; fvb_quat_spin(qb_m, dw); break;
+    node_frame A, B;
+    node_frame_of(e, qa, &A);
+    node_frame_of(e, qb, &B);
+    double ht = hr * e->l0;
+    for (int c = 0; c < 3; c++) {
+        double dp[3] = {du[0], du[1], du[2]}, dm[3] = {du[0], du[1], du[2]};
+        dp[c] += ht;
+        dm[c] -= ht;
+        force_parts(e, dp, &A, &B, fp, NULL, 0);
+        force_parts(e, dm, &A, &B, fm, NULL, 0);
+        for (int i = 0; i < 12; i++) {
+            double k = (fp[i] - fm[i]) / (2 * ht);
+            K[12 * i + 6 + c] = k;
+            K[12 * i + c] = -k;
         }
-        force_parts(e, ua_p, ub_p, qa_p, qb_p, fp, NULL, 0);
-        force_parts(e, ua_m, ub_m, qa_m, qb_m, fm, NULL, 0);
-        for (int i = 0; i < 12; i++)
-            K[12 * i + j] = (fp[i] - fm[i]) / (2 * h);
     }
+    for (int side = 0; side < 2; side++)
+        for (int c = 0; c < 3; c++) {
+            double qp[4], qm[4], w[3] = {0, 0, 0};
+            memcpy(qp, side ? qb : qa, sizeof qp);
+            memcpy(qm, qp, sizeof qm);
+            w[c] = hr;
+            fvb_quat_spin(qp, w);
+            w[c] = -hr;
+            fvb_quat_spin(qm, w);
+            node_frame P, M;
+            node_frame_of(e, qp, &P);
+            node_frame_of(e, qm, &M);
+            force_parts(e, du, side ? &A : &P, side ? &P : &B, fp, NULL, 0);
+            force_parts(e, du, side ? &A : &M, side ? &M : &B, fm, NULL, 0);
+            int j = 6 * side + 3 + c;
+            for (int i = 0; i < 12; i++)
+                K[12 * i + j] = (fp[i] - fm[i]) / (2 * hr);
+        }
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
             double k = e->EA / e->l0 * e1[i] * e1[j] + N / l * ((i == j) - e1[i] * e1[j]);
