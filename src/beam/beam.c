@@ -17,6 +17,7 @@ void fv_beam_options_default(fv_beam_options *o)
     o->initial_steps = 1;
     o->max_cutbacks = 40;
     o->max_rotation_step = 1.0;
+    o->predictor = 1;
 }
 
 int fvb_nodal_set_alloc(fvb_nodal_set *s, int n)
@@ -55,6 +56,8 @@ static int check_options(const fv_beam_options *o, fv_error *err)
         return fv_fail(err, FV_ERR_INVALID, "beam options.max_cutbacks: must be >= 0");
     if (!(o->max_rotation_step > 0))
         return fv_fail(err, FV_ERR_INVALID, "beam options.max_rotation_step: must be > 0");
+    if (o->predictor != 0 && o->predictor != 1)
+        return fv_fail(err, FV_ERR_INVALID, "beam options.predictor: must be 0 or 1 (got %d)", o->predictor);
     return FV_OK;
 }
 
@@ -179,9 +182,14 @@ int fv_beam_create(const fv_beam_def *def, const fv_beam_options *opt, fv_beam *
     b->fint = malloc(sizeof(double) * 6 * (size_t)n);
     b->u_save = malloc(sizeof(double) * 3 * (size_t)n);
     b->q_save = malloc(sizeof(double) * 4 * (size_t)n);
+    for (int h = 0; h < 2; h++) {
+        b->hist_u[h] = malloc(sizeof(double) * 3 * (size_t)n);
+        b->hist_q[h] = malloc(sizeof(double) * 4 * (size_t)n);
+    }
     b->ipiv = malloc(sizeof(int) * (size_t)ndof);
     int bad = !b->X || !b->u || !b->q || !b->el || !b->gmass || !b->gmarm || !b->emass || !b->einertia || (b->n_pm > 0 && !b->pm) || !b->ab || !b->rhs || !b->fint ||
-              !b->u_save || !b->q_save || !b->ipiv;
+              !b->u_save || !b->q_save || !b->ipiv || !b->hist_u[0] || !b->hist_u[1] || !b->hist_q[0] ||
+              !b->hist_q[1];
     bad = bad || fvb_nodal_set_alloc(&b->applied, n) || fvb_nodal_set_alloc(&b->target, n) ||
           fvb_nodal_set_alloc(&b->path, n);
     if (bad) {
@@ -239,6 +247,10 @@ void fv_beam_destroy(fv_beam *b)
     free(b->fint);
     free(b->u_save);
     free(b->q_save);
+    for (int h = 0; h < 2; h++) {
+        free(b->hist_u[h]);
+        free(b->hist_q[h]);
+    }
     free(b->ipiv);
     fvb_nodal_set_free(&b->applied);
     fvb_nodal_set_free(&b->target);

@@ -44,6 +44,10 @@ struct fv_beam {
     fv_beam_report report;
     /* work for Newton */
     double *ab, *rhs, *fint, *u_save, *q_save;
+    /* converged states of the last two load steps of this solve (0 newest)
+     * and their load levels, for the predictor */
+    double *hist_u[2], *hist_q[2], hist_lam[2];
+    int n_hist;
     int *ipiv;
 };
 
@@ -60,6 +64,14 @@ void fvb_set_moment(const fv_beam *b, const fvb_nodal_set *s, int k, double m[3]
  * element (no effect on the resultant). dm (9, row-major, may be NULL) =
  * d ma / d ub = -d ma / d ua. */
 void fvb_gravity_end_moment(const fv_beam *b, const fvb_nodal_set *s, int e, double ma[3], double dm[9]);
+
+/* Predictor of the load steps (predictor.c): forget the history (a new
+ * solve); record the state a step started from (u_save, q_save, converged
+ * at load level lam) once the step has converged; move the converged state
+ * at lam to the extrapolation at trial (no change without history). */
+void fvb_history_clear(fv_beam *b);
+void fvb_history_push(fv_beam *b, double lam);
+void fvb_predict(fv_beam *b, double lam, double trial);
 
 /* The tangent at the last converged state and loads into b->ab (band
  * storage above); the residual's infinity norm is returned. */

@@ -3,7 +3,9 @@
  * stepping loop that ramps from the last converged loads to the new ones,
  * halves the step when Newton fails (no convergence in max_iterations, a
  * non-finite value, or an update rotating a node by more than
- * max_rotation_step) and doubles it again after easy steps. The tangent is
+ * max_rotation_step) and doubles it again after easy steps. From the second
+ * step on, Newton starts from the extrapolation of the previous steps'
+ * states (predictor.c) rather than from the last one. The tangent is
  * assembled in LAPACK band storage (the beam is a chain: half-bandwidth 11)
  * and includes the load stiffness of the linked-point moments, so Newton
  * stays quadratic for follower-like moment arms. */
@@ -198,15 +200,20 @@ int fv_beam_solve(fv_beam *b, const fv_beam_loads *loads, fv_error *err)
     memset(rep, 0, sizeof *rep);
     int n = b->n;
     double lam = 0.0, dlam = 1.0 / b->opt.initial_steps, res = 0.0;
+    fvb_history_clear(b);
     while (lam < 1.0) {
         double trial = lam + dlam >= 1.0 - 1e-12 ? 1.0 : lam + dlam;
         memcpy(b->u_save, b->u, sizeof(double) * 3 * (size_t)n);
         memcpy(b->q_save, b->q, sizeof(double) * 4 * (size_t)n);
         path_at(b, trial);
+        if (b->opt.predictor)
+            fvb_predict(b, lam, trial);
         int its = 0;
         if (newton(b, &its, &res) == 0) {
             rep->iterations += its;
             rep->steps++;
+            if (b->opt.predictor)
+                fvb_history_push(b, lam);
             lam = trial;
             if (its <= 4)
                 dlam *= 2.0;

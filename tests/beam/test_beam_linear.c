@@ -189,6 +189,7 @@ static void failure_and_continuation(void)
     o.max_cutbacks = 0;
     o.initial_steps = 8;
     o.max_iterations = 6;
+    o.predictor = 0; /* with it these eight steps converge: the failure is the point here */
     fv_beam *b = make(&s, &o);
     double L = s.L, EI = s.sec[0].EI_flap, P = 10.0 * EI / (L * L);
     double F[3 * (NE + 1)] = {0};

@@ -55,6 +55,9 @@ typedef struct {
     int max_cutbacks;            /* halvings of the step before giving up (default 40) */
     double max_rotation_step;    /* a Newton update rotating a node more [rad] is
                                   * treated as divergence (default 1.0) */
+    int predictor;               /* 1: a load step starts from the extrapolation of
+                                  * the states of the previous steps of the solve,
+                                  * 0: from the last converged state (default 1) */
 } fv_beam_options;
 
 void fv_beam_options_default(fv_beam_options *o);
