@@ -49,6 +49,7 @@ int main(void)
     }
     c.n_chord = 8;
     c.regions[0].n_span = 32;
+    c.structure.elements = 32; /* one per strip, as the full case has */
     fv_coupled_result ra, rk, rf;
     FVT_CHECK(run(&c, FV_RESOLVE_AUTO, &ra) == FV_OK);
     FVT_CHECK(run(&c, FV_RESOLVE_KRYLOV, &rk) == FV_OK);
