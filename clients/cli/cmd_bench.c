@@ -16,7 +16,8 @@
  * same handle, deformed_resolve_s on an "auto" handle whose factors are of
  * the first full solve (GMRES steps in krylov_iterations), which is
  * auto_first_solve_s (single-precision factorisation refined by GMRES,
- * fresh buffers: compare with first_solve_s). On a shared
+ * fresh buffers: compare with first_solve_s); auto_full_solve_s is the
+ * same after fv_solver_release, on buffers allocated again. On a shared
  * machine the minimum of repeats is the least noisy figure, so dgetrf alone
  * is also timed twice and the minimum kept. --threads sets solver.threads
  * (0 = online cores). */
@@ -34,7 +35,7 @@
 typedef struct {
     int n_panels, nb, npc;
     double geometry, assembly, factorisation, solve, loads, drag, total;
-    double flow_resolve, dgetrf, first_solve, auto_first_solve, auto_first_factorise;
+    double flow_resolve, dgetrf, first_solve, auto_first_solve, auto_first_factorise, auto_full_solve;
     int auto_first_refine;
     double deformed_resolve, deformed_refactor, krylov_time, deformed_assembly, deformed_loads;
     double krylov_residual;
@@ -233,6 +234,13 @@ static int bench_one(int n_panels, int threads, bench_row *row)
     }
     row->deformed_peak_bytes = st.bytes;
     row->deformed_CL = h.r.CL;
+    /* the default mode's full solve on buffers the process has touched
+     * before (released and allocated again, as a server's next case is) */
+    if (!rc) {
+        fv_solver_release(h.s);
+        rc = bend_solve(&h, BENCH_LATE_BEND, &st);
+        row->auto_full_solve = st.t_total;
+    }
     handle_close(&h);
     row->max_rss = max_rss_bytes();
     return rc != 0;
@@ -255,7 +263,8 @@ static void write_json(FILE *f, const bench_row *rows, int n, int threads)
                 "\"krylov_path\": %s, \"krylov_s\": %.6f, \"krylov_residual\": %.3e, "
                 "\"deformed_assembly_s\": %.6f, \"deformed_loads_s\": %.6f, "
                 "\"deformed_peak_bytes\": %zu, \"auto_first_solve_s\": %.6f, \"auto_first_factorisation_s\": %.6f, "
-                "\"auto_first_refine_steps\": %d, \"threads\": %d}%s\n",
+                "\"auto_first_refine_steps\": %d, \"auto_full_solve_s\": %.6f, \"auto_full_over_dgetrf\": %.4f, "
+                "\"threads\": %d}%s\n",
                 b->n_panels, b->nb, b->npc, b->geometry, b->assembly, b->factorisation, b->solve,
                 b->loads, b->drag, b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve,
                 b->flow_resolve / b->total, b->first_solve, b->peak_bytes,
@@ -263,7 +272,8 @@ static void write_json(FILE *f, const bench_row *rows, int n, int threads)
                 b->deformed_resolve, b->deformed_refactor, b->deformed_resolve / b->total,
                 b->deformed_resolve / b->dgetrf, b->krylov_iterations, b->krylov_path ? "true" : "false", b->krylov_time,
                 b->krylov_residual, b->deformed_assembly, b->deformed_loads, b->deformed_peak_bytes,
-                b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine, threads, k + 1 < n ? "," : "");
+                b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine, b->auto_full_solve,
+                b->auto_full_solve / b->dgetrf, threads, k + 1 < n ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
 }
@@ -335,8 +345,10 @@ int fv_cmd_bench(int argc, char **argv)
                b->krylov_path ? "krylov" : "refactorised", b->krylov_iterations, b->krylov_residual,
                b->deformed_assembly, b->krylov_time, b->deformed_loads, b->deformed_refactor,
                (double)b->deformed_peak_bytes / (8.0 * b->n_panels * (double)b->n_panels));
-        printf("%7s first solve, fresh buffers: refactor %.4f s, auto %.4f s (sgetrf %.4f s + %d GMRES steps)\n", "",
-               b->first_solve, b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine);
+        printf("%7s first solve, fresh buffers: refactor %.4f s, auto %.4f s (sgetrf %.4f s + %d GMRES steps); "
+               "auto full solve, buffers reallocated: %.4f s (%.3f of dgetrf)\n", "",
+               b->first_solve, b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine,
+               b->auto_full_solve, b->auto_full_solve / b->dgetrf);
         printf("%7s memory: refactor %.1f MB, auto %.1f MB, process high-water %.1f MB\n", "",
                b->peak_bytes / 1048576.0, b->deformed_peak_bytes / 1048576.0, b->max_rss / 1048576.0);
         fflush(stdout);
