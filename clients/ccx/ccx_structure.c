@@ -24,6 +24,7 @@ typedef struct {
     char *model;             /* rendered model deck */
     size_t model_len;
     double gravity;          /* m/s^2 along -z at ramp 1 */
+    double gravity_scale;    /* the option: the section loads' weight follows it */
     char *ccx_path, *work_base;
     double timeout_s, max_pressure;
     int keep_jobs, threads, nlgeom, adapt;
@@ -36,6 +37,16 @@ typedef struct {
 } ccx_ctx;
 
 static const char *const LOADS_NAME = "loads.inp";
+
+/* The section loads' structural items are the case's, as this deck applies
+ * them (fv_section_structure_items), with the weight the deck carries:
+ * case gravity times calculix.gravity_scale. */
+static int ctx_section_items(void *p, const fv_case *cs, const fv_mesh *m, const double *xyz, double ramp,
+                             fv_section_item *items, int cap, int *n, fv_error *err)
+{
+    const ccx_ctx *c = p;
+    return fv_section_structure_items(cs, m, xyz, ramp, c->gravity_scale, items, cap, n, err);
+}
 
 static char *dup_or_null(const char *s)
 {
@@ -318,6 +329,7 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     c->n_nodes = m->n_nodes;
     c->n_panels = m->n_panels;
     c->gravity = cs->structure.gravity * o->gravity_scale * fv_trim_load_factor(cs); /* weight as nz g when trimmed */
+    c->gravity_scale = o->gravity_scale;
     c->timeout_s = o->timeout_s;
     c->max_pressure = o->max_pressure;
     c->keep_jobs = o->keep_jobs;
@@ -375,6 +387,7 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     out->ctx = c;
     out->solve = ctx_solve;
     out->destroy = ctx_destroy;
+    out->section_items = ctx_section_items;
     return FV_OK;
 }
 

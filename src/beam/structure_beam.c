@@ -24,8 +24,8 @@ typedef struct {
 } beam_ctx;
 
 static int beam_solve(void *ctx, const fv_struct_loads *loads, double *xyz_out, fv_error *err);
-static int beam_section_items(void *ctx, int deformed, double ramp, fv_section_item *items, int cap, int *n,
-                              fv_error *err);
+static int beam_section_items(void *ctx, const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
+                              fv_section_item *items, int cap, int *n, fv_error *err);
 
 static void beam_destroy(void *ctx)
 {
@@ -345,10 +345,13 @@ void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3
 /* The weight (nz g, ramped like the dynamic pressure), the point masses and
  * the case's point loads, at the points the beam applies them: stations in
  * aerodynamic node-line units (beam node k is line k / refine). */
-static int beam_section_items(void *ctx, int deformed, double ramp, fv_section_item *items, int cap, int *n,
-                              fv_error *err)
+static int beam_section_items(void *ctx, const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
+                              fv_section_item *items, int cap, int *n, fv_error *err)
 {
+    (void)c;
+    (void)m;
     const beam_ctx *b = ctx;
+    const int deformed = xyz != NULL; /* on the beam's own last shape */
     int nw = 0;
     int rc = fv_beam_weight_items(b->beam, deformed, ramp, NULL, 0, &nw, err);
     if (rc)

@@ -20,7 +20,7 @@ static double panel_area(const fv_mesh *m, int i, int j)
 }
 
 int fv_section_structure_items(const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
-                               fv_section_item *items, int cap, int *n, fv_error *err)
+                               double gravity_scale, fv_section_item *items, int cap, int *n, fv_error *err)
 {
     if (!c || !m || !n)
         return fv_fail(err, FV_ERR_INVALID, "fv_section_structure_items: NULL argument");
@@ -32,7 +32,7 @@ int fv_section_structure_items(const fv_case *c, const fv_mesh *m, const double 
     if (!items || cap < *n)
         return FV_OK;
     const double *x = xyz ? xyz : m->xyz;
-    double g = s->gravity * fv_trim_load_factor(c) * ramp;
+    double g = s->gravity * gravity_scale * fv_trim_load_factor(c) * ramp;
     int k = 0;
     for (int p = 0; shells && p < m->n_panels; p++, k++) {
         int i = p % m->nb, j = p / m->nb, r = m->strip_region ? m->strip_region[i] : 0;
@@ -66,17 +66,17 @@ int fv_section_structure_items(const fv_case *c, const fv_mesh *m, const double 
 }
 
 static int make_items(const fv_case *c, const fv_mesh *m, const fv_structure_solver *st, const double *xyz,
-                      int deformed, double ramp, fv_section_item **out, int *n, fv_error *err)
+                      double ramp, fv_section_item **out, int *n, fv_error *err)
 {
-    int rc = st->section_items ? st->section_items(st->ctx, deformed, ramp, NULL, 0, n, err)
-                               : fv_section_structure_items(c, m, xyz, ramp, NULL, 0, n, err);
+    int rc = st->section_items ? st->section_items(st->ctx, c, m, xyz, ramp, NULL, 0, n, err)
+                               : fv_section_structure_items(c, m, xyz, ramp, 1.0, NULL, 0, n, err);
     if (rc)
         return rc;
     *out = malloc(sizeof **out * (size_t)(*n > 0 ? *n : 1));
     if (!*out)
         return fv_fail(err, FV_ERR_NOMEM, "section loads: %d structural loads", *n);
-    return st->section_items ? st->section_items(st->ctx, deformed, ramp, *out, *n, n, err)
-                             : fv_section_structure_items(c, m, xyz, ramp, *out, *n, n, err);
+    return st->section_items ? st->section_items(st->ctx, c, m, xyz, ramp, *out, *n, n, err)
+                             : fv_section_structure_items(c, m, xyz, ramp, 1.0, *out, *n, n, err);
 }
 
 void fv_coupled_section_items(const fv_case *c, const fv_mesh *m, const fv_structure_solver *st,
@@ -89,8 +89,8 @@ void fv_coupled_section_items(const fv_case *c, const fv_mesh *m, const fv_struc
         ramp = 1.0;
     int n1 = 0, n0 = 0;
     fv_error e;
-    if (make_items(c, m, st, r->xyz, 1, ramp, &r->struct_items, &n1, &e) == FV_OK &&
-        make_items(c, m, st, NULL, 0, 1.0, &r->struct_items_rigid, &n0, &e) == FV_OK && n0 == n1) {
+    if (make_items(c, m, st, r->xyz, ramp, &r->struct_items, &n1, &e) == FV_OK &&
+        make_items(c, m, st, NULL, 1.0, &r->struct_items_rigid, &n0, &e) == FV_OK && n0 == n1) {
         r->has_struct_items = 1;
         r->n_struct_items = n1;
         r->struct_items_ramp = ramp;

@@ -58,11 +58,11 @@ static void shell_items(void)
     double w = c.structure.gravity * (c.structure.sections[0].density * c.structure.sections[0].thickness * area +
                                       c.structure.point_masses[0].mass);
     int n = 0;
-    FVT_CHECK(fv_section_structure_items(&c, &m, NULL, 1.0, NULL, 0, &n, &e) == FV_OK);
+    FVT_CHECK(fv_section_structure_items(&c, &m, NULL, 1.0, 1.0, NULL, 0, &n, &e) == FV_OK);
     FVT_CHECK(n == m.n_panels + 1);
     fv_section_item *it = calloc((size_t)n, sizeof *it);
     fv_section_station *st = calloc((size_t)m.nb + 1, sizeof *st);
-    FVT_CHECK(fv_section_structure_items(&c, &m, NULL, 1.0, it, n, &n, &e) == FV_OK);
+    FVT_CHECK(fv_section_structure_items(&c, &m, NULL, 1.0, 1.0, it, n, &n, &e) == FV_OK);
     FVT_CHECK(fv_section_stations(&m, NULL, 0.5, it, n, st, &e) == FV_OK);
     /* uniform plate from the root to y = b plus the mass at the tip node: M = -(w_plate b / 2 + m g b) */
     double b = g->tip_le[1], wp = w - c.structure.gravity * c.structure.point_masses[0].mass;
@@ -220,9 +220,9 @@ int main(void)
 
     /* (3) the point load alone, undeformed: P x arm inboard, 0 outboard */
     int n_items = 0;
-    FVT_CHECK(str.section_items(str.ctx, 0, 1.0, NULL, 0, &n_items, &e) == FV_OK && n_items > 0);
+    FVT_CHECK(str.section_items(str.ctx, &c, &m, NULL, 1.0, NULL, 0, &n_items, &e) == FV_OK && n_items > 0);
     fv_section_item *si = calloc((size_t)n_items, sizeof *si);
-    FVT_CHECK(str.section_items(str.ctx, 0, 1.0, si, n_items, &n_items, &e) == FV_OK);
+    FVT_CHECK(str.section_items(str.ctx, &c, &m, NULL, 1.0, si, n_items, &n_items, &e) == FV_OK);
     fv_section_station *sp = calloc((size_t)ns, sizeof *sp);
     FVT_CHECK(fv_section_stations(&m, NULL, f, &si[n_items - 1], 1, sp, &e) == FV_OK);
     const double *pos = c.structure.point_loads[0].position;

@@ -77,13 +77,14 @@ int fv_section_loads_full(const fv_mesh *m, const double *xyz, const fv_results 
                           fv_section_station *total, fv_error *err);
 
 /* The structure's own loads of a case as the CalculiX shell model applies
- * them, for a structural solver without section_items: each panel's shell
- * weight (density x thickness x area x nz g) at its centre on xyz (NULL =
- * m->xyz), point masses' weight and point loads at their nearest node on
+ * them (the default for a structural solver without section_items, and the
+ * CalculiX client's): each panel's shell weight (density x thickness x area
+ * x nz g x gravity_scale) at its centre on xyz (NULL = m->xyz), point
+ * masses' weight (x gravity_scale) and point loads at their nearest node on
  * xyz, all times ramp. *n = their count; items NULL or cap < *n: the count
  * only. (src/coupling/section_structure.c) */
 int fv_section_structure_items(const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
-                               fv_section_item *items, int cap, int *n, fv_error *err);
+                               double gravity_scale, fv_section_item *items, int cap, int *n, fv_error *err);
 
 /* The body-axes summary of a station (the fv_section_load of it). */
 fv_section_load fv_section_station_body(const fv_section_station *s);

@@ -26,11 +26,13 @@ typedef struct {
     /* Optional (NULL = the section loads take the structure's loads from
      * the case, fv_section_structure_items): the solver's own loads other
      * than the aerodynamic ones (weight at nz g, point masses, point loads)
-     * at dynamic-pressure fraction ramp, as section items on its current
-     * shape (deformed 1) or on the undeformed one (0). items NULL or cap too
-     * small: only *n is set (the count). */
-    int (*section_items)(void *ctx, int deformed, double ramp, fv_section_item *items, int cap, int *n,
-                         fv_error *err);
+     * at dynamic-pressure fraction ramp, as section items on the deformed
+     * shape (xyz: the run's final aerodynamic nodes, 3 m->n_nodes) or on the
+     * undeformed one (xyz NULL). c and m are the run's case and mesh. A
+     * solver may place the items on its own shape instead of xyz (the beam
+     * does). items NULL or cap too small: only *n is set (the count). */
+    int (*section_items)(void *ctx, const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
+                         fv_section_item *items, int cap, int *n, fv_error *err);
 } fv_structure_solver;
 
 #endif
