@@ -2,8 +2,8 @@
  * weight its deck carries: case gravity times calculix.gravity_scale (the
  * flexvlm-ccx --gravity-scale option). Before, the section loads took the
  * case's weight whatever the scale. On examples/ae249_flexible_ccx.json
- * (shell weight and a tip mass, no point loads): the summed z force is
- * -(rho t S g + m g) x scale. Needs the ccx program (found at create), runs
+ * (shell weight and a tip mass, no point loads): the summed z force is the
+ * case's weight (-(rho t S g + m g)) x scale. Needs the ccx program (found at create), runs
  * no analysis. */
 #include "fvccx.h"
 #include "fvtest.h"
@@ -48,10 +48,17 @@ int main(void)
     FVT_CHECK(fv_case_load_file(path, &c, &e) == FV_OK);
     FVT_CHECK(fv_mesh_build(&c, &m, &e) == FV_OK);
     FVT_CHECK(c.structure.n_point_loads == 0 && c.structure.n_point_masses == 1);
-    const fv_region *g = &c.regions[0];
-    double area = (g->root_te[0] - g->root_le[0]) * (g->tip_le[1] - g->root_le[1]);
-    double w = c.structure.gravity * (c.structure.sections[0].density * c.structure.sections[0].thickness * area +
-                                      c.structure.point_masses[0].mass);
+    /* the case's weight as the default items give it (its value against
+     * rho t S g + m g: test_section_loads_coupled) */
+    int n0 = 0;
+    FVT_CHECK(fv_section_structure_items(&c, &m, NULL, 1.0, 1.0, NULL, 0, &n0, &e) == FV_OK);
+    fv_section_item *it0 = calloc((size_t)n0, sizeof *it0);
+    FVT_CHECK(fv_section_structure_items(&c, &m, NULL, 1.0, 1.0, it0, n0, &n0, &e) == FV_OK);
+    double w = 0.0;
+    for (int k = 0; k < n0; k++)
+        w -= it0[k].force[2];
+    free(it0);
+    FVT_CHECK(w > 0.0);
     const double scale[] = {1.0, 0.25, 0.0};
     for (int k = 0; k < 3; k++) {
         int n = 0;
