@@ -15,15 +15,15 @@ static int make_ccx(void *ctx, const fv_case *c, const fv_mesh *m, fv_structure_
     return fvccx_structure_create(c, m, ctx, out, err);
 }
 
-static void ccx_summary(void *ctx, const fv_structure_solver *st)
+static void ccx_summary(void *ctx, const fv_structure_solver *st, FILE *say)
 {
     (void)ctx;
     fvccx_stats stats;
     fv_error ignore;
     memset(&stats, 0, sizeof stats);
     if (fvccx_structure_stats(st, &stats, &ignore) == FV_OK)
-        printf("  ccx: %d runs, %.2f s total, %.3f s per run\n", stats.runs, stats.total_seconds,
-               stats.runs ? stats.total_seconds / stats.runs : 0.0);
+        fprintf(say, "  ccx: %d runs, %.2f s total, %.3f s per run\n", stats.runs, stats.total_seconds,
+                stats.runs ? stats.total_seconds / stats.runs : 0.0);
 }
 
 int main(int argc, char **argv)

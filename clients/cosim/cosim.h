@@ -12,6 +12,8 @@
 #include "flexvlm/coupling.h"
 #include "coupling_opts.h"
 
+#include <stdio.h>
+
 typedef struct {
     const char *case_path, *json_path, *out_dir;
     const char *name;           /* client name shown by the server and monitor */
@@ -35,8 +37,8 @@ typedef struct {
     const char *model_name;     /* "beam", "calculix" */
     void *ctx;
     int (*create)(void *ctx, const fv_case *c, const fv_mesh *m, fv_structure_solver *out, fv_error *err);
-    /* Extra summary lines after the run (may be NULL). */
-    void (*summary)(void *ctx, const fv_structure_solver *st);
+    /* Extra summary lines after the run, to say (may be NULL). */
+    void (*summary)(void *ctx, const fv_structure_solver *st, FILE *say);
 } fvcosim_structure;
 
 /* The options every structural client shares (--json, --out, --name,

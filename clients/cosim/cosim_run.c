@@ -23,6 +23,7 @@ typedef struct {
     fvcosim_link *link;
     const char *case_name;
     int quiet;
+    FILE *say;               /* human-readable lines: stdout, or stderr when --json - takes stdout */
     int publish_failed;          /* reported once; the run goes on without the monitor */
     int checkpointed;            /* last increment written to the checkpoint, 0 = none */
     const char *program;
@@ -59,14 +60,14 @@ static void on_iteration(void *ctx, const fv_iteration_info *it)
     char path[48];
     fva_path_text(it->path, it->krylov_iterations, path, sizeof path);
     if (it->increment == 0)
-        printf("rigid          CL %.6f  lift %.5g N  CDi %.6f  (aero %.1f ms)\n", it->CL, it->lift, it->CDi,
+        fprintf(r->say, "rigid          CL %.6f  lift %.5g N  CDi %.6f  (aero %.1f ms)\n", it->CL, it->lift, it->CDi,
                1e3 * it->t_aero);
     else
-        printf("inc %d/%d it %3d  residual %.3e m (rel %.2e)  CL %.6f  tip dz %+.6f m  aero %.1f ms  "
+        fprintf(r->say, "inc %d/%d it %3d  residual %.3e m (rel %.2e)  CL %.6f  tip dz %+.6f m  aero %.1f ms  "
                "structure %.1f ms  %s%s\n",
                it->increment, it->n_increments, it->iteration, it->residual, it->rel_residual, it->CL, it->tip[2],
                1e3 * it->t_aero, 1e3 * it->t_struct, path, it->converged ? "  converged" : "");
-    fflush(stdout);
+    fflush(r->say);
 }
 
 static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
@@ -80,21 +81,28 @@ static int on_increment(void *ctx, const fv_increment_info *inc, fv_error *err)
     return rc;
 }
 
-static void print_summary(const char *program, const fv_case *c, const fv_mesh *m, const char *model,
+static void print_summary(FILE *say, const fv_case *c, const fv_mesh *m, const char *model,
                           const fv_coupled_result *res, const fvcosim_link *l)
 {
-    printf("\ncase %s (%s, %s, via flexvlm-server): %s, %d increment(s), %d iterations\n", c->name, model,
-           fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
-           res->n_increments, res->total_iterations);
-    fva_print_coupled_result(stdout, res, 0.5 * c->b_ref);
-    fva_print_section_roots(stdout, c, m, res);
-    (void)program;
+    fprintf(say, "\ncase %s (%s, %s, via flexvlm-server): %s, %d increment(s), %d iterations\n", c->name, model,
+            fv_accel_name(c->coupling.acceleration), res->converged ? "converged" : "NOT converged",
+            res->n_increments, res->total_iterations);
+    fva_print_coupled_result(say, res, 0.5 * c->b_ref);
+    fva_print_section_roots(say, c, m, res);
     if (l->moves)
-        printf("  server died: moved %d time(s), last from %s to %s (case re-opened, run continued)\n", l->moves,
-               l->moved_from, l->client ? fvc_server_id(l->client) : "?");
+        fprintf(say, "  server died: moved %d time(s), last from %s to %s (case re-opened, run continued)\n",
+                l->moves, l->moved_from, l->client ? fvc_server_id(l->client) : "?");
     if (l->restarts)
-        printf("  server restarted: case re-opened %d time(s) on %s\n", l->restarts,
-               l->client ? fvc_server_id(l->client) : "?");
+        fprintf(say, "  server restarted: case re-opened %d time(s) on %s\n", l->restarts,
+                l->client ? fvc_server_id(l->client) : "?");
+}
+
+/* Standard output belongs to the JSON when --json is "-": every other line
+ * goes to standard error then, so that the output can be piped to a JSON
+ * reader. */
+static FILE *say_stream(const fvcosim_args *a)
+{
+    return a->json_path && !strcmp(a->json_path, "-") ? stderr : stdout;
 }
 
 /* Output paths, checked before anything is computed or connected: the
@@ -132,17 +140,18 @@ static int check_outputs(const fvcosim_args *a, const fv_case *c, char *json_buf
 static void print_interrupted(const fvcosim_args *a, const fvcosim_structure *s, const run_ctx *ctx, int sig,
                               int n_increments)
 {
-    printf("\n%s: interrupted by %s\n", s->program, fvcosim_signal_name(sig));
+    FILE *say = say_stream(a);
+    fprintf(say, "\n%s: interrupted by %s\n", s->program, fvcosim_signal_name(sig));
     if (ctx->checkpointed > 0)
-        printf("  checkpoint %s holds increment %d/%d\n  resume with: %s %s%s%s --checkpoint %s --resume"
+        fprintf(say, "  checkpoint %s holds increment %d/%d\n  resume with: %s %s%s%s --checkpoint %s --resume"
                " (and this run's other options)\n",
                ctx->checkpoint.path, ctx->checkpointed, n_increments, s->program, a->case_path,
                a->out_dir ? " --out " : "", a->out_dir ? a->out_dir : "", ctx->checkpoint.path);
     else if (ctx->checkpoint.path)
-        printf("  no increment had converged: nothing to resume, run again\n");
+        fprintf(say, "  no increment had converged: nothing to resume, run again\n");
     else
-        printf("  no checkpoint was kept (give --out DIR or --checkpoint FILE to be able to resume)\n");
-    fflush(stdout);
+        fprintf(say, "  no checkpoint was kept (give --out DIR or --checkpoint FILE to be able to resume)\n");
+    fflush(say);
 }
 
 /* --flutter after the converged equilibrium: the case's flutter analyses
@@ -176,8 +185,8 @@ static int run_flutter(const fvcosim_args *a, const fvcosim_structure *s, const 
             return rc;
     }
     if (!a->quiet)
-        printf("\nflutter (%s, Q(k) from server %s)\n", c->flutter.aero == FV_FLUTTER_AERO_DLM ? "dlm" : "strip",
-               fvc_server_id(link->client));
+        fprintf(say_stream(a), "\nflutter (%s, Q(k) from server %s)\n",
+                c->flutter.aero == FV_FLUTTER_AERO_DLM ? "dlm" : "strip", fvc_server_id(link->client));
     fv_cli_flutter main_run, und;
     int have_und = 0;
     int rc = fv_cli_flutter_case_run(c, m, &fo, &main_run, &und, &have_und, err);
@@ -207,11 +216,12 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
     run_ctx ctx;
     memset(&ctx, 0, sizeof ctx);
     ctx.quiet = a->quiet;
+    ctx.say = say_stream(a);
     ctx.link = link;
     ctx.program = s->program;
     char json_buf[4096], cp_buf[4096], fl_json_buf[4096];
     fv_cli_flutter_outputs fw = {.out_dir = a->out_dir, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
-                                 .quiet = a->quiet};
+                                 .quiet = a->quiet, .stdout_taken = say_stream(a) != stdout};
     double *start_xyz = NULL;
     int start_increment = 0;
     const char *json_path = a->json_path;
@@ -255,7 +265,7 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
     if (!rc) {
         rc = fvcosim_link_open(link, &err);
         if (!rc && !a->quiet)
-            printf("connected to server %s\n", fvc_server_id(link->client));
+            fprintf(ctx.say, "connected to server %s\n", fvc_server_id(link->client));
     }
     if (!rc && ca.out_dir)
         rc = fv_vtk_series_create(ca.out_dir, c->name, &ctx.vtk, &err);
@@ -268,8 +278,8 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
             rc = fv_fail(&err, FV_ERR_INVALID, "%s: all %d increments are done already", ctx.checkpoint.path,
                          start_increment);
         if (!rc)
-            printf("resuming after increment %d/%d from %s\n", start_increment, c->coupling.increments,
-                   ctx.checkpoint.path);
+            fprintf(ctx.say, "resuming after increment %d/%d from %s\n", start_increment, c->coupling.increments,
+                    ctx.checkpoint.path);
     }
     if (!rc) {
         ctx.case_name = c->name;
@@ -277,19 +287,19 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
                                   .increment_ctx = &ctx, .start_increment = start_increment, .start_xyz = start_xyz};
         rc = fv_coupled_run(c, &m, fvcosim_link_aero, link, &st, &hooks, &res, &err);
         ran = 1;
-        print_summary(s->program, c, &m, s->model_name, &res, link);
+        print_summary(ctx.say, c, &m, s->model_name, &res, link);
         if (s->summary)
-            s->summary(s->ctx, &st);
+            s->summary(s->ctx, &st, ctx.say);
     }
     int status = rc == FV_OK ? 0 : bad_case ? 2 : 1;
     int sig = rc ? fvcosim_signal() : 0;
     if (sig) {
         status = 128 + sig;
         if (outcome) {
-            printf("\n%s: interrupted by %s in load case %s: the load cases after it did not run and\n"
-                   "  no table was written (a run with load_cases cannot be resumed: run it again)\n",
-                   s->program, fvcosim_signal_name(sig), outcome->name);
-            fflush(stdout);
+            fprintf(ctx.say, "\n%s: interrupted by %s in load case %s: the load cases after it did not run and\n"
+                    "  no table was written (a run with load_cases cannot be resumed: run it again)\n",
+                    s->program, fvcosim_signal_name(sig), outcome->name);
+            fflush(ctx.say);
         } else {
             print_interrupted(a, s, &ctx, sig, c->coupling.increments);
         }
@@ -309,14 +319,14 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
         if (fv_coupled_write_json(json_path, c, &m, &res, &ctx.log, rc ? err.msg : NULL, &werr) != FV_OK) {
             fprintf(stderr, "%s: %s\n", s->program, werr.msg);
             status = 1;
-        } else if (!a->quiet) {
-            printf("  wrote %s\n", json_path);
+        } else if (!a->quiet && strcmp(json_path, "-")) {
+            fprintf(ctx.say, "  wrote %s\n", json_path);
         }
     }
-    if (ran && a->out_dir && fva_write_section_outputs(s->program, a->out_dir, c, &m, &res, a->quiet))
+    if (ran && a->out_dir && fva_write_section_outputs(s->program, a->out_dir, c, &m, &res, a->quiet || ctx.say != stdout))
         status = 1;
     if (ran && ctx.vtk && !a->quiet)
-        printf("  wrote %s/%s.pvd (%d files)\n", ca.out_dir, c->name, fv_vtk_series_count(ctx.vtk));
+        fprintf(ctx.say, "  wrote %s/%s.pvd (%d files)\n", ca.out_dir, c->name, fv_vtk_series_count(ctx.vtk));
     if (ran && rc == FV_OK && status == 0 && a->flutter && !outcome) {
         if (!res.converged)
             rc = fv_fail(&err, FV_ERR_CONVERGENCE, "flutter: the static equilibrium did not converge");
@@ -325,7 +335,8 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
         sig = rc ? fvcosim_signal() : 0;
         if (sig) {
             status = 128 + sig;
-            printf("\n%s: interrupted by %s during the flutter analysis\n", s->program, fvcosim_signal_name(sig));
+            fprintf(ctx.say, "\n%s: interrupted by %s during the flutter analysis\n", s->program,
+                    fvcosim_signal_name(sig));
         } else if (rc) {
             fva_error(s->program, a->case_path, err.msg);
             status = rc == FV_ERR_INVALID || rc == FV_ERR_PARSE || rc == FV_ERR_LIMIT ? 2 : 1;
@@ -392,7 +403,7 @@ static int run_load_cases(const fvcosim_args *a, const fvcosim_structure *s, fvc
             break;
         }
         if (!a->quiet)
-            printf("\n=== load case %d/%d: %s (%s)\n", k + 1, n, c->load_cases[k].name, ck.name);
+            fprintf(say_stream(a), "\n=== load case %d/%d: %s (%s)\n", k + 1, n, c->load_cases[k].name, ck.name);
         int st = run_case(a, s, link, texts[k], &ck, &out[k]);
         fv_case_free(&ck);
         if (st >= 128 || st == 2) {
@@ -403,7 +414,7 @@ static int run_load_cases(const fvcosim_args *a, const fvcosim_structure *s, fvc
     if (status < 128 && status != 2) {
         fv_envelope env;
         fv_envelope_compute(out, n, &env);
-        fva_print_load_cases(stdout, out, n, &env, "via the server");
+        fva_print_load_cases(say_stream(a), out, n, &env, "via the server");
         if (fva_load_case_files_write(&files, out, n, &env, &err) != FV_OK) {
             fva_error(s->program, NULL, err.msg);
             status = 1;

@@ -27,7 +27,7 @@ int fv_cli_flutter_deliver(const fv_cli_flutter_outputs *w, const fv_case *c, co
 {
     int deformed = main_run->deformed;
     /* standard output carries the JSON alone with --json - */
-    int json_stdout = w->json_path && !strcmp(w->json_path, "-");
+    int json_stdout = (w->json_path && !strcmp(w->json_path, "-")) || w->stdout_taken;
     FILE *say = json_stdout ? stderr : stdout;
     int quiet = w->quiet || json_stdout;
     char line[256];
@@ -58,7 +58,7 @@ int fv_cli_flutter_deliver(const fv_cli_flutter_outputs *w, const fv_case *c, co
         if ((rc = fv_cli_flutter_write_json(w->json_path, c, main_run, und, err)))
             return rc;
         if (!quiet)
-            printf("  wrote %s\n", w->json_path);
+            fprintf(say, "  wrote %s\n", w->json_path);
     }
     if (w->nastran) {
         FILE *f;
@@ -69,10 +69,10 @@ int fv_cli_flutter_deliver(const fv_cli_flutter_outputs *w, const fv_case *c, co
         if (rc)
             return rc;
         if (!quiet)
-            printf("  wrote %s (Nastran SOL 145)\n", w->nastran);
+            fprintf(say, "  wrote %s (Nastran SOL 145)\n", w->nastran);
     }
     if (w->out_dir && !quiet)
-        printf("  wrote %s/%s_vg.{csv,png,svg}, _vf.{csv,png,svg}, _mode<N>.pvd%s\n", w->out_dir, c->name,
+        fprintf(say, "  wrote %s/%s_vg.{csv,png,svg}, _vf.{csv,png,svg}, _mode<N>.pvd%s\n", w->out_dir, c->name,
                main_run->res.has_flutter ? ", _flutter_mode.pvd" : "");
     fflush(stdout);
     return FV_OK;

@@ -15,6 +15,7 @@ typedef struct {
     const char *gnuplot;        /* gnuplot program for the plots */
     const char *nastran;        /* Nastran SOL 145 deck path, NULL = none */
     int quiet;                  /* no "wrote ..." lines */
+    int stdout_taken;           /* standard output carries another JSON (a client's --json -): lines to stderr */
 } fv_cli_flutter_outputs;
 
 /* Before the work: json_path defaults to DIR/<case>_flutter.json with

@@ -3,7 +3,8 @@
  * its last converged increment; `--resume` continues from it and ends at the
  * equilibrium of an uninterrupted run (to the coupling tolerance: the
  * resumed run's beam warm start and quasi-Newton history start afresh, so
- * the bits may differ). A checkpoint of another case is refused naming it. */
+ * the bits may differ). A checkpoint of another case is refused naming it.
+ * With --json - the client's standard output is the JSON document alone. */
 #include "driver.h"
 #include "fvtest.h"
 
@@ -92,8 +93,41 @@ int main(void)
         FVT_REL(num(p, "CL_rigid"), num(f, "CL_rigid"), 1e-15);
         FVT_CHECK(tip_z(f) > 0.02);
     }
-    cJSON_Delete(f);
     cJSON_Delete(p);
+
+    /* --json -: standard output is the JSON alone (iteration lines, the
+     * summary and the "wrote" lines of --out go to standard error), so it
+     * parses whole, and its numbers are the run's (this server's Krylov
+     * history differs from the first run's: to the coupling tolerance) */
+    char pipe_dir[1100];
+    snprintf(pipe_dir, sizeof pipe_dir, "%s/pipe", dir);
+    const char *a_pipe[] = {FLEXVLM_BEAM_EXE, case_path, "--out", pipe_dir, "--json", "-", NULL};
+    fvp_child pc;
+    FVT_CHECK(fvp_spawn(&pc, (char *const *)a_pipe, 1));
+    /* the whole standard output (JSON arrays make lines longer than the
+     * line reader takes): blocking reads until the client closes it */
+    size_t cap = 8 << 20, len = 0;
+    char *text = calloc(cap, 1);
+    ssize_t got;
+    while (text && len + 1 < cap && (got = read(pc.out_fd, text + len, cap - 1 - len)) > 0)
+        len += (size_t)got;
+    int lines = 0;
+    for (size_t k = 0; text && k < len; k++)
+        lines += text[k] == '\n';
+    FVT_CHECK(fvp_wait(&pc, 60.0) == 0);
+    cJSON *j = text ? cJSON_Parse(text) : NULL;
+    printf("--json -: %d lines on standard output, %s\n", lines, j ? "one JSON document" : "not JSON");
+    FVT_CHECK(j != NULL);
+    if (!j && text)
+        printf("standard output begins: %.300s\n", text);
+    if (j && f) {
+        FVT_CHECK(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(j, "converged")));
+        FVT_REL(num(j, "CL"), num(f, "CL"), 1e-6);
+        FVT_REL(tip_z(j), tip_z(f), 1e-6);
+    }
+    cJSON_Delete(j);
+    free(text);
+    cJSON_Delete(f);
 
     /* All increments done: nothing to resume. A checkpoint of another case
      * is refused, naming the key. */
