@@ -19,11 +19,12 @@ target_compile_definitions(test_monitor_flutter PRIVATE FLEXVLM_MONITOR_EXE="$<T
   FLUTTER_PUBLISHER_EXE="$<TARGET_FILE:fvmon_flutter_publisher>")
 add_dependencies(test_monitor_flutter flexvlm-server flexvlm_monitor fvmon_flutter_publisher)
 
-# The real structural client's sweeps: flexvlm-beam --flutter on the Goland
-# wing (deformed + undeformed) seen by the monitor, against the client's JSON.
+# The real structural clients' sweeps: flexvlm-beam --flutter on the Goland
+# wing (deformed + undeformed) and flexvlm-ccx --flutter on the CalculiX
+# shell wing, seen by the monitor, against the clients' JSON.
 fv_add_test(test_monitor_cosim_flutter test_monitor_cosim_flutter.c sweep_expect.c
   ${PROJECT_SOURCE_DIR}/tests/flutter/goland_case.c
-  LIBS fvs_test_driver PkgConfig::CJSON LABELS "monitor;server;cosim;flutter" TIMEOUT 120)
+  LIBS fvs_test_driver PkgConfig::CJSON LABELS "monitor;server;cosim;flutter;ccx" TIMEOUT 300)
 target_compile_definitions(test_monitor_cosim_flutter PRIVATE FLEXVLM_MONITOR_EXE="$<TARGET_FILE:flexvlm_monitor>"
-  FLEXVLM_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>")
-add_dependencies(test_monitor_cosim_flutter flexvlm-server flexvlm_monitor flexvlm_beam_client)
+  FLEXVLM_BEAM_EXE="$<TARGET_FILE:flexvlm_beam_client>" FLEXVLM_CCX_EXE="$<TARGET_FILE:flexvlm_ccx_client>")
+add_dependencies(test_monitor_cosim_flutter flexvlm-server flexvlm_monitor flexvlm_beam_client flexvlm_ccx_client)

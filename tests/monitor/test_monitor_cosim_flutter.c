@@ -4,7 +4,9 @@
  * prints one line per speed of each sweep with the least-damped mode and
  * its g and f as the client's JSON has them (to the printed digits), the
  * flutter point of each at its end, and its CSV holds the JSON's speeds,
- * dampings and frequencies (to the digits cJSON writes). */
+ * dampings and frequencies (to the digits cJSON writes). Then the same for
+ * `flexvlm-ccx --flutter` on the 4 x 10 CalculiX shell wing (one deformed
+ * sweep of 15 speeds, 4 modes). */
 #include "driver.h"
 #include "fvtest.h"
 #include "../flutter/goland_case.h"
@@ -129,6 +131,53 @@ int main(void)
     fvm_check_csv(path, &def, 2 * DBL_EPSILON, &max_rel);
     csv_path(plots, "goland-beam", "undeformed", path, sizeof path);
     fvm_check_csv(path, &und, 2 * DBL_EPSILON, &max_rel);
+
+    /* flexvlm-ccx --flutter: the CalculiX shells' deformed sweep (modes
+     * by ccx about the converged state) seen by a monitor the same way */
+    char src[1024], ccx_case[400], ccx_out[400], ccx_plots[400], ccx_json[500];
+    snprintf(ccx_case, sizeof ccx_case, "%s/ccx.json", dir);
+    snprintf(ccx_out, sizeof ccx_out, "%s/ccx_out", dir);
+    snprintf(ccx_plots, sizeof ccx_plots, "%s/ccx_plots", dir);
+    snprintf(ccx_json, sizeof ccx_json, "%s/ae249_ccx_4x10_flutter.json", ccx_out);
+    cJSON *cc = fvt_load_json(fvt_source_path("tests/ccx/ae249_ccx_4x10.json", src, sizeof src));
+    FVT_CHECK(cc != NULL);
+    if (cc) {
+        cJSON_AddItemToObject(cc, "flutter",
+                              cJSON_Parse("{\"modes\":4,\"deformed\":true,\"speeds\":{\"min\":10,\"max\":80,\"step\":5}}"));
+        char *text = cJSON_Print(cc);
+        FILE *f = fopen(ccx_case, "w");
+        FVT_CHECK(f && text && fputs(text, f) >= 0);
+        if (f)
+            fclose(f);
+        free(text);
+        cJSON_Delete(cc);
+    }
+    const char *m2argv[] = {FLEXVLM_MONITOR_EXE, "--sweeps", "1", "--duration", "150", "--plots", ccx_plots, NULL};
+    FVT_CHECK(fvp_spawn(&mon, (char *const *)m2argv, 1));
+    sleep(1);
+    const char *cargv[] = {FLEXVLM_CCX_EXE, ccx_case, "--flutter", "--out", ccx_out, "--work-dir", dir,
+                           "--name", "ae249-ccx", "--quiet", NULL};
+    fvp_child ccx;
+    FVT_CHECK(fvp_spawn(&ccx, (char *const *)cargv, 1));
+    while (fvp_read_line(&ccx, line, sizeof line, 150.0))
+        ;
+    FVT_CHECK(fvp_wait(&ccx, 150.0) == 0);
+    fvm_sweep shell = {0};
+    j = fvt_load_json(ccx_json);
+    FVT_CHECK(j && from_json(j, &shell));
+    cJSON_Delete(j);
+    printf("ccx client JSON: %d speeds x %d modes, flutter %.4f m/s\n", shell.n_speeds, shell.n_modes, shell.vf);
+    summary = 0;
+    while (fvp_read_line(&mon, line, sizeof line, 30.0)) {
+        if (strstr(line, "[ae249_ccx_4x10/ae249-ccx] deformed"))
+            fvm_check_line(&shell, line);
+        summary += strstr(line, "1 flutter sweeps seen, 1 finished, 0 bad") != NULL;
+    }
+    FVT_CHECK(fvp_wait(&mon, 20.0) == 0);
+    printf("monitor: ccx deformed %d lines + %d final\n", shell.lines, shell.result_lines);
+    FVT_CHECK(shell.n_speeds == 15 && shell.lines == shell.n_speeds && shell.result_lines == 1 && summary == 1);
+    csv_path(ccx_plots, "ae249-ccx", "deformed", path, sizeof path);
+    fvm_check_csv(path, &shell, 2 * DBL_EPSILON, &max_rel);
 
     FVT_CHECK(fvd_stop_server(&srv) == 0);
     char cmd[400];
