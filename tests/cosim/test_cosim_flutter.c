@@ -187,25 +187,15 @@ int main(void)
 
     /* CalculiX shells: modes by the *FREQUENCY perturbation step about the
      * converged state, locally; Q(k) from the server */
-    char src[1024], p[1200];
-    cJSON *cc = fvt_load_json(fvt_source_path("tests/ccx/ae249_ccx_4x10.json", src, sizeof src));
-    FVT_CHECK(cc != NULL);
-    if (cc) {
-        cJSON_AddItemToObject(cc, "flutter",
-                              cJSON_Parse("{\"modes\":4,\"deformed\":true,\"speeds\":{\"min\":10,\"max\":80,\"step\":5}}"));
-        char *text = cJSON_Print(cc);
-        snprintf(p, sizeof p, "%s/ccx.json", dir);
-        FILE *f = fopen(p, "w");
-        FVT_CHECK(f && fputs(text, f) >= 0);
-        if (f)
-            fclose(f);
-        free(text);
-        cJSON_Delete(cc);
-        j = NULL;
-        both("ccx", p, FLEXVLM_CCX_EXE, "ae249_ccx_4x10", &j);
-        FVT_CHECK(j && num(j, "flutter_speed") > 10.0);
-        cJSON_Delete(j);
-    }
+    char p[1200];
+    snprintf(p, sizeof p, "%s/ccx.json", dir);
+    FVT_CHECK(fvt_flutter_case("tests/ccx/ae249_ccx_4x10.json",
+                               "{\"modes\":4,\"deformed\":true,\"speeds\":{\"min\":10,\"max\":80,\"step\":5}}", NULL,
+                               p) == 0);
+    j = NULL;
+    both("ccx", p, FLEXVLM_CCX_EXE, "ae249_ccx_4x10", &j);
+    FVT_CHECK(j && num(j, "flutter_speed") > 10.0);
+    cJSON_Delete(j);
 
     /* --flutter needs the case's flutter object: exit 2, said before connecting */
     fvt_goland_case(NULL, NULL, p);

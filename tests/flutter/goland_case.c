@@ -10,8 +10,13 @@
  * merged one level deep (objects member by member). */
 int fvt_goland_case(const char *flutter_json, const char *edits_json, const char *path)
 {
+    return fvt_flutter_case("examples/goland.json", flutter_json, edits_json, path);
+}
+
+int fvt_flutter_case(const char *source, const char *flutter_json, const char *edits_json, const char *path)
+{
     char src[1024];
-    cJSON *root = fvt_load_json(fvt_source_path("examples/goland.json", src, sizeof src));
+    cJSON *root = fvt_load_json(fvt_source_path(source, src, sizeof src));
     cJSON *fl = flutter_json ? cJSON_Parse(flutter_json) : NULL;
     cJSON *ed = edits_json ? cJSON_Parse(edits_json) : NULL;
     int rc = -1;

@@ -134,24 +134,14 @@ int main(void)
 
     /* flexvlm-ccx --flutter: the CalculiX shells' deformed sweep (modes
      * by ccx about the converged state) seen by a monitor the same way */
-    char src[1024], ccx_case[400], ccx_out[400], ccx_plots[400], ccx_json[500];
+    char ccx_case[400], ccx_out[400], ccx_plots[400], ccx_json[500];
     snprintf(ccx_case, sizeof ccx_case, "%s/ccx.json", dir);
     snprintf(ccx_out, sizeof ccx_out, "%s/ccx_out", dir);
     snprintf(ccx_plots, sizeof ccx_plots, "%s/ccx_plots", dir);
     snprintf(ccx_json, sizeof ccx_json, "%s/ae249_ccx_4x10_flutter.json", ccx_out);
-    cJSON *cc = fvt_load_json(fvt_source_path("tests/ccx/ae249_ccx_4x10.json", src, sizeof src));
-    FVT_CHECK(cc != NULL);
-    if (cc) {
-        cJSON_AddItemToObject(cc, "flutter",
-                              cJSON_Parse("{\"modes\":4,\"deformed\":true,\"speeds\":{\"min\":10,\"max\":80,\"step\":5}}"));
-        char *text = cJSON_Print(cc);
-        FILE *f = fopen(ccx_case, "w");
-        FVT_CHECK(f && text && fputs(text, f) >= 0);
-        if (f)
-            fclose(f);
-        free(text);
-        cJSON_Delete(cc);
-    }
+    FVT_CHECK(fvt_flutter_case("tests/ccx/ae249_ccx_4x10.json",
+                               "{\"modes\":4,\"deformed\":true,\"speeds\":{\"min\":10,\"max\":80,\"step\":5}}", NULL,
+                               ccx_case) == 0);
     const char *m2argv[] = {FLEXVLM_MONITOR_EXE, "--sweeps", "1", "--duration", "150", "--plots", ccx_plots, NULL};
     FVT_CHECK(fvp_spawn(&mon, (char *const *)m2argv, 1));
     sleep(1);
