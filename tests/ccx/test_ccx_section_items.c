@@ -40,13 +40,10 @@ static double items_fz(const fv_case *c, const fv_mesh *m, double scale, int *co
 
 int main(void)
 {
-    char path[1024];
     fv_case c;
     fv_mesh m;
     fv_error e = {0, ""};
-    fvt_source_path("examples/ae249_flexible_ccx.json", path, sizeof path);
-    FVT_CHECK(fv_case_load_file(path, &c, &e) == FV_OK);
-    FVT_CHECK(fv_mesh_build(&c, &m, &e) == FV_OK);
+    FVT_CHECK(fvt_case_mesh("examples/ae249_flexible_ccx.json", &c, &m) == 0);
     FVT_CHECK(c.structure.n_point_loads == 0 && c.structure.n_point_masses == 1);
     /* the case's weight as the default items give it (its value against
      * rho t S g + m g: test_section_loads_coupled) */

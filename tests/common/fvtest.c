@@ -105,3 +105,20 @@ int fvt_same_file(const char *a, const char *b)
     free(y);
     return same;
 }
+
+int fvt_case_mesh(const char *rel, fv_case *c, fv_mesh *m)
+{
+    char path[1024];
+    fv_error e = {0, ""};
+    fvt_source_path(rel, path, sizeof path);
+    if (fv_case_load_file(path, c, &e) != FV_OK) {
+        fprintf(stderr, "%s: %s\n", path, e.msg);
+        return -1;
+    }
+    if (fv_mesh_build(c, m, &e) != FV_OK) {
+        fprintf(stderr, "%s: mesh: %s\n", path, e.msg);
+        fv_case_free(c);
+        return -1;
+    }
+    return 0;
+}

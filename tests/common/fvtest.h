@@ -30,6 +30,9 @@ int fvt_local_open(const char *json, fvt_local_case *lc, fv_error *err);
 void fvt_local_free(fvt_local_case *lc);
 /* Path below the source tree (FLEXVLM_SOURCE_DIR or the compile-time root). */
 const char *fvt_source_path(const char *rel, char *buf, size_t n);
+/* The case at source-tree path rel read into c and meshed into m: 0, or -1
+ * with the message on stderr (c and m then hold nothing to free). */
+int fvt_case_mesh(const char *rel, fv_case *c, fv_mesh *m);
 
 #define FVT_CHECK(cond) fvt_check_(!!(cond), __FILE__, __LINE__, #cond)
 #define FVT_NEAR(got, want, tol) fvt_near_((got), (want), (tol), __FILE__, __LINE__, #got)

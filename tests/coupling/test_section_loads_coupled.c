@@ -46,13 +46,10 @@ static void add_point_load(fv_case *c, const fv_mesh *m, const double ref[3])
  * load, as section items; their root resultant against the hand values. */
 static void shell_items(void)
 {
-    char path[1024];
     fv_case c;
     fv_mesh m;
     fv_error e = {0, ""};
-    fvt_source_path("examples/ae249_flexible_ccx.json", path, sizeof path);
-    FVT_CHECK(fv_case_load_file(path, &c, &e) == FV_OK);
-    FVT_CHECK(fv_mesh_build(&c, &m, &e) == FV_OK);
+    FVT_CHECK(fvt_case_mesh("examples/ae249_flexible_ccx.json", &c, &m) == 0);
     const fv_region *g = &c.regions[0];
     double area = (g->root_te[0] - g->root_le[0]) * (g->tip_le[1] - g->root_le[1]);
     double w = c.structure.gravity * (c.structure.sections[0].density * c.structure.sections[0].thickness * area +
@@ -81,14 +78,11 @@ static void shell_items(void)
 int main(void)
 {
     shell_items();
-    char path[1024];
     fv_case c;
     fv_mesh m;
     fv_error e = {0, ""};
-    fvt_source_path("examples/ae249_flexible.json", path, sizeof path);
-    FVT_CHECK(fv_case_load_file(path, &c, &e) == FV_OK);
+    FVT_CHECK(fvt_case_mesh("examples/ae249_flexible.json", &c, &m) == 0);
     c.coupling.tolerance = 1e-9;
-    FVT_CHECK(fv_mesh_build(&c, &m, &e) == FV_OK);
     const int nb = m.nb, ns = nb + 1;
     double f = fv_section_axis_fraction(&c);
     fv_section_station *st0 = calloc((size_t)ns, sizeof *st0);
