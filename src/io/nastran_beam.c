@@ -73,7 +73,9 @@ int fv_nastran_describe_beam(const fv_case *c, const fv_mesh *m, const fv_struct
         return fv_fail(err, FV_ERR_INVALID, "nastran: the case, its mesh and a beam structure solver are required");
     int n = fv_beam_n_nodes(b), ne = n - 1, nb = m->nb;
     if (ne < nb || ne % nb != 0)
-        return fv_fail(err, FV_ERR_INVALID, "nastran: %d beam elements for %d strips", ne, nb);
+        return fv_fail(err, FV_ERR_INVALID,
+                       "nastran: %d beam elements for %d strips (the deck needs a beam node at every station: "
+                       "structure.elements a multiple of the strips)", ne, nb);
     int refine = ne / nb, np = c->structure.n_point_masses;
     out->beam_xyz = malloc(3 * (size_t)n * sizeof(double));
     out->element_chord = malloc(3 * (size_t)ne * sizeof(double));

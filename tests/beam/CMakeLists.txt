@@ -7,3 +7,4 @@ fv_add_test(test_beam_cli test_beam_cli.c LIBS PkgConfig::CJSON LABELS beam TIME
 if(TARGET flexvlm_cli)
   add_dependencies(test_beam_cli flexvlm_cli)
 endif()
+fv_add_test(test_beam_coarse test_beam_coarse.c LABELS beam TIMEOUT 120)

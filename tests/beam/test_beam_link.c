@@ -5,7 +5,9 @@
  * displacement map is the finite rotation (a wing twisted by a large couple
  * against the closed-form equilibrium GJ theta / L = c F cos theta), the
  * gravity resultant of the offset mass, the elastic-axis-row variant, the
- * warm start, and that a very stiff beam returns the undeformed mesh. */
+ * warm start, and that a very stiff beam returns the undeformed mesh; the
+ * conservation also for a beam with fewer elements than strips (aero nodes
+ * between beam nodes carried by two of them). */
 #include "fvtest.h"
 
 #include <flexvlm/beam.h>
@@ -73,10 +75,15 @@ static void cross_acc(const double a[3], const double f[3], double m[3])
     m[2] += a[0] * f[1] - a[1] * f[0];
 }
 
-static void conservation_and_rigidity(void)
+/* elements 2 NB: every strip split in two; 4 (< NB): beam nodes at stations
+ * 0, 2, 3, 5, 6 (two elements on each region's three strips), the aero nodes
+ * of stations 1 and 4 carried by the two neighbouring beam nodes. */
+static void conservation_and_rigidity(int elements)
 {
     wing w;
     make_wing(&w, 0, -1);
+    w.c.structure.elements = elements;
+    const int coarse = elements < NB;
     fv_structure_solver s;
     fv_error err;
     int rc = fv_beam_structure_create(&w.c, &w.m, NULL, &s, &err);
@@ -86,7 +93,13 @@ static void conservation_and_rigidity(void)
         return;
     }
     FVT_CHECK(strcmp(s.name, "beam") == 0);
-    FVT_CHECK(fv_beam_structure_station_node(&s, NB) == 2 * NB); /* elements 12 on 6 strips: factor 2 */
+    if (coarse) {
+        static const int node_of[NB + 1] = {0, -1, 1, 2, -1, 3, 4};
+        for (int i = 0; i <= NB; i++)
+            FVT_CHECK(fv_beam_structure_station_node(&s, i) == node_of[i]);
+        FVT_CHECK(fv_beam_n_nodes(fv_beam_structure_beam(&s)) == 5);
+    } else
+        FVT_CHECK(fv_beam_structure_station_node(&s, NB) == 2 * NB); /* elements 12 on 6 strips: factor 2 */
     double f[3 * NN], out[3 * NN];
     unsigned seed = 12345;
     for (int p = 0; p < 3 * NN; p++) {
@@ -109,16 +122,23 @@ static void conservation_and_rigidity(void)
     for (int j = 0; j <= NPC; j++)
         for (int k = 0; k < 3; k++)
             FVT_CHECK(out[3 * w.root[j] + k] == w.xyz[3 * w.root[j] + k]);
-    /* rigid sections: distances within each station preserved */
-    double worst = 0;
+    /* rigid sections: distances within each station preserved (between
+     * beam nodes, up to the element's own deformation) */
+    double worst = 0, worst_between = 0;
     for (int i = 0; i <= NB; i++)
         for (int j1 = 0; j1 <= NPC; j1++)
             for (int j2 = j1 + 1; j2 <= NPC; j2++) {
                 int p = i + j1 * (NB + 1), q = i + j2 * (NB + 1);
-                worst = fmax(worst, fabs(dist(&out[3 * p], &out[3 * q]) - dist(&w.xyz[3 * p], &w.xyz[3 * q])));
+                double d = fabs(dist(&out[3 * p], &out[3 * q]) - dist(&w.xyz[3 * p], &w.xyz[3 * q]));
+                if (fv_beam_structure_station_node(&s, i) >= 0)
+                    worst = fmax(worst, d);
+                else
+                    worst_between = fmax(worst_between, d);
             }
-    printf("link: worst change of an in-section distance %.2e m\n", worst);
+    printf("link (%d elements): worst change of an in-section distance %.2e m at beam nodes, %.2e m between\n",
+           elements, worst, worst_between);
     FVT_CHECK(worst < 1e-13);
+    FVT_CHECK(worst_between < 1e-3 * tip[2]);
     /* force and moment about an arbitrary point, aero nodes vs beam nodes */
     int nbn = fv_beam_n_nodes(b);
     double *F = malloc(sizeof(double) * 3 * nbn), *M = malloc(sizeof(double) * 3 * nbn);
@@ -298,7 +318,8 @@ static void stiff_limit(void)
 
 int main(void)
 {
-    conservation_and_rigidity();
+    conservation_and_rigidity(2 * NB);
+    conservation_and_rigidity(4);
     finite_rotation();
     gravity_and_ea_row();
     stiff_limit();

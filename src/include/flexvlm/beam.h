@@ -163,14 +163,18 @@ int fv_beam_modes_kind(fv_beam *b, fv_beam_modal_stiffness kind, int n_modes, do
 
 /* Beam along the elastic axis (mesh row ea_row, else axis_chord_fraction of
  * every chord), a node at every aerodynamic station i (refined by an integer
- * factor when structure.elements > nb), sections per region; every aero node
- * rigidly linked to the station's beam node. solve() applies
- * loads->node_force at the aero nodes plus gravity * loads->ramp. */
+ * factor when structure.elements > nb; at a subset of the stations, region
+ * boundaries included, when structure.elements < nb), sections per region;
+ * every aero node rigidly linked to its station's beam node, or, between
+ * beam nodes, to both neighbours with the weights 1 - t, t of its place
+ * along the axis (docs/BEAM.md). solve() applies loads->node_force at the
+ * aero nodes plus gravity * loads->ramp. */
 int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_options *opt,
                              fv_structure_solver *out, fv_error *err);
 /* The beam inside a solver made by fv_beam_structure_create (NULL otherwise). */
 fv_beam *fv_beam_structure_beam(const fv_structure_solver *s);
-/* Beam node of aero station i (i = 0..nb). */
+/* Beam node of aero station i (i = 0..nb), -1 if the station has none (a
+ * beam with fewer elements than strips). */
 int fv_beam_structure_station_node(const fv_structure_solver *s, int i);
 /* solve() with, in addition to the aero loads (NULL = none), dead forces and
  * moments at the beam nodes (3 n_beam_nodes each, NULL = none): the
