@@ -492,7 +492,10 @@ static double station_of(const beam_ctx *b, double x)
 
 /* The weight (nz g, ramped like the dynamic pressure), the point masses and
  * the case's point loads, at the points the beam applies them: stations in
- * aerodynamic node-line units (station_of). */
+ * aerodynamic node-line units (station_of). A coarse beam's element weight
+ * is spread over its strips (equal parts along the element, the element's
+ * mass centre their mean: the same resultant about any point), so that the
+ * section loads between its nodes see the weight inboard of them. */
 static int beam_section_items(void *ctx, const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
                               fv_section_item *items, int cap, int *n, fv_error *err)
 {
@@ -504,15 +507,51 @@ static int beam_section_items(void *ctx, const fv_case *c, const fv_mesh *m, con
     int rc = fv_beam_weight_items(b->beam, deformed, ramp, NULL, 0, &nw, err);
     if (rc)
         return rc;
-    *n = nw + b->n_loads;
+    const int ne = fv_beam_n_nodes(b->beam) - 1, nwp = b->coarse ? nw - ne + b->nb : nw;
+    *n = nwp + b->n_loads;
     if (!items || cap < *n)
         return FV_OK;
-    if ((rc = fv_beam_weight_items(b->beam, deformed, ramp, items, cap, &nw, err)))
+    fv_section_item *w = items;
+    if (b->coarse && !(w = malloc(sizeof *w * (size_t)nw)))
+        return fv_fail(err, FV_ERR_NOMEM, "beam section items (%d)", nw);
+    if ((rc = fv_beam_weight_items(b->beam, deformed, ramp, w, nw, &nw, err))) {
+        if (w != items)
+            free(w);
         return rc;
-    for (int p = 0; p < nw; p++)
-        items[p].station = station_of(b, items[p].station);
+    }
+    if (b->coarse) {
+        int q = 0;
+        for (int e = 0; e < ne; e++) {
+            int s0 = (int)b->node_station[e], len = (int)b->node_station[e + 1] - s0;
+            double xa[3], xb[3];
+            const double zero[3] = {0.0, 0.0, 0.0};
+            if (deformed) {
+                fv_beam_point_position(b->beam, e, zero, xa);
+                fv_beam_point_position(b->beam, e + 1, zero, xb);
+            } else {
+                fv_beam_node_position(b->beam, e, xa);
+                fv_beam_node_position(b->beam, e + 1, xb);
+            }
+            for (int j = 0; j < len; j++, q++) {
+                double f = (j + 0.5) / len - 0.5;
+                items[q] = w[e];
+                items[q].station = s0 + j + 0.5;
+                for (int i = 0; i < 3; i++) {
+                    items[q].point[i] = w[e].point[i] + f * (xb[i] - xa[i]);
+                    items[q].force[i] = w[e].force[i] / len;
+                }
+            }
+        }
+        for (int p = ne; p < nw; p++, q++) {
+            items[q] = w[p];
+            items[q].station = station_of(b, w[p].station);
+        }
+        free(w);
+    } else
+        for (int p = 0; p < nw; p++)
+            items[p].station = station_of(b, items[p].station);
     for (int p = 0; p < b->n_loads; p++) {
-        fv_section_item *it = &items[nw + p];
+        fv_section_item *it = &items[nwp + p];
         int q = b->first[b->n_aero] + p, k = b->point_node[q];
         const double *arm = &b->point_arm[3 * q];
         memset(it, 0, sizeof *it);

@@ -6,8 +6,9 @@
  * second order of the element length (error ratio ~4 per halving), for the
  * deformed aero nodes and for the first bending mode's shape on the aero
  * nodes; the first bending frequency is the closed form of the uniform
- * cantilever to 1e-5 for every beam; the total force and moment are those of the aero forces for
- * every beam. */
+ * cantilever to 1e-5 for every beam; the total force and moment are those
+ * of the aero forces for every beam; the own weight as section items is
+ * spread over the strips as the one-node-per-station beam has it. */
 #include "fvtest.h"
 
 #include <flexvlm/beam.h>
@@ -141,8 +142,47 @@ static double max_diff(const double *a, const double *b)
     return d;
 }
 
+/* Own weight as section items, undeformed: a coarse beam's element weights
+ * spread over their strips are the fine beam's per-strip weights. */
+static void weight_items(void)
+{
+    fv_section_item it[2][NB];
+    int n[2] = {0, 0};
+    const int elements[2] = {NB, 6};
+    for (int k = 0; k < 2; k++) {
+        wing *w = malloc(sizeof *w);
+        make_wing(w, elements[k]);
+        w->c.structure.gravity = 9.81;
+        fv_structure_solver s;
+        fv_error err;
+        int rc = fv_beam_structure_create(&w->c, &w->m, NULL, &s, &err);
+        FVT_CHECK(rc == FV_OK);
+        if (rc == FV_OK) {
+            FVT_CHECK(s.section_items(s.ctx, &w->c, &w->m, NULL, 1.0, NULL, 0, &n[k], &err) == FV_OK);
+            FVT_CHECK(n[k] == NB);
+            if (n[k] == NB)
+                FVT_CHECK(s.section_items(s.ctx, &w->c, &w->m, NULL, 1.0, it[k], NB, &n[k], &err) == FV_OK);
+            s.destroy(s.ctx);
+        }
+        free(w);
+    }
+    double worst_f = 0, worst_x = 0, total = 0;
+    for (int i = 0; i < NB && n[0] == NB && n[1] == NB; i++) {
+        FVT_CHECK(it[0][i].station == i + 0.5 && it[1][i].station == i + 0.5);
+        worst_f = fmax(worst_f, fabs(it[1][i].force[2] - it[0][i].force[2]));
+        for (int d = 0; d < 3; d++)
+            worst_x = fmax(worst_x, fabs(it[1][i].point[d] - it[0][i].point[d]));
+        total += it[1][i].force[2];
+    }
+    printf("weight items, 6 elements against 48: per-strip force off by %.2e N, points by %.2e m; total %.9f N "
+           "(g m L %.9f N)\n", worst_f, worst_x, -total, 9.81 * 0.75 * SPAN);
+    FVT_CHECK(worst_f < 1e-12 && worst_x < 1e-12);
+    FVT_NEAR(-total, 9.81 * 0.75 * SPAN, 1e-10);
+}
+
 int main(void)
 {
+    weight_items();
     static run_result fine, coarse[3];
     static const int elements[3] = {6, 12, 24};
     fine = run(NB);
