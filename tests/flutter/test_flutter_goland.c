@@ -86,10 +86,11 @@ int main(void)
     goland_result r10 = run(10, 10, 8);
     goland_result r20 = run(20, 40, 8);
     goland_result r40 = run(40, 40, 8);
+    goland_result c40 = run(40, 10, 8); /* a beam coarser than the lattice: a node at every 4th station */
     printf("convergence in modes (20 strips, 40 elements):\n");
     goland_result m4 = run(20, 40, 4);
     goland_result m12 = run(20, 40, 12);
-    FVT_CHECK(r10.ok && r20.ok && r40.ok && m4.ok && m12.ok);
+    FVT_CHECK(r10.ok && r20.ok && r40.ok && c40.ok && m4.ok && m12.ok);
 
     /* Goland & Luke 1948 (strip theory): 137.2 m/s, 70.7 rad/s */
     FVT_NEAR(r20.vf, 137.2, 0.02 * 137.2);
@@ -98,6 +99,12 @@ int main(void)
     /* converged: doubling strips changes the flutter speed by < 0.5 %, more modes by < 0.2 % */
     FVT_NEAR(r40.vf / r20.vf, 1.0, 0.005);
     FVT_NEAR(m12.vf / r20.vf, 1.0, 0.002);
+    /* 10 beam elements under 40 strips (modes interpolated onto the lattice)
+     * against 40 under 40 */
+    printf("coarse beam: 10 elements under 40 strips %.3f m/s against 40 elements %.3f m/s (%+.3f %%)\n", c40.vf,
+           r40.vf, 100.0 * (c40.vf / r40.vf - 1.0));
+    FVT_NEAR(c40.vf / r40.vf, 1.0, 0.005);
+    FVT_NEAR(c40.wf / r40.wf, 1.0, 0.005);
     /* p-k and g agree at g = 0 (both refined to 0.01 %) */
     FVT_REL(r20.vf_g, r20.vf, 2e-4);
     FVT_REL(r20.wf_g, r20.wf, 2e-4);
