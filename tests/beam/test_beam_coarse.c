@@ -65,13 +65,6 @@ typedef struct {
     double force[3], moment[3]; /* beam nodal loads, about the origin */
 } run_result;
 
-static void cross_acc(const double a[3], const double f[3], double m[3])
-{
-    m[0] += a[1] * f[2] - a[2] * f[1];
-    m[1] += a[2] * f[0] - a[0] * f[2];
-    m[2] += a[0] * f[1] - a[1] * f[0];
-}
-
 /* 2 N/m of lift, 80 % of it at the leading edge */
 static void lift(double *f)
 {
@@ -122,7 +115,7 @@ static run_result run(int elements)
                 r.force[i] += F[3 * k + i];
                 r.moment[i] += M[3 * k + i];
             }
-            cross_acc(x, &F[3 * k], r.moment);
+            fvt_cross_acc(x, &F[3 * k], r.moment);
         }
     } else
         printf("%d elements: %s\n", elements, err.msg);
@@ -216,7 +209,7 @@ int main(void)
         for (int p = 0; p < NN; p++) {
             for (int i = 0; i < 3; i++)
                 f_aero[i] += f[3 * p + i];
-            cross_acc(&r->out[3 * p], &f[3 * p], m_aero);
+            fvt_cross_acc(&r->out[3 * p], &f[3 * p], m_aero);
         }
         for (int i = 0; i < 3; i++) {
             FVT_NEAR(r->force[i], f_aero[i], 1e-12 * (1 + fabs(f_aero[i])));

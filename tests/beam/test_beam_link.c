@@ -68,13 +68,6 @@ static double dist(const double *a, const double *b)
     return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-static void cross_acc(const double a[3], const double f[3], double m[3])
-{
-    m[0] += a[1] * f[2] - a[2] * f[1];
-    m[1] += a[2] * f[0] - a[0] * f[2];
-    m[2] += a[0] * f[1] - a[1] * f[0];
-}
-
 /* elements 2 NB: every strip split in two; 4 (< NB): beam nodes at stations
  * 0, 2, 3, 5, 6 (two elements on each region's three strips), the aero nodes
  * of stations 1 and 4 carried by the two neighbouring beam nodes. */
@@ -148,7 +141,7 @@ static void conservation_and_rigidity(int elements)
         double a[3] = {out[3 * p] - P[0], out[3 * p + 1] - P[1], out[3 * p + 2] - P[2]};
         for (int k = 0; k < 3; k++)
             fa[k] += f[3 * p + k];
-        cross_acc(a, &f[3 * p], ma);
+        fvt_cross_acc(a, &f[3 * p], ma);
     }
     for (int k = 0; k < nbn; k++) {
         double x[3];
@@ -158,7 +151,7 @@ static void conservation_and_rigidity(int elements)
             fb[i] += F[3 * k + i];
             mb[i] += M[3 * k + i];
         }
-        cross_acc(a, &F[3 * k], mb);
+        fvt_cross_acc(a, &F[3 * k], mb);
     }
     for (int i = 0; i < 3; i++) {
         FVT_NEAR(fb[i], fa[i], 1e-12 * (1 + fabs(fa[i])));
@@ -260,7 +253,7 @@ static void gravity_and_ea_row(void)
         for (int k = 0; k < 3; k++)
             pt[k] = 0.5 * (a[k] + bb[k]) + x->mass_offset * ch[k] / nc;
         W += wt;
-        cross_acc(pt, g, Wm);
+        fvt_cross_acc(pt, g, Wm);
     }
     for (int k = 0; k <= NB; k++) {
         double x[3];
@@ -269,7 +262,7 @@ static void gravity_and_ea_row(void)
         fz += F[3 * k + 2];
         for (int i = 0; i < 3; i++)
             mb[i] += M[3 * k + i];
-        cross_acc(x, &F[3 * k], mb);
+        fvt_cross_acc(x, &F[3 * k], mb);
     }
     printf("gravity: weight %.12f (closed form %.12f), moment %.9f %.9f %.9f (%.9f %.9f %.9f)\n", -fz, W, mb[0],
            mb[1], mb[2], Wm[0], Wm[1], Wm[2]);

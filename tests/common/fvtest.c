@@ -122,3 +122,10 @@ int fvt_case_mesh(const char *rel, fv_case *c, fv_mesh *m)
     }
     return 0;
 }
+
+void fvt_cross_acc(const double a[3], const double f[3], double m[3])
+{
+    m[0] += a[1] * f[2] - a[2] * f[1];
+    m[1] += a[2] * f[0] - a[0] * f[2];
+    m[2] += a[0] * f[1] - a[1] * f[0];
+}

@@ -33,6 +33,8 @@ const char *fvt_source_path(const char *rel, char *buf, size_t n);
 /* The case at source-tree path rel read into c and meshed into m: 0, or -1
  * with the message on stderr (c and m then hold nothing to free). */
 int fvt_case_mesh(const char *rel, fv_case *c, fv_mesh *m);
+/* m += a x f (the moment of force f at arm a, accumulated). */
+void fvt_cross_acc(const double a[3], const double f[3], double m[3]);
 
 #define FVT_CHECK(cond) fvt_check_(!!(cond), __FILE__, __LINE__, #cond)
 #define FVT_NEAR(got, want, tol) fvt_near_((got), (want), (tol), __FILE__, __LINE__, #got)
