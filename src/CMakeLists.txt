@@ -6,6 +6,7 @@ file(GLOB FLEXVLM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/beam/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mapping/*.c
   ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/*.c)
 add_library(flexvlm STATIC ${FLEXVLM_SOURCES})
 target_include_directories(flexvlm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
