@@ -8,8 +8,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/exports.cmake)
 
 set(FLEXVLM_SOVERSION ${PROJECT_VERSION_MAJOR})
 
-# Public headers of libflexvlm: src/include/flexvlm/*.h.
-file(GLOB FLEXVLM_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/include/flexvlm/*.h)
+# Public headers of libflexvlm: src/include/flexvlm/*.h, and those of the
+# in-process runs behind the commands (clients/run, when present).
+file(GLOB FLEXVLM_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/include/flexvlm/*.h
+  ${PROJECT_SOURCE_DIR}/clients/run/flexvlm_*.h)
 set(_vs_core ${CMAKE_CURRENT_BINARY_DIR}/libflexvlm.map)
 fv_write_version_script(${_vs_core} ${FLEXVLM_PUBLIC_HEADERS})
 
@@ -42,3 +44,10 @@ if(FLEXVLM_WITH_DDS)
   target_include_directories(flexvlm_client_shared INTERFACE ${PROJECT_SOURCE_DIR}/src/include
     ${PROJECT_SOURCE_DIR}/clients/common)
 endif()
+
+# Bindings, each in its own folder (installed with the rest).
+foreach(_b python fortran)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_b}/CMakeLists.txt)
+    add_subdirectory(${_b})
+  endif()
+endforeach()
