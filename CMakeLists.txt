@@ -17,6 +17,8 @@ add_compile_options(-Wall -Wextra)
 # Every object is position independent: the SDK's shared libraries (sdk/)
 # are linked from the same archives as the programs.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# ... without giving up inlining: no symbol of ours is meant to be interposed.
+add_compile_options(-fno-semantic-interposition)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(FLEXVLM_WERROR)
   add_compile_options(-Werror)
