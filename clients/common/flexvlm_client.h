@@ -15,6 +15,10 @@
 #include "flexvlm/flexvlm.h"
 #include "flexvlm_flutter_status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct fvc_client fvc_client;
 
 typedef struct {
@@ -258,5 +262,9 @@ typedef struct {
  * allocated for the case's mesh. */
 int fvc_aero_eval(void *ctx, const double *xyz, const fv_flow *flow, int increment, int iteration,
                   fv_results *res, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,6 +10,10 @@
 #include <stdint.h>
 #include "flexvlm/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FVC_FLUTTER_MAX_MODES 64       /* = the IDL's FLUTTER_MAX_MODES (sequence bound) */
 #define FVC_FLUTTER_MAX_SPEEDS 100000  /* n_speeds of one sweep */
 #define FVC_FLUTTER_RUN_LEN 32         /* run label, NUL included */
@@ -44,5 +48,9 @@ typedef struct {
  * the least damped: branch 1 has g 0.01"). The publisher checks before it
  * writes, the monitor again on what it receives. */
 int fvc_flutter_check(const fvc_flutter_status *s, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,6 +12,10 @@
 #include "flexvlm_flutter_status.h"
 #include "flexvlm/results.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct fvc_monitor fvc_monitor;
 
 #define FVC_MONITOR_MAX_STRIPS 1024
@@ -64,5 +68,9 @@ const char *fvc_monitor_rejected(const fvc_monitor *m, long *count);
 
 /* Servers whose status writers are alive now. */
 int fvc_monitor_servers_alive(fvc_monitor *m);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -18,6 +18,10 @@
 #include "section_item.h"
 #include "structure.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct fv_beam fv_beam;
 
 /* A concentrated mass rigidly attached to a beam node's cross-section. */
@@ -197,5 +201,9 @@ int fv_beam_structure_modes_kind(const fv_structure_solver *s, fv_beam_modal_sti
                                  fv_modes *out, fv_error *err);
 /* Displacement of the elastic-axis tip (last beam node) [m]. */
 void fv_beam_structure_tip_displacement(const fv_structure_solver *s, double u[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

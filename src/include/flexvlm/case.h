@@ -9,6 +9,10 @@
 
 #include "error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double root_le[3], root_te[3], tip_le[3], tip_te[3];
     int n_span;                 /* spanwise panels of this region */
@@ -205,5 +209,9 @@ double fv_mach_beta(double mach);
 /* JSON reader (src/io). Rejects unknown keys and wrong types, naming the key. */
 int fv_case_parse_json(const char *text, fv_case *out, fv_error *err);
 int fv_case_load_file(const char *path, fv_case *out, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -24,6 +24,10 @@
 #include "section_loads.h"
 #include "structure.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- Aerodynamics as seen by the loop ------------------------------------ */
 
 /* Loads on node set xyz (3 n_nodes) for this flow. res is allocated by the
@@ -282,5 +286,9 @@ int fv_vtk_series_create(const char *dir, const char *base, fv_vtk_series **out,
 int fv_vtk_series_hook(void *ctx, const fv_increment_info *inc, fv_error *err);
 int fv_vtk_series_count(const fv_vtk_series *s);
 void fv_vtk_series_destroy(fv_vtk_series *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -26,6 +26,10 @@
 #include <stddef.h>
 #include "dynamics.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     int mirror;          /* 1: symmetric half-model, image about y = y_sym */
     double y_sym;        /* symmetry plane (the case's y_offset, or 0) */
@@ -68,5 +72,9 @@ int fv_dlm_pressures(fv_dlm *d, const fv_mesh *m, const double *xyz, double mach
  * w: n_modes columns of n_panels complex values as above. */
 int fv_dlm_mode_downwash(const fv_mesh *m, const double *xyz, const fv_modes *modes, double k,
                          double b_ref, double *w, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -7,6 +7,10 @@
 
 #include "error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     int n;                 /* strips, root to tip */
     const double *eta;     /* strip centre, distance from the symmetry plane (Eq. 3.39
@@ -46,5 +50,9 @@ typedef struct {
 } fv_drag_output;
 
 int fv_induced_drag(const fv_drag_input *in, fv_drag_output *out, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -21,6 +21,10 @@
 #include "error.h"
 #include "mesh.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Modes delivered on the aerodynamic nodes (the beam's rigid link; the
  * CalculiX mesh is the aero mesh). Arrays owned by the struct. */
 typedef struct {
@@ -74,5 +78,9 @@ void fv_gaf_free(fv_gaf *g);
  * (options, caches, a server connection). */
 typedef int (*fv_gaf_fn)(void *ctx, const fv_mesh *m, const double *xyz, const fv_modes *modes,
                          fv_gaf *gaf, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -6,6 +6,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum {
     FV_OK = 0,
     FV_ERR_INVALID = 1,     /* bad argument or input value */
@@ -36,5 +40,9 @@ int fv_fail(fv_error *e, int code, const char *fmt, ...)
 
 void fv_error_clear(fv_error *e);
 const char *fv_code_name(int code);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -2,6 +2,10 @@
 #ifndef FLEXVLM_H
 #define FLEXVLM_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FLEXVLM_VERSION_MAJOR 0
 #define FLEXVLM_VERSION_MINOR 1
 #define FLEXVLM_VERSION_PATCH 0
@@ -22,5 +26,9 @@
 #include "dlm.h"
 #include "section_loads.h"
 #include "load_cases.h"
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

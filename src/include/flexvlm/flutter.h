@@ -12,6 +12,10 @@
 
 #include "dynamics.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- Theodorsen strip theory: an fv_gaf_fn ------------------------------ */
 
 /* Theodorsen's function C(k) = H1(k) / (H1(k) + i H0(k)), Hankel functions
@@ -128,5 +132,9 @@ int fv_flutter_roots(const fv_modes *modes, const fv_gaf *gaf, const fv_flutter_
  * (K - q Q(0)) eta = 0. found = 0 if none. */
 int fv_divergence(const fv_modes *modes, const fv_gaf *gaf, double density, int *found, double *q_div,
                   double *v_div, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

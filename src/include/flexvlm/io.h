@@ -16,6 +16,10 @@
 #include "results.h"
 #include "section_loads.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* .nod0 / .nod: "id, x, y, z" per node, 17 significant digits (bit-exact
  * round trip). xyz: 3 n_nodes. */
 int fv_write_nodes(const char *path, int n_nodes, const double *xyz, fv_error *err);
@@ -105,5 +109,9 @@ int fv_output_check_dir(const char *what, const char *dir, fv_error *err);
  * e.g. "--max-iterations: '1e3' is not an integer". */
 int fv_parse_double(const char *text, const char *name, double *out, fv_error *err);
 int fv_parse_int(const char *text, const char *name, long min, long max, int *out, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,6 +12,10 @@
 #include "mesh.h"
 #include "results.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---- ISA (ISO 2533 / ICAO) up to 20 km ------------------------------------ */
 /* Troposphere: T = 288.15 K - 6.5 K/km h up to 11 km; isothermal 216.65 K
  * above to 20 km; p from hydrostatics with g0 = 9.80665 m/s^2,
@@ -97,5 +101,9 @@ int fv_load_cases_json(const char *case_name, const fv_load_case_outcome *o, int
                        char **out, fv_error *err);
 /* Sum of the load cases' factorisations, -1 when one is not known. */
 long fv_load_case_factorisations(const fv_load_case_outcome *o, int n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

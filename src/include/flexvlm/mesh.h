@@ -7,6 +7,10 @@
 
 #include "case.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     int nb;            /* spanwise panels (all regions) */
     int npc;           /* chordwise panels */
@@ -30,5 +34,9 @@ void fv_mesh_panel_corners(const fv_mesh *m, int p, int corners[4]);
 /* The node of m->xyz nearest to p (the first of equally near ones; -1 for a
  * mesh without nodes). */
 int fv_mesh_nearest_node(const fv_mesh *m, const double p[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

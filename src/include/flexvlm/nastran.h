@@ -17,6 +17,10 @@
 #include "mesh.h"
 #include "structure.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* A concentrated mass (CONM2) at a beam node. */
 typedef struct {
     int node;          /* beam node, 0-based */
@@ -96,5 +100,9 @@ typedef struct {
 int fv_nastran_describe_beam(const fv_case *c, const fv_mesh *m, const fv_structure_solver *s, const double *xyz,
                              fv_nastran_beam_deck *out, fv_error *err);
 void fv_nastran_beam_deck_free(fv_nastran_beam_deck *b);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -6,6 +6,10 @@
 
 #include "error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* How a solve got its circulations (fv_results.path, fv_solver_stats). The
  * wire carries it as flexvlm::SolvePath with the same values. */
 typedef enum {
@@ -73,5 +77,9 @@ void fv_results_free(fv_results *r);
 int fv_results_check_finite(const fv_results *r, fv_error *err);
 /* Deep copy into an already allocated dst of the same sizes. */
 int fv_results_copy(fv_results *dst, const fv_results *src, fv_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -6,6 +6,10 @@
 #ifndef FLEXVLM_SECTION_ITEM_H
 #define FLEXVLM_SECTION_ITEM_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double station;   /* where along the span: node line i is i, strip i's middle
                        * i + 0.5; it counts at every station i <= station */
@@ -13,5 +17,9 @@ typedef struct {
     double force[3];  /* body axes [N] */
     double moment[3]; /* concentrated moment, body axes [N m] (usually 0) */
 } fv_section_item;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -9,6 +9,10 @@
 #include "results.h"
 #include "section_item.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double y;        /* station: y of the reference point [m] */
     double shear;    /* body z force outboard [N] (lift up +) */
@@ -88,5 +92,9 @@ int fv_section_structure_items(const fv_case *c, const fv_mesh *m, const double 
 
 /* The body-axes summary of a station (the fv_section_load of it). */
 fv_section_load fv_section_station_body(const fv_section_station *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -16,6 +16,10 @@
 #include "mesh.h"
 #include "results.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct fv_solver fv_solver;
 
 
@@ -63,5 +67,9 @@ size_t fv_solver_peak_bytes(const fv_solver *s);
 /* Drops the matrix and factorisation (cache eviction); the next solve
  * rebuilds them. Geometry-independent data is kept. */
 void fv_solver_release(fv_solver *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

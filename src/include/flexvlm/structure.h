@@ -9,6 +9,10 @@
 #include "error.h"
 #include "section_item.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     int n_nodes, n_panels;
     const double *xyz;         /* 3 n_nodes: nodes the loads were computed on */
@@ -34,5 +38,9 @@ typedef struct {
     int (*section_items)(void *ctx, const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,
                          fv_section_item *items, int cap, int *n, fv_error *err);
 } fv_structure_solver;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
