@@ -144,9 +144,10 @@ static cJSON *analysis_json(const fv_cli_flutter *f)
     return o;
 }
 
-int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und,
-                              fv_error *err)
+int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und, char **out,
+                        fv_error *err)
 {
+    *out = NULL;
     cJSON *o = analysis_json(f);
     if (!o)
         return fv_fail(err, FV_ERR_NOMEM, "flutter JSON");
@@ -170,11 +171,18 @@ int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_f
         cJSON_AddStringToObject(u, "summary", line);
         cJSON_AddItemToObject(o, "undeformed", u);
     }
-    char *text = cJSON_Print(o);
+    *out = cJSON_Print(o);
     cJSON_Delete(o);
-    if (!text)
-        return fv_fail(err, FV_ERR_NOMEM, "flutter JSON");
-    int rc = fv_output_text(path, text, err);
+    return *out ? FV_OK : fv_fail(err, FV_ERR_NOMEM, "flutter JSON");
+}
+
+int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und,
+                              fv_error *err)
+{
+    char *text;
+    int rc = fv_cli_flutter_json(c, f, und, &text, err);
+    if (rc == FV_OK)
+        rc = fv_output_text(path, text, err);
     free(text);
     return rc;
 }

@@ -17,6 +17,9 @@ void fv_cli_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n);
 /* und may be NULL (no compare). Never half-written (fv_output_text); "-" = stdout. */
 int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und,
                               fv_error *err);
+/* The same document as text (malloc'ed, free with free()). */
+int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und, char **out,
+                        fv_error *err);
 /* DIR/<name>_vg.csv, _vf.csv, the plots DIR/<name>_vg.{png,svg}, _vf.{png,svg}
  * (gnuplot program given), the series DIR/<name>_mode<N>.pvd and
  * DIR/<name>_flutter_mode.pvd. */

@@ -243,18 +243,34 @@ static cJSON *build(const fv_case *c, const fv_mesh *m, const fv_coupled_result 
     return root;
 }
 
+int fv_coupled_json(const fv_case *c, const fv_mesh *m, const fv_coupled_result *r,
+                    const fv_iteration_log *history, const char *error_msg, char **out, fv_error *err)
+{
+    if (!c || !r || !out)
+        return fv_fail(err, FV_ERR_INVALID, "fv_coupled_json: NULL argument");
+    *out = NULL;
+    cJSON *root = build(c, m, r, history, error_msg);
+    char *text = root ? cJSON_Print(root) : NULL;
+    cJSON_Delete(root);
+    /* copied so that the caller frees it with free(), whatever cJSON's allocator */
+    size_t n = text ? strlen(text) + 1 : 0;
+    *out = text ? malloc(n) : NULL;
+    if (*out)
+        memcpy(*out, text, n);
+    cJSON_free(text);
+    return *out ? FV_OK : fv_fail(err, FV_ERR_NOMEM, "coupled JSON: building the document");
+}
+
 int fv_coupled_write_json(const char *path, const fv_case *c, const fv_mesh *m,
                           const fv_coupled_result *r, const fv_iteration_log *history,
                           const char *error_msg, fv_error *err)
 {
     if (!path || !c || !r)
         return fv_fail(err, FV_ERR_INVALID, "fv_coupled_write_json: NULL argument");
-    cJSON *root = build(c, m, r, history, error_msg);
-    char *text = root ? cJSON_Print(root) : NULL;
-    cJSON_Delete(root);
-    if (!text)
+    char *text = NULL;
+    if (fv_coupled_json(c, m, r, history, error_msg, &text, err) != FV_OK)
         return fv_fail(err, FV_ERR_NOMEM, "%s: building the JSON document", path);
     int rc = fv_output_text(path, text, err);
-    cJSON_free(text);
+    free(text);
     return rc;
 }

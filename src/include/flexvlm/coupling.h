@@ -249,6 +249,9 @@ void fv_iteration_log_free(fv_iteration_log *l);
 int fv_coupled_write_json(const char *path, const fv_case *c, const fv_mesh *m,
                           const fv_coupled_result *r, const fv_iteration_log *history,
                           const char *error_msg, fv_error *err);
+/* The same document as text (malloc'ed, the caller frees it with free()). */
+int fv_coupled_json(const fv_case *c, const fv_mesh *m, const fv_coupled_result *r,
+                    const fv_iteration_log *history, const char *error_msg, char **out, fv_error *err);
 
 /* The section loads of a coupled run as CSV, rigid and flexible blocks
  * (fv_write_section_loads_csv; totals when the structure's loads are known). */

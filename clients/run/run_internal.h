@@ -1,0 +1,10 @@
+/* Shared by the run layer's sources: a case parsed from JSON for one run. */
+#ifndef FLEXVLM_RUN_INTERNAL_H
+#define FLEXVLM_RUN_INTERNAL_H
+
+#include "flexvlm_run.h"
+
+/* fv_case_parse_json, then the one-flight-point rule (load_cases refused). */
+int fv_run_parse_case(const char *case_json, fv_case *c, fv_error *err);
+
+#endif
