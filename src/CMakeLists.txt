@@ -11,6 +11,14 @@ file(GLOB FLEXVLM_SOURCES CONFIGURE_DEPENDS
 add_library(flexvlm STATIC ${FLEXVLM_SOURCES})
 target_include_directories(flexvlm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flexvlm PUBLIC PkgConfig::CJSON ${LAPACKE_LIB} ${LAPACK_LIBRARIES} Threads::Threads m)
+# The Wendland mapping (src/mapping) factors its sparse SPD kernel matrix with
+# CHOLMOD; only mapping's sources include its headers, but the archive's users
+# (tests, the shared library) must link it.
+find_library(CHOLMOD_LIB cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIB suitesparseconfig REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+target_include_directories(flexvlm PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(flexvlm PUBLIC ${CHOLMOD_LIB} ${SUITESPARSECONFIG_LIB})
 # The Biot-Savart sweeps carry the O(N^2) work: they vectorise only without
 # errno on sqrt and with non-trapping floating point (selects, no branches).
 # -ffp-contract=off: the AVX2 clone of the sweeps (target_clones) must give
