@@ -19,6 +19,13 @@ add_library(flexvlm_shared SHARED ${CMAKE_CURRENT_SOURCE_DIR}/empty.c)
 set_target_properties(flexvlm_shared PROPERTIES OUTPUT_NAME flexvlm VERSION ${PROJECT_VERSION}
   SOVERSION ${FLEXVLM_SOVERSION} LINK_DEPENDS ${_vs_core})
 target_link_libraries(flexvlm_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,flexvlm>")
+# The in-process runs (clients/run, flexvlm_run.h) and what they need, by file
+# (as targets their usage requirements would name flexvlm a second time).
+if(TARGET flexvlm_run)
+  add_dependencies(flexvlm_shared flexvlm_run flexvlm_flutter flexvlm_ccx flexvlm_plot)
+  target_link_libraries(flexvlm_shared PRIVATE -Wl,--whole-archive $<TARGET_FILE:flexvlm_run>
+    $<TARGET_FILE:flexvlm_flutter> $<TARGET_FILE:flexvlm_ccx> $<TARGET_FILE:flexvlm_plot> -Wl,--no-whole-archive m)
+endif()
 target_link_options(flexvlm_shared PRIVATE "LINKER:--version-script=${_vs_core}" "LINKER:--no-undefined")
 target_include_directories(flexvlm_shared INTERFACE ${PROJECT_SOURCE_DIR}/src/include)
 

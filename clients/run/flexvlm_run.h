@@ -38,8 +38,8 @@ typedef struct {
 int fv_run_case_open(const char *case_json, fv_run_case **out, fv_error *err);
 void fv_run_case_close(fv_run_case *rc);
 void fv_run_case_get_info(const fv_run_case *rc, fv_run_case_info *out);
-/* Corner nodes of every panel, 4 n_panels: LE_A, LE_B, TE_A, TE_B (A
- * inboard), as fv_mesh_panel_corners. */
+/* Corner nodes of every panel, 4 n_panels: LE_A, TE_A, TE_B, LE_B (A
+ * inboard; around the quad, the order of fvc_case_info.connectivity). */
 int fv_run_case_connectivity(const fv_run_case *rc, int *out, int n_values, fv_error *err);
 
 /* One aerodynamic solve as `flexvlm solve` makes it (trimmed when the case

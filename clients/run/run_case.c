@@ -100,8 +100,15 @@ int fv_run_case_connectivity(const fv_run_case *rc, int *out, int n_values, fv_e
     if (n_values != 4 * rc->m.n_panels)
         return fv_fail(err, FV_ERR_INVALID, "connectivity: %d values for %d panels (4 each)", n_values,
                        rc->m.n_panels);
-    for (int p = 0; p < rc->m.n_panels; p++)
-        fv_mesh_panel_corners(&rc->m, p, out + 4 * p);
+    for (int p = 0; p < rc->m.n_panels; p++) {
+        int k[4];
+        fv_mesh_panel_corners(&rc->m, p, k);
+        int *o = out + 4 * p; /* the wire's order (fvc_case_info): around the quad */
+        o[0] = k[0];
+        o[1] = k[2];
+        o[2] = k[3];
+        o[3] = k[1];
+    }
     return FV_OK;
 }
 

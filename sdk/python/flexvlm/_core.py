@@ -1,0 +1,306 @@
+"""In-process runs: cases, one aerodynamic solve, coupled and flutter runs."""
+
+import ctypes
+import json
+import math
+
+import numpy as np
+
+from . import _lib
+from ._errors import BadInput, Error, error_for
+
+
+def _raise(code, err):
+    raise error_for(code, err.msg.decode(errors="replace"))
+
+
+def _take_text(lib, ptr):
+    """The C string at address ptr as str, freed with fv_run_free."""
+    if not ptr.value:
+        return None
+    try:
+        return ctypes.string_at(ptr.value).decode()
+    finally:
+        lib.fv_run_free(ptr.value)
+
+
+def _as_nodes(nodes, n_nodes, what="nodes"):
+    """nodes as a C-contiguous float64 (n_nodes, 3) array, checked here so
+    that the library only ever sees finite arrays of the right size."""
+    try:
+        a = np.asarray(nodes)
+    except Exception as e:  # e.g. ragged lists
+        raise BadInput("%s: not an array of numbers (%s)" % (what, e))
+    if a.dtype.kind not in "iuf":
+        raise BadInput("%s: numbers expected, got dtype %s" % (what, a.dtype))
+    if a.ndim == 1 and a.size == 3 * n_nodes:
+        a = a.reshape(n_nodes, 3)
+    if a.shape != (n_nodes, 3):
+        raise BadInput("%s: shape %s, the case's mesh has %d nodes: (%d, 3) expected"
+                       % (what, a.shape, n_nodes, n_nodes))
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    if not np.all(np.isfinite(a)):
+        k = int(np.argwhere(~np.isfinite(a))[0][0])
+        raise BadInput("%s[%d]: not a finite number" % (what, k))
+    return a
+
+
+def _ptr(a):
+    return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) if a is not None else None
+
+
+class Case:
+    """A flight case (the JSON of docs/CASE_FORMAT.md), parsed and meshed.
+
+    Make one with :meth:`Case.from_file` or :meth:`Case.from_dict`; the JSON
+    text is kept (``case.json``) so the same case can be opened on a server
+    (:meth:`Client.open_case`). Attributes: ``name``, ``n_nodes``,
+    ``n_panels``, ``n_strips``, ``nb`` (spanwise panels), ``npc``
+    (chordwise panels), ``nodes`` (undeformed aerodynamic nodes, numpy
+    (n_nodes, 3) [m]), ``connectivity`` ((n_panels, 4) corner nodes LE_A,
+    TE_A, TE_B, LE_B), ``root_nodes``, ``ea_row`` (node row on the elastic
+    axis, -1 if none), ``s_ref``, ``c_ref``, ``b_ref``, ``speed``,
+    ``density``, ``alpha_deg``, ``mach``, ``has_structure``, ``has_flutter``.
+    Raises :class:`BadInput` naming the key for a bad case.
+    """
+
+    def __init__(self, text):
+        """From JSON text (prefer from_file / from_dict)."""
+        if not isinstance(text, str):
+            raise BadInput("case: JSON text (str) expected, got %s" % type(text).__name__)
+        core = _lib.core()
+        self._core = core
+        self.json = text
+        h = ctypes.c_void_p()
+        err = _lib.fv_error()
+        rc = core.lib.fv_run_case_open(text.encode(), ctypes.byref(h), ctypes.byref(err))
+        if rc:
+            _raise(rc, err)
+        self._h = h
+        info = _lib.fv_run_case_info()
+        core.lib.fv_run_case_get_info(h, ctypes.byref(info))
+        self.name = info.name.decode()
+        for k in ("nb", "npc", "n_nodes", "n_panels", "n_strips", "ea_row", "s_ref", "c_ref", "b_ref",
+                  "speed", "density", "alpha_deg", "mach"):
+            setattr(self, k, getattr(info, k))
+        self.has_structure = bool(info.has_structure)
+        self.has_flutter = bool(info.has_flutter)
+        self.nodes = np.ctypeslib.as_array(info.nodes, shape=(info.n_nodes, 3)).copy()
+        self.nodes.setflags(write=False)
+        self.root_nodes = np.ctypeslib.as_array(info.root_nodes, shape=(info.n_root,)).copy()
+        conn = np.zeros((info.n_panels, 4), dtype=np.intc)
+        rc = core.lib.fv_run_case_connectivity(h, conn.ctypes.data_as(ctypes.POINTER(ctypes.c_int)),
+                                               conn.size, ctypes.byref(err))
+        if rc:
+            _raise(rc, err)
+        self.connectivity = conn
+
+    @classmethod
+    def from_file(cls, path):
+        """The case file at path (JSON, docs/CASE_FORMAT.md)."""
+        try:
+            with open(path, encoding="utf-8") as f:
+                text = f.read()
+        except OSError as e:
+            raise BadInput("%s: %s" % (path, e.strerror or e), 5)
+        return cls(text)
+
+    @classmethod
+    def from_dict(cls, d):
+        """A case from a dict with the keys of a case file."""
+        if not isinstance(d, dict):
+            raise BadInput("case: a dict expected, got %s" % type(d).__name__)
+        try:
+            text = json.dumps(d, allow_nan=False)
+        except (TypeError, ValueError) as e:
+            raise BadInput("case: not representable as JSON (%s)" % e)
+        return cls(text)
+
+    def to_dict(self):
+        """The case's JSON as a dict."""
+        return json.loads(self.json)
+
+    def check_nodes(self, nodes):
+        """nodes as the (n_nodes, 3) float64 array the library takes;
+        BadInput naming ``nodes`` for a wrong shape, dtype or a non-finite
+        value."""
+        return _as_nodes(nodes, self.n_nodes)
+
+    def close(self):
+        """Releases the C case (also done when the object is collected)."""
+        h = getattr(self, "_h", None)
+        if h is not None and h.value:
+            self._core.lib.fv_run_case_close(h)
+        self._h = None
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    def __repr__(self):
+        return "<flexvlm.Case %r: %d x %d panels, %d nodes>" % (self.name, self.npc, self.nb, self.n_nodes)
+
+
+class Results:
+    """The loads of one aerodynamic solve (in process or from a server).
+
+    Scalars (whole wing, both semi-wings): ``CL``, ``CL_alpha`` [1/rad],
+    ``CDi``, ``CDi_CL2``, ``lift`` [N], ``induced_drag`` [N], ``nz``, ``q``
+    [Pa], ``alpha_deg``, ``mach``; ``CM``: pitching-moment coefficient about
+    the origin of the case's axes (nose-up positive), 2 moment[1] / (q S c)
+    from the right semi-wing's moment (the left one's equal by symmetry);
+    ``force``, ``moment``: right semi-wing, body axes, about the origin.
+    Arrays (numpy copies of the library's): ``gamma`` (n_panels),
+    ``panel_dp`` [Pa], ``panel_dcp``, ``panel_force`` (n_panels, 3) [N],
+    ``panel_point``, ``panel_normal``, ``node_force`` (n_nodes, 3) [N], and
+    per strip ``strip_y``, ``strip_chord``, ``strip_cl``, ``strip_load``,
+    ``strip_cdi``. ``path``: how the solve got its circulations.
+    :meth:`to_dict` is the document of ``flexvlm solve --json``.
+    """
+
+    _SCALARS = ("CL", "CL_alpha", "CL_spanwise", "CL_chordwise", "CDi", "CDi_CL2", "CDi_tip_corrected",
+                "lift", "induced_drag", "nz", "q", "alpha_deg", "mach")
+    _PATHS = ("same_geometry", "flow_only", "refactorised", "krylov", "krylov_refactorised")
+
+    def __init__(self, case, c_results, nodes, owner_free, json_text=None):
+        # c_results stays alive (owned) so to_dict can call the library's
+        # writer on the very arrays; owner_free releases it.
+        self._case = case
+        self._r = c_results
+        self._free = owner_free
+        self._nodes = nodes
+        self._json = json_text
+        r = c_results
+        self.n_panels, self.n_strips, self.n_nodes = r.n_panels, r.n_strips, r.n_nodes
+        for k in self._SCALARS:
+            setattr(self, k, r.__getattribute__(k))
+        self.path = self._PATHS[r.path] if 0 <= r.path < len(self._PATHS) else "?"
+        self.force = np.array(r.force[:])
+        self.moment = np.array(r.moment[:])
+        qsc = self.q * case.s_ref * case.c_ref
+        self.CM = 2.0 * self.moment[1] / qsc if qsc > 0 else math.nan
+
+        def vec(p, n, w=1):
+            if not p or n == 0:
+                return np.zeros((n, w) if w > 1 else n)
+            a = np.ctypeslib.as_array(p, shape=(n * w,)).copy()
+            return a.reshape(n, w) if w > 1 else a
+
+        np_, ns, nn = r.n_panels, r.n_strips, r.n_nodes
+        self.gamma = vec(r.gamma, np_)
+        self.panel_dp = vec(r.panel_dp, np_)
+        self.panel_dcp = vec(r.panel_dcp, np_)
+        self.panel_force = vec(r.panel_force, np_, 3)
+        self.panel_point = vec(r.panel_point, np_, 3)
+        self.panel_normal = vec(r.panel_normal, np_, 3)
+        self.node_force = vec(r.node_force, nn, 3)
+        self.strip_y = vec(r.strip_y, ns)
+        self.strip_chord = vec(r.strip_chord, ns)
+        self.strip_cl = vec(r.strip_cl, ns)
+        self.strip_load = vec(r.strip_load, ns)
+        self.strip_cdi = vec(r.strip_cdi, ns)
+
+    def to_json(self):
+        """The JSON text of ``flexvlm solve --json`` for this solve (the
+        library's own writer, fv_results_json_mesh)."""
+        if self._json is None:
+            core = self._case._core
+            out = ctypes.c_void_p()
+            err = _lib.fv_error()
+            n = 0 if self._nodes is None else self._nodes.size
+            rc = core.lib.fv_run_results_json(self._case._h, _ptr(self._nodes), n, ctypes.byref(self._r),
+                                              ctypes.byref(out), ctypes.byref(err))
+            if rc:
+                _raise(rc, err)
+            self._json = _take_text(core.lib, out)
+        return self._json
+
+    def to_dict(self):
+        """The document of ``flexvlm solve --json`` as a dict (json.loads of
+        :meth:`to_json`)."""
+        return json.loads(self.to_json())
+
+    def __del__(self):
+        try:
+            if self._free is not None:
+                self._free(ctypes.byref(self._r))
+                self._free = None
+        except Exception:
+            pass
+
+    def __repr__(self):
+        return "<flexvlm.Results CL=%.6f CDi=%.6f lift=%.6g N, %d panels>" % (
+            self.CL, self.CDi, self.lift, self.n_panels)
+
+
+def _as_case(case):
+    if isinstance(case, Case):
+        return case
+    if isinstance(case, dict):
+        return Case.from_dict(case)
+    if isinstance(case, str):
+        return Case.from_file(case)
+    raise BadInput("case: a flexvlm.Case, a dict or a file path expected, got %s" % type(case).__name__)
+
+
+def solve(case, nodes=None):
+    """One aerodynamic solve of case, as ``flexvlm solve`` makes it (trimmed
+    when the case has a trim), on the undeformed mesh or on ``nodes``
+    (n_nodes, 3) [m]. case: a :class:`Case`, a dict or a file path.
+    Returns :class:`Results`. Raises :class:`BadInput` naming the field."""
+    case = _as_case(case)
+    a = None if nodes is None else _as_nodes(nodes, case.n_nodes)
+    core = case._core
+    r = _lib.fv_results()
+    err = _lib.fv_error()
+    rc = core.lib.fv_run_solve(case._h, _ptr(a), 0 if a is None else a.size, ctypes.byref(r), None,
+                               ctypes.byref(err))
+    if rc:
+        _raise(rc, err)
+    return Results(case, r, a, core.lib.fv_results_free)
+
+
+def _run_json(fn_name, case):
+    case = _as_case(case)
+    core = case._core
+    out = ctypes.c_void_p()
+    err = _lib.fv_error()
+    rc = getattr(core.lib, fn_name)(case.json.encode(), ctypes.byref(out), ctypes.byref(err))
+    text = _take_text(core.lib, out)
+    if rc:
+        e = error_for(rc, err.msg.decode(errors="replace"))
+        e.partial = json.loads(text) if text else None
+        raise e
+    return json.loads(text)
+
+
+def coupled(case):
+    """The static aeroelastic run of case in process (VLM + the case's
+    structure: the built-in beam, or CalculiX's ccx from PATH), as ``flexvlm
+    coupled``: returns the dict of ``flexvlm coupled --json`` (CL, CL_rigid,
+    tip_displacement [m], per_increment, span, section_loads, nodes,
+    history, ...; docs/COUPLING.md). A run that does not converge raises
+    :class:`ConvergenceError` whose ``partial`` is that document."""
+    return _run_json("fv_run_coupled_json", case)
+
+
+def flutter(case):
+    """The case's flutter and divergence analyses (its ``flutter`` object,
+    docs/FLUTTER.md) in process, as ``flexvlm flutter``: returns the dict of
+    ``flexvlm flutter --json``."""
+    return _run_json("fv_run_flutter_json", case)
+
+
+def library_version():
+    """fv_version() of the loaded libflexvlm (None if it has none)."""
+    return _lib.core().version
+
+
+def library_path():
+    """The file of the loaded libflexvlm."""
+    return _lib.core().path
+
+
+__all__ = ["Case", "Results", "solve", "coupled", "flutter", "library_version", "library_path", "Error"]
