@@ -1,4 +1,6 @@
 # Benchmarks: print figures, assert nothing on time (see bench_server.c).
+add_executable(bench_mapping bench_mapping.c)
+target_link_libraries(bench_mapping PRIVATE flexvlm)
 if(FLEXVLM_WITH_DDS)
   add_executable(bench_server bench_server.c)
   target_link_libraries(bench_server PRIVATE flexvlm_client)

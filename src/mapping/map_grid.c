@@ -159,6 +159,60 @@ int fv_map_grid_nearest(const fv_map_grid *g, const double q[3], int exclude, do
     return best;
 }
 
+int fv_map_grid_knearest(const fv_map_grid *g, const double q[3], int exclude, int k, int *idx, double *d)
+{
+    int c[3], found = 0;
+    for (int a = 0; a < 3; a++)
+        c[a] = cell_of(g, a, q[a]);
+    int kmax = g->dim[0];
+    if (g->dim[1] > kmax)
+        kmax = g->dim[1];
+    if (g->dim[2] > kmax)
+        kmax = g->dim[2];
+    /* as fv_map_grid_nearest, keeping the k best (squared distances in d
+     * until the end) sorted by insertion */
+    for (int ring = 0; ring <= kmax; ring++) {
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; a++) {
+            lo[a] = c[a] - ring < 0 ? 0 : c[a] - ring;
+            hi[a] = c[a] + ring >= g->dim[a] ? g->dim[a] - 1 : c[a] + ring;
+        }
+        for (int iz = lo[2]; iz <= hi[2]; iz++)
+            for (int iy = lo[1]; iy <= hi[1]; iy++)
+                for (int ix = lo[0]; ix <= hi[0]; ix++) {
+                    int cx = abs(ix - c[0]), cy = abs(iy - c[1]), cz = abs(iz - c[2]);
+                    int cheb = cx > cy ? cx : cy;
+                    if (cz > cheb)
+                        cheb = cz;
+                    if (cheb != ring)
+                        continue;
+                    int cell = (iz * g->dim[1] + iy) * g->dim[0] + ix;
+                    for (int s = g->start[cell]; s < g->start[cell + 1]; s++) {
+                        int i = g->idx[s];
+                        if (i == exclude)
+                            continue;
+                        double d2 = dist2(&g->x[3 * i], q);
+                        if (found == k && !(d2 < d[k - 1] || (d2 == d[k - 1] && i < idx[k - 1])))
+                            continue;
+                        int p = found < k ? found++ : k - 1;
+                        while (p > 0 && (d[p - 1] > d2 || (d[p - 1] == d2 && idx[p - 1] > i))) {
+                            d[p] = d[p - 1];
+                            idx[p] = idx[p - 1];
+                            p--;
+                        }
+                        d[p] = d2;
+                        idx[p] = i;
+                    }
+                }
+        double reach = ring * g->cell;
+        if (found == k && d[k - 1] < reach * reach)
+            break;
+    }
+    for (int a = 0; a < found; a++)
+        d[a] = sqrt(d[a]);
+    return found;
+}
+
 int fv_map_grid_range(const fv_map_grid *g, const double q[3], double r, int **out, int *n, int *cap)
 {
     int lo[3], hi[3];

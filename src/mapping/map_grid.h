@@ -22,6 +22,10 @@ void fv_map_grid_free(fv_map_grid *g);
 /* Nearest point to q other than `exclude` (-1 = none): its index (or -1 if
  * the set has no other point), *d its distance. */
 int fv_map_grid_nearest(const fv_map_grid *g, const double q[3], int exclude, double *d);
+/* The k nearest points to q other than `exclude`, nearest first: their
+ * indices in idx[], distances in d[] (k entries each); returns how many were
+ * found (fewer than k if the set is smaller). */
+int fv_map_grid_knearest(const fv_map_grid *g, const double q[3], int exclude, int k, int *idx, double *d);
 /* Indices of the points within distance r of q (|x - q| < r) appended to the
  * growable array *out (*n used, *cap allocated). 0 or -1 (out of memory). */
 int fv_map_grid_range(const fv_map_grid *g, const double q[3], double r, int **out, int *n, int *cap);

@@ -12,9 +12,14 @@
 /* Structural points closer than this fraction of their bounding-box
  * diagonal are the same point (a duplicated node of a merged mesh). */
 #define FV_MAP_DUP_TOL 1e-10
-/* Auto Wendland radius: this many times the coarsest structural spacing
- * (about 28 neighbours per point on a uniform surface mesh) ... */
-#define FV_MAP_RADIUS_SPACINGS 3.0
+/* Auto Wendland radius: this many times the median distance from a
+ * structural point to its FV_MAP_RADIUS_K-th nearest neighbour (on a uniform
+ * surface mesh the 10th neighbour is two spacings away, so R is three
+ * spacings: about 28 neighbours inside, 14 at an edge; the median, not the
+ * largest, because a mesh's edge and corner points would otherwise set R
+ * and the factor's fill grows with R^2 or faster) ... */
+#define FV_MAP_RADIUS_K 10
+#define FV_MAP_RADIUS_SPACINGS 1.5
 /* ... and at least this many times the largest aero-to-structure distance,
  * so every aero point sees several structural points. */
 #define FV_MAP_RADIUS_AERO 2.0
@@ -112,21 +117,45 @@ static double diagonal(int n, const double *x)
                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
 
-/* Nearest other point of every point of x (3 n) through g: duplicates (closer
- * than tol) refused naming both, *hmax the largest nearest-neighbour spacing. */
-static int spacing(const fv_map_grid *g, const char *what, double tol, double *hmax, fv_error *err)
+/* The nearest other points of every point of the set in g: duplicates
+ * (closer than tol) refused naming both; *hk the largest distance from a
+ * point to its k-th nearest neighbour (k nearest or all of the others). */
+static int cmp_double(const void *a, const void *b)
 {
-    *hmax = 0;
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The nearest other points of every point of the set in g: duplicates
+ * (closer than tol) refused naming both; *hk the median over the points of
+ * the distance to the k-th nearest neighbour (or the farthest, in a set of
+ * k or fewer others). */
+static int spacing(const fv_map_grid *g, const char *what, double tol, int k, double *hk, fv_error *err)
+{
+    int idx[FV_MAP_RADIUS_K];
+    double d[FV_MAP_RADIUS_K];
+    double *dk = malloc(sizeof(double) * (size_t)g->n);
+    int nk = 0;
+    *hk = 0;
+    if (!dk)
+        return fv_fail(err, FV_ERR_NOMEM, "mapping: spacings");
     for (int i = 0; i < g->n; i++) {
-        double d;
-        int j = fv_map_grid_nearest(g, &g->x[3 * i], i, &d);
-        if (j < 0)
+        int f = fv_map_grid_knearest(g, &g->x[3 * i], i, k, idx, d);
+        if (f < 1)
             continue;
-        if (d <= tol)
+        if (d[0] <= tol) {
+            int j = idx[0];
+            free(dk);
             return fv_fail(err, FV_ERR_GEOMETRY, "mapping: structural points %d and %d coincide%s (%.3g m apart)",
-                           i < j ? i : j, i < j ? j : i, what, d);
-        *hmax = fmax(*hmax, d);
+                           i < j ? i : j, i < j ? j : i, what, d[0]);
+        }
+        dk[nk++] = d[f - 1];
     }
+    if (nk) {
+        qsort(dk, (size_t)nk, sizeof(double), cmp_double);
+        *hk = dk[nk / 2];
+    }
+    free(dk);
     return FV_OK;
 }
 
@@ -177,7 +206,7 @@ static int build_rbf(fv_mapping *m, const fv_mapping_options *o, const double *x
             if (fv_map_grid_build(&g, yp, n))
                 rc = fv_fail(err, FV_ERR_NOMEM, "mapping: neighbour grid");
             else {
-                rc = spacing(&g, " in the plane of the infinite-plate spline", FV_MAP_DUP_TOL, &h, err);
+                rc = spacing(&g, " in the plane of the infinite-plate spline", FV_MAP_DUP_TOL, 1, &h, err);
                 fv_map_grid_free(&g);
             }
         }
@@ -257,7 +286,7 @@ int fv_mapping_create(const fv_mapping_options *o, int n_struct, const double *x
         have_grid = 1;
     double ds = diagonal(n_struct, xs), hmax = 0;
     if (!rc)
-        rc = spacing(&g, "", FV_MAP_DUP_TOL * ds, &hmax, err);
+        rc = spacing(&g, "", FV_MAP_DUP_TOL * ds, spline ? FV_MAP_RADIUS_K : 1, &hmax, err);
     /* every aero point's nearest structural point: the link of nearest and
      * beam, the distance check of all */
     double limit = o->max_distance;
