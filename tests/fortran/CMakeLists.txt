@@ -11,3 +11,19 @@ endif()
 add_test(NAME test_fortran_layout
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_layout.sh $<TARGET_FILE:fvf_layout_c> $<TARGET_FILE:fvf_layout_f>)
 set_tests_properties(test_fortran_layout PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 60 LABELS fortran)
+
+# Installs the whole build into a temporary prefix (so it runs after a full
+# build, as ctest does), builds examples/sdk/fortran out of tree against it
+# and runs it against a real server and monitor (DDS domain 197).
+if(FLEXVLM_WITH_DDS)
+  set(_sanitize 0)
+  if(FLEXVLM_SANITIZE)
+    set(_sanitize 1)
+  endif()
+  add_test(NAME test_fortran_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fortran_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+      $<TARGET_FILE:flexvlm-server> $<TARGET_FILE:flexvlm_monitor> ${_sanitize} ${CMAKE_Fortran_COMPILER}
+      ${CMAKE_COMMAND})
+  set_tests_properties(test_fortran_example PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 300
+    LABELS "fortran;server")
+endif()
