@@ -240,7 +240,10 @@ def main(argv):
 
     out = []
     w = out.append
-    w("** Wing box written by examples/wingbox/wingbox_inp.py %s" % " ".join(argv))
+    opts = [v for i, v in enumerate(argv) if v not in ("-o", "--output", "--props") and
+            (i == 0 or argv[i - 1] not in ("-o", "--output", "--props")) and
+            not v.startswith(("--output=", "--props="))]
+    w("** Wing box written by examples/wingbox/wingbox_inp.py %s" % (" ".join(opts) or "(default options)"))
     w("** b = %.6g m, h = %.6g m, spars at x = %.6g and %.6g m, E = %.6g Pa, nu = %.4g"
       % (b, h, xf, xr, a.E, a.nu))
     w("** skins ts = %.6e m, spars tw = %.6e m, ribs tr = %.6g m" % (ts, tw, a.rib_thickness))
