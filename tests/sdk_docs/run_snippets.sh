@@ -200,22 +200,29 @@ if [ ${#programs[@]} -gt 0 ]; then
     [ -n "${CYCLONEDDS_URI:-}" ] || bad "CYCLONEDDS_URI is not set (ctest sets the loopback configuration)"
     "$server" --id "sdkdoc-$$" --workers 2 > "$work/server.log" 2>&1 &
     srv=$!
+    # A test stopped by ctest's timeout (SIGTERM) or an error must not
+    # leave the server running.
+    trap 'kill -TERM "$srv" 2> /dev/null; exit 1' INT TERM
+    trap 'kill -TERM "$srv" 2> /dev/null' EXIT
     for p in "${programs[@]}"; do
         exe=${p%%:*}
         line=${p##*:}
         say "--- running the program at docs/SDK.md:$line"
-        timeout 180 "$exe" > "$exe.out" 2>&1
+        timeout 90 "$exe" > "$exe.out" 2>&1
         rc=$?
         cat "$exe.out"
         if [ $rc -eq 0 ]; then
             say "ok: program at docs/SDK.md:$line exits 0"
         else
-            bad "program at docs/SDK.md:$line exits $rc"
+            bad "program at docs/SDK.md:$line exits $rc$([ $rc -eq 124 ] && echo ' (killed after 90 s)')"
+            say "--- server log (last lines)"
+            tail -n 20 "$work/server.log"
         fi
     done
     kill -TERM "$srv" 2> /dev/null
     wait "$srv"
     src_rc=$?
+    trap - EXIT INT TERM
     if [ $src_rc -ne 0 ]; then
         tail -n 40 "$work/server.log"
         bad "flexvlm-server exits $src_rc after the programs (want 0)"
