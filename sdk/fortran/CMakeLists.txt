@@ -64,7 +64,7 @@ configure_file(flexvlm-fortran-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/flexv
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flexvlm-fortran-config.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexvlm-fortran COMPONENT fortran)
 
-# The layout check (tests/fortran registers it): a C program and a Fortran
+# Test programs (tests/fortran registers them). The layout check: a C program and a Fortran
 # program print the size and every member offset of each mirrored struct.
 # Built here because only this folder has Fortran enabled.
 set(_t ${PROJECT_SOURCE_DIR}/tests/fortran)
@@ -76,5 +76,13 @@ if(EXISTS ${_t}/layout_c.c AND EXISTS ${_t}/layout_f.f90)
   target_compile_options(fvf_layout_f PRIVATE ${FLEXVLM_FORTRAN_FLAGS})
   target_link_libraries(fvf_layout_f PRIVATE flexvlm_fortran)
   set_target_properties(fvf_layout_f PROPERTIES Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod_layout)
+endif()
+# The wrappers against a real server (tests/fortran/test_api.f90).
+if(EXISTS ${_t}/test_api.f90)
+  add_executable(fvf_test_api ${_t}/test_api.f90)
+  # Bit-for-bit checks are deliberate there.
+  target_compile_options(fvf_test_api PRIVATE ${FLEXVLM_FORTRAN_FLAGS} -Wno-compare-reals)
+  target_link_libraries(fvf_test_api PRIVATE flexvlm_fortran)
+  set_target_properties(fvf_test_api PROPERTIES Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mod_test_api)
 endif()
 set_property(GLOBAL PROPERTY FLEXVLM_FORTRAN_BUILT ON)

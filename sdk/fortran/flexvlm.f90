@@ -315,29 +315,33 @@ contains
     a(len(s) + 1) = c_null_char
   end subroutine string_to_chars
 
-  ! Sets errmsg (when present) and returns code: rc = fail(errmsg, code, '...').
-  function fail(errmsg, code, msg) result(rc)
-    character(len=:), allocatable, intent(inout), optional :: errmsg
+  ! Sets m and returns code: rc = fail(m, code, '...').
+  !
+  ! The wrappers keep their message in a local m and copy it to their
+  ! optional errmsg once, at the end: gfortran 12 loses the new length of
+  ! an optional deferred-length dummy that is passed on to another
+  ! procedure (the caller sees the old length), so errmsg is never passed
+  ! on.
+  function fail(m, code, msg) result(rc)
+    character(len=:), allocatable, intent(inout) :: m
     integer(c_int), intent(in) :: code
     character(len=*), intent(in) :: msg
     integer :: rc
-    if (present(errmsg)) errmsg = msg
+    m = msg
     rc = int(code)
   end function fail
 
   ! The C library's return code and message into the Fortran ones.
-  function from_c(errmsg, rc_c, err) result(rc)
-    character(len=:), allocatable, intent(inout), optional :: errmsg
+  function from_c(m, rc_c, err) result(rc)
+    character(len=:), allocatable, intent(inout) :: m
     integer(c_int), intent(in) :: rc_c
     type(fv_error), intent(in) :: err
     integer :: rc
     rc = int(rc_c)
-    if (present(errmsg)) then
-       if (rc_c == FV_OK) then
-          errmsg = ''
-       else
-          errmsg = chars_to_string(err%msg)
-       end if
+    if (rc_c == FV_OK) then
+       m = ''
+    else
+       m = chars_to_string(err%msg)
     end if
   end function from_c
 
@@ -381,23 +385,28 @@ contains
     type(fvc_options) :: o
     type(fv_error) :: err
     character(kind=c_char), allocatable, target :: cname(:), cserver(:)
-    if (c_associated(client%ptr)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_connect: client: already connected')
-       return
-    end if
-    call fvc_options_init(o)
-    if (present(name)) then
-       call string_to_chars(name, cname)
-       o%name = c_loc(cname)
-    end if
-    if (present(server)) then
-       call string_to_chars(server, cserver)
-       o%server = c_loc(cserver)
-    end if
-    if (present(domain_id)) o%domain_id = int(domain_id, c_int)
-    if (present(timeout)) o%connect_timeout = timeout
-    rc = from_c(errmsg, fvc_connect(o, client%ptr, err), err)
-    if (rc /= FV_OK) client%ptr = c_null_ptr
+    character(len=:), allocatable :: m
+    m = ''
+    body: block
+       if (c_associated(client%ptr)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_connect: client: already connected')
+          exit body
+       end if
+       call fvc_options_init(o)
+       if (present(name)) then
+          call string_to_chars(name, cname)
+          o%name = c_loc(cname)
+       end if
+       if (present(server)) then
+          call string_to_chars(server, cserver)
+          o%server = c_loc(cserver)
+       end if
+       if (present(domain_id)) o%domain_id = int(domain_id, c_int)
+       if (present(timeout)) o%connect_timeout = timeout
+       rc = from_c(m, fvc_connect(o, client%ptr, err), err)
+       if (rc /= FV_OK) client%ptr = c_null_ptr
+    end block body
+    if (present(errmsg)) errmsg = m
   end function flexvlm_connect
 
   ! Tells the server to free this client's cases and deletes everything.
@@ -422,22 +431,22 @@ contains
 
   ! Reads a whole file into a NUL-terminated char array; FV_ERR_IO naming
   ! the path.
-  function read_text_file(path, text, errmsg) result(rc)
+  function read_text_file(path, text, m) result(rc)
     character(len=*), intent(in) :: path
     character(kind=c_char), allocatable, intent(out) :: text(:)
-    character(len=:), allocatable, intent(inout), optional :: errmsg
+    character(len=:), allocatable, intent(inout) :: m
     integer :: rc, u, ios, n
     character(len=256) :: msg
     open(newunit=u, file=path, access='stream', form='unformatted', action='read', status='old', &
          iostat=ios, iomsg=msg)
     if (ios /= 0) then
-       rc = fail(errmsg, FV_ERR_IO, 'file: cannot open ''' // path // ''': ' // trim(msg))
+       rc = fail(m, FV_ERR_IO, 'file: cannot open ''' // path // ''': ' // trim(msg))
        return
     end if
     inquire(unit=u, size=n)
     if (n < 0) then
        close(u)
-       rc = fail(errmsg, FV_ERR_IO, 'file: cannot tell the size of ''' // path // '''')
+       rc = fail(m, FV_ERR_IO, 'file: cannot tell the size of ''' // path // '''')
        return
     end if
     allocate(text(n + 1))
@@ -446,7 +455,7 @@ contains
        read(u, iostat=ios, iomsg=msg) text(1:n)
        if (ios /= 0) then
           close(u)
-          rc = fail(errmsg, FV_ERR_IO, 'file: cannot read ''' // path // ''': ' // trim(msg))
+          rc = fail(m, FV_ERR_IO, 'file: cannot read ''' // path // ''': ' // trim(msg))
           return
        end if
     end if
@@ -469,35 +478,40 @@ contains
     logical :: use_call
     type(c_ptr) :: pcall
     type(fv_error) :: err
-    if (.not. c_associated(client%ptr)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_open_case: client: not connected')
-       return
-    end if
-    if (cs%is_open) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_open_case: case: already open (close it first)')
-       return
-    end if
-    if (present(file) .eqv. present(json)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_open_case: give exactly one of file= and json=')
-       return
-    end if
-    if (present(file)) then
-       rc = read_text_file(file, text, errmsg)
-       if (rc /= FV_OK) return
-    else
-       call string_to_chars(json, text)
-    end if
-    if (any(text(1:size(text) - 1) == c_null_char)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_open_case: case JSON: contains a NUL character')
-       return
-    end if
-    call call_options(timeout, retries, call, use_call)
-    pcall = c_null_ptr
-    if (use_call) pcall = c_loc(call)
-    rc = from_c(errmsg, fvc_open_case(client%ptr, text, pcall, cs%info, err), err)
-    if (rc /= FV_OK) return
-    cs%name = chars_to_string(cs%info%name)
-    cs%is_open = .true.
+    character(len=:), allocatable :: m
+    m = ''
+    body: block
+       if (.not. c_associated(client%ptr)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_open_case: client: not connected')
+          exit body
+       end if
+       if (cs%is_open) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_open_case: case: already open (close it first)')
+          exit body
+       end if
+       if (present(file) .eqv. present(json)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_open_case: give exactly one of file= and json=')
+          exit body
+       end if
+       if (present(file)) then
+          rc = read_text_file(file, text, m)
+          if (rc /= FV_OK) exit body
+       else
+          call string_to_chars(json, text)
+       end if
+       if (any(text(1:size(text) - 1) == c_null_char)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_open_case: case JSON: contains a NUL character')
+          exit body
+       end if
+       call call_options(timeout, retries, call, use_call)
+       pcall = c_null_ptr
+       if (use_call) pcall = c_loc(call)
+       rc = from_c(m, fvc_open_case(client%ptr, text, pcall, cs%info, err), err)
+       if (rc /= FV_OK) exit body
+       cs%name = chars_to_string(cs%info%name)
+       cs%is_open = .true.
+    end block body
+    if (present(errmsg)) errmsg = m
   end function flexvlm_open_case
 
   ! Closes the case on the server and frees what the C library held for it
@@ -514,20 +528,25 @@ contains
     logical :: use_call
     type(c_ptr) :: pcall
     type(fv_error) :: err
-    if (.not. cs%is_open) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_close_case: case: not open')
-       return
-    end if
-    if (.not. c_associated(client%ptr)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_close_case: client: not connected')
-    else
-       call call_options(timeout, retries, call, use_call)
-       pcall = c_null_ptr
-       if (use_call) pcall = c_loc(call)
-       rc = from_c(errmsg, fvc_close_case(client%ptr, cs%info%handle, pcall, err), err)
-    end if
-    call fvc_case_info_free(cs%info)
-    cs%is_open = .false.
+    character(len=:), allocatable :: m
+    m = ''
+    body: block
+       if (.not. cs%is_open) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_close_case: case: not open')
+          exit body
+       end if
+       if (.not. c_associated(client%ptr)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_close_case: client: not connected')
+       else
+          call call_options(timeout, retries, call, use_call)
+          pcall = c_null_ptr
+          if (use_call) pcall = c_loc(call)
+          rc = from_c(m, fvc_close_case(client%ptr, cs%info%handle, pcall, err), err)
+       end if
+       call fvc_case_info_free(cs%info)
+       cs%is_open = .false.
+    end block body
+    if (present(errmsg)) errmsg = m
   end function flexvlm_close_case
 
   ! The undeformed nodes of an open case, nodes(3, n_nodes).
@@ -537,15 +556,19 @@ contains
     character(len=:), allocatable, intent(inout), optional :: errmsg
     integer :: rc
     real(c_double), pointer :: p(:, :)
-    if (.not. cs%is_open .or. .not. c_associated(cs%info%nodes)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_case_nodes: case: not open')
-       return
-    end if
-    call c_f_pointer(cs%info%nodes, p, [3, int(cs%info%n_nodes)])
-    allocate(nodes(3, cs%info%n_nodes))
-    nodes = p
-    rc = FV_OK
-    if (present(errmsg)) errmsg = ''
+    character(len=:), allocatable :: m
+    m = ''
+    body: block
+       if (.not. cs%is_open .or. .not. c_associated(cs%info%nodes)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_case_nodes: case: not open')
+          exit body
+       end if
+       call c_f_pointer(cs%info%nodes, p, [3, int(cs%info%n_nodes)])
+       allocate(nodes(3, cs%info%n_nodes))
+       nodes = p
+       rc = FV_OK
+    end block body
+    if (present(errmsg)) errmsg = m
   end function flexvlm_case_nodes
 
   ! 1-based index of lattice node (i, j): spanwise station i = 0..nb,
@@ -589,46 +612,51 @@ contains
     type(c_ptr) :: pcall, pflow, pxyz
     integer(c_int) :: inc, it, nval
     character(len=64) :: shape_txt
-    if (.not. c_associated(client%ptr)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_request_loads: client: not connected')
-       return
-    end if
-    if (.not. cs%is_open) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_request_loads: case: not open')
-       return
-    end if
-    pxyz = c_null_ptr
-    nval = 0
-    if (present(nodes)) then
-       if (size(nodes, 1) /= 3 .or. size(nodes, 2) /= cs%info%n_nodes) then
-          write(shape_txt, '(a,i0,a,i0,a,i0,a)') '(', size(nodes, 1), ', ', size(nodes, 2), &
-               ') for (3, ', cs%info%n_nodes, ')'
-          rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_request_loads: nodes: shape ' // trim(shape_txt))
-          return
+    character(len=:), allocatable :: m
+    m = ''
+    body: block
+       if (.not. c_associated(client%ptr)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_request_loads: client: not connected')
+          exit body
        end if
-       pxyz = c_loc(nodes)
-       nval = int(3 * cs%info%n_nodes, c_int)
-    end if
-    pflow = c_null_ptr
-    if (present(alpha_deg) .or. present(speed) .or. present(density) .or. present(mach)) then
-       flow = fvc_flow(cs%info%alpha_deg, cs%info%speed, cs%info%density, cs%info%mach)
-       if (present(alpha_deg)) flow%alpha_deg = alpha_deg
-       if (present(speed)) flow%speed = speed
-       if (present(density)) flow%density = density
-       if (present(mach)) flow%mach = mach
-       pflow = c_loc(flow)
-    end if
-    call call_options(timeout, retries, call, use_call)
-    pcall = c_null_ptr
-    if (use_call) pcall = c_loc(call)
-    inc = 0
-    it = 0
-    if (present(increment)) inc = int(increment, c_int)
-    if (present(iteration)) it = int(iteration, c_int)
-    rc = from_c(errmsg, fvc_request_loads(client%ptr, cs%info%handle, inc, it, pxyz, nval, pflow, pcall, &
-         res, c_loc(info), err), err)
-    if (rc == FV_OK) call copy_results(res, info, loads)
-    call fv_results_free(res)
+       if (.not. cs%is_open) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_request_loads: case: not open')
+          exit body
+       end if
+       pxyz = c_null_ptr
+       nval = 0
+       if (present(nodes)) then
+          if (size(nodes, 1) /= 3 .or. size(nodes, 2) /= cs%info%n_nodes) then
+             write(shape_txt, '(a,i0,a,i0,a,i0,a)') '(', size(nodes, 1), ', ', size(nodes, 2), &
+                  ') for (3, ', cs%info%n_nodes, ')'
+             rc = fail(m, FV_ERR_INVALID, 'flexvlm_request_loads: nodes: shape ' // trim(shape_txt))
+             exit body
+          end if
+          pxyz = c_loc(nodes)
+          nval = int(3 * cs%info%n_nodes, c_int)
+       end if
+       pflow = c_null_ptr
+       if (present(alpha_deg) .or. present(speed) .or. present(density) .or. present(mach)) then
+          flow = fvc_flow(cs%info%alpha_deg, cs%info%speed, cs%info%density, cs%info%mach)
+          if (present(alpha_deg)) flow%alpha_deg = alpha_deg
+          if (present(speed)) flow%speed = speed
+          if (present(density)) flow%density = density
+          if (present(mach)) flow%mach = mach
+          pflow = c_loc(flow)
+       end if
+       call call_options(timeout, retries, call, use_call)
+       pcall = c_null_ptr
+       if (use_call) pcall = c_loc(call)
+       inc = 0
+       it = 0
+       if (present(increment)) inc = int(increment, c_int)
+       if (present(iteration)) it = int(iteration, c_int)
+       rc = from_c(m, fvc_request_loads(client%ptr, cs%info%handle, inc, it, pxyz, nval, pflow, pcall, &
+            res, c_loc(info), err), err)
+       if (rc == FV_OK) call copy_results(res, info, loads)
+       call fv_results_free(res)
+    end block body
+    if (present(errmsg)) errmsg = m
   end function flexvlm_request_loads
 
   subroutine copy_results(res, info, loads)
@@ -712,50 +740,55 @@ contains
     type(fvc_iteration) :: it
     type(fv_error) :: err
     character(kind=c_char), allocatable, target :: cname(:)
-    if (.not. c_associated(client%ptr)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_publish_iteration: client: not connected')
-       return
-    end if
-    if (.not. cs%is_open) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_publish_iteration: case: not open')
-       return
-    end if
-    if (present(strip_y) .neqv. present(strip_load)) then
-       rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_publish_iteration: strip_y, strip_load: give both or neither')
-       return
-    end if
-    it%case_handle = cs%info%handle
-    call string_to_chars(cs%name, cname)
-    it%case_name = c_loc(cname)
-    it%increment = int(increment, c_int)
-    it%iteration = int(iteration, c_int)
-    it%n_increments = 1
-    if (present(n_increments)) it%n_increments = int(n_increments, c_int)
-    it%residual = ieee_value(1.0_c_double, ieee_quiet_nan)
-    if (present(residual)) it%residual = residual
-    it%CL = CL
-    it%CDi = CDi
-    it%tip_deflection = tip_deflection
-    if (present(solve_time)) it%solve_time = solve_time
-    it%path = FV_PATH_REFACTORISED
-    if (present(path)) it%path = int(path, c_int)
-    if (present(krylov_iterations)) it%krylov_iterations = int(krylov_iterations, c_int)
-    it%converged = 0
-    if (present(converged)) then
-       if (converged) it%converged = 1
-    end if
-    if (present(strip_y)) then
-       if (size(strip_y) /= size(strip_load)) then
-          rc = fail(errmsg, FV_ERR_INVALID, 'flexvlm_publish_iteration: strip_load: not the size of strip_y')
-          return
+    character(len=:), allocatable :: m
+    m = ''
+    body: block
+       if (.not. c_associated(client%ptr)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_publish_iteration: client: not connected')
+          exit body
        end if
-       if (size(strip_y) > 0) then
-          it%n_strips = int(size(strip_y), c_int)
-          it%strip_y = c_loc(strip_y)
-          it%strip_load = c_loc(strip_load)
+       if (.not. cs%is_open) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_publish_iteration: case: not open')
+          exit body
        end if
-    end if
-    rc = from_c(errmsg, fvc_publish_iteration(client%ptr, it, err), err)
+       if (present(strip_y) .neqv. present(strip_load)) then
+          rc = fail(m, FV_ERR_INVALID, 'flexvlm_publish_iteration: strip_y, strip_load: give both or neither')
+          exit body
+       end if
+       it%case_handle = cs%info%handle
+       call string_to_chars(cs%name, cname)
+       it%case_name = c_loc(cname)
+       it%increment = int(increment, c_int)
+       it%iteration = int(iteration, c_int)
+       it%n_increments = 1
+       if (present(n_increments)) it%n_increments = int(n_increments, c_int)
+       it%residual = ieee_value(1.0_c_double, ieee_quiet_nan)
+       if (present(residual)) it%residual = residual
+       it%CL = CL
+       it%CDi = CDi
+       it%tip_deflection = tip_deflection
+       if (present(solve_time)) it%solve_time = solve_time
+       it%path = FV_PATH_REFACTORISED
+       if (present(path)) it%path = int(path, c_int)
+       if (present(krylov_iterations)) it%krylov_iterations = int(krylov_iterations, c_int)
+       it%converged = 0
+       if (present(converged)) then
+          if (converged) it%converged = 1
+       end if
+       if (present(strip_y)) then
+          if (size(strip_y) /= size(strip_load)) then
+             rc = fail(m, FV_ERR_INVALID, 'flexvlm_publish_iteration: strip_load: not the size of strip_y')
+             exit body
+          end if
+          if (size(strip_y) > 0) then
+             it%n_strips = int(size(strip_y), c_int)
+             it%strip_y = c_loc(strip_y)
+             it%strip_load = c_loc(strip_load)
+          end if
+       end if
+       rc = from_c(m, fvc_publish_iteration(client%ptr, it, err), err)
+    end block body
+    if (present(errmsg)) errmsg = m
   end function flexvlm_publish_iteration
 
 end module flexvlm
