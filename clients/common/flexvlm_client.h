@@ -21,6 +21,13 @@ extern "C" {
 
 typedef struct fvc_client fvc_client;
 
+/* The wire protocol this client library speaks: PROTOCOL_VERSION of
+ * idl/flexvlm_types.idl (checked equal at compile time in
+ * client_version.c). A server refuses a hello of any other version.
+ * fvc_protocol_version() is the one of the library actually loaded. */
+#define FLEXVLM_PROTOCOL_VERSION 4u
+unsigned fvc_protocol_version(void);
+
 typedef struct {
     const char *name;            /* shown in server logs and the monitor */
     int domain_id;               /* -1: FLEXVLM_DOMAIN_ID or the DDS default domain */

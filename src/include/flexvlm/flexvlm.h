@@ -2,14 +2,9 @@
 #ifndef FLEXVLM_H
 #define FLEXVLM_H
 
-#ifdef __cplusplus
-extern "C" {
-#endif
-
-#define FLEXVLM_VERSION_MAJOR 0
-#define FLEXVLM_VERSION_MINOR 1
-#define FLEXVLM_VERSION_PATCH 0
-#define FLEXVLM_VERSION_STRING "0.1.0"
+/* FLEXVLM_VERSION_MAJOR/MINOR/PATCH/STRING, generated from project(VERSION)
+ * into the build tree and installed next to this header. */
+#include "flexvlm/version.h"
 
 #include "error.h"
 #include "case.h"
@@ -26,6 +21,14 @@ extern "C" {
 #include "dlm.h"
 #include "section_loads.h"
 #include "load_cases.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The version of the loaded library, "MAJOR.MINOR.PATCH" (static storage);
+ * equals FLEXVLM_VERSION_STRING when headers and library match. */
+const char *fv_version(void);
 
 #ifdef __cplusplus
 }

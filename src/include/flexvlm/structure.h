@@ -7,6 +7,7 @@
 #define FLEXVLM_STRUCTURE_H
 
 #include "error.h"
+#include "mesh.h"
 #include "section_item.h"
 
 #ifdef __cplusplus
