@@ -21,6 +21,7 @@
 #include "dlm.h"
 #include "section_loads.h"
 #include "load_cases.h"
+#include "mapping.h"
 
 #ifdef __cplusplus
 extern "C" {
