@@ -4,3 +4,12 @@
 if(TARGET flexvlm_ccx)
   fv_add_test(test_wingbox test_wingbox.c LIBS flexvlm_ccx PkgConfig::CJSON LABELS "ccx;wingbox" TIMEOUT 300)
 endif()
+
+# The box coupled to the lattice through the mapping (structure.input, the
+# CalculiX client's user model) against `flexvlm coupled` on the beam case.
+if(TARGET flexvlm_ccx AND TARGET flexvlm_cli AND EXISTS ${PROJECT_SOURCE_DIR}/clients/ccx/ccx_model.c)
+  fv_add_test(test_wingbox_coupled test_wingbox_coupled.c ../cli/clirun.c LIBS flexvlm_ccx PkgConfig::CJSON
+              LABELS "ccx;wingbox" TIMEOUT 600)
+  target_include_directories(test_wingbox_coupled PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
+  add_dependencies(test_wingbox_coupled flexvlm_cli)
+endif()
