@@ -2,8 +2,8 @@
 """Twist of the wing box along the span under a tip torque: CalculiX on the
 box that wingbox_inp.py writes (its default options unless given after
 --), Saint-Venant's T y / GJ (what the flexvlm beam does) and Vlasov's
-solution with the root's warping held. Needs ccx in PATH, numpy and
-matplotlib (Debian's /usr/bin/python3).
+solution with the root's warping held. Needs ccx in PATH and matplotlib
+(Debian's /usr/bin/python3).
 
     /usr/bin/python3 examples/wingbox/plot_twist.py docs/figures/wingbox_twist.png [-- generator options]
 """
