@@ -5,11 +5,13 @@
  * chordwise panel centres on the mid-plane, on no structural node), mapped
  * with the Wendland C2 spline (auto support radius, CHOLMOD). Prints the
  * build time, the apply times (displace: H u; forces: H^T f; medians of 21
- * runs each), the support radius, the factor's nonzeros and the condition
- * estimate; and, as a sanity figure, the relative force and moment errors
- * of one transfer. --tps also times the dense thin-plate spline on one skin
- * of 4 000 points (80 x 50); --radius R sets the Wendland support radius
- * [m] instead of the automatic one. Nothing is asserted on time.
+ * runs each), each by the wall clock and by the process's CPU time (on a
+ * shared machine the wall clock also counts waiting), the support radius,
+ * the factor's nonzeros and the condition estimate; and, as a sanity
+ * figure, the relative force and moment errors of one transfer. --tps also
+ * times the dense thin-plate spline on one skin of 4 000 points (80 x 50);
+ * --radius R sets the Wendland support radius [m] instead of the automatic
+ * one. Nothing is asserted on time.
  *
  *   build-dir/bench/bench_mapping [--tps] [--radius R]
  */
@@ -25,6 +27,15 @@ static double now_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* process CPU time (all threads): less disturbed than the wall clock by
+ * other work on a shared machine */
+static double cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -54,12 +65,12 @@ static int run(const char *name, fv_rbf_kernel kernel, double radius, int ns, co
     o.support_radius = radius;
     fv_mapping *m;
     fv_error err;
-    double t0 = now_s();
+    double t0 = now_s(), c0 = cpu_s();
     if (fv_mapping_create(&o, ns, xs, na, xa, &m, &err)) {
         fprintf(stderr, "bench_mapping: %s\n", err.msg);
         return 1;
     }
-    double t_build = now_s() - t0;
+    double t_build = now_s() - t0, c_build = cpu_s() - c0;
     fv_mapping_info info;
     fv_mapping_get_info(m, &info);
     double *us = malloc(sizeof(double) * 3 * ns), *fs = malloc(sizeof(double) * 3 * ns);
@@ -75,17 +86,21 @@ static int run(const char *name, fv_rbf_kernel kernel, double radius, int ns, co
         fa[3 * j + 2] = 10.0 * (1.0 - xa[3 * j + 1]);
     }
     enum { REP = 21 };
-    double td[REP], tf[REP];
+    double td[REP], tf[REP], cd[REP], cf[REP];
     for (int r = 0; r < REP; r++) {
-        double a = now_s();
+        double a = now_s(), ca = cpu_s();
         fv_mapping_displace(m, us, ua, &err);
-        double b = now_s();
+        double b = now_s(), cb = cpu_s();
         fv_mapping_forces(m, fa, fs, &err);
         td[r] = b - a;
         tf[r] = now_s() - b;
+        cd[r] = cb - ca;
+        cf[r] = cpu_s() - cb;
     }
     qsort(td, REP, sizeof(double), cmp_d);
     qsort(tf, REP, sizeof(double), cmp_d);
+    qsort(cd, REP, sizeof(double), cmp_d);
+    qsort(cf, REP, sizeof(double), cmp_d);
     double Fa[3] = {0}, Fs[3] = {0}, Ma[3] = {0}, Ms[3] = {0}, fsc = 0, msc = 0;
     for (int pass = 0; pass < 2; pass++) {
         int n = pass ? ns : na;
@@ -111,9 +126,10 @@ static int run(const char *name, fv_rbf_kernel kernel, double radius, int ns, co
         em = fmax(em, fabs(Ms[k] - Ma[k]) / msc);
     }
     printf("%s: %d structural, %d aero points, kernel %s\n", name, ns, na, fv_rbf_kernel_name(info.kernel));
-    printf("  build_s %.3f (info.t_build %.3f)\n", t_build, info.t_build);
-    printf("  displace_ms %.2f  forces_ms %.2f  apply_ms %.2f (medians of %d)\n", 1e3 * td[REP / 2],
-           1e3 * tf[REP / 2], 1e3 * (td[REP / 2] + tf[REP / 2]), REP);
+    printf("  build_s %.3f (info.t_build %.3f, cpu %.3f)\n", t_build, info.t_build, c_build);
+    printf("  displace_ms %.2f  forces_ms %.2f  apply_ms %.2f (medians of %d; cpu %.2f %.2f %.2f)\n",
+           1e3 * td[REP / 2], 1e3 * tf[REP / 2], 1e3 * (td[REP / 2] + tf[REP / 2]), REP, 1e3 * cd[REP / 2],
+           1e3 * cf[REP / 2], 1e3 * (cd[REP / 2] + cf[REP / 2]));
     printf("  support_radius_m %.4f  factor_nnz %ld  condition %.3e  max_aero_distance_m %.4f\n",
            info.support_radius, info.nnz, info.condition, info.max_distance);
     printf("  force_error %.1e  moment_error %.1e (relative)\n", ef, em);
