@@ -106,6 +106,9 @@ def main(argv):
     p.add_argument("--elastic-axis", type=float, default=0.33, help="chord fraction (0.33)")
     p.add_argument("--cg", type=float, default=0.43, help="centre of mass, chord fraction (0.43)")
     p.add_argument("--width", type=float, default=0.26, help="box width, chord fraction (0.26: spars at 20 and 46 %%)")
+    p.add_argument("--inertia", type=float,
+                   help="torsional inertia about the elastic axis [kg m]: sets --width so that the web "
+                   "masses give it (with --density 0; the Goland beam's is 8.6429)")
     p.add_argument("--depth", type=float, default=0.30, help="box depth between skin mid-surfaces [m] (0.30)")
     p.add_argument("--EI", type=float, default=9.7734e6, help="flap bending stiffness [N m^2]")
     p.add_argument("--GJ", type=float, default=0.98768e6, help="torsional stiffness [N m^2]")
@@ -133,6 +136,16 @@ def main(argv):
         p.error("--density: must be >= 0")
 
     G = a.E / (2.0 * (1.0 + a.nu))
+    if a.inertia is not None:
+        # I = m (b^2 / 4 + <z^2>), <z^2> the mean z^2 of one web's nodes
+        # (trapezoidal weights over the depth, as the masses are spread)
+        if a.density != 0.0:
+            p.error("--inertia: only with --density 0 (the shells' own inertia would depend on the width)")
+        zz = sum((0.5 if l in (0, a.n_height) else 1.0) / a.n_height * (-0.5 * a.depth + a.depth * l / a.n_height) ** 2
+                 for l in range(a.n_height + 1))
+        if not a.inertia > a.mass * zz:
+            p.error("--inertia: must be > %g kg m (the masses' own depth)" % (a.mass * zz))
+        a.width = 2.0 * math.sqrt(a.inertia / a.mass - zz) / a.chord
     b, h, L = a.width * a.chord, a.depth, a.span
     x_ea, x_cg = a.elastic_axis * a.chord, a.cg * a.chord
     xf, xr = x_ea - b / 2, x_ea + b / 2

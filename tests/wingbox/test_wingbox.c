@@ -451,10 +451,14 @@ static void row(const char *q, double box_, double beam_, double closed)
 int main(void)
 {
     const double P = 1000.0, T = 1000.0;
-    box g, u0;
-    if (box_open(&g, "") != 0 || box_open(&u0, "--nu 0 --cg 0.33") != 0) {
+    box g, u0, gi;
+    memset(&u0, 0, sizeof u0);
+    memset(&gi, 0, sizeof gi);
+    if (box_open(&g, "") != 0 || box_open(&u0, "--nu 0 --cg 0.33") != 0 || box_open(&gi, "--inertia 8.6429") != 0) {
         FVT_CHECK(!"generated the boxes");
         box_close(&g);
+        box_close(&u0);
+        box_close(&gi);
         return fvt_finish("wingbox");
     }
 
@@ -468,6 +472,14 @@ int main(void)
         FVT_CHECK(cJSON_IsNumber(v));
         if (cJSON_IsNumber(v))
             FVT_REL(prop(&g, keys[i]), v->valuedouble, 1e-9);
+    }
+    /* --inertia widens the box until the web masses give the Goland beam's
+     * torsional inertia; EI, GJ, m and the mass centre stay */
+    FVT_REL(prop(&gi, "torsional_inertia"), 8.6429, 1e-9);
+    for (int i = 0; i < 4; i++) {
+        const cJSON *v = cJSON_GetObjectItemCaseSensitive(st, keys[i]);
+        if (cJSON_IsNumber(v))
+            FVT_REL(prop(&gi, keys[i]), v->valuedouble, 1e-9);
     }
     cJSON_Delete(gc);
 
@@ -517,8 +529,10 @@ int main(void)
     freq_result fg, f0;
     memset(&fg, 0, sizeof fg);
     memset(&f0, 0, sizeof f0);
-    int okg = frequencies(&g, &fg) == 0, ok0 = frequencies(&u0, &f0) == 0;
-    FVT_CHECK(okg && ok0);
+    freq_result fi;
+    memset(&fi, 0, sizeof fi);
+    int okg = frequencies(&g, &fg) == 0, ok0 = frequencies(&u0, &f0) == 0, oki = frequencies(&gi, &fi) == 0;
+    FVT_CHECK(okg && ok0 && oki);
 
     printf("\n| quantity | box (ccx) | beam (flexvlm) | closed form | box/beam - 1 [%%] | box/closed - 1 [%%] |\n");
     printf("|---|---|---|---|---|---|\n");
@@ -529,6 +543,8 @@ int main(void)
     row("twist rate 70-80 % span [rad/m] (closed T/GJ)", rate, thbt / L, T / GJ);
     row("1st bending, coupled box [Hz]", fg.f_box[0], fg.f_beam[0], fg.f_closed[0]);
     row("1st torsion, coupled box [Hz]", fg.f_box[1], fg.f_beam[1], fg.f_closed[1]);
+    row("1st bending, Goland inertia (--inertia) [Hz]", fi.f_box[0], fi.f_beam[0], fi.f_closed[0]);
+    row("1st torsion, Goland inertia (--inertia) [Hz]", fi.f_box[1], fi.f_beam[1], fi.f_closed[1]);
     row("1st bending, nu = 0, cg on axis [Hz]", f0.f_box[0], f0.f_beam[0], f0.f_closed[0]);
     row("1st torsion, nu = 0, cg on axis [Hz]", f0.f_box[1], f0.f_beam[1], f0.f_closed[1]);
     double EG = prop(&u0, "E") * prop(&u0, "warping_constant") /
@@ -538,6 +554,7 @@ int main(void)
     printf("|   (Vlasov, root warping held: %.6g Hz, box/Vlasov - 1 = %+.2f %%; with 1e-3 of the warping "
            "stiffness: %.6g Hz) |\n",
            f_vl, 100 * (f0.f_box[1] / f_vl - 1), f_vl0);
+    printf("MAC box-beam: Goland inertia %.4f %.4f\n", fi.mac[0], fi.mac[1]);
     printf("MAC box-beam: coupled %.4f %.4f, uncoupled %.4f %.4f; tip twist under the force %.3g rad, "
            "tip deflection under the torque %.3g m\n",
            fg.mac[0], fg.mac[1], f0.mac[0], f0.mac[1], th_force, w_torque);
@@ -569,9 +586,16 @@ int main(void)
     FVT_REL(f_vl0, f0.f_closed[1], 6e-3);   /* a 2.3 cm warping boundary layer: +0.4 % */
     FVT_REL(f0.f_box[1], f_vl, 0.02);
     FVT_CHECK(fg.f_box[1] > 1.05 * fg.f_beam[1] && fg.f_box[1] < 1.25 * fg.f_beam[1]);
+    /* the box wide enough for the Goland inertia (spars at 7 and 59 %) has
+     * four times the warping constant: bending 1.7 % above the beam (the
+     * stiffer torsion, coupled by the mass offset), torsion 33 % */
+    FVT_CHECK(fi.mac[0] > 0.97 && fi.mac[1] > 0.95);
+    FVT_REL(fi.f_box[0], fi.f_beam[0], 0.03);
+    FVT_CHECK(fi.f_box[1] > 1.2 * fi.f_beam[1] && fi.f_box[1] < 1.5 * fi.f_beam[1]);
 
     free(u);
     box_close(&g);
     box_close(&u0);
+    box_close(&gi);
     return fvt_finish("wingbox");
 }
