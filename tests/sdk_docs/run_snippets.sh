@@ -25,6 +25,10 @@
 #   <!-- sdk-snippet: program -->   a whole program: compiled, linked, and
 #                                   run with the test's server up; it must
 #                                   exit 0 (its own checks decide)
+#   <!-- sdk-snippet: failover -->  a whole program run beside a pool of two
+#                                   servers: when it prints the line
+#                                   "kill server ID" the test SIGKILLs that
+#                                   server; it must exit 0
 # Snippets are written to BUILD_DIR/snippets/ with #line directives, so a
 # compiler error names the line of docs/SDK.md.
 #
@@ -34,10 +38,12 @@
 # for the snippet's. So snippets see this build's flags (-Werror, the
 # sanitizers of the ASan build), its headers and its libraries.
 #
-# The server: flexvlm-server from this build, on DDS domain 213 and a
+# The servers: flexvlm-server from this build, on DDS domain 213 and a
 # service partition of this run (FLEXVLM_SERVICE), so nothing else on the
-# machine can see it or be seen; CYCLONEDDS_URI comes from ctest (the
-# loopback configuration). It must stop cleanly (exit 0) at the end.
+# machine can see them or be seen; CYCLONEDDS_URI comes from ctest (the
+# loopback configuration). One serves the programs; a second joins it for
+# the failover programs. Every server not killed must stop cleanly (exit 0)
+# at the end.
 set -u
 doc=${1:?usage: run_snippets.sh DOC BUILD_DIR PROBE_SOURCE SERVER_EXE}
 bin=${2:?}
@@ -61,7 +67,7 @@ awk -v work="$work" -v docname="docs/SDK.md" '
     function flush_marker() { pending = "" }
     /^<!-- sdk-snippet: [a-z]+ -->[ \t]*$/ {
         k = $0; sub(/^<!-- sdk-snippet: /, "", k); sub(/ -->.*$/, "", k)
-        if (k != "prelude" && k != "fragment" && k != "file" && k != "program") {
+        if (k != "prelude" && k != "fragment" && k != "file" && k != "program" && k != "failover") {
             printf "BAD %d unknown snippet kind \"%s\"\n", NR, k; next
         }
         if (pending != "") printf "BAD %d marker without a ```c block after it\n", marker_line
@@ -178,10 +184,10 @@ while read -r kind raw line; do
         bad "$kind snippet at docs/SDK.md:$line does not compile ($src)"
         continue
     fi
-    if [ "$kind" = program ]; then
+    if [ "$kind" = program ] || [ "$kind" = failover ]; then
         if link "$obj" "$work/program_$idx" > "$work/program_$idx.link.log" 2>&1; then
-            say "ok: program at docs/SDK.md:$line links"
-            programs+=("$work/program_$idx:$line")
+            say "ok: $kind program at docs/SDK.md:$line links"
+            programs+=("$kind:$work/program_$idx:$line")
         else
             cat "$work/program_$idx.link.log"
             bad "program at docs/SDK.md:$line does not link"
@@ -191,44 +197,128 @@ done < "$work/list"
 say "$count snippets, ${#programs[@]} programs"
 [ "$count" -gt 0 ] || bad "no snippets in $doc"
 
-# ---- Running the programs against a real server ------------------------
+# ---- Running the programs against real servers -------------------------
+# run_program EXE LINE: runs it (at most 90 s), shows its output, judges it.
+run_program() {
+    local exe=$1 line=$2 rc
+    say "--- running the program at docs/SDK.md:$line"
+    timeout 90 "$exe" > "$exe.out" 2>&1
+    rc=$?
+    cat "$exe.out"
+    if [ $rc -eq 0 ]; then
+        say "ok: program at docs/SDK.md:$line exits 0"
+    else
+        bad "program at docs/SDK.md:$line exits $rc$([ $rc -eq 124 ] && echo ' (killed after 90 s)')"
+        say "--- server logs (last lines)"
+        tail -n 20 "$work"/server_*.log
+    fi
+}
+
+# run_failover EXE LINE: runs it beside two servers, SIGKILLs the one it
+# names on its line "kill server ID", and judges its exit status.
+run_failover() {
+    local exe=$1 line=$2 rc id victim="" i
+    say "--- running the failover program at docs/SDK.md:$line (two servers)"
+    timeout 120 "$exe" > "$exe.out" 2>&1 &
+    local prog=$!
+    for i in $(seq 600); do
+        id=$(sed -n 's/^kill server \([^ ]*\)$/\1/p' "$exe.out" | head -n 1)
+        [ -n "$id" ] && break
+        kill -0 "$prog" 2> /dev/null || break
+        sleep 0.1
+    done
+    if [ -n "$id" ]; then
+        for k in "${!srv_ids[@]}"; do
+            [ "${srv_ids[$k]}" = "$id" ] && victim=$k
+        done
+    fi
+    if [ -n "$victim" ]; then
+        kill -KILL "${srv_pids[$victim]}"
+        wait "${srv_pids[$victim]}" 2> /dev/null
+        say "killed server $id (SIGKILL)"
+        srv_pids[$victim]=""
+    else
+        bad "failover program at docs/SDK.md:$line named no server of ours to kill (\"$id\")"
+    fi
+    wait "$prog"
+    rc=$?
+    cat "$exe.out"
+    if [ $rc -eq 0 ]; then
+        say "ok: failover program at docs/SDK.md:$line exits 0"
+    else
+        bad "failover program at docs/SDK.md:$line exits $rc"
+        tail -n 20 "$work"/server_*.log
+    fi
+}
+
+# start_server INDEX: flexvlm-server sdkdoc-<pid>-<index> in the background.
+start_server() {
+    srv_ids[$1]=sdkdoc-$$-$1
+    "$server" --id "${srv_ids[$1]}" --workers 2 > "$work/server_$1.log" 2>&1 &
+    srv_pids[$1]=$!
+}
+
+stop_servers() {
+    local k
+    for k in "${!srv_pids[@]}"; do
+        [ -n "${srv_pids[$k]}" ] && kill -TERM "${srv_pids[$k]}" 2> /dev/null
+    done
+}
+
 if [ ${#programs[@]} -gt 0 ]; then
     export FLEXVLM_DOMAIN_ID=213
     export FLEXVLM_SERVICE=sdkdoc$$
     export OPENBLAS_NUM_THREADS=1
     unset FLEXVLM_SERVER FLEXVLM_CLIENT_ID
     [ -n "${CYCLONEDDS_URI:-}" ] || bad "CYCLONEDDS_URI is not set (ctest sets the loopback configuration)"
-    "$server" --id "sdkdoc-$$" --workers 2 > "$work/server.log" 2>&1 &
-    srv=$!
+    srv_ids=()
+    srv_pids=()
     # A test stopped by ctest's timeout (SIGTERM) or an error must not
-    # leave the server running.
-    trap 'kill -TERM "$srv" 2> /dev/null; exit 1' INT TERM
-    trap 'kill -TERM "$srv" 2> /dev/null' EXIT
+    # leave a server running.
+    trap 'stop_servers; exit 1' INT TERM
+    trap 'stop_servers' EXIT
+    # The servers still alive must stop cleanly (exit 0: in the ASan build
+    # also leak-free).
+    stop_and_check() {
+        local k pid src_rc
+        for k in "${!srv_pids[@]}"; do
+            pid=${srv_pids[$k]}
+            [ -n "$pid" ] || continue
+            kill -TERM "$pid" 2> /dev/null
+            wait "$pid"
+            src_rc=$?
+            srv_pids[$k]=""
+            if [ $src_rc -ne 0 ]; then
+                tail -n 40 "$work/server_$k.log"
+                bad "flexvlm-server ${srv_ids[$k]} exits $src_rc after the programs (want 0)"
+            else
+                say "ok: flexvlm-server ${srv_ids[$k]} stops cleanly"
+            fi
+        done
+    }
+    # The programs on one server, which then stops; the failover programs
+    # on a fresh pool of two, one of which they see killed.
+    start_server 1
     for p in "${programs[@]}"; do
-        exe=${p%%:*}
-        line=${p##*:}
-        say "--- running the program at docs/SDK.md:$line"
-        timeout 90 "$exe" > "$exe.out" 2>&1
-        rc=$?
-        cat "$exe.out"
-        if [ $rc -eq 0 ]; then
-            say "ok: program at docs/SDK.md:$line exits 0"
-        else
-            bad "program at docs/SDK.md:$line exits $rc$([ $rc -eq 124 ] && echo ' (killed after 90 s)')"
-            say "--- server log (last lines)"
-            tail -n 20 "$work/server.log"
-        fi
+        kind=${p%%:*}
+        rest=${p#*:}
+        exe=${rest%%:*}
+        line=${rest##*:}
+        [ "$kind" = program ] && run_program "$exe" "$line"
     done
-    kill -TERM "$srv" 2> /dev/null
-    wait "$srv"
-    src_rc=$?
+    stop_and_check
+    for p in "${programs[@]}"; do
+        kind=${p%%:*}
+        rest=${p#*:}
+        exe=${rest%%:*}
+        line=${rest##*:}
+        [ "$kind" = failover ] || continue
+        start_server 2
+        start_server 3
+        run_failover "$exe" "$line"
+        stop_and_check
+    done
     trap - EXIT INT TERM
-    if [ $src_rc -ne 0 ]; then
-        tail -n 40 "$work/server.log"
-        bad "flexvlm-server exits $src_rc after the programs (want 0)"
-    else
-        say "ok: flexvlm-server stops cleanly"
-    fi
 fi
 
 if [ $fail -ne 0 ]; then
