@@ -2,7 +2,8 @@
  * principal frame of the structural points, the dense thin-plate and
  * infinite-plate splines (LU of the saddle-point system, H made explicit) and
  * the Wendland C2 spline (CHOLMOD factor of the SPD kernel matrix, the
- * polynomial part through its Schur complement, H applied by solves). */
+ * polynomial part through its Schur complement, the kernel part rescaled,
+ * H applied by solves). */
 #include "map_internal.h"
 #include "map_grid.h"
 
@@ -145,6 +146,7 @@ struct fv_map_wendland {
     int *ecol;
     double *eval;
     double *Pa;     /* na x np */
+    double *ginv;   /* 1 / (E Phi^-1 1) per aero point: the rescaling of the kernel part */
     cholmod_dense *B, *X, *Y, *E; /* solve right-hand side and workspaces */
 };
 
@@ -177,6 +179,7 @@ void fv_map_wendland_free(fv_map_wendland *w)
     free(w->ecol);
     free(w->eval);
     free(w->Pa);
+    free(w->ginv);
     free(w);
 }
 
@@ -351,6 +354,32 @@ int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int
     }
     if (!rc)
         w->erow[na] = (int)nz;
+    /* Rescaling (Deparis, Forti & Quarteroni, SIAM J. Sci. Comput. 36,
+     * 2014): g = E Phi^-1 1 is the kernel part's interpolant of the constant
+     * 1, which sags between the points of a compact support (at edges
+     * most); the kernel part of the displacement is divided by it at each
+     * aero point. H stays linear, its rows at the structural points are
+     * unchanged (g = 1 there), and linear fields stay exact (their kernel
+     * part is zero); with a fixed number of neighbours per support the
+     * error then still converges instead of saturating (docs/MAPPING.md). */
+    if (!rc && !(w->ginv = malloc(sizeof(double) * (size_t)na)))
+        rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland rescaling");
+    if (!rc) {
+        double *b = w->B->x;
+        for (int i = 0; i < 3 * n; i++)
+            b[i] = i < n ? 1.0 : 0.0;
+        if (!cholmod_solve2(CHOLMOD_A, w->L, w->B, NULL, &w->X, NULL, &w->Y, &w->E, &w->cc))
+            rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland solve (CHOLMOD status %d)", w->cc.status);
+    }
+    for (int j = 0; !rc && j < na; j++) {
+        const double *al = w->X->x;
+        double g = 0;
+        for (int e = w->erow[j]; e < w->erow[j + 1]; e++)
+            g += w->eval[e] * al[w->ecol[e]];
+        /* an aero point its supports barely reach (g far below 1: not
+         * with the auto radius) is left unscaled rather than amplified */
+        w->ginv[j] = g > 0.1 ? 1.0 / g : 1.0;
+    }
     free(nb);
     fv_map_grid_free(&g);
     return rc;
@@ -403,6 +432,8 @@ int fv_map_wendland_displace(const fv_mapping *m, const double *us, double *ua, 
                 u[c] += v * gam[i + (size_t)n * c];
         }
         for (int c = 0; c < 3; c++)
+            u[c] *= w->ginv[j];
+        for (int c = 0; c < 3; c++)
             for (int k = 0; k < np; k++)
                 u[c] += w->Pa[(size_t)j * np + k] * beta[k + np * c];
         for (int c = 0; c < 3; c++)
@@ -422,7 +453,7 @@ int fv_map_wendland_forces(const fv_mapping *m, const double *fa, double *fs, fv
     for (int j = 0; j < m->na; j++) {
         const double *f = &fa[3 * j];
         for (int e = w->erow[j]; e < w->erow[j + 1]; e++) {
-            const double v = w->eval[e];
+            const double v = w->eval[e] * w->ginv[j];
             const int i = w->ecol[e];
             for (int c = 0; c < 3; c++)
                 b[i + (size_t)n * c] += v * f[c];

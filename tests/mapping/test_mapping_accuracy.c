@@ -7,8 +7,9 @@
  * thin-plate and the infinite-plate spline (the same interpolant on a flat
  * set: they must agree to round-off) and the Wendland spline with a fixed
  * 1.5 m support (non-stationary). With the automatic radius (three
- * spacings: stationary) the inside error must fall faster than h and the
- * edge error stay below 8 % (it saturates there). Then the
+ * spacings: stationary; rescaled) one level more (h = 0.03125 m, 4257
+ * points): order > 0.9 over the whole plate and > 1.5 inside at every
+ * refinement. Then the
  * absence of oscillation: a step sampled on a sparse 5 x 3 set stays within
  * a stated overshoot of the data range between the points, and a linear
  * field on it is reproduced to round-off. */
@@ -20,7 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { AX = 40, AY = 15, NA = AX * AY, LEVELS = 3 };
+enum { AX = 40, AY = 15, NA = AX * AY, LEVELS = 4 };
 
 static void field(const double *x, double *u)
 {
@@ -89,13 +90,14 @@ static void convergence(void)
         fv_map_method method;
         fv_rbf_kernel kernel;
         double radius, min_order; /* 0: the stationary bounds below */
+        int levels;
     } cases[] = {
-        {"rbf tps", FV_MAP_RBF, FV_RBF_TPS, 0, 1.8},
-        {"ips", FV_MAP_IPS, FV_RBF_AUTO, 0, 1.8},
-        {"rbf wendland R 1.5 m", FV_MAP_RBF, FV_RBF_WENDLAND_C2, 1.5, 1.8},
-        {"rbf wendland auto R", FV_MAP_RBF, FV_RBF_WENDLAND_C2, 0, 0},
+        {"rbf tps", FV_MAP_RBF, FV_RBF_TPS, 0, 1.8, 3},
+        {"ips", FV_MAP_IPS, FV_RBF_AUTO, 0, 1.8, 3},
+        {"rbf wendland R 1.5 m", FV_MAP_RBF, FV_RBF_WENDLAND_C2, 1.5, 1.8, 3},
+        {"rbf wendland auto R", FV_MAP_RBF, FV_RBF_WENDLAND_C2, 0, 0, 4},
     };
-    const int nx[LEVELS] = {17, 33, 65}, ny[LEVELS] = {5, 9, 17};
+    const int nx[LEVELS] = {17, 33, 65, 129}, ny[LEVELS] = {5, 9, 17, 33};
     static double ua_tps[LEVELS][3 * NA], ua_ips[LEVELS][3 * NA];
     printf("relative max error at %d aero points (all | at least 0.25 m inside), observed order\n", NA);
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
@@ -105,7 +107,8 @@ static void convergence(void)
         o.kernel = cases[c].kernel;
         o.support_radius = cases[c].radius;
         double e[LEVELS][2];
-        for (int l = 0; l < LEVELS; l++) {
+        const int nl = cases[c].levels;
+        for (int l = 0; l < nl; l++) {
             fv_mapping_info info;
             double *keep = c == 0 ? ua_tps[l] : c == 1 ? ua_ips[l] : NULL;
             int rc = errors(&o, nx[l], ny[l], xa, keep, e[l], &info);
@@ -120,23 +123,24 @@ static void convergence(void)
         }
         /* whole plate: the last refinement (the edges converge last);
          * inside: every refinement */
-        double order = log2(e[LEVELS - 2][0] / e[LEVELS - 1][0]);
+        double order = log2(e[nl - 2][0] / e[nl - 1][0]);
         if (cases[c].min_order > 0) {
             FVT_CHECK(order > cases[c].min_order);
-            for (int l = 1; l < LEVELS; l++)
+            for (int l = 1; l < nl; l++)
                 FVT_CHECK(log2(e[l - 1][1] / e[l][1]) > cases[c].min_order);
         } else {
-            /* stationary (R three spacings): inside, the error still falls
-             * by more than h^1 per level; along the edges it saturates at a
-             * few per cent of the field (docs/MAPPING.md) */
-            for (int l = 1; l < LEVELS; l++)
-                FVT_CHECK(log2(e[l - 1][1] / e[l][1]) > 1.0);
-            FVT_CHECK(e[LEVELS - 1][1] < 5e-3);
-            FVT_CHECK(e[LEVELS - 1][0] < 0.08);
+            /* stationary (R three spacings, rescaled): the error still
+             * converges, about as h^1.1-1.4 over the whole plate (the
+             * edges) and faster than h^1.5 inside */
+            for (int l = 1; l < nl; l++) {
+                FVT_CHECK(log2(e[l - 1][0] / e[l][0]) > 0.9);
+                FVT_CHECK(log2(e[l - 1][1] / e[l][1]) > 1.5);
+            }
+            FVT_CHECK(e[nl - 1][0] < 5e-3);
         }
     }
     double d = 0;
-    for (int l = 0; l < LEVELS; l++)
+    for (int l = 0; l < 3; l++)
         d = fmax(d, ms_maxdiff(3 * NA, ua_tps[l], ua_ips[l]));
     printf("rbf tps vs ips on the flat plate: largest difference %.2e m\n", d);
     FVT_CHECK(d < 1e-12);
