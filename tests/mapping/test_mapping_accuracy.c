@@ -12,7 +12,8 @@
  * refinement. Then the
  * absence of oscillation: a step sampled on a sparse 5 x 3 set stays within
  * a stated overshoot of the data range between the points, and a linear
- * field on it is reproduced to round-off. */
+ * field on it is reproduced to round-off. First: every spline interpolates
+ * (aero points on the structural points get the structural values). */
 #include "fvtest.h"
 #include "map_sets.h"
 
@@ -211,8 +212,45 @@ static void no_oscillation(void)
     }
 }
 
+/* the splines interpolate: aero points on the structural points get the
+ * structural values (random data), the rescaled Wendland included */
+static void interpolation(void)
+{
+    enum { IX = 21, IY = 8, NI = IX * IY };
+    double xs[3 * NI], us[3 * NI], ua[3 * NI];
+    ms_plate(IX, IY, 4.0, 1.0, 0.2, 0.1, xs);
+    unsigned seed = 31;
+    for (int p = 0; p < 3 * NI; p++)
+        us[p] = 2 * ms_rand(&seed) - 1;
+    const fv_map_method meth[4] = {FV_MAP_RBF, FV_MAP_IPS, FV_MAP_RBF, FV_MAP_RBF};
+    const fv_rbf_kernel kern[4] = {FV_RBF_TPS, FV_RBF_AUTO, FV_RBF_WENDLAND_C2, FV_RBF_WENDLAND_C2};
+    const double rad[4] = {0, 0, 0, 1.5};
+    for (int c = 0; c < 4; c++) {
+        fv_mapping_options o;
+        fv_mapping_options_default(&o);
+        o.method = meth[c];
+        o.kernel = kern[c];
+        o.support_radius = rad[c];
+        fv_mapping *m;
+        fv_error err;
+        int rc = fv_mapping_create(&o, NI, xs, NI, xs, &m, &err);
+        FVT_CHECK(rc == FV_OK);
+        if (rc) {
+            printf("interpolation: %s\n", err.msg);
+            continue;
+        }
+        FVT_CHECK(fv_mapping_displace(m, us, ua, &err) == FV_OK);
+        double d = ms_maxdiff(3 * NI, ua, us);
+        printf("interpolation at the structural points, %s %s R %.1f: largest error %.1e (data in [-1, 1])\n",
+               fv_map_method_name(meth[c]), fv_rbf_kernel_name(kern[c]), rad[c], d);
+        FVT_CHECK(d < 1e-11); /* dense systems of condition ~1e5: 7.7e-13 seen */
+        fv_mapping_destroy(m);
+    }
+}
+
 int main(void)
 {
+    interpolation();
     convergence();
     no_oscillation();
     return fvt_finish("mapping accuracy");
