@@ -7,7 +7,9 @@
  * flat structural set the linear fields are reproduced at the aero point's
  * foot on the plane (the field is extended constant along the normal), so
  * off-plane aero points move with their projection and their forces act
- * there: the test checks exactly that claim. */
+ * there: the test checks exactly that claim. The plate spline on a
+ * cambered plate conserves the force and the moment about the plane's
+ * normal only (checked; the rest printed). */
 #include "fvtest.h"
 #include "map_sets.h"
 
@@ -141,6 +143,59 @@ static void foot(int n, const double *x, double dih, double *out)
     }
 }
 
+/* ips on a cambered plate (z = 0.04 sin(pi y): its best-fit plane is
+ * z = const by symmetry): the spline sees the in-plane coordinates only, so
+ * what it reproduces exactly is what does not depend on the height, the
+ * translations and the rotation about the normal; the total force and the
+ * moment about the normal are conserved, the in-plane moment components are
+ * not (printed) */
+static void ips_cambered(void)
+{
+    enum { CX = 21, CY = 8, NCS = CX * CY, NCA = 7 * 13 };
+    double xs[3 * NCS], xa[3 * NCA], us[3 * NCS], ua[3 * NCA], want[3 * NCA], fa[3 * NCA], fs[3 * NCS];
+    ms_plate(CX, CY, 4.0, 1.0, 0.0, 0.0, xs);
+    for (int i = 0; i < NCS; i++)
+        xs[3 * i + 2] = 0.04 * sin(3.14159265358979323846 * xs[3 * i + 1]);
+    aero_lattice(7, 13, 4.0, 1.0, 0.0, 0.05, xa);
+    fv_mapping_options o;
+    fv_mapping_options_default(&o);
+    o.method = FV_MAP_IPS;
+    fv_mapping *m;
+    fv_error err;
+    int rc = fv_mapping_create(&o, NCS, xs, NCA, xa, &m, &err);
+    FVT_CHECK(rc == FV_OK);
+    if (rc) {
+        printf("ips cambered: %s\n", err.msg);
+        return;
+    }
+    const double t[3] = {0.3, -0.7, 1.1}, th[3] = {0, 0, 0.04}, x0[3] = {1.3, 0.4, -0.6};
+    ms_rigid(NCS, xs, t, th, x0, 3, us);
+    FVT_CHECK(fv_mapping_displace(m, us, ua, &err) == FV_OK);
+    ms_rigid(NCA, xa, t, th, x0, 3, want);
+    double er = ms_maxdiff(3 * NCA, ua, want) / 1.3;
+    FVT_CHECK(er <= TOL);
+    unsigned seed = 4;
+    for (int p = 0; p < 3 * NCA; p++)
+        fa[p] = (p % 3 == 2 ? 5.0 : 0.0) + 2.0 * ms_rand(&seed) - 1.0;
+    FVT_CHECK(fv_mapping_forces(m, fa, fs, &err) == FV_OK);
+    const double P[3] = {-2.1, 3.3, 0.9};
+    double Fa[3], Ma[3], Fs[3], Ms[3], sc = 0;
+    ms_resultant(NCA, xa, fa, 3, P, Fa, Ma);
+    ms_resultant(NCS, xs, fs, 3, P, Fs, Ms);
+    for (int k = 0; k < 3; k++)
+        sc = fmax(sc, fabs(Ma[k]));
+    double ef = 0;
+    for (int k = 0; k < 3; k++)
+        ef = fmax(ef, fabs(Fs[k] - Fa[k]) / fabs(Fa[2]));
+    double emz = fabs(Ms[2] - Ma[2]) / sc, emx = fabs(Ms[0] - Ma[0]) / sc, emy = fabs(Ms[1] - Ma[1]) / sc;
+    printf("ips, cambered plate (0.04 m), aero +-0.05 m: rigid motion about the normal %.1e, force %.1e, moment "
+           "about the normal %.1e; in-plane moment components off by %.1e, %.1e (not conserved)\n",
+           er, ef, emz, emx, emy);
+    FVT_CHECK(ef <= TOL);
+    FVT_CHECK(emz <= TOL);
+    fv_mapping_destroy(m);
+}
+
 int main(void)
 {
     /* a wing box 4 m x 1 m x 0.12 m: skins and spars, full 3-D */
@@ -216,6 +271,7 @@ int main(void)
     c.xeff = xa_in;
     c.rigid_rotation = 0;
     run(&c);
+    ips_cambered();
     free(box);
     return fvt_finish("mapping conservation");
 }
