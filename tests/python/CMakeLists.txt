@@ -37,3 +37,7 @@ foreach(t layout inprocess client example install)
   add_test(NAME python_${t} COMMAND ${_py} -m unittest -v test_${t} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_${t} PROPERTIES ENVIRONMENT "${_py_env}" TIMEOUT 600 LABELS python)
 endforeach()
+
+# The C side of bench_python.py (not a test: a benchmark prints figures).
+add_executable(fvpy_bench_client bench_client.c)
+target_link_libraries(fvpy_bench_client PRIVATE flexvlm_client)

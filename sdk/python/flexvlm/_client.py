@@ -163,6 +163,16 @@ class CaseHandle:
         client._lib.fvc_case_info_free(ctypes.byref(info))
         self._open = True
         self.last_info = None
+        self._pool = []
+        self._free = case._core.lib.fv_results_free
+
+    def __del__(self):
+        try:
+            for r in self._pool:
+                self._free(ctypes.byref(r))
+            self._pool = []
+        except Exception:
+            pass
 
     def loads(self, nodes=None, increment=1, iteration=1, flow=None):
         """Loads on node set ``nodes`` ((n_nodes, 3) [m]; None = undeformed)
@@ -192,7 +202,9 @@ class CaseHandle:
         for k, v in (("increment", increment), ("iteration", iteration)):
             if not isinstance(v, int) or v < 0:
                 raise BadInput("%s: an integer >= 0 expected" % k)
-        r = _lib.fv_results()
+        # a results struct of an earlier reply that is no longer referenced
+        # is reused (the library refills its arrays): no allocation per reply
+        r = self._pool.pop() if self._pool else _lib.fv_results()
         info = _lib.fvc_loads_info()
         err = _lib.fv_error()
         lib = self.client._lib
@@ -200,12 +212,19 @@ class CaseHandle:
                                    0 if a is None else a.size, ctypes.byref(f) if f is not None else None,
                                    ctypes.byref(self.client.call), ctypes.byref(r), ctypes.byref(info),
                                    ctypes.byref(err))
-        core = self.case._core.lib
         if rc:
-            core.fv_results_free(ctypes.byref(r))
+            self._release(ctypes.byref(r))
             _raise(rc, err)
         self.last_info = info
-        return Results(self.case, r, a, core.fv_results_free)
+        return Results(self.case, r, a, self._release)
+
+    def _release(self, ref):
+        """A reply's results struct back to the pool (at most two kept)."""
+        r = ref._obj
+        if len(self._pool) < 2 and r.n_nodes == self.n_nodes:
+            self._pool.append(r)
+        else:
+            self._free(ref)
 
     def close(self):
         """Closes the case on the server (fvc_close_case)."""

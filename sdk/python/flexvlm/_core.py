@@ -182,25 +182,38 @@ class Results:
         qsc = self.q * case.s_ref * case.c_ref
         self.CM = 2.0 * self.moment[1] / qsc if qsc > 0 else math.nan
 
-        def vec(p, n, w=1):
-            if not p or n == 0:
-                return np.zeros((n, w) if w > 1 else n)
-            a = np.ctypeslib.as_array(p, shape=(n * w,)).copy()
-            return a.reshape(n, w) if w > 1 else a
 
-        np_, ns, nn = r.n_panels, r.n_strips, r.n_nodes
-        self.gamma = vec(r.gamma, np_)
-        self.panel_dp = vec(r.panel_dp, np_)
-        self.panel_dcp = vec(r.panel_dcp, np_)
-        self.panel_force = vec(r.panel_force, np_, 3)
-        self.panel_point = vec(r.panel_point, np_, 3)
-        self.panel_normal = vec(r.panel_normal, np_, 3)
-        self.node_force = vec(r.node_force, nn, 3)
-        self.strip_y = vec(r.strip_y, ns)
-        self.strip_chord = vec(r.strip_chord, ns)
-        self.strip_cl = vec(r.strip_cl, ns)
-        self.strip_load = vec(r.strip_load, ns)
-        self.strip_cdi = vec(r.strip_cdi, ns)
+    # name: (field of fv_results, size attribute, values per entry). Copied
+    # from the C arrays on first access (the C struct lives as long as this
+    # object), so a loop that reads node_force only pays for node_force.
+    _ARRAYS = {
+        "gamma": ("gamma", "n_panels", 1), "panel_dp": ("panel_dp", "n_panels", 1),
+        "panel_dcp": ("panel_dcp", "n_panels", 1), "panel_force": ("panel_force", "n_panels", 3),
+        "panel_point": ("panel_point", "n_panels", 3), "panel_normal": ("panel_normal", "n_panels", 3),
+        "node_force": ("node_force", "n_nodes", 3), "strip_y": ("strip_y", "n_strips", 1),
+        "strip_chord": ("strip_chord", "n_strips", 1), "strip_cl": ("strip_cl", "n_strips", 1),
+        "strip_load": ("strip_load", "n_strips", 1), "strip_cdi": ("strip_cdi", "n_strips", 1),
+        "strip_alpha_i_deg": ("strip_alpha_i_deg", "n_strips", 1),
+        "strip_alpha_eff_deg": ("strip_alpha_eff_deg", "n_strips", 1),
+    }
+
+    def __getattr__(self, name):
+        spec = Results._ARRAYS.get(name)
+        if spec is None:
+            raise AttributeError(name)
+        field, count, w = spec
+        n = getattr(self, count)
+        p = getattr(self._r, field)
+        a = np.empty((n, w) if w > 1 else n)
+        if p and n:
+            ctypes.memmove(a.ctypes.data, p, a.nbytes)
+        else:
+            a.fill(0.0)
+        self.__dict__[name] = a
+        return a
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(Results._ARRAYS))
 
     def to_json(self):
         """The JSON text of ``flexvlm solve --json`` for this solve (the
