@@ -7,6 +7,10 @@
 if(NOT FLEXVLM_WITH_DDS)
   return()
 endif()
+if(CMAKE_VERSION VERSION_LESS 3.21)
+  message(WARNING "test_sdk_docs needs CMake >= 3.21 (C_LINKER_LAUNCHER): not built")
+  return()
+endif()
 
 # The headers as an installed SDK lays them out (<flexvlm/flexvlm.h> and
 # <flexvlm/flexvlm_client.h> side by side): the guide's programs include
