@@ -31,6 +31,11 @@ from ._errors import BadInput, ConvergenceError, Error, Timeout, Unavailable
 from ._core import Case, Results, coupled, flutter, library_path, library_version, solve
 from ._client import CaseHandle, Client
 
+# help() shows them where users meet them
+for _c in (BadInput, ConvergenceError, Error, Timeout, Unavailable, Case, Results, CaseHandle, Client):
+    _c.__module__ = __name__
+del _c
+
 try:
     from ._config import VERSION as __version__
 except ImportError:  # a source tree (not installed): the library's version

@@ -21,10 +21,10 @@ _CODE_NAMES = {
 class Error(Exception):
     """A failure reported by libflexvlm or the flexvlm service.
 
-    Attributes: ``code`` (the library's fv_code, an int; 0 for errors found
-    by the package itself before calling the library is not used: those
-    are ``FV_ERR_INVALID``), ``code_name`` ("invalid", "io", ...) and
-    ``message`` (the library's message, naming the field or step at fault).
+    Attributes: ``code`` (the library's fv_code, an int; errors the package
+    finds itself before calling the library carry ``FV_ERR_INVALID``),
+    ``code_name`` ("invalid", "io", ...) and ``message`` (the library's
+    message, naming the field or step at fault).
     """
 
     def __init__(self, message, code=FV_ERR_INVALID):
