@@ -100,4 +100,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/sdk/python/CMakeLists.txt)
 endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS calculix-ccx)
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS gnuplot-nox)
+# Stripped, as Debian ships binaries (the debug info of a RelWithDebInfo
+# build is most of the programs' size); the build tree keeps it.
+set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -36,9 +36,11 @@ t0=$(date +%s.%N)
 
 echo "== package ($dir)"
 cmake --build "$dir" -j"$(nproc)" > "$tmp/build.log" 2>&1 || { tail -50 "$tmp/build.log"; fail "build"; }
+tp0=$(date +%s.%N)
 version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$dir/CMakeCache.txt")
 rm -f "$dir"/flexvlm_*.deb
 (cd "$dir" && cpack -G DEB) > "$tmp/cpack.log" 2>&1 || { cat "$tmp/cpack.log"; fail "cpack -G DEB"; }
+tp1=$(date +%s.%N)
 deb=$dir/flexvlm_${version}_amd64.deb
 [ -f "$deb" ] || { cat "$tmp/cpack.log"; fail "no $deb"; }
 dpkg-deb -f "$deb" Package Version Architecture Depends Recommends Suggests Installed-Size
@@ -115,9 +117,11 @@ fi
 echo "== figures"
 deb_kb=$(( $(stat -c %s "$deb") / 1024 ))
 inst_kb=$(dpkg-query -W -f='${Installed-Size}' flexvlm)
-files_kb=$(dpkg -L flexvlm | while read -r f; do [ -f "$f" ] && [ ! -L "$f" ] && echo "$f"; done | xargs du -ck | tail -1 | cut -f1)
-printf 'deb %s: %d kB; Installed-Size %s kB (files on disk %s kB); apt-get install %.2f s; whole check %.1f s\n' \
-    "$(basename "$deb")" "$deb_kb" "$inst_kb" "$files_kb" "$(echo "$ti1 - $ti0" | bc)" "$(echo "$(date +%s.%N) - $t0" | bc)"
+files_kb=$(dpkg -L flexvlm | while read -r f; do if [ -f "$f" ] && [ ! -L "$f" ]; then echo "$f"; fi; done \
+           | xargs du -ck | tail -1 | cut -f1)
+printf 'deb %s: %d kB; Installed-Size %s kB (files on disk %s kB); cpack %.1f s; apt-get install %.2f s; whole check %.1f s\n' \
+    "$(basename "$deb")" "$deb_kb" "$inst_kb" "$files_kb" "$(echo "$tp1 - $tp0" | bc)" "$(echo "$ti1 - $ti0" | bc)" \
+    "$(echo "$(date +%s.%N) - $t0" | bc)"
 cd /
 apt-get remove -y flexvlm > "$tmp/remove.log" 2>&1 || { cat "$tmp/remove.log"; fail "apt-get remove"; }
 installed=0
