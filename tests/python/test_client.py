@@ -104,5 +104,27 @@ class DeadServer(unittest.TestCase):
             s.stop()
 
 
+class StoppedServer(unittest.TestCase):
+    def test_stopped_server_times_out(self):
+        # SIGSTOP: alive by its liveliness lease for a while, but silent
+        import signal
+        s = Server(DOMAIN + 2)
+        try:
+            case = flexvlm.Case.from_file(example("ae249_flexible.json"))
+            with flexvlm.Client(name="py-stopped", server=s.server_id, timeout=0.5, retries=1) as c:
+                h = c.open_case(case)
+                h.loads()
+                s.proc.send_signal(signal.SIGSTOP)
+                try:
+                    with self.assertRaises(flexvlm.Timeout) as e:
+                        h.loads(iteration=2)
+                    self.assertIn("no reply", str(e.exception))
+                    self.assertEqual(e.exception.code_name, "io")
+                finally:
+                    s.proc.send_signal(signal.SIGCONT)
+        finally:
+            s.stop()
+
+
 if __name__ == "__main__":
     unittest.main()

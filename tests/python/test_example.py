@@ -21,7 +21,7 @@ from fvpy import CLI, SOURCE, Server, example, run_cli
 sys.path.insert(0, os.path.join(SOURCE, "examples", "sdk", "python"))
 import beam_cosim  # noqa: E402
 
-DOMAIN = 223
+DOMAIN = 225
 EPS = 1e-4
 
 
