@@ -6,8 +6,11 @@ if(TARGET flexvlm_ccx)
 endif()
 
 # The box coupled to the lattice through the mapping (structure.input, the
-# CalculiX client's user model) against `flexvlm coupled` on the beam case.
-if(TARGET flexvlm_ccx AND TARGET flexvlm_cli AND EXISTS ${PROJECT_SOURCE_DIR}/clients/ccx/ccx_model.c)
+# CalculiX client's user model) against `flexvlm coupled` on the beam case;
+# registered once the client's header documents structure.input.
+file(STRINGS ${PROJECT_SOURCE_DIR}/clients/ccx/fvccx.h _fvccx_user_model REGEX "structure\\.input")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/clients/ccx/fvccx.h)
+if(TARGET flexvlm_ccx AND TARGET flexvlm_cli AND _fvccx_user_model)
   fv_add_test(test_wingbox_coupled test_wingbox_coupled.c ../cli/clirun.c LIBS flexvlm_ccx PkgConfig::CJSON
               LABELS "ccx;wingbox" TIMEOUT 600)
   target_include_directories(test_wingbox_coupled PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
