@@ -21,6 +21,13 @@ typedef struct {
  * as absent (a flat plate's normal, a straight line's cross directions). */
 #define FV_MAP_RANK_TOL 1e-6
 
+/* A spline system whose condition estimate exceeds this is refused: its
+ * solution would carry no correct digit. The Wendland figure (CHOLMOD's
+ * diagonal ratio) is a lower bound that round-off caps near 1e16, so its
+ * limit is lower; healthy Wendland systems are below 1e3. */
+#define FV_MAP_COND_MAX 1e15
+#define FV_MAP_COND_MAX_SPARSE 1e12
+
 int fv_map_frame_build(const double *x, int n, fv_map_frame *f, fv_error *err);
 void fv_map_frame_apply(const fv_map_frame *f, const double x[3], double y[3]);
 

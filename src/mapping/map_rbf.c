@@ -118,6 +118,13 @@ int fv_map_dense_build(fv_mapping *m, int kernel, const double *ys, const double
                      kernel == 0 ? "thin-plate spline" : "infinite-plate spline", n, (int)info);
     if (!rc && LAPACKE_dgecon(LAPACK_COL_MAJOR, '1', N, M, N, anorm, &rcond) == 0)
         m->condition = rcond > 0 ? 1.0 / rcond : INFINITY;
+    /* factored, but H would be noise: points closer than the duplicate
+     * test catches, or a nearly straight set */
+    if (!rc && !(m->condition < FV_MAP_COND_MAX))
+        rc = fv_fail(err, FV_ERR_SINGULAR,
+                     "mapping: %s system of %d structural points is numerically singular (condition %.2g): nearly "
+                     "coincident or nearly collinear points?",
+                     kernel == 0 ? "thin-plate spline" : "infinite-plate spline", n, m->condition);
     /* The system is symmetric, so the columns of M^-1 B are the rows of
      * H = B^T M^-1 [I; 0]: H stays in B, aero point j's row at column j. */
     if (!rc && (info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', N, na, M, N, ipiv, B, N)))
@@ -277,6 +284,11 @@ int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int
         double rcond = cholmod_rcond(w->L, &w->cc);
         m->condition = rcond > 0 ? 1.0 / rcond : INFINITY;
         m->nnz = (long)w->cc.lnz;
+        if (!(m->condition < FV_MAP_COND_MAX_SPARSE))
+            rc = fv_fail(err, FV_ERR_SINGULAR,
+                         "mapping: Wendland matrix of %d structural points is numerically singular (condition "
+                         "estimate %.2g): nearly coincident points?",
+                         n, m->condition);
     }
     cholmod_free_sparse(&A, &w->cc);
     free(Ap);

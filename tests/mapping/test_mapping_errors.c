@@ -121,6 +121,19 @@ int main(void)
     b.method = FV_MAP_NEAREST;
     expect("collinear, nearest", &b, 11, line, NA, aero, FV_OK, NULL, NULL);
 
+    /* two points 5e-10 m (1.2e-10 of the diagonal) apart: past the duplicate
+     * test, but numerically singular systems */
+    memcpy(bad, plate, sizeof bad);
+    bad[3 * 40] = plate[3 * 39] + 5e-10;
+    bad[3 * 40 + 1] = plate[3 * 39 + 1];
+    b = o;
+    b.kernel = FV_RBF_TPS;
+    expect("nearly coincident points, tps", &b, NP, bad, NA, aero, FV_ERR_SINGULAR, "numerically singular", NULL);
+    b.kernel = FV_RBF_WENDLAND_C2;
+    b.support_radius = 0.5;
+    expect("nearly coincident points, wendland", &b, NP, bad, NA, aero, FV_ERR_SINGULAR, "numerically singular",
+           NULL);
+
     /* the plate spline sees a wing box's two skins as one plane */
     int nbox = ms_box(9, 4, 3, 4.0, 1.0, 0.1, NULL);
     double box[3 * 200];
