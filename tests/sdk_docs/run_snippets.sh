@@ -41,9 +41,9 @@
 # The servers: flexvlm-server from this build, on DDS domain 213 and a
 # service partition of this run (FLEXVLM_SERVICE), so nothing else on the
 # machine can see them or be seen; CYCLONEDDS_URI comes from ctest (the
-# loopback configuration). One serves the programs; a second joins it for
-# the failover programs. Every server not killed must stop cleanly (exit 0)
-# at the end.
+# loopback configuration). One serves the programs and is then stopped;
+# each failover program gets a fresh pool of two. Every server not killed
+# must stop cleanly (exit 0; in the ASan build that includes no leaks).
 set -u
 doc=${1:?usage: run_snippets.sh DOC BUILD_DIR PROBE_SOURCE SERVER_EXE}
 bin=${2:?}
