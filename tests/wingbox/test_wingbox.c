@@ -496,14 +496,12 @@ int main(void)
     double th_v = T / GJ * (L - tanh(k * L) / k);
 
     double w_force = NAN, th_force = NAN, w_force0 = NAN, th_tip = NAN, rate = NAN, w_torque = NAN;
-    double wb, thb, wbt, thbt, dummy;
+    /* the beam: tip deflection under the force, tip twist under the torque */
+    double wb = NAN, thbt = NAN, dummy = NAN;
     fv_beam *beam = beam_of(&g, 48);
     FVT_CHECK(beam != NULL);
     FVT_CHECK(beam && beam_static(beam, P, 0, &wb, &dummy) == FV_OK);
     FVT_CHECK(beam && beam_static(beam, 0, T, &dummy, &thbt) == FV_OK);
-    wbt = dummy;
-    (void)wbt;
-    thb = 0;
     fv_beam_destroy(beam);
 
     if (static_run(&g, P, 0, u) == 0)
@@ -558,7 +556,6 @@ int main(void)
     printf("MAC box-beam: coupled %.4f %.4f, uncoupled %.4f %.4f; tip twist under the force %.3g rad, "
            "tip deflection under the torque %.3g m\n",
            fg.mac[0], fg.mac[1], f0.mac[0], f0.mac[1], th_force, w_torque);
-    (void)thb;
 
     /* Tolerances. Bending: the spars carry it, their shear flexibility is
      * 0.05 % of the deflection; with nu = 0.33 the clamped root holds the
