@@ -386,7 +386,7 @@ contains
     type(fv_error) :: err
     character(kind=c_char), allocatable, target :: cname(:), cserver(:)
     character(len=:), allocatable :: m
-    m = ''
+    allocate(character(len=0) :: m)
     body: block
        if (c_associated(client%ptr)) then
           rc = fail(m, FV_ERR_INVALID, 'flexvlm_connect: client: already connected')
@@ -479,7 +479,7 @@ contains
     type(c_ptr) :: pcall
     type(fv_error) :: err
     character(len=:), allocatable :: m
-    m = ''
+    allocate(character(len=0) :: m)
     body: block
        if (.not. c_associated(client%ptr)) then
           rc = fail(m, FV_ERR_INVALID, 'flexvlm_open_case: client: not connected')
@@ -529,7 +529,7 @@ contains
     type(c_ptr) :: pcall
     type(fv_error) :: err
     character(len=:), allocatable :: m
-    m = ''
+    allocate(character(len=0) :: m)
     body: block
        if (.not. cs%is_open) then
           rc = fail(m, FV_ERR_INVALID, 'flexvlm_close_case: case: not open')
@@ -557,7 +557,7 @@ contains
     integer :: rc
     real(c_double), pointer :: p(:, :)
     character(len=:), allocatable :: m
-    m = ''
+    allocate(character(len=0) :: m)
     body: block
        if (.not. cs%is_open .or. .not. c_associated(cs%info%nodes)) then
           rc = fail(m, FV_ERR_INVALID, 'flexvlm_case_nodes: case: not open')
@@ -613,7 +613,7 @@ contains
     integer(c_int) :: inc, it, nval
     character(len=64) :: shape_txt
     character(len=:), allocatable :: m
-    m = ''
+    allocate(character(len=0) :: m)
     body: block
        if (.not. c_associated(client%ptr)) then
           rc = fail(m, FV_ERR_INVALID, 'flexvlm_request_loads: client: not connected')
@@ -741,7 +741,7 @@ contains
     type(fv_error) :: err
     character(kind=c_char), allocatable, target :: cname(:)
     character(len=:), allocatable :: m
-    m = ''
+    allocate(character(len=0) :: m)
     body: block
        if (.not. c_associated(client%ptr)) then
           rc = fail(m, FV_ERR_INVALID, 'flexvlm_publish_iteration: client: not connected')

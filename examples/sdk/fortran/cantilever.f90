@@ -108,9 +108,22 @@ program fv_cantilever
   rc = flexvlm_close_case(client, cs, msg)
   if (rc /= FV_OK) call die('close: ' // msg, 1)
   call flexvlm_disconnect(client)
+  call release()
   if (.not. converged) call die('not converged in --max-iter iterations', 1)
 
 contains
+
+  ! A main program's allocatables are never freed by the language (they
+  ! live as long as the program): free them, so that a leak checker sees
+  ! only real leaks.
+  subroutine release()
+    deallocate(case_path, name, x0, ea, K, f, u, us)
+    if (allocated(out_path)) deallocate(out_path)
+    if (allocated(msg)) deallocate(msg)
+    if (allocated(x)) deallocate(x)
+    loads = flexvlm_loads()
+    cs = flexvlm_case()
+  end subroutine release
 
   subroutine usage(unit)
     integer, intent(in) :: unit
