@@ -14,12 +14,12 @@ set_tests_properties(test_fortran_layout PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_
 
 # Installs the whole build into a temporary prefix (so it runs after a full
 # build, as ctest does), builds examples/sdk/fortran out of tree against it
-# and runs it against a real server and monitor (DDS domain 197).
+# and runs it against a real server and monitor (DDS domain 186).
 if(FLEXVLM_WITH_DDS)
   # Every wrapper of the module, refusals included, against a real server
-  # (DDS domain 198).
+  # (DDS domain 187).
   add_test(NAME test_fortran_api COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_server.sh
-    $<TARGET_FILE:flexvlm-server> 198 $<TARGET_FILE:fvf_test_api> ${PROJECT_SOURCE_DIR}/examples/ae249_4x10.json)
+    $<TARGET_FILE:flexvlm-server> 187 $<TARGET_FILE:fvf_test_api> ${PROJECT_SOURCE_DIR}/examples/ae249_4x10.json)
   set_tests_properties(test_fortran_api PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 120
     LABELS "fortran;server")
 

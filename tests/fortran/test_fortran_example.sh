@@ -3,7 +3,7 @@
 # into a temporary prefix, examples/sdk/fortran is built OUT OF TREE against
 # that prefix only (its Makefile with pkg-config, and its CMakeLists.txt when
 # the install has the flexvlm CMake package), a real flexvlm-server and a
-# real flexvlm-monitor are started on this test's own DDS domain (197) and
+# real flexvlm-monitor are started on this test's own DDS domain (186) and
 # service partition, and fv_cantilever couples its own linear cantilever to
 # the server until converged. Asserted:
 #  - the run converged (fixed-point residual below 1e-10);
@@ -25,7 +25,7 @@ set -euo pipefail
 build=$1 src=$2 server=$3 monitor=$4 sanitize=$5 fc=$6 cmake=$7
 py=/usr/bin/python3
 : "${CYCLONEDDS_URI:?CYCLONEDDS_URI is not set: refusing to run DDS processes}"
-export FLEXVLM_DOMAIN_ID=197
+export FLEXVLM_DOMAIN_ID=186
 export FLEXVLM_SERVICE=flexvlm.test.fortran.$$
 export OPENBLAS_NUM_THREADS=1
 
