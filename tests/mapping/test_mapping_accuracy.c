@@ -116,6 +116,8 @@ static void convergence(void)
             FVT_CHECK(rc == FV_OK);
             if (rc)
                 return;
+            if (cases[c].kernel == FV_RBF_WENDLAND_C2 && cases[c].radius == 0) /* the rule: 3 spacings */
+                FVT_NEAR(info.support_radius, 3.0 * 4.0 / (nx[l] - 1), 1e-12);
             printf("  %-22s h %.4f  n %4d  R %.3f cond %.2e  error %.3e | %.3e", cases[c].name, 4.0 / (nx[l] - 1),
                    nx[l] * ny[l], info.support_radius, info.condition, e[l][0], e[l][1]);
             if (l > 0)

@@ -27,6 +27,7 @@ typedef struct {
     const double *xs, *xa;
     const double *xeff; /* where linear fields are reproduced: xa, or its foot on a flat structure */
     int rigid_rotation; /* 0 for nearest */
+    int dense_np;       /* tps/ips: expected polynomial columns (0 = not checked) */
 } map_case;
 
 static void run(const map_case *c)
@@ -44,6 +45,8 @@ static void run(const map_case *c)
     FVT_CHECK(fv_mapping_n_struct(m) == ns && fv_mapping_n_aero(m) == na);
     fv_mapping_info info;
     fv_mapping_get_info(m, &info);
+    if (c->dense_np) /* the polynomial's rank: 4 on a 3-D set, 3 on a flat one */
+        FVT_CHECK(info.nnz == (long)(ns + c->dense_np) * (ns + c->dense_np));
     double *us = malloc(sizeof(double) * (size_t)dof * ns), *fs = malloc(sizeof(double) * (size_t)dof * ns);
     double *ua = malloc(sizeof(double) * 3 * na), *fa = malloc(sizeof(double) * 3 * na);
     double *want = malloc(sizeof(double) * 3 * na);
@@ -211,7 +214,9 @@ int main(void)
     map_case c = {.name = "rbf tps, wing box", .o = o, .ns = nbox, .na = NA, .xs = box, .xa = xa_mid,
                   .xeff = xa_mid, .rigid_rotation = 1};
     c.o.kernel = FV_RBF_TPS;
+    c.dense_np = 4;
     run(&c);
+    c.dense_np = 0;
     c.name = "rbf wendland, wing box";
     c.o.kernel = FV_RBF_WENDLAND_C2;
     run(&c);
@@ -230,6 +235,7 @@ int main(void)
     c = (map_case){.name = "rbf tps, plate, aero in plane", .o = o, .ns = NP, .na = NA, .xs = plate, .xa = xa_in,
                    .xeff = xa_in, .rigid_rotation = 1};
     c.o.kernel = FV_RBF_AUTO; /* 168 points: tps */
+    c.dense_np = 3;
     run(&c);
     c.name = "rbf tps, plate, aero off plane";
     c.xa = xa_off;
@@ -237,12 +243,14 @@ int main(void)
     run(&c);
     c.name = "rbf wendland, plate, aero off plane";
     c.o.kernel = FV_RBF_WENDLAND_C2;
+    c.dense_np = 0;
     run(&c);
     c.name = "ips, plate, aero in plane";
     c.o = o;
     c.o.method = FV_MAP_IPS;
     c.xa = xa_in;
     c.xeff = xa_in;
+    c.dense_np = 3;
     run(&c);
     c.name = "ips, plate, aero off plane";
     c.xa = xa_off;
