@@ -78,6 +78,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/examples/sdk)
 endif()
 file(GLOB _docs ${PROJECT_SOURCE_DIR}/docs/*.md)
 install(FILES README.md ${_docs} DESTINATION ${CMAKE_INSTALL_DOCDIR})
+if(EXISTS ${PROJECT_SOURCE_DIR}/docs/figures)
+  install(DIRECTORY docs/figures DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()
 
 # cpack -G DEB: flexvlm_<version>_<arch>.deb of everything above, prefix /usr.
 set(CPACK_PACKAGE_NAME flexvlm)
