@@ -19,7 +19,9 @@
 #    centre, near the quarter chord, is ahead of the mid-chord elastic axis:
 #    wash-in), the tip deflection is positive (upward lift);
 #  - the monitor saw every published iteration, its last row (converged)
-#    carrying the example's final CL and tip deflection.
+#    carrying the example's final CL and tip deflection;
+#  - the other build of the example gives the same results to every digit;
+#  - --help exits 0, bad usage exits 2 naming the option.
 # Arguments: BUILD_DIR SOURCE_DIR SERVER MONITOR SANITIZE(0|1) FC CMAKE
 set -euo pipefail
 build=$1 src=$2 server=$3 monitor=$4 sanitize=$5 fc=$6 cmake=$7
@@ -86,6 +88,7 @@ if find "$prefix" -name 'flexvlm-config.cmake' -o -name 'flexvlmConfig.cmake' | 
     && "$cmake" --build "$work/cmake" >> "$work/cmake.log" 2>&1 \
     || { cat "$work/cmake.log"; fail "the example's CMake build against the install"; }
   [ -x "$work/cmake/fv_cantilever" ] || fail "no fv_cantilever from the CMake build"
+  exe_make=$work/make/fv_cantilever
   exe=$work/cmake/fv_cantilever
   echo "built with CMake (find_package(flexvlm), find_package(flexvlm-fortran)) and with the Makefile; running the CMake one"
 else
@@ -93,6 +96,8 @@ else
 fi
 
 # ---- Bad usage is refused before any DDS --------------------------------
+"$exe" --help > "$work/help.txt" || fail "--help exited $?"
+grep -q "^usage: fv_cantilever CASE.json" "$work/help.txt" || fail "--help: no usage line"
 set +e
 "$exe" --EI -3 x.json > /dev/null 2> "$work/usage.err"; rc=$?
 set -e
@@ -118,6 +123,16 @@ wait "$mon_pid"; mrc=$?
 set -e
 mon_pid=
 [ $mrc -eq 0 ] || { cat "$work/monitor.log"; fail "flexvlm-monitor exited $mrc (did not see the run converge?)"; }
+
+# The other build (Makefile) of the same source against the same server:
+# the same run, bit for bit (every printed digit).
+if [ -n "${exe_make:-}" ]; then
+  "$exe_make" "$case_json" --EI 1.0 --GJ 1.0 --omega 0.8 --tol 1e-10 --name fortran-test-make \
+    --out "$work/result_make.txt" > /dev/null 2>&1 || fail "the Makefile build's run failed"
+  cmp -s "$work/result.txt" "$work/result_make.txt" \
+    || { diff "$work/result.txt" "$work/result_make.txt" >&2; fail "the Makefile and CMake builds' runs differ"; }
+  echo "ok   the Makefile build's run = the CMake build's, every digit"
+fi
 
 "$py" - "$work/result.txt" "$work/monitor.csv" <<'PYEOF'
 import csv, math, sys
