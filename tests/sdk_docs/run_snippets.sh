@@ -38,7 +38,7 @@
 # for the snippet's. So snippets see this build's flags (-Werror, the
 # sanitizers of the ASan build), its headers and its libraries.
 #
-# The servers: flexvlm-server from this build, on DDS domain 213 and a
+# The servers: flexvlm-server from this build, on DDS domain 227 and a
 # service partition of this run (FLEXVLM_SERVICE), so nothing else on the
 # machine can see them or be seen; CYCLONEDDS_URI comes from ctest (the
 # loopback configuration). One serves the programs and is then stopped;
@@ -266,7 +266,7 @@ stop_servers() {
 }
 
 if [ ${#programs[@]} -gt 0 ]; then
-    export FLEXVLM_DOMAIN_ID=213
+    export FLEXVLM_DOMAIN_ID=227
     export FLEXVLM_SERVICE=sdkdoc$$
     export OPENBLAS_NUM_THREADS=1
     unset FLEXVLM_SERVER FLEXVLM_CLIENT_ID
