@@ -166,7 +166,7 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static int build_rbf(fv_mapping *m, const fv_mapping_options *o, const double *xs, const double *xa, double hmax,
+static int build_rbf(fv_mapping *m, const fv_mapping_options *o, const double *xs, const double *xa, double h10,
                      fv_error *err)
 {
     const int n = m->ns, na = m->na;
@@ -224,7 +224,7 @@ static int build_rbf(fv_mapping *m, const fv_mapping_options *o, const double *x
         else {
             double R = o->support_radius;
             if (R == 0)
-                R = fmax(FV_MAP_RADIUS_SPACINGS * hmax, FV_MAP_RADIUS_AERO * m->max_dist);
+                R = fmax(FV_MAP_RADIUS_SPACINGS * h10, FV_MAP_RADIUS_AERO * m->max_dist);
             else if (m->max_dist >= R)
                 rc = fv_fail(err, FV_ERR_INVALID,
                              "mapping.support_radius: %g m leaves aero point %d with no structural point within it "
@@ -284,9 +284,9 @@ int fv_mapping_create(const fv_mapping_options *o, int n_struct, const double *x
         rc = fv_fail(err, FV_ERR_NOMEM, "mapping: neighbour grid");
     else
         have_grid = 1;
-    double ds = diagonal(n_struct, xs), hmax = 0;
+    double ds = diagonal(n_struct, xs), h10 = 0;
     if (!rc)
-        rc = spacing(&g, "", FV_MAP_DUP_TOL * ds, spline ? FV_MAP_RADIUS_K : 1, &hmax, err);
+        rc = spacing(&g, "", FV_MAP_DUP_TOL * ds, spline ? FV_MAP_RADIUS_K : 1, &h10, err);
     /* every aero point's nearest structural point: the link of nearest and
      * beam, the distance check of all */
     double limit = o->max_distance;
@@ -311,7 +311,7 @@ int fv_mapping_create(const fv_mapping_options *o, int n_struct, const double *x
     if (have_grid)
         fv_map_grid_free(&g);
     if (!rc && spline)
-        rc = build_rbf(m, o, xs, xa, hmax, err);
+        rc = build_rbf(m, o, xs, xa, h10, err);
     if (rc) {
         fv_mapping_destroy(m);
         return rc;
