@@ -4,7 +4,7 @@ foreach(_d ${_client_dirs})
   if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)
     get_filename_component(_n ${_d} NAME)
     if(NOT FLEXVLM_WITH_DDS AND NOT _n STREQUAL "cli" AND NOT _n STREQUAL "args" AND NOT _n STREQUAL "plot"
-       AND NOT _n STREQUAL "flutter")
+       AND NOT _n STREQUAL "flutter" AND NOT _n STREQUAL "run")
       continue()
     endif()
     add_subdirectory(${_d})

@@ -31,9 +31,16 @@ target_link_libraries(flexvlm_shared PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,flexv
 # The in-process runs (clients/run, flexvlm_run.h) and what they need, by file
 # (as targets their usage requirements would name flexvlm a second time).
 if(TARGET flexvlm_run)
-  add_dependencies(flexvlm_shared flexvlm_run flexvlm_flutter flexvlm_ccx flexvlm_plot)
-  target_link_libraries(flexvlm_shared PRIVATE -Wl,--whole-archive $<TARGET_FILE:flexvlm_run>
-    $<TARGET_FILE:flexvlm_flutter> $<TARGET_FILE:flexvlm_ccx> $<TARGET_FILE:flexvlm_plot> -Wl,--no-whole-archive m)
+  set(_run_archives flexvlm_run flexvlm_flutter flexvlm_plot)
+  if(TARGET flexvlm_ccx) # CalculiX structures (not in builds without DDS)
+    list(APPEND _run_archives flexvlm_ccx)
+  endif()
+  add_dependencies(flexvlm_shared ${_run_archives})
+  set(_run_files "")
+  foreach(_a ${_run_archives})
+    list(APPEND _run_files $<TARGET_FILE:${_a}>)
+  endforeach()
+  target_link_libraries(flexvlm_shared PRIVATE -Wl,--whole-archive ${_run_files} -Wl,--no-whole-archive m)
 endif()
 target_link_options(flexvlm_shared PRIVATE "LINKER:--version-script=${_vs_core}" "LINKER:--no-undefined")
 target_include_directories(flexvlm_shared INTERFACE ${PROJECT_SOURCE_DIR}/src/include ${FLEXVLM_GENERATED_INCLUDE})

@@ -4,6 +4,9 @@
 # build tree's staged package against the build's shared libraries
 # (FLEXVLM_LIBRARY_PATH), commands and server; a failing unittest exits
 # non-zero and fails ctest.
+if(NOT TARGET flexvlm_run)
+  return()
+endif()
 fv_add_test(test_run_layer test_run_layer.c LIBS flexvlm_run LABELS python TIMEOUT 300)
 
 if(NOT FLEXVLM_WITH_DDS OR NOT TARGET flexvlm_client_shared)
