@@ -27,6 +27,14 @@ if(FLEXVLM_WITH_DDS)
   if(FLEXVLM_SANITIZE)
     set(_sanitize 1)
   endif()
+
+  # docs/FORTRAN.md's programs compile and run (DDS domain 188).
+  get_property(_moddir GLOBAL PROPERTY FLEXVLM_FORTRAN_MODDIR)
+  add_test(NAME test_fortran_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_snippets.sh ${PROJECT_SOURCE_DIR}
+    ${CMAKE_Fortran_COMPILER} ${_moddir} $<TARGET_FILE:flexvlm_fortran> $<TARGET_FILE_DIR:flexvlm_client_shared>
+    ${_sanitize} $<TARGET_FILE:flexvlm-server>)
+  set_tests_properties(test_fortran_doc PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 120
+    LABELS "fortran;server;docs")
   add_test(NAME test_fortran_example
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fortran_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
       $<TARGET_FILE:flexvlm-server> $<TARGET_FILE:flexvlm_monitor> ${_sanitize} ${CMAKE_Fortran_COMPILER}
