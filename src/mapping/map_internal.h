@@ -27,6 +27,10 @@ typedef struct {
  * limit is lower; healthy Wendland systems are below 1e3. */
 #define FV_MAP_COND_MAX 1e15
 #define FV_MAP_COND_MAX_SPARSE 1e12
+/* The dense splines hold the system and H: 8 (n + np)(n + np + n_aero)
+ * bytes. Above this many GB they are refused rather than left to swap for
+ * minutes (20 000 points: 4.9 GB and, estimated, 10 min of LU on two cores). */
+#define FV_MAP_DENSE_MAX_GB 2.0
 
 int fv_map_frame_build(const double *x, int n, fv_map_frame *f, fv_error *err);
 void fv_map_frame_apply(const fv_map_frame *f, const double x[3], double y[3]);

@@ -81,6 +81,13 @@ static double poly(int k, const double *y)
 int fv_map_dense_build(fv_mapping *m, int kernel, const double *ys, const double *ya, int np, fv_error *err)
 {
     const int n = m->ns, na = m->na, N = n + np;
+    double gb = 8.0 * N * ((double)N + na) / 1e9;
+    if (gb > FV_MAP_DENSE_MAX_GB)
+        return fv_fail(err, FV_ERR_LIMIT,
+                       "%s: the dense %s of %d structural and %d aero points needs %.1f GB (limit %.0f); use method "
+                       "rbf with the Wendland kernel",
+                       kernel == 0 ? "mapping.kernel" : "mapping.method",
+                       kernel == 0 ? "thin-plate spline" : "infinite-plate spline", n, na, gb, FV_MAP_DENSE_MAX_GB);
     double *M = malloc(sizeof(double) * (size_t)N * (size_t)N);
     double *B = malloc(sizeof(double) * (size_t)N * (size_t)na);
     lapack_int *ipiv = malloc(sizeof(lapack_int) * (size_t)N);

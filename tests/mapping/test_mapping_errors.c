@@ -134,6 +134,19 @@ int main(void)
     expect("nearly coincident points, wendland", &b, NP, bad, NA, aero, FV_ERR_SINGULAR, "numerically singular",
            NULL);
 
+    /* a dense spline too large for memory: refused before allocating */
+    {
+        enum { GX = 160, GY = 100, NG = GX * GY };
+        static double big[3 * NG];
+        ms_plate(GX, GY, 16.0, 1.0, 0.0, 0.0, big);
+        b = o;
+        b.kernel = FV_RBF_TPS;
+        expect("tps on 16 000 points", &b, NG, big, NA, aero, FV_ERR_LIMIT, "mapping.kernel", "GB (limit 2)");
+        b.method = FV_MAP_IPS;
+        expect("ips on 16 000 points", &b, NG, big, NA, aero, FV_ERR_LIMIT, "mapping.method",
+               "use method rbf with the Wendland");
+    }
+
     /* the plate spline sees a wing box's two skins as one plane */
     int nbox = ms_box(9, 4, 3, 4.0, 1.0, 0.1, NULL);
     double box[3 * 200];
