@@ -5,6 +5,7 @@ FLEXVLM_LIBRARY_PATH) imports it, finds the installed libraries through the
 libdir written at install time and solves a case."""
 
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -45,6 +46,22 @@ class Installed(unittest.TestCase):
             import flexvlm  # the build tree's, for the reference
             self.assertEqual(out["version"], flexvlm.__version__)
             self.assertEqual(out["doc"], flexvlm.solve(example("ae249_flexible.json")).to_dict())
+
+    def test_version_mismatch_refused(self):
+        # a copy of the package claiming another version than the library's
+        import flexvlm
+        with tempfile.TemporaryDirectory() as d:
+            pkg = os.path.join(d, "flexvlm")
+            shutil.copytree(os.path.dirname(flexvlm.__file__), pkg)
+            with open(os.path.join(pkg, "_config.py"), "a") as f:
+                f.write('VERSION = "99.0.0"\n')
+            env = dict(os.environ, PYTHONPATH=d)
+            p = subprocess.run([sys.executable, "-c", "import flexvlm"], env=env, cwd=d, capture_output=True,
+                               text=True)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("99.0.0", p.stderr)
+        self.assertIn(flexvlm.library_version(), p.stderr)
+        self.assertIn("versions differ", p.stderr)
 
     def test_library_path_override_must_exist(self):
         env = dict(os.environ, FLEXVLM_LIBRARY_PATH="/nonexistent")
