@@ -21,7 +21,7 @@
 #  - the monitor saw every published iteration, its last row (converged)
 #    carrying the example's final CL and tip deflection;
 #  - the other build of the example gives the same results to every digit;
-#  - --help exits 0, bad usage exits 2 naming the option.
+#  - --help exits 0; bad usage and a missing case file exit 2 naming them.
 # Arguments: BUILD_DIR SOURCE_DIR SERVER MONITOR SANITIZE(0|1) FC CMAKE
 set -euo pipefail
 build=$1 src=$2 server=$3 monitor=$4 sanitize=$5 fc=$6 cmake=$7
@@ -103,6 +103,11 @@ set +e
 set -e
 [ $rc -eq 2 ] || fail "--EI -3: exit $rc, expected 2"
 grep -q -- "--EI" "$work/usage.err" || fail "--EI -3: the message does not name --EI: $(cat "$work/usage.err")"
+set +e
+"$exe" "$work/none.json" > /dev/null 2> "$work/usage.err"; rc=$?
+set -e
+[ $rc -eq 2 ] || fail "missing case file: exit $rc, expected 2"
+grep -q "none.json' does not exist" "$work/usage.err" || fail "missing case file: $(cat "$work/usage.err")"
 
 # ---- Server, monitor, example --------------------------------------------
 "$server" --log-level warn --workers 1 > "$work/server.log" 2>&1 &

@@ -35,6 +35,7 @@ program fv_cantilever
   implicit none
   integer, parameter :: dp = c_double
   character(len=:), allocatable :: case_path, out_path, msg, name
+  character(len=:), allocatable :: a, v   ! parse_args' current option and value (freed by release)
   real(dp) :: EI = 1.0_dp, GJ = 1.0_dp, omega = 0.8_dp, tol = 1.0e-10_dp
   integer :: max_iter = 100
   type(flexvlm_client) :: client
@@ -116,13 +117,24 @@ contains
   ! A main program's allocatables are never freed by the language (they
   ! live as long as the program): free them, so that a leak checker sees
   ! only real leaks.
+  ! Also before a stop, whose exit may check for leaks while the program's
+  ! variables live only in registers.
   subroutine release()
-    deallocate(case_path, name, x0, ea, K, f, u, us)
+    if (allocated(case_path)) deallocate(case_path)
+    if (allocated(a)) deallocate(a)
+    if (allocated(v)) deallocate(v)
     if (allocated(out_path)) deallocate(out_path)
+    if (allocated(name)) deallocate(name)
     if (allocated(msg)) deallocate(msg)
+    if (allocated(x0)) deallocate(x0)
     if (allocated(x)) deallocate(x)
+    if (allocated(ea)) deallocate(ea)
+    if (allocated(K)) deallocate(K)
+    if (allocated(f)) deallocate(f)
+    if (allocated(u)) deallocate(u)
+    if (allocated(us)) deallocate(us)
     loads = flexvlm_loads()
-    cs = flexvlm_case()
+    if (.not. cs%is_open) cs = flexvlm_case()
   end subroutine release
 
   subroutine usage(unit)
@@ -140,6 +152,7 @@ contains
     character(len=*), intent(in) :: text
     integer, intent(in) :: code
     write(error_unit, '(a)') 'fv_cantilever: ' // text
+    call release()
     if (code == 2) stop 2
     stop 1
   end subroutine die
@@ -163,19 +176,18 @@ contains
     call get_command_argument(k, s)
   end function arg
 
-  function number(opt, text, lo) result(v)
+  function number(opt, text) result(v)
     character(len=*), intent(in) :: opt, text
-    real(dp), intent(in) :: lo
     real(dp) :: v
     integer :: ios
     read(text, *, iostat=ios) v
     if (ios /= 0 .or. verify(text, '0123456789+-.eEdD') /= 0) call die(opt // ': ''' // text // ''' is not a number', 2)
-    if (.not. (v > lo)) call die(opt // ': ''' // text // ''' must be above its lower bound', 2)
+    if (.not. (v > 0)) call die(opt // ': ''' // text // ''' must be > 0', 2)
   end function number
 
   subroutine parse_args()
     integer :: k, nargs, ios
-    character(len=:), allocatable :: a, v
+    logical :: exists
     name = 'fortran-cantilever'
     nargs = command_argument_count()
     k = 1
@@ -183,20 +195,21 @@ contains
        a = arg(k)
        if (a == '--help') then
           call usage(output_unit)
+          call release()
           stop
        end if
        if (a(1:min(2, len(a))) == '--') then
           if (k == nargs) call die(a // ': missing value', 2)
           select case (a)
           case ('--EI')
-             EI = number(a, arg(k + 1), 0.0_dp)
+             EI = number('--EI', arg(k + 1))
           case ('--GJ')
-             GJ = number(a, arg(k + 1), 0.0_dp)
+             GJ = number('--GJ', arg(k + 1))
           case ('--omega')
-             omega = number(a, arg(k + 1), 0.0_dp)
+             omega = number('--omega', arg(k + 1))
              if (omega > 1) call die('--omega: must be in (0, 1]', 2)
           case ('--tol')
-             tol = number(a, arg(k + 1), 0.0_dp)
+             tol = number('--tol', arg(k + 1))
           case ('--max-iter')
              v = arg(k + 1)
              read(v, *, iostat=ios) max_iter
@@ -220,6 +233,9 @@ contains
        call usage(error_unit)
        call die('CASE.json: missing', 2)
     end if
+    ! Bad input is refused before any DDS traffic.
+    inquire(file=case_path, exist=exists)
+    if (.not. exists) call die('CASE.json: ''' // case_path // ''' does not exist', 2)
   end subroutine parse_args
 
   ! Point of the elastic axis at each station i = 0..nb: the lattice node of
