@@ -196,6 +196,17 @@ class BadInput(unittest.TestCase):
         self.assertFalse(e.exception.partial["converged"])
         self.assertIn("error", e.exception.partial)
 
+    def test_closed_case(self):
+        case = flexvlm.Case.from_file(example("goland.json"))
+        r = flexvlm.solve(case)
+        case.close()
+        with self.assertRaises(flexvlm.Error) as e:
+            flexvlm.solve(case)
+        self.assertIn("closed", str(e.exception))
+        with self.assertRaises(flexvlm.Error):
+            r.to_dict()
+        self.assertEqual(r.panel_dp.shape, (case.n_panels,))  # the copies stay
+
     def test_help_reads(self):
         import pydoc
         text = pydoc.render_doc(flexvlm, renderer=pydoc.plaintext)

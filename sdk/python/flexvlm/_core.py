@@ -219,6 +219,8 @@ class Results:
         """The JSON text of ``flexvlm solve --json`` for this solve (the
         library's own writer, fv_results_json_mesh)."""
         if self._json is None:
+            if not self._case._h:
+                raise Error("case %s: closed (the results' document needs its case)" % self._case.name)
             core = self._case._core
             out = ctypes.c_void_p()
             err = _lib.fv_error()
@@ -250,6 +252,8 @@ class Results:
 
 def _as_case(case):
     if isinstance(case, Case):
+        if not case._h:
+            raise Error("case %s: closed" % case.name)
         return case
     if isinstance(case, dict):
         return Case.from_dict(case)
