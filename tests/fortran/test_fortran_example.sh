@@ -2,7 +2,8 @@
 # The Fortran example structural client, end to end: the build is installed
 # into a temporary prefix, examples/sdk/fortran is built OUT OF TREE against
 # that prefix only (its Makefile with pkg-config, and its CMakeLists.txt when
-# the install has the flexvlm CMake package), a real flexvlm-server and a
+# the install has the flexvlm CMake package, and with flexvlm-fortran's
+# package alone), a real flexvlm-server and a
 # real flexvlm-monitor are started on this test's own DDS domain (186) and
 # service partition, and fv_cantilever couples its own linear cantilever to
 # the server until converged. Asserted:
@@ -94,6 +95,25 @@ if find "$prefix" -name 'flexvlm-config.cmake' -o -name 'flexvlmConfig.cmake' | 
 else
   echo "note: the install has no flexvlm CMake package: built with the Makefile only"
 fi
+# flexvlm-fortran's own fallback, without the flexvlm package: the client
+# libraries found beside it.
+mkdir "$work/cmake_alone"
+cat > "$work/cmake_alone/CMakeLists.txt" <<CMEOF
+cmake_minimum_required(VERSION 3.20)
+project(alone LANGUAGES Fortran)
+find_package(flexvlm-fortran CONFIG REQUIRED)
+if(TARGET flexvlm::client)
+  message(FATAL_ERROR "flexvlm::client defined although the flexvlm package is disabled")
+endif()
+add_executable(fv_cantilever "$src/examples/sdk/fortran/cantilever.f90")
+target_link_libraries(fv_cantilever PRIVATE flexvlm::fortran)
+CMEOF
+"$cmake" -S "$work/cmake_alone" -B "$work/cmake_alone/b" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_DISABLE_FIND_PACKAGE_flexvlm=TRUE \
+  -DCMAKE_Fortran_COMPILER="$fc" -DCMAKE_Fortran_FLAGS="$fflags" > "$work/cmake_alone.log" 2>&1 \
+  && "$cmake" --build "$work/cmake_alone/b" >> "$work/cmake_alone.log" 2>&1 \
+  || { cat "$work/cmake_alone.log"; fail "find_package(flexvlm-fortran) without the flexvlm package"; }
+"$work/cmake_alone/b/fv_cantilever" --help > /dev/null || fail "the flexvlm-fortran-only build does not run"
+echo "ok   find_package(flexvlm-fortran) alone (the flexvlm package disabled) builds and runs the example"
 
 # ---- Bad usage is refused before any DDS --------------------------------
 "$exe" --help > "$work/help.txt" || fail "--help exited $?"
