@@ -142,6 +142,23 @@ if grep -q -- "$src" "$tmp/ex_make.log"; then
     fail "the example's make build reaches into the source tree"
 fi
 grep -E "^(cc|gcc)" "$tmp/ex_make.log" || true
+# The package version file: same major version only (the SONAME policy).
+mkdir -p "$tmp/vercheck"
+cat > "$tmp/vercheck/CMakeLists.txt" <<EOF
+cmake_minimum_required(VERSION 3.16)
+project(vercheck NONE)
+find_package(flexvlm $((major + 1)) CONFIG QUIET)
+if(flexvlm_FOUND)
+  message(FATAL_ERROR "flexvlm $version accepted for a request of major version $((major + 1))")
+endif()
+find_package(flexvlm $version CONFIG REQUIRED)
+if(NOT TARGET flexvlm::flexvlm OR NOT TARGET flexvlm::client OR NOT flexvlm_VERSION STREQUAL "$version")
+  message(FATAL_ERROR "flexvlm package: targets or version missing")
+endif()
+EOF
+cmake -S "$tmp/vercheck" -B "$tmp/vercheck/build" -DCMAKE_PREFIX_PATH="$P" > "$tmp/vercheck.log" 2>&1 \
+    || { cat "$tmp/vercheck.log"; fail "CMake package version check"; }
+echo "CMake package: $version found, major $((major + 1)) refused"
 
 step "5. installed server + the example's linear beam"
 export FLEXVLM_DOMAIN_ID=${FLEXVLM_DOMAIN_ID:-197}
