@@ -43,7 +43,12 @@ def case_of(n_chord, n_span):
 
 
 def python_client(path, n, kind):
-    """What bench_client does, from Python: the median of n requests."""
+    """What bench_client does, from Python: the median of n requests through
+    CaseHandle.loads, and of n requests as bare ctypes calls of
+    fvc_request_loads on one reused results struct, alternated request by
+    request so that both see the same server and machine."""
+    import ctypes
+    from flexvlm import _lib
     case = flexvlm.Case.from_file(path)
     with flexvlm.Client(name="bench-py") as c:
         h = c.open_case(case)
@@ -51,29 +56,23 @@ def python_client(path, n, kind):
         x = x0.copy()
         for k in range(WARMUP):
             h.loads(x, increment=0, iteration=k)
-        t = []
-        for k in range(n):
-            if kind == "changed":
-                x[:, 2] = x0[:, 2] + 1e-4 * (k + 1) * x0[:, 1]
-            t0 = time.perf_counter()
-            h.loads(x, increment=1, iteration=k + 1)
-            t.append(time.perf_counter() - t0)
-        # the same requests as bare ctypes calls with one reused results
-        # struct (what bench_client does): the layer's cost is the difference
-        import ctypes
-        from flexvlm import _lib
         lib = _lib.client().lib
         r = _lib.fv_results()
         err = _lib.fv_error()
-        raw = []
-        for k in range(n):
+        t, raw = [], []
+        for k in range(2 * n):
             if kind == "changed":
-                x[:, 2] = x0[:, 2] + 1e-4 * (n + k + 1) * x0[:, 1]
+                x[:, 2] = x0[:, 2] + 1e-4 * (k + 1) * x0[:, 1]
             t0 = time.perf_counter()
-            rc = lib.fvc_request_loads(c._h, h.handle, 1, n + k + 1, x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
-                                       x.size, None, ctypes.byref(c.call), ctypes.byref(r), None, ctypes.byref(err))
-            raw.append(time.perf_counter() - t0)
-            assert rc == 0, err.msg
+            if k % 2 == 0:
+                h.loads(x, increment=1, iteration=k + 1)
+                t.append(time.perf_counter() - t0)
+            else:
+                rc = lib.fvc_request_loads(c._h, h.handle, 1, k + 1, x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
+                                           x.size, None, ctypes.byref(c.call), ctypes.byref(r), None,
+                                           ctypes.byref(err))
+                raw.append(time.perf_counter() - t0)
+                assert rc == 0, err.msg
         _lib.core().lib.fv_results_free(ctypes.byref(r))
         h.close()
     t.sort()
