@@ -24,7 +24,8 @@ set(_py_env ${FLEXVLM_TEST_ENV}
   "OPENBLAS_NUM_THREADS=1"
   "FLEXVLM_PY_LAYOUT=$<TARGET_FILE:fvpy_layout>"
   "FLEXVLM_CLI=$<TARGET_FILE:flexvlm_cli>"
-  "FLEXVLM_SERVER_EXE=$<TARGET_FILE:flexvlm-server>")
+  "FLEXVLM_SERVER_EXE=$<TARGET_FILE:flexvlm-server>"
+  "FLEXVLM_MONITOR_EXE=$<TARGET_FILE:flexvlm_monitor>")
 if(FLEXVLM_SANITIZE)
   # The interpreter is not instrumented: the sanitizer runtimes go first,
   # and leaks are not reported (Python keeps its objects to the end; the

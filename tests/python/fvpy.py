@@ -13,6 +13,7 @@ SOURCE = os.environ.get("FLEXVLM_SOURCE_DIR", os.path.abspath(os.path.join(os.pa
 BINARY = os.environ.get("FLEXVLM_BINARY_DIR", os.path.join(SOURCE, "build"))
 CLI = os.environ.get("FLEXVLM_CLI", os.path.join(BINARY, "clients", "cli", "flexvlm"))
 SERVER = os.environ.get("FLEXVLM_SERVER_EXE", os.path.join(BINARY, "server", "flexvlm-server"))
+MONITOR = os.environ.get("FLEXVLM_MONITOR_EXE", os.path.join(BINARY, "clients", "monitor", "flexvlm-monitor"))
 
 
 def example(name):

@@ -3,14 +3,17 @@ DDS configuration, a domain of its own): loads over the service equal the
 in-process solve bit for bit; errors of the service raise the documented
 exceptions."""
 
+import csv
 import os
+import subprocess
+import tempfile
 import time
 import unittest
 
 import numpy as np
 
 import flexvlm
-from fvpy import Server, example
+from fvpy import MONITOR, Server, example
 
 DOMAIN = 221
 
@@ -80,6 +83,39 @@ class ClientServer(unittest.TestCase):
         with self.assertRaises(flexvlm.BadInput) as e:
             flexvlm.Client(name="")
         self.assertIn("name", str(e.exception))
+
+    def test_monitor_sees_published_iteration(self):
+        # a real flexvlm-monitor (this client's runs only, stops after one
+        # converged run) records what publish_iteration sent
+        case = flexvlm.Case.from_file(example("goland.json"))
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "mon.csv")
+            mon = subprocess.Popen([MONITOR, "--runs", "1", "--client", "py-monitor", "--csv", path, "--quiet",
+                                    "--duration", "60"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            try:
+                with flexvlm.Client(name="py-monitor", server=self.server.server_id) as c:
+                    h = c.open_case(case)
+                    r = h.loads()
+                    # volatile samples: published until the monitor has matched and taken one
+                    for k in range(300):
+                        c.publish_iteration(h, 1, 7, CL=r.CL, CDi=r.CDi, residual=2.5e-7, tip_deflection=0.0293,
+                                            converged=True, strip_y=r.strip_y, strip_load=r.strip_load)
+                        if mon.poll() is not None:
+                            break
+                        time.sleep(0.1)
+                self.assertEqual(mon.wait(30), 0)
+            finally:
+                if mon.poll() is None:
+                    mon.kill()
+                    mon.wait()
+            with open(path) as f:
+                rows = list(csv.DictReader(f))
+        self.assertGreaterEqual(len(rows), 1)
+        row = rows[0]
+        self.assertEqual((row["client"], row["case"], row["iteration"], row["converged"]), ("py-monitor", "goland", "7", "1"))
+        self.assertAlmostEqual(float(row["CL"]), r.CL, delta=1e-11)
+        self.assertAlmostEqual(float(row["residual"]), 2.5e-7, delta=1e-15)
+        self.assertAlmostEqual(float(row["tip_deflection"]), 0.0293, delta=1e-12)
 
     def test_no_server_is_unavailable(self):
         with self.assertRaises(flexvlm.Unavailable) as e:
