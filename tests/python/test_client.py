@@ -60,6 +60,33 @@ class ClientServer(unittest.TestCase):
                                 strip_y=r.strip_y, strip_load=r.strip_load)
             h.close()
 
+    def test_pipelined_requests(self):
+        case = flexvlm.Case.from_file(example("ae249_flexible.json"))
+        shapes = []
+        for k in range(4):
+            x = case.nodes.copy()
+            x[:, 2] += 0.02 * (k + 1) * (x[:, 1] / 0.35) ** 2
+            shapes.append(x)
+        # in process in the order the server solves them (the same paths:
+        # re-solves preconditioned by the same earlier factors, same bits)
+        fresh = flexvlm.Case.from_file(example("ae249_flexible.json"))
+        refs = [flexvlm.solve(fresh, nodes=x).to_dict() for x in shapes]
+        with flexvlm.Client(name="py-pipe", server=self.server.server_id) as c:
+            h = c.open_case(case)
+            seqs = [h.send_loads(x, increment=1, iteration=k + 1) for k, x in enumerate(shapes)]
+            for x in shapes:
+                x[:, 2] = 0.0  # the caller's arrays are theirs again
+            self.assertEqual(h.outstanding(), 4)
+            with self.assertRaises(flexvlm.Error):
+                h.loads()  # refused while requests are outstanding
+            for k in reversed(range(4)):  # any order
+                r = h.receive_loads(seqs[k])
+                self.assertEqual(r.to_dict(), refs[k])
+            self.assertEqual(h.outstanding(), 0)
+            with self.assertRaises(flexvlm.BadInput):
+                h.receive_loads(seqs[0])
+            self.assertEqual(h.loads().CL, flexvlm.solve(case).CL)
+
     def test_bad_input_through_the_service(self):
         case = flexvlm.Case.from_file(example("ae249_flexible.json"))
         with flexvlm.Client(name="py-bad", server=self.server.server_id) as c:

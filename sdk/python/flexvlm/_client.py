@@ -164,6 +164,7 @@ class CaseHandle:
         self._open = True
         self.last_info = None
         self._pool = []
+        self._sent = {}  # seq -> node array of the outstanding send_loads requests
         self._free = case._core.lib.fv_results_free
 
     def __del__(self):
@@ -181,6 +182,65 @@ class CaseHandle:
         document). ``flow``: None (the case's flow) or a dict with
         alpha_deg, speed, density and mach replacing the whole flow.
         ``last_info`` then holds the reply's timing and solve path."""
+        a, f = self._request_args(nodes, increment, iteration, flow)
+        # a results struct of an earlier reply that is no longer referenced
+        # is reused (the library refills its arrays): no allocation per reply
+        r = self._pool.pop() if self._pool else _lib.fv_results()
+        info = _lib.fvc_loads_info()
+        err = _lib.fv_error()
+        lib = self.client._lib
+        rc = lib.fvc_request_loads(self.client._handle(), self.handle, increment, iteration, _ptr(a),
+                                   0 if a is None else a.size, ctypes.byref(f) if f is not None else None,
+                                   ctypes.byref(self.client.call), ctypes.byref(r), ctypes.byref(info),
+                                   ctypes.byref(err))
+        if rc:
+            self._release(ctypes.byref(r))
+            _raise(rc, err)
+        self.last_info = info
+        return Results(self.case, r, a, self._release)
+
+    def send_loads(self, nodes=None, increment=1, iteration=1, flow=None):
+        """Sends a loads request without waiting (fvc_send_loads) and
+        returns its sequence number for :meth:`receive_loads`; arguments as
+        :meth:`loads`. At most 16 outstanding (BadInput, FV_ERR_LIMIT);
+        :meth:`loads` is refused while any is."""
+        a, f = self._request_args(nodes, increment, iteration, flow)
+        seq = ctypes.c_uint64()
+        err = _lib.fv_error()
+        rc = self.client._lib.fvc_send_loads(self.client._handle(), self.handle, increment, iteration, _ptr(a),
+                                             0 if a is None else a.size,
+                                             ctypes.byref(f) if f is not None else None, ctypes.byref(seq),
+                                             ctypes.byref(err))
+        if rc:
+            _raise(rc, err)
+        self._sent[seq.value] = a
+        return seq.value
+
+    def receive_loads(self, seq, timeout=30.0):
+        """The reply to a request of :meth:`send_loads` (in any order),
+        waiting up to timeout s (fvc_receive_loads): a :class:`Results`.
+        :class:`Timeout` leaves the request outstanding."""
+        if seq not in self._sent:
+            raise BadInput("seq: %r is not an outstanding request of this case" % (seq,))
+        r = self._pool.pop() if self._pool else _lib.fv_results()
+        info = _lib.fvc_loads_info()
+        err = _lib.fv_error()
+        rc = self.client._lib.fvc_receive_loads(self.client._handle(), seq, float(timeout), ctypes.byref(r),
+                                                ctypes.byref(info), ctypes.byref(err))
+        if rc:
+            self._release(ctypes.byref(r))
+            if rc != 5 or "gone" in err.msg.decode(errors="replace"):
+                self._sent.pop(seq, None)
+            _raise(rc, err)
+        self.last_info = info
+        return Results(self.case, r, self._sent.pop(seq), self._release)
+
+    def outstanding(self):
+        """Requests of this client sent and not yet received."""
+        return self.client._lib.fvc_loads_outstanding(self.client._handle())
+
+    def _request_args(self, nodes, increment, iteration, flow):
+        """Checked node array (or None) and fvc_flow (or None)."""
         if not self._open:
             raise Error("case %s: closed" % self.name)
         a = None if nodes is None else _as_nodes(nodes, self.n_nodes)
@@ -202,21 +262,7 @@ class CaseHandle:
         for k, v in (("increment", increment), ("iteration", iteration)):
             if not isinstance(v, int) or v < 0:
                 raise BadInput("%s: an integer >= 0 expected" % k)
-        # a results struct of an earlier reply that is no longer referenced
-        # is reused (the library refills its arrays): no allocation per reply
-        r = self._pool.pop() if self._pool else _lib.fv_results()
-        info = _lib.fvc_loads_info()
-        err = _lib.fv_error()
-        lib = self.client._lib
-        rc = lib.fvc_request_loads(self.client._handle(), self.handle, increment, iteration, _ptr(a),
-                                   0 if a is None else a.size, ctypes.byref(f) if f is not None else None,
-                                   ctypes.byref(self.client.call), ctypes.byref(r), ctypes.byref(info),
-                                   ctypes.byref(err))
-        if rc:
-            self._release(ctypes.byref(r))
-            _raise(rc, err)
-        self.last_info = info
-        return Results(self.case, r, a, self._release)
+        return a, f
 
     def _release(self, ref):
         """A reply's results struct back to the pool (at most two kept)."""

@@ -38,7 +38,9 @@ def _as_nodes(nodes, n_nodes, what="nodes"):
     if a.shape != (n_nodes, 3):
         raise BadInput("%s: shape %s, the case's mesh has %d nodes: (%d, 3) expected"
                        % (what, a.shape, n_nodes, n_nodes))
-    a = np.ascontiguousarray(a, dtype=np.float64)
+    # our own copy: the results keep it (to_dict), so the caller may go on
+    # changing theirs
+    a = np.array(a, dtype=np.float64, order="C", copy=True)
     if not np.all(np.isfinite(a)):
         k = int(np.argwhere(~np.isfinite(a))[0][0])
         raise BadInput("%s[%d]: not a finite number" % (what, k))

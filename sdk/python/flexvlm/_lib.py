@@ -206,6 +206,11 @@ class _Client:
         _proto(lib, "fvc_request_loads", _c_int, _c_void_p, _uint64, _c_int, _c_int, _P_double, _c_int,
                ctypes.POINTER(fvc_flow), ctypes.POINTER(fvc_call), _P_res, ctypes.POINTER(fvc_loads_info), _P_err)
         _proto(lib, "fvc_publish_iteration", _c_int, _c_void_p, ctypes.POINTER(fvc_iteration), _P_err)
+        _proto(lib, "fvc_send_loads", _c_int, _c_void_p, _uint64, _c_int, _c_int, _P_double, _c_int,
+               ctypes.POINTER(fvc_flow), ctypes.POINTER(_uint64), _P_err)
+        _proto(lib, "fvc_receive_loads", _c_int, _c_void_p, _uint64, _c_double, _P_res,
+               ctypes.POINTER(fvc_loads_info), _P_err)
+        _proto(lib, "fvc_loads_outstanding", _c_int, _c_void_p)
 
 
 _core = None
