@@ -7,7 +7,9 @@ add_library(flexvlm_ccx STATIC
   ccx_run.c
   ccx_dat.c
   ccx_sta.c
-  ccx_structure.c)
+  ccx_structure.c
+  ccx_inp.c
+  ccx_model.c)
 target_include_directories(flexvlm_ccx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexvlm_ccx PUBLIC flexvlm m)
 

@@ -15,7 +15,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#define DISP_HEADER "displacements (vx,vy,vz) for set NALL and time"
+/* The same header for any set: "displacements (vx,vy,vz) for set " NAME " and time". */
+#define DISP_PREFIX "displacements (vx,vy,vz) for set "
 #define EIGEN_TITLE "E I G E N V A L U E   O U T P U T"
 #define MODE_MARK "E I G E N V A L U E    N U M B E R"
 
@@ -67,9 +68,29 @@ static int blank_line(const char *p)
     return *p == '\n' || *p == '\0';
 }
 
+/* Index of node id in ids (ascending, n entries), or id - 1 for ids NULL
+ * (nodes 1..n); -1 if absent. */
+static int node_index(long id, int n, const int *ids)
+{
+    if (!ids)
+        return id >= 1 && id <= n ? (int)(id - 1) : -1;
+    int lo = 0, hi = n - 1;
+    while (lo <= hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (ids[mid] == id)
+            return mid;
+        if (ids[mid] < id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
+}
+
 /* One displacement block: the lines after the header at hdr (a blank line,
- * then "node ux uy uz" until the next blank line) into u, every node once. */
-static int parse_block(const char *hdr, const char *what, int n_nodes, double *u, fv_error *err)
+ * then "node ux uy uz" until the next blank line) into u, every node once
+ * (ids: the node ids, ascending, u in their order; NULL: nodes 1..n). */
+static int parse_block(const char *hdr, const char *what, int n_nodes, const int *ids, double *u, fv_error *err)
 {
     char *seen = calloc((size_t)n_nodes, 1);
     if (!seen)
@@ -92,11 +113,16 @@ static int parse_block(const char *hdr, const char *what, int n_nodes, double *u
             rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: displacement line %d of %s is malformed", line, what);
             break;
         }
-        if (id < 1 || id > n_nodes) {
-            rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: node %ld out of range 1..%d in %s", id, n_nodes, what);
+        int at = node_index(id, n_nodes, ids);
+        if (at < 0) {
+            if (ids)
+                rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: node %ld is not one of the set's %d nodes in %s", id,
+                             n_nodes, what);
+            else
+                rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: node %ld out of range 1..%d in %s", id, n_nodes, what);
             break;
         }
-        if (seen[id - 1]) {
+        if (seen[at]) {
             rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: node %ld listed twice in %s", id, what);
             break;
         }
@@ -104,9 +130,9 @@ static int parse_block(const char *hdr, const char *what, int n_nodes, double *u
             rc = fv_fail(err, FV_ERR_EXTERNAL, "ccx .dat: node %ld has a non-finite displacement in %s", id, what);
             break;
         }
-        seen[id - 1] = 1;
+        seen[at] = 1;
         count++;
-        memcpy(u + 3 * (id - 1), v, sizeof v);
+        memcpy(u + 3 * (size_t)at, v, sizeof v);
     }
     if (rc == FV_OK && count != n_nodes)
         rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: %d node displacements in %s, expected %d", count, what, n_nodes);
@@ -125,14 +151,31 @@ static const char *last_before(const char *text, const char *end, const char *ne
     return last;
 }
 
-int fvccx_parse_displacements(const char *text, int n_nodes, double *u, fv_error *err)
+/* The header of set nset's displacement blocks into buf. */
+static int set_header(const char *nset, char *buf, size_t n, fv_error *err)
+{
+    int w = snprintf(buf, n, DISP_PREFIX "%s and time", nset ? nset : "NALL");
+    return w < 0 || (size_t)w >= n ? fv_fail(err, FV_ERR_INVALID, "ccx .dat: set name too long") : FV_OK;
+}
+
+int fvccx_parse_set_displacements(const char *text, const char *nset, int n_nodes, const int *ids, double *u,
+                                  fv_error *err)
 {
     if (!text || n_nodes < 1 || !u)
         return fv_fail(err, FV_ERR_INVALID, "ccx .dat: text, node count and output are required");
-    const char *last = last_before(text, NULL, DISP_HEADER);
+    char hdr[160];
+    int rc = set_header(nset, hdr, sizeof hdr, err);
+    if (rc)
+        return rc;
+    const char *last = last_before(text, NULL, hdr);
     if (!last)
-        return fv_fail(err, FV_ERR_PARSE, "ccx .dat: no block \"" DISP_HEADER "\" (no converged increment)");
-    return parse_block(last, "the last block", n_nodes, u, err);
+        return fv_fail(err, FV_ERR_PARSE, "ccx .dat: no block \"%s\" (no converged increment)", hdr);
+    return parse_block(last, "the last block", n_nodes, ids, u, err);
+}
+
+int fvccx_parse_displacements(const char *text, int n_nodes, double *u, fv_error *err)
+{
+    return fvccx_parse_set_displacements(text, "NALL", n_nodes, NULL, u, err);
 }
 
 /* The eigenvalue table: after its title, one line per mode
@@ -177,9 +220,19 @@ static int parse_eigen_table(const char *title, int n_modes, double *omega, fv_e
 
 int fvccx_parse_modes(const char *text, int n_nodes, int n_modes, fv_modes *out, double *u_static, fv_error *err)
 {
+    return fvccx_parse_set_modes(text, "NALL", n_nodes, NULL, n_modes, out, u_static, err);
+}
+
+int fvccx_parse_set_modes(const char *text, const char *nset, int n_nodes, const int *ids, int n_modes,
+                          fv_modes *out, double *u_static, fv_error *err)
+{
     if (!text || n_nodes < 1 || n_modes < 1 || !out)
         return fv_fail(err, FV_ERR_INVALID, "ccx .dat: text, node and mode counts and output are required");
     memset(out, 0, sizeof *out);
+    char disp_set[160];
+    int hrc = set_header(nset, disp_set, sizeof disp_set, err);
+    if (hrc)
+        return hrc;
     const char *title = strstr(text, EIGEN_TITLE);
     if (!title)
         return fv_fail(err, FV_ERR_PARSE, "ccx .dat: no \"" EIGEN_TITLE "\" (no frequency step?)");
@@ -194,7 +247,7 @@ int fvccx_parse_modes(const char *text, int n_nodes, int n_modes, fv_modes *out,
         const char *mark = strstr(p, MODE_MARK);
         char *e = NULL;
         long no = mark ? strtol(mark + sizeof MODE_MARK - 1, &e, 10) : 0;
-        const char *hdr = mark ? strstr(mark, DISP_HEADER) : NULL;
+        const char *hdr = mark ? strstr(mark, disp_set) : NULL;
         const char *next = mark ? strstr(mark + 1, MODE_MARK) : NULL;
         if (!mark || no != m + 1 || !hdr || (next && hdr > next)) {
             rc = fv_fail(err, FV_ERR_PARSE, "ccx .dat: no displacement block for mode %d (*NODE PRINT U missing?)",
@@ -203,16 +256,16 @@ int fvccx_parse_modes(const char *text, int n_nodes, int n_modes, fv_modes *out,
         }
         char what[32];
         snprintf(what, sizeof what, "mode %d", m + 1);
-        rc = parse_block(hdr, what, n_nodes, out->shape + 3 * (size_t)m * (size_t)n_nodes, err);
+        rc = parse_block(hdr, what, n_nodes, ids, out->shape + 3 * (size_t)m * (size_t)n_nodes, err);
         out->gen_mass[m] = 1.0; /* ccx normalises the modes to phi^T M phi = 1 */
         p = hdr;
     }
     if (rc == FV_OK && u_static) {
         /* The equilibrium the modes are about: the last static block before
          * the eigenvalue output; none = an unloaded (linear) analysis. */
-        const char *st = last_before(text, title, DISP_HEADER);
+        const char *st = last_before(text, title, disp_set);
         if (st)
-            rc = parse_block(st, "the static step", n_nodes, u_static, err);
+            rc = parse_block(st, "the static step", n_nodes, ids, u_static, err);
         else
             memset(u_static, 0, 3 * (size_t)n_nodes * sizeof *u_static);
     }

@@ -193,6 +193,14 @@ int fvccx_write_model_data(FILE *f, const fv_case *c, const fv_mesh *m, fv_error
 
 int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *loads_name, fv_error *err)
 {
+    return fvccx_write_step_set(f, nlgeom, initial_increment, loads_name, "NALL", err);
+}
+
+int fvccx_write_step_set(FILE *f, int nlgeom, double initial_increment, const char *loads_name, const char *nset,
+                         fv_error *err)
+{
+    if (!nset || !*nset)
+        return fv_fail(err, FV_ERR_INVALID, "calculix: output node set name is required");
     if (!(initial_increment > 0.0 && initial_increment <= 1.0))
         return fv_fail(err, FV_ERR_INVALID, "calculix.initial_increment: must be in (0, 1] (got %g)",
                        initial_increment);
@@ -210,7 +218,7 @@ int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *
      * tighten the residual (R_n) and correction (C_n) ratios. */
     fprintf(f, "*CONTROLS, PARAMETERS=FIELD\n1e-7, 1e-6\n");
     fprintf(f, "*INCLUDE, INPUT=%s\n", loads_name);
-    fprintf(f, "*NODE PRINT, NSET=NALL\nU\n");
+    fprintf(f, "*NODE PRINT, NSET=%s\nU\n", nset);
     fprintf(f, "*END STEP\n");
     if (ferror(f))
         return fv_fail(err, FV_ERR_IO, "calculix deck: write failed");
@@ -219,6 +227,13 @@ int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *
 
 int fvccx_write_frequency_step(FILE *f, int n_modes, int perturbation, fv_error *err)
 {
+    return fvccx_write_frequency_step_set(f, n_modes, perturbation, "NALL", err);
+}
+
+int fvccx_write_frequency_step_set(FILE *f, int n_modes, int perturbation, const char *nset, fv_error *err)
+{
+    if (!nset || !*nset)
+        return fv_fail(err, FV_ERR_INVALID, "calculix: output node set name is required");
     if (n_modes < 1 || n_modes > FVCCX_MAX_MODES)
         return fv_fail(err, FV_ERR_INVALID, "modes: must be in 1..%d (got %d)", FVCCX_MAX_MODES, n_modes);
     /* PERTURBATION makes the stiffness that of the preceding static state
@@ -227,7 +242,7 @@ int fvccx_write_frequency_step(FILE *f, int n_modes, int perturbation, fv_error 
     fprintf(f, "*STEP%s\n*FREQUENCY\n%d\n", perturbation ? ", PERTURBATION" : "", n_modes);
     /* The modes at the shell nodes, mass-normalised (the .frd holds them at
      * the expanded solid nodes only). */
-    fprintf(f, "*NODE PRINT, NSET=NALL\nU\n*END STEP\n");
+    fprintf(f, "*NODE PRINT, NSET=%s\nU\n*END STEP\n", nset);
     if (ferror(f))
         return fv_fail(err, FV_ERR_IO, "calculix deck: write failed");
     return FV_OK;

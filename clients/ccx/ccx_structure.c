@@ -11,11 +11,15 @@
  * loads each time, so the next run starts with the first increment that
  * converged in this one; it grows back (x2) after a run without cut-backs
  * that converged easily (at most 6 iterations per increment). */
+#include "ccx_model.h"
+#include "flexvlm/io.h"
 #include "fvccx.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 typedef struct {
     int n_nodes, n_panels;
@@ -33,6 +37,10 @@ typedef struct {
     double *last_dp;         /* pressures of the last successful solve, n_panels */
     double *point_force;     /* case point loads at their nearest nodes, 3 n_nodes; NULL if none */
     double last_ramp;        /* and its ramp; -1 before the first solve */
+    fvccx_user *user;        /* the user's model (structure.input); NULL: the plate */
+    double *last_force;      /* user model: node forces of the last successful solve, 3 n_nodes */
+    double *last_xyz;        /* user model: and the lattice they were computed on, 3 n_nodes */
+    const double *load_xyz;  /* user model: the lattice of the loads of the job being written (not owned) */
     fvccx_stats stats;
 } ccx_ctx;
 
@@ -68,6 +76,9 @@ static void ctx_destroy(void *p)
     free(c->u);
     free(c->last_dp);
     free(c->point_force);
+    free(c->last_force);
+    free(c->last_xyz);
+    fvccx_user_destroy(c->user);
     free(c->model);
     free(c->ccx_path);
     free(c->work_base);
@@ -94,10 +105,11 @@ static int write_deck(const ccx_ctx *c, const char *dir, int preload, int n_mode
     int rc = fwrite(c->model, 1, c->model_len, f) == c->model_len
                  ? FV_OK
                  : fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
+    const char *nset = c->user ? fvccx_user_nset(c->user) : "NALL";
     if (!rc && preload)
-        rc = fvccx_write_step(f, c->nlgeom, c->stats.next_increment, LOADS_NAME, err);
+        rc = fvccx_write_step_set(f, c->nlgeom, c->stats.next_increment, LOADS_NAME, nset, err);
     if (!rc && n_modes > 0)
-        rc = fvccx_write_frequency_step(f, n_modes, preload, err);
+        rc = fvccx_write_frequency_step_set(f, n_modes, preload, nset, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_IO, "calculix job: write failed: %s", path);
     return rc;
@@ -127,17 +139,20 @@ static void learn_from_sta(ccx_ctx *c, const char *dir)
     c->stats.next_increment = next < c->initial_increment ? next : c->initial_increment;
 }
 
-/* Pressures and gravity as given, point loads with the gravity's ramp. */
-static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, double gravity, double ramp,
+/* Pressures (plate) or node forces (user model: load) and gravity as given,
+ * point loads with the gravity's ramp. */
+static int write_loads(const ccx_ctx *c, const char *dir, const double *load, double gravity, double ramp,
                        fv_error *err)
 {
+    const double *dp = load;
     char path[4096];
     if (join(path, sizeof path, dir, LOADS_NAME, err))
         return err ? err->code : FV_ERR_INVALID;
     FILE *f = fopen(path, "w");
     if (!f)
         return fv_fail(err, FV_ERR_IO, "calculix job: cannot write %s", path);
-    int rc = fvccx_write_loads(f, c->n_panels, dp, c->max_pressure, gravity, err);
+    int rc = c->user ? fvccx_user_write_loads(c->user, f, load, c->load_xyz, gravity, err)
+                     : fvccx_write_loads(f, c->n_panels, dp, c->max_pressure, gravity, err);
     if (rc == FV_OK)
         rc = fvccx_write_point_loads(f, c->n_nodes, c->point_force, ramp, err);
     if (fclose(f) != 0 && rc == FV_OK)
@@ -145,14 +160,28 @@ static int write_loads(const ccx_ctx *c, const char *dir, const double *dp, doub
     return rc;
 }
 
-static int any_load(const ccx_ctx *c, const double *dp, double gravity, double ramp)
+static int any_load(const ccx_ctx *c, const double *load, double gravity, double ramp)
 {
     if (gravity > 0.0 || (c->point_force && ramp > 0.0))
         return 1;
-    for (int p = 0; p < c->n_panels; p++)
-        if (dp[p] != 0.0)
+    int n = c->user ? 3 * c->n_nodes : c->n_panels;
+    for (int p = 0; p < n; p++)
+        if (load[p] != 0.0)
             return 1;
     return 0;
+}
+
+/* The user's model file, linked into the job folder as model.inp. */
+static int link_model(const ccx_ctx *c, const char *dir, fv_error *err)
+{
+    char path[4096];
+    if (join(path, sizeof path, dir, "model.inp", err))
+        return err ? err->code : FV_ERR_INVALID;
+    if (symlink(fvccx_user_path(c->user), path) != 0) {
+        int e = errno;
+        return fv_fail(err, FV_ERR_IO, "calculix job: cannot link %s: %s", path, strerror(e));
+    }
+    return FV_OK;
 }
 
 /* One ccx job: directory, deck, loads, run, and the .dat text (*dat, the
@@ -166,7 +195,9 @@ static int run_job(ccx_ctx *c, const double *dp, double gravity, double ramp, in
         dir[0] = '\0';
         return rc;
     }
-    rc = write_deck(c, dir, preload, n_modes, err);
+    rc = c->user ? link_model(c, dir, err) : FV_OK;
+    if (!rc)
+        rc = write_deck(c, dir, preload, n_modes, err);
     if (!rc && preload)
         rc = write_loads(c, dir, dp, gravity, ramp, err);
     if (!rc)
@@ -208,6 +239,12 @@ static int check_loads(const ccx_ctx *c, const fv_struct_loads *loads, double *g
     if (loads->n_nodes != c->n_nodes || loads->n_panels != c->n_panels)
         return fv_fail(err, FV_ERR_INVALID, "loads: %d nodes / %d panels, the shell model has %d / %d",
                        loads->n_nodes, loads->n_panels, c->n_nodes, c->n_panels);
+    if (c->user) {
+        if (!isfinite(loads->ramp) || loads->ramp < 0.0)
+            return fv_fail(err, FV_ERR_INVALID, "loads.ramp: must be finite and >= 0 (got %g)", loads->ramp);
+        *gravity = c->gravity * loads->ramp;
+        return fvccx_user_check_forces(c->user, loads->node_force, err);
+    }
     if (!loads->panel_dp)
         return fv_fail(err, FV_ERR_INVALID, "loads.panel_dp: the CalculiX solver needs panel pressures");
     /* Gravity ramps with the dynamic pressure, as in the beam: the loop's
@@ -231,9 +268,12 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
 
     char dir[4096], *dat = NULL;
     fvccx_run_info info;
-    rc = run_job(c, loads->panel_dp, gravity, loads->ramp, 1, 0, dir, sizeof dir, &dat, &info, err);
+    const double *load = c->user ? loads->node_force : loads->panel_dp;
+    c->load_xyz = loads->xyz;
+    rc = run_job(c, load, gravity, loads->ramp, 1, 0, dir, sizeof dir, &dat, &info, err);
     if (!rc)
-        rc = fvccx_parse_displacements(dat, c->n_nodes, c->u, err);
+        rc = c->user ? fvccx_user_displacements(c->user, dat, c->u, err)
+                     : fvccx_parse_displacements(dat, c->n_nodes, c->u, err);
     free(dat);
     if (!rc) {
         learn_from_sta(c, dir);
@@ -242,7 +282,12 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
         c->stats.runs++;
         c->stats.last_seconds = info.seconds;
         c->stats.total_seconds += info.seconds;
-        memcpy(c->last_dp, loads->panel_dp, (size_t)c->n_panels * sizeof *c->last_dp);
+        if (c->user) {
+            memcpy(c->last_force, loads->node_force, 3 * (size_t)c->n_nodes * sizeof *c->last_force);
+            memcpy(c->last_xyz, loads->xyz ? loads->xyz : c->xyz0, 3 * (size_t)c->n_nodes * sizeof *c->last_xyz);
+        } else {
+            memcpy(c->last_dp, loads->panel_dp, (size_t)c->n_panels * sizeof *c->last_dp);
+        }
         c->last_ramp = loads->ramp;
     }
     return finish_job(c, dir, rc, err);
@@ -268,10 +313,12 @@ int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, 
     int rc = FV_OK;
     if (loads) {
         rc = check_loads(c, loads, &gravity, err);
-        dp = loads->panel_dp;
+        dp = c->user ? loads->node_force : loads->panel_dp;
+        c->load_xyz = loads->xyz;
         ramp = loads->ramp;
     } else if (c->last_ramp >= 0.0) {
-        dp = c->last_dp;
+        dp = c->user ? c->last_force : c->last_dp;
+        c->load_xyz = c->last_xyz;
         ramp = c->last_ramp;
         gravity = c->gravity * ramp;
     }
@@ -283,7 +330,8 @@ int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, 
     fvccx_run_info info;
     rc = run_job(c, dp, gravity, ramp, preload, n_modes, dir, sizeof dir, &dat, &info, err);
     if (!rc)
-        rc = fvccx_parse_modes(dat, c->n_nodes, n_modes, out, c->u, err);
+        rc = c->user ? fvccx_user_modes(c->user, dat, n_modes, out, c->u, err)
+                     : fvccx_parse_modes(dat, c->n_nodes, n_modes, out, c->u, err);
     free(dat);
     if (!rc) {
         c->stats.mode_runs++;
@@ -299,6 +347,80 @@ int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, 
     return rc;
 }
 
+/* What the user's model needs of the lattice: nodes to map to. */
+static int check_user_mesh(const fv_case *cs, const fv_mesh *m, fv_error *err)
+{
+    if (!m || !m->xyz || m->n_nodes < 1 || m->n_panels < 1)
+        return fv_fail(err, FV_ERR_INVALID, "mesh: no nodes");
+    if (!cs->has_structure || cs->structure.model != FV_STRUCT_CALCULIX)
+        return fv_fail(err, FV_ERR_INVALID, "structure.model: must be \"calculix\" for the ccx solver");
+    if (!isfinite(cs->structure.gravity) || cs->structure.gravity < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "structure.gravity: must be >= 0 m/s^2 (got %g)", cs->structure.gravity);
+    if (cs->structure.n_point_masses > 0 || cs->structure.n_point_loads > 0)
+        return fv_fail(err, FV_ERR_INVALID, "structure.point_masses / point_loads: not with structure.input");
+    for (int k = 0; k < 3 * m->n_nodes; k++)
+        if (!isfinite(m->xyz[k]))
+            return fv_fail(err, FV_ERR_GEOMETRY, "mesh.xyz: node %d has a non-finite coordinate", k / 3 + 1);
+    return FV_OK;
+}
+
+/* The first "*ERROR" line of the job's ccx.log into msg ("" if none). */
+static void first_ccx_error(const char *dir, char *msg, size_t n)
+{
+    char path[4096], *text = NULL;
+    fv_error ignore;
+    msg[0] = '\0';
+    if (join(path, sizeof path, dir, "ccx.log", &ignore) || fv_read_text_file(path, 0, &text, &ignore))
+        return;
+    const char *e = strstr(text, "*ERROR");
+    /* the line, and the next one when it continues it (ccx prints the card
+     * image it could not read there) */
+    for (int k = 0; e && k < 2; k++) {
+        while (*e == ' ' || *e == '\t')
+            e++;
+        size_t len = strcspn(e, "\n");
+        while (len > 0 && (e[len - 1] == '\r' || e[len - 1] == ' '))
+            len--;
+        size_t used = strlen(msg);
+        if (len == 0 || used + len + 2 >= n)
+            break;
+        snprintf(msg + used, n - used, "%s%.*s", used ? " " : "", (int)len, e);
+        e = e[strcspn(e, "\n")] ? e + strcspn(e, "\n") + 1 : NULL;
+    }
+    free(text);
+}
+
+/* The user's model run once with no load before the coupled run: a file
+ * ccx rejects (a misspelt keyword, a section without material, ...) or a
+ * wetted set that ccx prints differently is a bad input now, with ccx's own
+ * words, rather than a failed first iteration. */
+static int check_job(ccx_ctx *c, fv_error *err)
+{
+    char dir[4096], *dat = NULL;
+    fvccx_run_info info;
+    double zero_gravity = 0.0;
+    c->load_xyz = NULL;
+    int rc = run_job(c, NULL, zero_gravity, 0.0, 1, 0, dir, sizeof dir, &dat, &info, err);
+    if (rc && dir[0]) {
+        char first[400];
+        first_ccx_error(dir, first, sizeof first);
+        if (first[0])
+            rc = fv_fail(err, FV_ERR_INVALID, "structure.input: ccx rejects %s: %s", fvccx_user_path(c->user), first);
+    }
+    if (!rc) {
+        rc = fvccx_user_displacements(c->user, dat, c->u, err);
+        if (rc) {
+            char msg[FV_ERROR_MSG_LEN];
+            snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
+            rc = fv_fail(err, FV_ERR_INVALID, "structure.wetted_nset: the check run of %s: %s",
+                         fvccx_user_path(c->user), msg);
+        }
+    }
+    free(dat);
+    /* the check run's increments are no guide to the loaded ones */
+    return finish_job(c, dir, rc, err);
+}
+
 int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_options *o, fv_structure_solver *out,
                            fv_error *err)
 {
@@ -310,7 +432,8 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         fvccx_options_init(&defaults);
         o = &defaults;
     }
-    int rc = fvccx_check_model(cs, m, err);
+    int user = cs && cs->structure.input[0];
+    int rc = user ? check_user_mesh(cs, m, err) : fvccx_check_model(cs, m, err);
     if (rc)
         return rc;
     if (!(o->initial_increment > 0.0 && o->initial_increment <= 1.0))
@@ -342,7 +465,15 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     c->u = malloc(3 * (size_t)m->n_nodes * sizeof *c->u);
     c->last_dp = calloc((size_t)m->n_panels, sizeof *c->last_dp);
     c->last_ramp = -1.0;
-    if (cs->structure.n_point_loads > 0) {
+    if (user) {
+        c->last_force = calloc(3 * (size_t)m->n_nodes, sizeof *c->last_force);
+        c->last_xyz = calloc(3 * (size_t)m->n_nodes, sizeof *c->last_xyz);
+        if (!c->last_force || !c->last_xyz) {
+            ctx_destroy(c);
+            return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
+        }
+    }
+    if (!user && cs->structure.n_point_loads > 0) {
         c->point_force = malloc(3 * (size_t)m->n_nodes * sizeof *c->point_force);
         if (c->point_force && !fvccx_point_load_forces(cs, m, c->point_force)) {
             free(c->point_force); /* all zero: nothing to apply */
@@ -352,8 +483,8 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
             return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
         }
     }
-    c->has_density = 1;
-    for (int i = 0; i < m->nb; i++)
+    c->has_density = 1; /* the user's model: ccx says if its mass is missing */
+    for (int i = 0; !user && i < m->nb; i++)
         if (!(cs->structure.sections[m->strip_region[i]].density > 0.0))
             c->has_density = 0;
     c->ccx_path = dup_or_null(o->ccx_path ? o->ccx_path : "ccx");
@@ -369,9 +500,14 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         ctx_destroy(c);
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver: model buffer");
     }
-    rc = fvccx_write_model_data(f, cs, m, err);
+    rc = user ? FV_OK : fvccx_write_model_data(f, cs, m, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_NOMEM, "calculix solver: model buffer");
+    if (!rc && user) {
+        free(c->model);
+        c->model = NULL;
+        rc = fvccx_user_create(cs, m, &c->user, &c->model, &c->model_len, err);
+    }
     if (rc) {
         ctx_destroy(c);
         return rc;
@@ -379,6 +515,8 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     /* Fail early and clearly if ccx is not there, not at the first solve. */
     char prog[4096];
     rc = fvccx_find_program(c->ccx_path, prog, sizeof prog, err);
+    if (!rc && user)
+        rc = check_job(c, err);
     if (rc) {
         ctx_destroy(c);
         return rc;

@@ -1,6 +1,9 @@
 /* flexvlm_ccx: CalculiX (ccx) as the shell structural solver of flexvlm.
- * The aerodynamic mesh is the shell mesh: one S4 element per panel, one node
- * per aerodynamic node, so loads and displacements need no mapping. It is a
+ * Two models: the built-in plate, where the aerodynamic mesh is the shell
+ * mesh (one S4 element per panel, one node per aerodynamic node, so loads
+ * and displacements need no mapping), and the user's own .inp
+ * (structure.input), whose wetted node set is coupled to the lattice by the
+ * mapping library (flexvlm/mapping.h). It is a
  * library of its own (not part of src/) because it writes files and runs an
  * external program; it keeps the library's habits otherwise: every fallible
  * function returns an fv_code and fills an fv_error, nothing is printed.
@@ -13,7 +16,9 @@
  *   solver  fvccx_structure_create: an fv_structure_solver for the
  *           coupling loop (deck + run + read, from the undeformed state)
  *   modes   fvccx_structure_modes: normal modes about a static state
- *           (static step + PERTURBATION frequency step) as fv_modes */
+ *           (static step + PERTURBATION frequency step) as fv_modes
+ *   inp     fvccx_inp_read: nodes, elements and node sets of a user .inp
+ *   model   the user's model behind the same solver (ccx_model.c) */
 #ifndef FLEXVLM_CCX_H
 #define FLEXVLM_CCX_H
 
@@ -63,6 +68,9 @@ int fvccx_write_model(FILE *f, const fv_case *c, const fv_mesh *m, const fvccx_o
  * to run). */
 int fvccx_write_model_data(FILE *f, const fv_case *c, const fv_mesh *m, fv_error *err);
 int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *loads_name, fv_error *err);
+/* The same step printing the displacements of node set nset (fvccx_write_step: "NALL"). */
+int fvccx_write_step_set(FILE *f, int nlgeom, double initial_increment, const char *loads_name, const char *nset,
+                         fv_error *err);
 
 /* The frequency step: *FREQUENCY with n_modes (1..FVCCX_MAX_MODES) and the
  * mode shapes printed at the shell nodes. perturbation = 1 writes
@@ -71,6 +79,7 @@ int fvccx_write_step(FILE *f, int nlgeom, double initial_increment, const char *
  * model (also when a static step precedes: ccx then ignores its preload). */
 #define FVCCX_MAX_MODES 200
 int fvccx_write_frequency_step(FILE *f, int n_modes, int perturbation, fv_error *err);
+int fvccx_write_frequency_step_set(FILE *f, int n_modes, int perturbation, const char *nset, fv_error *err);
 
 /* The loads file: one follower *DLOAD per panel with a non-zero pressure
  * jump (panel_dp[p], n_panels entries, +dp = net force along the upward
@@ -140,11 +149,40 @@ int fvccx_parse_displacements(const char *text, int n_nodes, double *u, fv_error
  * NULL) receives the last displacement block before the eigenvalue output:
  * the static state the modes are about, zeros if there was none. */
 int fvccx_parse_modes(const char *text, int n_nodes, int n_modes, fv_modes *out, double *u_static, fv_error *err);
+/* The same for the blocks of node set nset (upper case, as ccx prints it)
+ * whose n_nodes node ids are ids (ascending; u and the shapes in their
+ * order); ids NULL: nodes 1..n_nodes. */
+int fvccx_parse_set_displacements(const char *text, const char *nset, int n_nodes, const int *ids, double *u,
+                                  fv_error *err);
+int fvccx_parse_set_modes(const char *text, const char *nset, int n_nodes, const int *ids, int n_modes,
+                          fv_modes *out, double *u_static, fv_error *err);
 
 /* Reads a whole file into a NUL-terminated malloc'd buffer (*text, caller
  * frees). An empty file is FV_ERR_EXTERNAL (ccx writes the .dat even when
  * it fails). */
 int fvccx_read_file(const char *path, char **text, fv_error *err);
+
+/* ---- the user's .inp (ccx_inp.c) ---- */
+
+typedef struct {
+    int n_nodes;
+    int *node_id;          /* n_nodes, in file order */
+    double *xyz;           /* 3 n_nodes */
+    int n_elements;
+    int *element_id;       /* n_elements, in file order (gravity's element set) */
+    int n_wetted;
+    int *wetted;           /* node ids of the wetted set, ascending, each once */
+    double *wetted_xyz;    /* 3 n_wetted, in that order */
+    char wetted_name[FV_CASE_NSET_LEN]; /* upper case, as ccx prints it */
+} fvccx_inp;
+
+/* Reads path (and what it *INCLUDEs) as docs/CALCULIX_CLIENT.md describes:
+ * *NODE, *ELEMENT ids, *NSET (GENERATE, set members), comments, keyword
+ * continuation lines. Errors (FV_ERR_INVALID) name the file and line or the
+ * set: a *STEP, a malformed line, a node defined twice, a wetted set that
+ * does not exist (the sets there are listed) or names undefined nodes. */
+int fvccx_inp_read(const char *path, const char *wetted_nset, fvccx_inp *out, fv_error *err);
+void fvccx_inp_free(fvccx_inp *m);
 
 /* ---- .sta reader ---- */
 
@@ -162,7 +200,12 @@ int fvccx_parse_sta(const char *text, fvccx_sta *out, fv_error *err);
 /* ---- the structural solver ---- */
 
 /* An fv_structure_solver named "calculix". Copies what it needs from case,
- * mesh and options (strings too). Each solve() runs the whole analysis from
+ * mesh and options (strings too). With structure.input it is the user's
+ * model (docs/CALCULIX_CLIENT.md, "Your own model"): the .inp is read, the
+ * mapping built and a check job run here, so that a wrong file, set or unit
+ * is an FV_ERR_INVALID before the coupled run starts; solve() then takes
+ * loads->node_force (mapped to the wetted nodes as *CLOAD) instead of the
+ * pressures. Otherwise each solve() runs the whole analysis from
  * the undeformed state with loads->panel_dp as given (the coupling loop has
  * already ramped the dynamic pressure) and gravity scaled by loads->ramp
  * (as the beam does), and returns undeformed + U. loads->node_force and

@@ -123,8 +123,12 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
     int rc = fv_mesh_build(c, &m, &err);
     if (rc == FV_OK)
         rc = fv_solver_create(c, &m, &solver, &err);
-    if (rc == FV_OK)
+    int bad_structure = 0;
+    if (rc == FV_OK) {
         rc = fv_cli_make_structure(c, &m, o->ccx, &st, &err);
+        /* a structure the case describes wrongly (a model file, set or unit) is bad input: 2 */
+        bad_structure = rc == FV_ERR_INVALID || rc == FV_ERR_PARSE || rc == FV_ERR_LIMIT;
+    }
     if (rc == FV_OK && o->out_dir)
         rc = fv_vtk_series_create(o->out_dir, c->name, &ctx.vtk, &err);
     int ran = 0;
@@ -137,7 +141,7 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
         if (!o->quiet)
             fva_print_section_roots(stdout, c, &m, &res);
     }
-    int status = rc == FV_OK ? 0 : 1;
+    int status = rc == FV_OK ? 0 : bad_structure ? 2 : 1;
     if (rc != FV_OK)
         fva_error("flexvlm coupled", outcome ? c->name : o->case_path, err.msg);
     if (ran && outcome)
@@ -183,6 +187,8 @@ static int load_case(const options *o, const fv_case *base, const char *text, in
     if (!rc)
         rc = fv_case_parse_json(t, ck, err);
     free(t);
+    if (!rc)
+        rc = fv_case_set_base_dir(ck, o->case_path, err);
     if (!rc)
         rc = fva_coupling_apply(&o->overrides, ck, err);
     if (rc)

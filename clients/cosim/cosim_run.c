@@ -246,8 +246,11 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
     }
     if (!rc)
         rc = fv_mesh_build(c, &m, &err);
-    if (!rc)
+    if (!rc) {
         rc = s->create(s->ctx, c, &m, &st, &err);
+        /* a structure the case describes wrongly (a model file, set or unit) is bad input */
+        bad_case = rc == FV_ERR_INVALID || rc == FV_ERR_PARSE || rc == FV_ERR_LIMIT;
+    }
     if (!link->client) {
         fvc_options_init(&link->copts);
         link->copts.name = a->name ? a->name : s->program;
@@ -397,7 +400,8 @@ static int run_load_cases(const fvcosim_args *a, const fvcosim_structure *s, fvc
     }
     for (int k = 0; k < n && !status; k++) {
         fv_case ck;
-        if (fv_case_parse_json(texts[k], &ck, &err) != FV_OK || fva_coupling_apply(&a->overrides, &ck, &err) != FV_OK) {
+        if (fv_case_parse_json(texts[k], &ck, &err) != FV_OK || fv_case_set_base_dir(&ck, a->case_path, &err) != FV_OK ||
+            fva_coupling_apply(&a->overrides, &ck, &err) != FV_OK) {
             fva_error(s->program, out[k].case_name, err.msg);
             status = 2;
             break;
@@ -446,6 +450,8 @@ int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s)
     int rc = fv_read_text_file(a->case_path, (size_t)64 << 20, &text, &err);
     if (!rc)
         rc = fv_case_parse_json(text, &c, &err);
+    if (!rc) /* files the case names (structure.input) are relative to its folder */
+        rc = fv_case_set_base_dir(&c, a->case_path, &err);
     if (!rc)
         rc = fva_coupling_apply(&a->overrides, &c, &err);
     char warn[256];

@@ -32,6 +32,13 @@ void fv_case_init(fv_case *c)
     c->structure.axis_chord_fraction = 0.5;
     c->structure.gravity = 0.0;
     c->structure.sections = NULL;
+    /* The mapping's own defaults (fv_mapping_options_default), spelled out
+     * here so that the case library does not need the mapping's code. */
+    c->structure.mapping.method = FV_MAP_RBF;
+    c->structure.mapping.kernel = FV_RBF_AUTO;
+    c->structure.mapping.support_radius = 0.0;
+    c->structure.mapping.dense_max = 4000;
+    c->structure.mapping.max_distance = 0.0;
 
     c->coupling.increments = 1;
     c->coupling.min_iterations = 1;

@@ -377,6 +377,40 @@ static int check_points(const fv_structure *s, fv_error *err)
     return rc;
 }
 
+/* CalculiX on the user's .inp: the names and the mapping options; the file
+ * itself is the client's to read (this library does no I/O here). */
+static int check_user_model(const fv_structure *s, fv_error *err)
+{
+    if (s->model != FV_STRUCT_CALCULIX)
+        return fv_fail(err, FV_ERR_INVALID, "structure.input: only with model \"calculix\"");
+    if (memchr(s->input, '\0', sizeof s->input) == NULL || memchr(s->wetted_nset, '\0', sizeof s->wetted_nset) == NULL)
+        return fv_fail(err, FV_ERR_INVALID, "structure.input / wetted_nset: not terminated");
+    if (!s->wetted_nset[0])
+        return fv_fail(err, FV_ERR_INVALID, "structure.wetted_nset: required with structure.input (the node set "
+                                            "that carries the aerodynamic forces)");
+    /* A set name is one word of the .inp: no separators, no line breaks. */
+    for (const char *p = s->wetted_nset; *p; p++)
+        if (*p == ',' || *p == '=' || *p == '*' || (unsigned char)*p <= ' ' || (unsigned char)*p >= 127)
+            return fv_fail(err, FV_ERR_INVALID, "structure.wetted_nset: \"%s\" is not a CalculiX set name "
+                                                "(letters, digits, '_', '-', '.')", s->wetted_nset);
+    for (const char *p = s->input; *p; p++)
+        if (*p == '\n' || *p == '\r' || *p == ',')
+            return fv_fail(err, FV_ERR_INVALID, "structure.input: a line break or comma in the file name cannot be "
+                                                "passed to ccx's *INCLUDE");
+    const fv_mapping_options *o = &s->mapping;
+    if (o->method != FV_MAP_RBF && o->method != FV_MAP_IPS && o->method != FV_MAP_NEAREST)
+        return fv_fail(err, FV_ERR_INVALID, "structure.mapping.method: must be \"rbf\", \"ips\" or \"nearest\"");
+    if ((unsigned)o->kernel > FV_RBF_WENDLAND_C2)
+        return fv_fail(err, FV_ERR_INVALID, "structure.mapping.kernel: must be \"auto\", \"tps\" or \"wendland\"");
+    int rc = nonnegative(o->support_radius, "structure.mapping.support_radius", err);
+    if (!rc)
+        rc = finite(o->max_distance, "structure.mapping.max_distance", err);
+    if (!rc && (s->n_point_masses > 0 || s->n_point_loads > 0))
+        rc = fv_fail(err, FV_ERR_INVALID, "structure.point_masses / point_loads: not with structure.input (put "
+                                          "masses in the .inp as *MASS elements)");
+    return rc;
+}
+
 static int check_structure(const fv_case *c, fv_error *err)
 {
     const fv_structure *s = &c->structure;
@@ -391,6 +425,8 @@ static int check_structure(const fv_case *c, fv_error *err)
             return fv_fail(err, FV_ERR_INVALID, "structure.axis_chord_fraction: must lie in [0, 1] (got %g)", s->axis_chord_fraction);
     }
     int rc = finite(s->gravity, "structure.gravity", err);
+    if (!rc && s->input[0])
+        return check_user_model(s, err);
     for (int r = 0; !rc && r < c->n_regions; r++)
         rc = check_section(s, r, err);
     return rc ? rc : check_points(s, err);

@@ -303,7 +303,8 @@ static int parse_structure(const cJSON *root, fv_case *c, int nb, fv_error *err)
     static const char *const keys[] = { "model", "elements", "EA", "GJ", "EI_flap", "EI_chord", "mass_per_length",
                                         "mass_offset", "torsional_inertia", "flap_rotary_inertia",
                                         "chord_rotary_inertia", "axis_chord_fraction", "gravity", "point_masses",
-                                        "point_loads", "thickness", "E", "nu", "density", NULL };
+                                        "point_loads", "thickness", "E", "nu", "density", "input", "wetted_nset",
+                                        "mapping", NULL };
     static const char *const models[] = { "beam", "calculix", NULL };
     static const char *const beam_only[] = { "elements", "EA", "GJ", "EI_flap", "EI_chord", "mass_per_length",
                                              "mass_offset", "torsional_inertia", "flap_rotary_inertia",
@@ -321,6 +322,8 @@ static int parse_structure(const cJSON *root, fv_case *c, int nb, fv_error *err)
     for (const char *const *k = beam ? ccx_only : beam_only; *k; k++)
         if (cJSON_GetObjectItemCaseSensitive(s, *k))
             return fv_fail(err, FV_ERR_INVALID, "structure.%s: not a key of model \"%s\"", *k, models[m]);
+    if ((rc = fv_case_json_structure_model(s, !beam, c, err)))
+        return rc;
     c->has_structure = 1;
     c->structure.model = beam ? FV_STRUCT_BEAM : FV_STRUCT_CALCULIX;
     c->structure.sections = malloc((size_t)c->n_regions * sizeof(fv_section));
@@ -352,7 +355,7 @@ static int parse_structure(const cJSON *root, fv_case *c, int nb, fv_error *err)
     }
     if ((rc = parse_point_masses(s, &c->structure, err)) || (rc = parse_point_loads(s, &c->structure, err)))
         return rc;
-    if (!beam) {
+    if (!beam && !c->structure.input[0]) {
         if ((rc = parse_section_value(s, "thickness", FVJ_REQUIRED, n, sec, offsetof(fv_section, thickness), err)) ||
             (rc = parse_section_value(s, "E", FVJ_REQUIRED, n, sec, offsetof(fv_section, E), err)) ||
             (rc = parse_section_value(s, "nu", FVJ_OPTIONAL, n, sec, offsetof(fv_section, nu), err)) ||
@@ -492,5 +495,24 @@ int fv_case_load_file(const char *path, fv_case *out, fv_error *err)
         }
         return rc;
     }
+    rc = fv_case_set_base_dir(out, path, err);
+    if (rc)
+        fv_case_free(out);
+    return rc;
+}
+
+int fv_case_set_base_dir(fv_case *c, const char *case_path, fv_error *err)
+{
+    if (!c || !case_path)
+        return fv_fail(err, FV_ERR_INVALID, "case: NULL argument");
+    /* The folder the case's own file names are relative to ("/" for a
+     * file at the root, "" for one in the working directory). */
+    const char *slash = strrchr(case_path, '/');
+    size_t len = slash ? (size_t)(slash - case_path) + (slash == case_path) : 0;
+    if (len >= sizeof c->base_dir)
+        return fv_fail(err, FV_ERR_LIMIT, "%s: folder name longer than %d characters", case_path,
+                       FV_CASE_PATH_LEN - 1);
+    memcpy(c->base_dir, case_path, len);
+    c->base_dir[len] = '\0';
     return FV_OK;
 }

@@ -15,4 +15,9 @@ int fv_case_json_trim(const cJSON *t, const char *path, fv_trim *k, fv_error *er
  * weight and flow are read. */
 int fv_case_json_load_cases(const cJSON *root, fv_case *c, fv_error *err);
 
+/* structure.input, wetted_nset, mapping of the `structure` object s
+ * (case_json_structure_model.c); calculix: its model is "calculix". With
+ * input, the plate's shell keys are refused; without, these three. */
+int fv_case_json_structure_model(const cJSON *s, int calculix, fv_case *c, fv_error *err);
+
 #endif

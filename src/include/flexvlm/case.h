@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "mapping.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -109,6 +110,9 @@ typedef struct {
     double force[3];     /* N, global axes, fixed direction */
 } fv_point_load;
 
+#define FV_CASE_PATH_LEN 1024
+#define FV_CASE_NSET_LEN 81       /* CalculiX set names: up to 80 characters */
+
 typedef struct {
     fv_struct_model model;
     int elements;                 /* beam: elements along the span (total) */
@@ -119,6 +123,13 @@ typedef struct {
     fv_point_mass *point_masses;  /* owned, NULL when none */
     int n_point_loads;
     fv_point_load *point_loads;   /* owned, NULL when none; scaled with gravity by the ramp */
+    /* CalculiX on the user's own model (docs/CALCULIX_CLIENT.md): input is
+     * the .inp as the case spells it ("" = the plate built from the
+     * lattice), relative to fv_case.base_dir; its nodes of wetted_nset carry
+     * the aerodynamic forces and move the lattice through the mapping. */
+    char input[FV_CASE_PATH_LEN];
+    char wetted_nset[FV_CASE_NSET_LEN];
+    fv_mapping_options mapping;   /* method, kernel, support_radius, max_distance from the case */
 } fv_structure;
 
 typedef enum { FV_ACCEL_CONSTANT = 0, FV_ACCEL_AITKEN, FV_ACCEL_IQN_ILS } fv_accel;
@@ -157,6 +168,10 @@ typedef struct {
 
 typedef struct {
     char name[128];
+    /* Folder of the case file, set by fv_case_load_file ("" from
+     * fv_case_parse_json: the working directory); files the case names
+     * (structure.input) are relative to it. */
+    char base_dir[FV_CASE_PATH_LEN];
     int n_regions;
     fv_region *regions;          /* owned */
     int n_chord;
@@ -209,6 +224,9 @@ double fv_mach_beta(double mach);
 /* JSON reader (src/io). Rejects unknown keys and wrong types, naming the key. */
 int fv_case_parse_json(const char *text, fv_case *out, fv_error *err);
 int fv_case_load_file(const char *path, fv_case *out, fv_error *err);
+/* c->base_dir = the folder of case_path (what fv_case_load_file does), for
+ * a case parsed from a file's text with fv_case_parse_json. */
+int fv_case_set_base_dir(fv_case *c, const char *case_path, fv_error *err);
 
 #ifdef __cplusplus
 }
