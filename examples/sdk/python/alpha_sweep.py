@@ -7,7 +7,11 @@ deflection of the flexible wing against alpha, plotted to a PNG.
 
 Every point is one flexvlm.solve (rigid) and one flexvlm.coupled (the case's
 structure, the built-in beam) of the case with its flow.alpha_deg replaced.
+The "# %%" lines split it into cells for editors that run scripts as
+notebooks (VS Code, Spyder, Jupytext); run as a whole it is a command.
 """
+
+# %% the sweep
 
 import argparse
 import copy
@@ -33,6 +37,7 @@ def sweep(case_dict, alphas):
     return rows
 
 
+# %% the plot: CL against alpha (rigid and flexible), tip deflection against alpha
 def plot(rows, title, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -58,6 +63,7 @@ def plot(rows, title, path):
     plt.close(fig)
 
 
+# %% as a command
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("case", help="case JSON with a structure (e.g. examples/goland.json)")
