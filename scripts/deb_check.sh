@@ -44,8 +44,8 @@ tp1=$(date +%s.%N)
 deb=$dir/flexvlm_${version}_amd64.deb
 [ -f "$deb" ] || { cat "$tmp/cpack.log"; fail "no $deb"; }
 dpkg-deb -f "$deb" Package Version Architecture Depends Recommends Suggests Installed-Size
-dpkg-deb -f "$deb" Depends | grep -q libddsc || fail "Depends lacks the DDS library (shlibdeps)"
-dpkg-deb -f "$deb" Recommends | grep -q calculix-ccx || fail "Recommends lacks calculix-ccx"
+grep -q libddsc <<< "$(dpkg-deb -f "$deb" Depends)" || fail "Depends lacks the DDS library (shlibdeps)"
+grep -q calculix-ccx <<< "$(dpkg-deb -f "$deb" Recommends)" || fail "Recommends lacks calculix-ccx"
 
 echo "== install"
 if dpkg -s flexvlm > /dev/null 2>&1; then
@@ -57,7 +57,7 @@ ti0=$(date +%s.%N)
 apt-get install -y ./"$(basename "$deb")" > "$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "apt-get install"; }
 ti1=$(date +%s.%N)
 installed=1
-dpkg -s flexvlm | grep -q '^Status: install ok installed' || fail "dpkg does not list flexvlm as installed"
+grep -q '^Status: install ok installed' <<< "$(dpkg -s flexvlm)" || fail "dpkg does not list flexvlm as installed"
 
 echo "== programs"
 for p in flexvlm flexvlm-server flexvlm-beam flexvlm-ccx flexvlm-monitor; do
@@ -67,7 +67,7 @@ done
 cp /usr/share/flexvlm/examples/ae249_4x10.json "$tmp/case.json"
 flexvlm solve case.json --out out > solve.log 2>&1 || { cat solve.log; fail "flexvlm solve"; }
 grep -m1 "CL" solve.log || true
-ls out/case* > /dev/null 2>&1 || ls out | grep -q . || fail "flexvlm solve wrote nothing in out/"
+[ -n "$(ls -A out 2>/dev/null)" ] || fail "flexvlm solve wrote nothing in out/"
 
 echo "== libraries (pkg-config)"
 cat > lib.c <<'EOF'
@@ -99,7 +99,7 @@ export OPENBLAS_NUM_THREADS=1
 flexvlm-server --id deb-check --workers 1 --log-level warn > server.log 2>&1 &
 server_pid=$!
 example/linear_beam_client case.json > example.log 2>&1 || { cat example.log server.log; fail "example client"; }
-grep "^result" example.log | grep -q "converged=1" || fail "example client did not converge"
+grep -q "^result converged=1 " example.log || fail "example client did not converge"
 grep "^result" example.log | cut -c1-120
 kill -TERM "$server_pid"
 rc=0
@@ -107,7 +107,8 @@ wait "$server_pid" || rc=$?
 server_pid=
 [ "$rc" = 0 ] || { cat server.log; fail "flexvlm-server exit status $rc after SIGTERM"; }
 
-if dpkg -L flexvlm | grep -q '/dist-packages/flexvlm/__init__.py$'; then
+dpkg -L flexvlm > files.txt   # (not piped into grep -q: pipefail would see dpkg's SIGPIPE)
+if grep -q '/dist-packages/flexvlm/__init__.py$' files.txt; then
     echo "== Python package"
     /usr/bin/python3 -c "import flexvlm; print(flexvlm.__version__)" > py.txt 2>&1 || { cat py.txt; fail "import flexvlm"; }
     cat py.txt
@@ -117,7 +118,7 @@ fi
 echo "== figures"
 deb_kb=$(( $(stat -c %s "$deb") / 1024 ))
 inst_kb=$(dpkg-query -W -f='${Installed-Size}' flexvlm)
-files_kb=$(dpkg -L flexvlm | while read -r f; do if [ -f "$f" ] && [ ! -L "$f" ]; then echo "$f"; fi; done \
+files_kb=$(while read -r f; do if [ -f "$f" ] && [ ! -L "$f" ]; then echo "$f"; fi; done < files.txt \
            | xargs du -ck | tail -1 | cut -f1)
 printf 'deb %s: %d kB; Installed-Size %s kB (files on disk %s kB); cpack %.1f s; apt-get install %.2f s; whole check %.1f s\n' \
     "$(basename "$deb")" "$deb_kb" "$inst_kb" "$files_kb" "$(echo "$tp1 - $tp0" | bc)" "$(echo "$ti1 - $ti0" | bc)" \

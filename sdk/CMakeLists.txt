@@ -43,6 +43,7 @@ if(TARGET flexvlm_run)
   target_link_libraries(flexvlm_shared PRIVATE -Wl,--whole-archive ${_run_files} -Wl,--no-whole-archive m)
 endif()
 target_link_options(flexvlm_shared PRIVATE "LINKER:--version-script=${_vs_core}" "LINKER:--no-undefined")
+fv_version_script_rule(flexvlm_shared ${_vs_core} ${FLEXVLM_PUBLIC_HEADERS})
 target_include_directories(flexvlm_shared INTERFACE ${PROJECT_SOURCE_DIR}/src/include ${FLEXVLM_GENERATED_INCLUDE})
 
 if(FLEXVLM_WITH_DDS)
@@ -64,6 +65,7 @@ if(FLEXVLM_WITH_DDS)
     -Wl,--whole-archive $<TARGET_FILE:flexvlm_client> $<TARGET_FILE:flexvlm_idl> -Wl,--no-whole-archive
     flexvlm_shared CycloneDDS::ddsc Threads::Threads m)
   target_link_options(flexvlm_client_shared PRIVATE "LINKER:--version-script=${_vs_client}" "LINKER:--no-undefined")
+  fv_version_script_rule(flexvlm_client_shared ${_vs_client} ${FLEXVLM_CLIENT_PUBLIC_HEADERS})
   target_include_directories(flexvlm_client_shared INTERFACE ${PROJECT_SOURCE_DIR}/src/include
     ${PROJECT_SOURCE_DIR}/clients/common)
 endif()

@@ -29,3 +29,27 @@ function(fv_write_version_script out)
   file(COPY_FILE ${out}.tmp ${out} ONLY_IF_DIFFERENT)
   file(REMOVE ${out}.tmp)
 endfunction()
+
+# fv_version_script_rule(TARGET OUT HEADER...): the version script written at
+# configure time goes stale when a header gains or loses a function without
+# a re-configure (an edit does not re-run CMake). This rule rewrites OUT at
+# build time whenever one of the headers changes, before TARGET links; the
+# link depends on OUT (LINK_DEPENDS), which is only rewritten when its
+# content changes, so unchanged exports cause no relink.
+set(FV_EXPORTS_SCRIPT ${CMAKE_CURRENT_LIST_FILE})
+function(fv_version_script_rule target out)
+  string(REPLACE ";" "|" _hs "${ARGN}")
+  add_custom_command(OUTPUT ${out}.stamp
+    COMMAND ${CMAKE_COMMAND} -DFV_OUT=${out} "-DFV_HEADERS=${_hs}" -P ${FV_EXPORTS_SCRIPT}
+    DEPENDS ${ARGN} ${FV_EXPORTS_SCRIPT}
+    COMMENT "Version script ${out} from the public headers" VERBATIM)
+  add_custom_target(${target}_exports DEPENDS ${out}.stamp)
+  add_dependencies(${target} ${target}_exports)
+endfunction()
+
+# Script mode (the rule above): cmake -DFV_OUT=... -DFV_HEADERS=a|b -P exports.cmake
+if(CMAKE_SCRIPT_MODE_FILE AND DEFINED FV_OUT)
+  string(REPLACE "|" ";" _hs "${FV_HEADERS}")
+  fv_write_version_script(${FV_OUT} ${_hs})
+  file(TOUCH ${FV_OUT}.stamp)
+endif()

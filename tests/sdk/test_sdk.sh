@@ -115,7 +115,8 @@ echo "$out" | grep -q "protocol $idl/$idl\$" || fail "protocol version is not id
 step "3. ABI: exported symbols = declared functions"
 "$py" "$here/abi_check.py" "$P" "$libdir" || fail "ABI differs from the installed headers"
 for l in flexvlm flexvlm-client; do
-    if nm -D --defined-only "$libdir/lib$l.so" | grep -qi 'cjson\|dds_\|flexvlm_[A-Z]'; then
+    syms=$(nm -D --defined-only "$libdir/lib$l.so")
+    if grep -qi 'cjson\|dds_\|flexvlm_[A-Z]' <<< "$syms"; then
         fail "lib$l.so exports cJSON, DDS or idl symbols"
     fi
 done
