@@ -53,6 +53,16 @@ int fv_run_solve(fv_run_case *rc, const double *xyz, int n_values, fv_results *r
 int fv_run_results_json(const fv_run_case *rc, const double *xyz, int n_values, const fv_results *res, char **json,
                         fv_error *err);
 
+/* Q(k) of the case's lattice on node set xyz (NULL/0 = undeformed) for the
+ * mode shapes modes (n_nodes = the mesh's), as an in-process flutter
+ * analysis and flexvlm-server's GafRequest compute it: aero "strip"
+ * (Theodorsen strips about the elastic-axis row, else
+ * structure.axis_chord_fraction) or "dlm" (the doublet lattice, mirrored
+ * about the root). gaf: allocated for modes->n_modes (fv_gaf_alloc) with
+ * k[], b_ref and mach set; Q is filled. */
+int fv_run_gaf(fv_run_case *rc, const char *aero, const double *xyz, int n_values, const fv_modes *modes, fv_gaf *gaf,
+               fv_error *err);
+
 /* `flexvlm solve CASE --json -`: *out_json the document. */
 int fv_run_solve_json(const char *case_json, char **out_json, fv_error *err);
 /* `flexvlm coupled CASE --json -`: the static aeroelastic run in process

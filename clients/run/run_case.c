@@ -4,6 +4,8 @@
 #include "run_internal.h"
 
 #include "flexvlm/coupling.h"
+#include "flexvlm/dlm.h"
+#include "flexvlm/flutter.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -168,6 +170,41 @@ int fv_run_results_json(const fv_run_case *rc, const double *xyz, int n_values, 
         return fv_fail(err, FV_ERR_INVALID, "results: sized for %d panels, %d nodes; the case has %d, %d",
                        res->n_panels, res->n_nodes, rc->m.n_panels, rc->m.n_nodes);
     return fv_results_json_mesh(&rc->c, &rc->m, xyz, res, json, err);
+}
+
+int fv_run_gaf(fv_run_case *rc, const char *aero, const double *xyz, int n_values, const fv_modes *modes, fv_gaf *gaf,
+               fv_error *err)
+{
+    if (!rc || !modes || !gaf || !aero)
+        return fv_fail(err, FV_ERR_INVALID, "fv_run_gaf: NULL argument");
+    int code = check_nodes(rc, xyz, n_values, err);
+    if (code != FV_OK)
+        return code;
+    if (modes->n_nodes != rc->m.n_nodes || modes->n_modes < 1 || !modes->shape)
+        return fv_fail(err, FV_ERR_INVALID, "modes: %d shapes on %d nodes, the case's mesh has %d nodes",
+                       modes->n_modes, modes->n_nodes, rc->m.n_nodes);
+    if (gaf->n_modes != modes->n_modes || gaf->n_k < 1 || !gaf->k || !gaf->Q)
+        return fv_fail(err, FV_ERR_INVALID, "gaf: not allocated for %d modes", modes->n_modes);
+    const fv_case *c = &rc->c;
+    const double *x = xyz ? xyz : rc->m.xyz;
+    /* the producers and options of clients/flutter/flutter_analysis.c
+     * gaf_producer and server/gaf_handler.c */
+    if (!strcmp(aero, "strip")) {
+        fv_strip_options so = {.axis_chord_fraction = c->structure.axis_chord_fraction};
+        return fv_strip_gaf(&so, &rc->m, x, modes, gaf, err);
+    }
+    if (strcmp(aero, "dlm"))
+        return fv_fail(err, FV_ERR_INVALID, "aero: \"%s\" is neither \"strip\" nor \"dlm\"", aero);
+    fv_dlm_options o;
+    fv_dlm_options_default(&o);
+    o.mirror = 1;
+    o.y_sym = c->root_gap == FV_ROOT_GAP_OFFSET ? c->y_offset : 0.0;
+    fv_dlm *d = NULL;
+    code = fv_dlm_create(&o, &d, err);
+    if (code == FV_OK)
+        code = fv_dlm_gaf(d, &rc->m, x, modes, gaf, err);
+    fv_dlm_destroy(d);
+    return code;
 }
 
 int fv_run_solve_json(const char *case_json, char **out_json, fv_error *err)

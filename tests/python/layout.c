@@ -17,6 +17,31 @@
 int main(void)
 {
     printf("{\n");
+    S(fv_modes);
+    F(fv_modes, n_modes, 0);
+    F(fv_modes, n_nodes, 0);
+    F(fv_modes, omega, 0);
+    F(fv_modes, gen_mass, 0);
+    F(fv_modes, shape, 1);
+    E(0);
+    S(fv_gaf);
+    F(fv_gaf, n_modes, 0);
+    F(fv_gaf, n_k, 0);
+    F(fv_gaf, b_ref, 0);
+    F(fv_gaf, mach, 0);
+    F(fv_gaf, k, 0);
+    F(fv_gaf, Q, 1);
+    E(0);
+    S(fvc_gaf_info);
+    F(fvc_gaf_info, seq, 0);
+    F(fvc_gaf_info, status, 0);
+    F(fvc_gaf_info, from_cache, 0);
+    F(fvc_gaf_info, attempts, 0);
+    F(fvc_gaf_info, t_queue, 0);
+    F(fvc_gaf_info, t_gaf, 0);
+    F(fvc_gaf_info, t_server, 0);
+    F(fvc_gaf_info, t_round_trip, 1);
+    E(0);
     S(fv_error);
     F(fv_error, code, 0);
     F(fv_error, msg, 1);

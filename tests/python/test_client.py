@@ -87,6 +87,25 @@ class ClientServer(unittest.TestCase):
                 h.receive_loads(seqs[0])
             self.assertEqual(h.loads().CL, flexvlm.solve(case).CL)
 
+    def test_gaf_equals_in_process(self):
+        from test_inprocess import goland_modes
+        case = flexvlm.Case.from_file(example("goland.json"))
+        modes = goland_modes(case)
+        x = case.nodes.copy()
+        x[:, 2] += 0.1 * (x[:, 1] / x[:, 1].max()) ** 2
+        with flexvlm.Client(name="py-gaf", server=self.server.server_id) as c:
+            h = c.open_case(case)
+            for aero, nodes in (("strip", None), ("strip", x), ("dlm", x)):
+                with self.subTest(aero=aero, deformed=nodes is not None):
+                    q = h.gaf(modes, [0.0, 0.05, 0.3], aero=aero, nodes=nodes)
+                    ref = flexvlm.gaf(case, modes, [0.0, 0.05, 0.3], aero=aero, nodes=nodes)
+                    np.testing.assert_array_equal(q, ref)
+                    self.assertEqual(h.last_gaf_info.status, 0)
+            # the server's own admission, past the package's checks: its limit on modes
+            with self.assertRaises(flexvlm.BadInput) as e:
+                h.gaf(np.repeat(modes, 40, axis=0), [0.1])
+            self.assertIn("n_modes", str(e.exception))
+
     def test_bad_input_through_the_service(self):
         case = flexvlm.Case.from_file(example("ae249_flexible.json"))
         with flexvlm.Client(name="py-bad", server=self.server.server_id) as c:

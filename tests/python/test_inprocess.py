@@ -100,6 +100,61 @@ class Flutter(unittest.TestCase):
                 self.assertLess(abs(doc["flutter_speed"] / 137.2 - 1), 0.015)
 
 
+def goland_modes(case):
+    """Two shapes on the Goland lattice: tip-weighted plunge (bending) and
+    pitch about the elastic axis (x = 0.603504 m)."""
+    x, y = case.nodes[:, 0], case.nodes[:, 1]
+    s = y / y.max()
+    bend = np.zeros_like(case.nodes)
+    bend[:, 2] = s ** 2
+    twist = np.zeros_like(case.nodes)
+    twist[:, 2] = -(x - 0.603504) * s  # nose up: the leading edge (x < axis) rises
+    return np.array([bend, twist])
+
+
+class Gaf(unittest.TestCase):
+    def test_strip_theory_limits(self):
+        case = flexvlm.Case.from_file(example("goland.json"))
+        modes = goland_modes(case)
+        Q = flexvlm.gaf(case, modes, [0.0, 0.1, 0.5])
+        self.assertEqual(Q.shape, (3, 2, 2))
+        # steady (k = 0): a plunge moves no angle of attack, so no force on
+        # any mode from it; a pitch does (its lift does work in plunge)
+        self.assertLess(abs(Q[0, 0, 0]), 1e-12 * abs(Q[0, 0, 1]))
+        self.assertLess(abs(Q[0, 1, 0]), 1e-12 * abs(Q[0, 0, 1]))
+        self.assertGreater(abs(Q[0, 0, 1]), 1.0)
+        self.assertEqual(Q[0, 0, 1].imag, 0.0)
+        # a nose-up pitch lifts the wing: the generalized lift on the upward
+        # bending mode is positive (Q / q), 2 pi per radian over the strips
+        # in closed form: integral of 2 pi c s(y) s(y)^2 dy = 2 pi c L / 4
+        c, L = 1.8288, 6.096
+        self.assertAlmostEqual(Q[0, 0, 1].real / (2 * math.pi * c * L / 4), 1.0, delta=1e-12)
+        # unsteady: the plunge's velocity is an angle of attack, damping (imaginary) grows with k
+        self.assertGreater(abs(Q[2, 0, 0].imag), abs(Q[1, 0, 0].imag))
+        self.assertGreater(abs(Q[1, 0, 0].imag), 0.0)
+
+    def test_dlm_and_strip_bad_input(self):
+        case = flexvlm.Case.from_file(example("goland.json"))
+        modes = goland_modes(case)
+        Qd = flexvlm.gaf(case, modes, [0.0, 0.2], aero="dlm")
+        self.assertTrue(np.all(np.isfinite(Qd)))
+        # the lattice's 3-D steady lift on the pitch mode is below the strips'
+        # 2-D one (tip relief, weighted to the tip by the modes: 0.48 seen)
+        Qs = flexvlm.gaf(case, modes, [0.0, 0.2])
+        self.assertLess(Qd[0, 0, 1].real, 0.8 * Qs[0, 0, 1].real)
+        self.assertGreater(Qd[0, 0, 1].real, 0.3 * Qs[0, 0, 1].real)
+        for kw, field in (({"k": [0.2, 0.1]}, "k"), ({"aero": "vlm"}, "aero"), ({"semichord": -1.0}, "semichord"),
+                          ({"modes": modes[:, :10]}, "modes")):
+            args = dict(modes=modes, k=[0.1])
+            args.update(kw)
+            with self.subTest(field=field), self.assertRaises(flexvlm.BadInput) as e:
+                flexvlm.gaf(case, **args)
+            self.assertIn(field, str(e.exception))
+        with self.assertRaises(flexvlm.BadInput) as e:
+            flexvlm.gaf(case, modes, [0.1], mach=0.5)  # strip theory is incompressible
+        self.assertIn("mach", str(e.exception))
+
+
 class BadInput(unittest.TestCase):
     def setUp(self):
         self.case = flexvlm.Case.from_file(example("ae249_flexible.json"))

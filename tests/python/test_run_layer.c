@@ -7,6 +7,7 @@
 #include "fvtest.h"
 #include "flexvlm_run.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -107,6 +108,32 @@ int main(void)
     FVT_CHECK(fv_run_flutter_json(g, &doc, &err) == FV_OK);
     FVT_CHECK(doc && strstr(doc, "\"flutter_speed\"") != NULL);
     fv_run_free(doc);
+    /* Q(k) in process: a plunge mode's steady force is zero, both producers */
+    fv_run_case *gc = NULL;
+    FVT_CHECK(fv_run_case_open(g, &gc, &err) == FV_OK);
+    fv_run_case_info gi;
+    fv_run_case_get_info(gc, &gi);
+    fv_modes md;
+    fv_gaf gf;
+    memset(&md, 0, sizeof md);
+    memset(&gf, 0, sizeof gf);
+    FVT_CHECK(fv_modes_alloc(&md, 1, gi.n_nodes, &err) == FV_OK);
+    for (int i = 0; i < gi.n_nodes; i++)
+        md.shape[3 * i + 2] = gi.nodes[3 * i + 1] * gi.nodes[3 * i + 1];
+    FVT_CHECK(fv_gaf_alloc(&gf, 1, 2, &err) == FV_OK);
+    gf.k[0] = 0.0;
+    gf.k[1] = 0.2;
+    gf.b_ref = 0.9144;
+    for (int a = 0; a < 2; a++) {
+        FVT_CHECK(fv_run_gaf(gc, a ? "dlm" : "strip", NULL, 0, &md, &gf, &err) == FV_OK);
+        FVT_CHECK(fabs(gf.Q[0]) < 1e-9 && fabs(gf.Q[1]) < 1e-9 && fabs(gf.Q[3]) > 0.0);
+    }
+    FVT_CHECK(fv_run_gaf(gc, "vlm", NULL, 0, &md, &gf, &err) == FV_ERR_INVALID && strstr(err.msg, "aero"));
+    FVT_CHECK(fv_run_gaf(gc, "strip", gi.nodes, 3, &md, &gf, &err) == FV_ERR_INVALID && strstr(err.msg, "nodes"));
+    fv_gaf_free(&gf);
+    fv_modes_free(&md);
+    fv_run_case_close(gc);
+
     /* no flutter object: named, nothing returned */
     FVT_CHECK(fv_run_flutter_json(text, &doc, &err) == FV_ERR_INVALID && doc == NULL);
     FVT_CHECK(strstr(err.msg, "flutter") != NULL);

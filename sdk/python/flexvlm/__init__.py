@@ -28,7 +28,7 @@ install time, else by their soname. See docs/PYTHON.md.
 """
 
 from ._errors import BadInput, ConvergenceError, Error, Timeout, Unavailable
-from ._core import Case, Results, coupled, flutter, library_path, library_version, solve
+from ._core import Case, Results, coupled, flutter, gaf, library_path, library_version, solve
 from ._client import CaseHandle, Client
 
 # help() shows them where users meet them
@@ -54,5 +54,5 @@ def _check_version():
 
 _check_version()
 
-__all__ = ["Case", "Results", "solve", "coupled", "flutter", "Client", "CaseHandle", "Error", "BadInput",
+__all__ = ["Case", "Results", "solve", "coupled", "flutter", "gaf", "Client", "CaseHandle", "Error", "BadInput",
            "Unavailable", "Timeout", "ConvergenceError", "library_version", "library_path", "__version__"]

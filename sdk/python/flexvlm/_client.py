@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 from . import _lib
-from ._core import Case, Results, _as_case, _as_nodes, _ptr, _raise
+from ._core import Case, Results, _GafArgs, _as_case, _as_nodes, _ptr, _raise
 from ._errors import BadInput, Error
 
 
@@ -234,6 +234,26 @@ class CaseHandle:
             _raise(rc, err)
         self.last_info = info
         return Results(self.case, r, self._sent.pop(seq), self._release)
+
+    def gaf(self, modes, k, semichord=None, mach=0.0, aero="strip", nodes=None):
+        """Q(k) of the case's lattice from the server (fvc_request_gaf):
+        arguments and result as :func:`flexvlm.gaf` (complex, (n_k,
+        n_modes, n_modes)), and bit for bit its numbers. ``last_gaf_info``
+        then holds the reply's fvc_gaf_info."""
+        if not self._open:
+            raise Error("case %s: closed" % self.name)
+        a = _GafArgs(self.n_nodes, modes, k, 0.5 * self.c_ref if semichord is None else semichord, mach, aero,
+                     nodes)
+        info = _lib.fvc_gaf_info()
+        err = _lib.fv_error()
+        rc = self.client._lib.fvc_request_gaf(self.client._handle(), self.handle, a.aero.encode(), _ptr(a.nodes),
+                                              0 if a.nodes is None else a.nodes.size, ctypes.byref(a.modes),
+                                              ctypes.byref(a.gaf), ctypes.byref(self.client.call),
+                                              ctypes.byref(info), ctypes.byref(err))
+        if rc:
+            _raise(rc, err)
+        self.last_gaf_info = info
+        return a.result()
 
     def outstanding(self):
         """Requests of this client sent and not yet received."""

@@ -281,6 +281,79 @@ def solve(case, nodes=None):
     return Results(case, r, a, core.lib.fv_results_free)
 
 
+class _GafArgs:
+    """Checked arguments of a Q(k) request and the C structs over them
+    (numpy owns every array; the structs only point into them)."""
+
+    def __init__(self, n_nodes, modes, k, semichord, mach, aero, nodes):
+        if aero not in ("strip", "dlm"):
+            raise BadInput('aero: "strip" or "dlm" expected, got %r' % (aero,))
+        try:
+            m = np.asarray(modes, dtype=np.float64)
+        except (TypeError, ValueError) as e:
+            raise BadInput("modes: not an array of numbers (%s)" % e)
+        if m.ndim == 2:
+            m = m[np.newaxis]
+        if m.ndim != 3 or m.shape[1:] != (n_nodes, 3) or m.shape[0] < 1:
+            raise BadInput("modes: shape %s, (n_modes, %d, 3) expected (a displacement per node and mode)"
+                           % (np.shape(modes), n_nodes))
+        if not np.all(np.isfinite(m)):
+            raise BadInput("modes: not finite numbers")
+        try:
+            kk = np.array(k, dtype=np.float64, ndmin=1)
+        except (TypeError, ValueError) as e:
+            raise BadInput("k: not numbers (%s)" % e)
+        if kk.ndim != 1 or kk.size < 1 or not np.all(np.isfinite(kk)) or np.any(kk < 0) or \
+                np.any(np.diff(kk) <= 0):
+            raise BadInput("k: reduced frequencies >= 0, strictly ascending, at least one expected")
+        for name, v in (("semichord", semichord), ("mach", mach)):
+            if not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise BadInput("%s: a finite number expected" % name)
+        if not semichord > 0:
+            raise BadInput("semichord: must be > 0 [m]")
+        if not 0 <= mach < 1:
+            raise BadInput("mach: %g, must be in [0, 1) (subsonic)" % mach)
+        if aero == "strip" and mach != 0:
+            raise BadInput("mach: %g, strip theory (Theodorsen) is incompressible: 0 only" % mach)
+        self.nodes = None if nodes is None else _as_nodes(nodes, n_nodes)
+        self.shape = np.ascontiguousarray(m)
+        self.k = np.ascontiguousarray(kk)
+        self.Q = np.zeros(2 * kk.size * m.shape[0] ** 2)
+        self.aero = aero
+        self.modes = _lib.fv_modes(n_modes=m.shape[0], n_nodes=n_nodes, shape=_ptr(self.shape))
+        self.gaf = _lib.fv_gaf(n_modes=m.shape[0], n_k=kk.size, b_ref=float(semichord), mach=float(mach),
+                               k=_ptr(self.k), Q=_ptr(self.Q))
+
+    def result(self):
+        """Q as complex (n_k, n_modes, n_modes): Q[l, i, j] = the force of
+        mode j's motion on mode i at k[l] (from the interleaved,
+        column-major blocks of fv_gaf)."""
+        n = self.gaf.n_modes
+        q = self.Q.reshape(self.gaf.n_k, n, n, 2)  # [l][j][i][re/im]: column-major blocks
+        return np.ascontiguousarray((q[..., 0] + 1j * q[..., 1]).transpose(0, 2, 1))
+
+
+def gaf(case, modes, k, semichord=None, mach=0.0, aero="strip", nodes=None):
+    """Generalized aerodynamic forces Q(k) of the case's lattice in process,
+    as a flutter analysis (and flexvlm-server) computes them.
+
+    modes: mode shapes, (n_modes, n_nodes, 3) displacements of the lattice
+    nodes [m per unit modal coordinate]; k: reduced frequencies (ascending,
+    >= 0); semichord: reference semichord b of k (default reference chord /
+    2); aero: "strip" (Theodorsen strip theory, mach 0) or "dlm" (doublet
+    lattice); nodes: the lattice geometry analysed (default undeformed).
+    Returns complex Q, shape (n_k, n_modes, n_modes), Q[l, i, j] the work of
+    mode j's loads on mode i's motion divided by the dynamic pressure."""
+    case = _as_case(case)
+    a = _GafArgs(case.n_nodes, modes, k, 0.5 * case.c_ref if semichord is None else semichord, mach, aero, nodes)
+    err = _lib.fv_error()
+    rc = case._core.lib.fv_run_gaf(case._h, a.aero.encode(), _ptr(a.nodes), 0 if a.nodes is None else a.nodes.size,
+                                   ctypes.byref(a.modes), ctypes.byref(a.gaf), ctypes.byref(err))
+    if rc:
+        _raise(rc, err)
+    return a.result()
+
+
 def _run_json(fn_name, case):
     case = _as_case(case)
     core = case._core
@@ -322,4 +395,4 @@ def library_path():
     return _lib.core().path
 
 
-__all__ = ["Case", "Results", "solve", "coupled", "flutter", "library_version", "library_path", "Error"]
+__all__ = ["Case", "Results", "solve", "coupled", "flutter", "gaf", "library_version", "library_path", "Error"]

@@ -113,8 +113,27 @@ class fvc_iteration(ctypes.Structure):
     ]
 
 
+class fv_modes(ctypes.Structure):
+    """flexvlm/dynamics.h fv_modes."""
+    _fields_ = [("n_modes", _c_int), ("n_nodes", _c_int), ("omega", _P_double), ("gen_mass", _P_double),
+                ("shape", _P_double)]
+
+
+class fv_gaf(ctypes.Structure):
+    """flexvlm/dynamics.h fv_gaf."""
+    _fields_ = [("n_modes", _c_int), ("n_k", _c_int), ("b_ref", _c_double), ("mach", _c_double),
+                ("k", _P_double), ("Q", _P_double)]
+
+
+class fvc_gaf_info(ctypes.Structure):
+    """flexvlm_client.h fvc_gaf_info."""
+    _fields_ = [("seq", _uint64), ("status", _c_int), ("from_cache", _c_int), ("attempts", _c_int),
+                ("t_queue", _c_double), ("t_gaf", _c_double), ("t_server", _c_double), ("t_round_trip", _c_double)]
+
+
 # Every mirrored struct with its C name (for the layout test).
 STRUCTS = {
+    "fv_modes": fv_modes, "fv_gaf": fv_gaf, "fvc_gaf_info": fvc_gaf_info,
     "fv_error": fv_error, "fv_results": fv_results, "fv_run_case_info": fv_run_case_info,
     "fvc_options": fvc_options, "fvc_case_info": fvc_case_info, "fvc_call": fvc_call,
     "fvc_flow": fvc_flow, "fvc_loads_info": fvc_loads_info, "fvc_iteration": fvc_iteration,
@@ -184,6 +203,8 @@ class _Core:
         for n in ("fv_run_solve_json", "fv_run_coupled_json", "fv_run_flutter_json"):
             _proto(lib, n, _c_int, _c_char_p, _P_char_p, _P_err)
         _proto(lib, "fv_run_free", None, _c_void_p)
+        _proto(lib, "fv_run_gaf", _c_int, _c_void_p, _c_char_p, _P_double, _c_int, ctypes.POINTER(fv_modes),
+               ctypes.POINTER(fv_gaf), _P_err)
 
 
 class _Client:
@@ -211,6 +232,9 @@ class _Client:
         _proto(lib, "fvc_receive_loads", _c_int, _c_void_p, _uint64, _c_double, _P_res,
                ctypes.POINTER(fvc_loads_info), _P_err)
         _proto(lib, "fvc_loads_outstanding", _c_int, _c_void_p)
+        _proto(lib, "fvc_request_gaf", _c_int, _c_void_p, _uint64, _c_char_p, _P_double, _c_int,
+               ctypes.POINTER(fv_modes), ctypes.POINTER(fv_gaf), ctypes.POINTER(fvc_call),
+               ctypes.POINTER(fvc_gaf_info), _P_err)
 
 
 _core = None
