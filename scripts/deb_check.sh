@@ -94,6 +94,10 @@ gcc -std=c11 -Wall -Wextra -Werror lib.c -o lib2 $(pkg-config --cflags --libs fl
 echo "== SDK example against the installed server"
 cp -r /usr/share/flexvlm/examples/sdk/c example
 make -C example > make.log 2>&1 || { cat make.log; fail "examples/sdk/c: make"; }
+# find_package(flexvlm) from /usr with no hint.
+cmake -S example -B example/build > cmake.log 2>&1 && cmake --build example/build >> cmake.log 2>&1 \
+    || { cat cmake.log; fail "examples/sdk/c: cmake"; }
+grep "flexvlm .* from" cmake.log || true
 export CYCLONEDDS_URI=file:///usr/share/flexvlm/dds/loopback.xml FLEXVLM_DOMAIN_ID=${FLEXVLM_DOMAIN_ID:-198}
 export OPENBLAS_NUM_THREADS=1
 flexvlm-server --id deb-check --workers 1 --log-level warn > server.log 2>&1 &
