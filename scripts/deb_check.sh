@@ -32,6 +32,7 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { print b - a }'; }   # seconds from $1 to $2
 t0=$(date +%s.%N)
 
 echo "== package ($dir)"
@@ -125,8 +126,8 @@ inst_kb=$(dpkg-query -W -f='${Installed-Size}' flexvlm)
 files_kb=$(while read -r f; do if [ -f "$f" ] && [ ! -L "$f" ]; then echo "$f"; fi; done < files.txt \
            | xargs du -ck | tail -1 | cut -f1)
 printf 'deb %s: %d kB; Installed-Size %s kB (files on disk %s kB); cpack %.1f s; apt-get install %.2f s; whole check %.1f s\n' \
-    "$(basename "$deb")" "$deb_kb" "$inst_kb" "$files_kb" "$(echo "$tp1 - $tp0" | bc)" "$(echo "$ti1 - $ti0" | bc)" \
-    "$(echo "$(date +%s.%N) - $t0" | bc)"
+    "$(basename "$deb")" "$deb_kb" "$inst_kb" "$files_kb" "$(elapsed "$tp0" "$tp1")" "$(elapsed "$ti0" "$ti1")" \
+    "$(elapsed "$t0" "$(date +%s.%N)")"
 cd /
 apt-get remove -y flexvlm > "$tmp/remove.log" 2>&1 || { cat "$tmp/remove.log"; fail "apt-get remove"; }
 installed=0
