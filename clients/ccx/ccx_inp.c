@@ -32,7 +32,7 @@ typedef struct {
 
 typedef struct {
     fvccx_inp *m;
-    int cap_nodes, cap_elements;
+    int cap_nodes, cap_elements, cap_shells;
     inp_set *sets;
     int n_sets, cap_sets;
 } reader;
@@ -334,7 +334,7 @@ static int process(reader *r, const char *path, const char *text, int depth, fv_
     fvccx_inp *m = r->m;
     kmode mode = K_SKIP;
     inp_set *set = NULL;
-    int generate = 0, elem_cont = 0;
+    int generate = 0, elem_cont = 0, corners = 0;
     where w = {path, 0};
     const char *p = text;
     char *buf = NULL;
@@ -395,6 +395,15 @@ static int process(reader *r, const char *path, const char *text, int depth, fv_
                 }
             } else if (!strcmp(name, "ELEMENT")) {
                 mode = K_ELEMENT;
+                /* shells: their corner nodes, for the pressure loads */
+                char type[32] = "";
+                param(buf + 1, "TYPE", type, sizeof type);
+                upper_copy(type, sizeof type, type, strlen(type));
+                corners = !strcmp(type, "S3") || !strcmp(type, "S6")                          ? 3
+                          : !strcmp(type, "S4") || !strcmp(type, "S4R") || !strcmp(type, "S8") ||
+                                    !strcmp(type, "S8R")
+                              ? 4
+                              : 0;
             } else if (!strcmp(name, "INCLUDE")) {
                 char file[FV_CASE_PATH_LEN];
                 if (!param(buf + 1, "INPUT", file, sizeof file) || !file[0])
@@ -420,8 +429,8 @@ static int process(reader *r, const char *path, const char *text, int depth, fv_
             elem_cont = n > 0 && buf[n - 1] == ',';
             if (cont)
                 break; /* more nodes of the element before */
-            char *f[2];
-            split(buf, f, 2);
+            char *f[32];
+            int nf = split(buf, f, 32);
             long id;
             if (!id_field(f[0], &id) || id < 1 || id > INT_MAX) {
                 rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *ELEMENT line must start with the element id (>= 1)",
@@ -432,6 +441,29 @@ static int process(reader *r, const char *path, const char *text, int depth, fv_
                 rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
             else
                 m->element_id[m->n_elements++] = (int)id;
+            if (!rc && corners > 0) {
+                long nd[4] = {0, 0, 0, 0};
+                for (int k = 0; k < corners; k++)
+                    if (k + 1 >= nf || !id_field(f[k + 1], &nd[k]) || nd[k] < 1 || nd[k] > INT_MAX) {
+                        rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: shell element %ld: corner node %d is not a node id",
+                                     path, w.line, id, k + 1);
+                        break;
+                    }
+                if (!rc && grow((void **)&m->shell_id, &r->cap_shells, m->n_shells + 1, sizeof *m->shell_id))
+                    rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
+                if (!rc) {
+                    int *q = realloc(m->shell_nodes, 4 * (size_t)r->cap_shells * sizeof *q);
+                    if (!q) {
+                        rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
+                        break;
+                    }
+                    m->shell_nodes = q;
+                    m->shell_id[m->n_shells] = (int)id;
+                    for (int k = 0; k < 4; k++)
+                        q[4 * m->n_shells + k] = k < corners ? (int)nd[k] : 0;
+                    m->n_shells++;
+                }
+            }
             break;
         }
         case K_NSET:
@@ -475,6 +507,8 @@ void fvccx_inp_free(fvccx_inp *m)
     free(m->element_id);
     free(m->wetted);
     free(m->wetted_xyz);
+    free(m->shell_id);
+    free(m->shell_nodes);
     memset(m, 0, sizeof *m);
 }
 

@@ -6,21 +6,26 @@
  * displacements, wetted forces = H^T lattice node forces, so the forces do
  * the same virtual work on both sides and keep their resultant and moment.
  *
- * The forces applied are the node forces' components along the lattice's
- * node normals (on the shape the loads were computed on): the in-plane part
- * of the thin-plate lattice's forces (its leading-edge suction, 8 % of the
- * lift on the AE-249 plate at 5 deg) is left out, as the built-in plate's
- * pressures leave it out. Measured while this was written: with it, the
- * NLGEOM run of the plate under dead forces has two equilibria 1e-10 apart
- * in the load (tip 47 mm, or twisted to 95 mm, depending on the increment
- * path), and the coupling loop jumped between them.
+ * The forces applied are the node forces' components along the undeformed
+ * lattice's node normals: the in-plane part of the thin-plate lattice's
+ * forces (its leading-edge suction, 8 % of the lift on the AE-249 plate at
+ * 5 deg) is left out, as the built-in plate's pressures leave it out.
  *
- * Why dead *CLOAD forces although the plate uses follower *DLOAD pressures:
- * the coupling loop recomputes the aerodynamic forces on the deformed
- * lattice at every iteration, so at its fixed point the forces are those of
- * the deformed shape; within one ccx run they do not turn with the
- * structure (ccx's FOLLOWER applies to rotational dofs only), which changes
- * the path inside an iteration, not the converged equilibrium. */
+ * On the wetted shell elements (S3, S4, S4R, S6, S8, S8R with every corner
+ * in the wetted set) they become follower pressures (*DLOAD P): each
+ * corner's mapped force along the element normal over the corner's
+ * tributary area, averaged over the corners (exact for a uniform load; the
+ * total force is kept for any load on a regular mesh). Wetted nodes of no
+ * such element (a solid model, beam nodes) get dead *CLOAD forces.
+ * Measured while this was written: dead nodal forces on ccx 2.20's
+ * expanded S4 shells under NLGEOM found far-off equilibria (the AE-249
+ * plate folded past its root under 0.11 N of spanwise force, twisted to
+ * twice its tip deflection after a 1e-10 change of the loads, and a 2x
+ * finer plate loaded at every other node did not converge in 30 coupling
+ * iterations); the pressures behave as the built-in plate's do. The
+ * coupling loop recomputes the forces on the deformed lattice each
+ * iteration, so the loads at its fixed point are those of the deformed
+ * shape either way. */
 #include "ccx_model.h"
 
 #include <errno.h>
@@ -41,6 +46,13 @@ struct fvccx_user {
     double *xyz0;                  /* undeformed lattice, 3 n_aero */
     double *f_normal;              /* 3 n_aero scratch */
     double *f_struct;              /* 3 n_wetted scratch */
+    /* Shell elements whose corners are all wetted carry the forces as
+     * follower pressures; the wetted nodes of no such element as *CLOAD. */
+    int n_press;
+    int *press_id;                 /* element ids */
+    int *press_corner;             /* 4 per element: wetted indices, -1 after a triangle's third */
+    double *press_normal;          /* 3 per element: unit normal of the corner order (undeformed) */
+    double *trib;                  /* n_wetted: the node's share of the area of its pressure elements */
     double *u_struct;              /* 3 n_wetted scratch */
 };
 
@@ -58,6 +70,10 @@ void fvccx_user_destroy(fvccx_user *u)
     free(u->u_struct);
     free(u->xyz0);
     free(u->f_normal);
+    free(u->press_id);
+    free(u->press_corner);
+    free(u->press_normal);
+    free(u->trib);
     free(u);
 }
 
@@ -99,6 +115,65 @@ static double extent(int n, const double *x)
         e = hi - lo > e ? hi - lo : e;
     }
     return e;
+}
+
+static int wetted_index(const fvccx_user *u, int id)
+{
+    int lo = 0, hi = u->inp.n_wetted - 1;
+    while (lo <= hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (u->inp.wetted[mid] == id)
+            return mid;
+        if (u->inp.wetted[mid] < id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
+}
+
+/* The wetted shell elements and the nodes' tributary areas (a quarter or
+ * a third of each element's area per corner). */
+static int build_pressure(fvccx_user *u, fv_error *err)
+{
+    const fvccx_inp *in = &u->inp;
+    u->press_id = malloc((size_t)(in->n_shells > 0 ? in->n_shells : 1) * sizeof *u->press_id);
+    u->press_corner = malloc(4 * (size_t)(in->n_shells > 0 ? in->n_shells : 1) * sizeof *u->press_corner);
+    u->press_normal = malloc(3 * (size_t)(in->n_shells > 0 ? in->n_shells : 1) * sizeof *u->press_normal);
+    u->trib = calloc((size_t)in->n_wetted, sizeof *u->trib);
+    if (!u->press_id || !u->press_corner || !u->press_normal || !u->trib)
+        return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
+    for (int e = 0; e < in->n_shells; e++) {
+        int nn = in->shell_nodes[4 * e + 3] > 0 ? 4 : 3, w[4] = {-1, -1, -1, -1}, ok = 1;
+        for (int k = 0; k < nn && ok; k++)
+            ok = (w[k] = wetted_index(u, in->shell_nodes[4 * e + k])) >= 0;
+        if (!ok)
+            continue;
+        const double *x[4];
+        for (int k = 0; k < nn; k++)
+            x[k] = in->wetted_xyz + 3 * (size_t)w[k];
+        double a[3], d1[3], d2[3];
+        for (int d = 0; d < 3; d++) {
+            d1[d] = nn == 4 ? x[2][d] - x[0][d] : x[1][d] - x[0][d];
+            d2[d] = nn == 4 ? x[3][d] - x[1][d] : x[2][d] - x[0][d];
+        }
+        a[0] = 0.5 * (d1[1] * d2[2] - d1[2] * d2[1]);
+        a[1] = 0.5 * (d1[2] * d2[0] - d1[0] * d2[2]);
+        a[2] = 0.5 * (d1[0] * d2[1] - d1[1] * d2[0]);
+        double area = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        if (!(area > 0.0))
+            return fv_fail(err, FV_ERR_INVALID, "structure.input: shell element %d of %s has no area",
+                           in->shell_id[e], u->path);
+        int p = u->n_press++;
+        u->press_id[p] = in->shell_id[e];
+        for (int k = 0; k < 4; k++)
+            u->press_corner[4 * p + k] = w[k];
+        for (int d = 0; d < 3; d++)
+            u->press_normal[3 * p + d] = a[d] / area;
+        for (int k = 0; k < nn; k++)
+            u->trib[w[k]] += area / nn;
+    }
+    return FV_OK;
 }
 
 static int render_model(const fvccx_user *u, const fv_case *cs, char **model, size_t *len, fv_error *err)
@@ -196,6 +271,8 @@ int fvccx_user_create(const fv_case *cs, const fv_mesh *m, fvccx_user **out, cha
                          "wing?)", merr.msg, u->inp.wetted_name, u->path, u->inp.n_wetted);
     }
     if (!rc)
+        rc = build_pressure(u, err);
+    if (!rc)
         rc = render_model(u, cs, model, model_len, err);
     if (rc) {
         fvccx_user_destroy(u);
@@ -265,9 +342,35 @@ int fvccx_user_write_loads(const fvccx_user *u, FILE *f, const double *node_forc
         }
         if (rc)
             return rc;
+        /* Follower pressure on the wetted shells: each corner's force along
+         * the element normal over the corner's tributary area, averaged. */
         int any = 0;
+        for (int p = 0; p < u->n_press; p++) {
+            const int *w = u->press_corner + 4 * p;
+            const double *nrm = u->press_normal + 3 * p;
+            int nn = w[3] >= 0 ? 4 : 3;
+            double sum = 0.0;
+            for (int k = 0; k < nn; k++) {
+                const double *F = u->f_struct + 3 * (size_t)w[k];
+                sum += (F[0] * nrm[0] + F[1] * nrm[1] + F[2] * nrm[2]) / u->trib[w[k]];
+            }
+            double pr = sum / nn;
+            if (!isfinite(pr))
+                return fv_fail(err, FV_ERR_INVALID, "mapped pressure on element %d is not finite", u->press_id[p]);
+            if (pr == 0.0)
+                continue;
+            if (!any)
+                fprintf(f, "*DLOAD\n");
+            any = 1;
+            /* ccx P > 0 pushes along the normal of the corner order
+             * (fvccx_pressure_from_dp, measured on the plate) */
+            fprintf(f, "%d, P, %.15g\n", u->press_id[p], pr);
+        }
+        any = 0;
         for (int k = 0; k < u->inp.n_wetted; k++)
             for (int d = 0; d < 3; d++) {
+                if (u->trib[k] > 0.0)
+                    continue; /* carried by the pressures */
                 double v = u->f_struct[3 * k + d];
                 if (v == 0.0)
                     continue;

@@ -373,9 +373,9 @@ static void first_ccx_error(const char *dir, char *msg, size_t n)
     if (join(path, sizeof path, dir, "ccx.log", &ignore) || fv_read_text_file(path, 0, &text, &ignore))
         return;
     const char *e = strstr(text, "*ERROR");
-    /* the line, and the next one when it continues it (ccx prints the card
-     * image it could not read there) */
-    for (int k = 0; e && k < 2; k++) {
+    /* the line and the next ones up to a blank line (ccx wraps its message
+     * and prints the card image it could not read after it) */
+    for (int k = 0; e && k < 4; k++) {
         while (*e == ' ' || *e == '\t')
             e++;
         size_t len = strcspn(e, "\n");

@@ -174,6 +174,9 @@ typedef struct {
     int *wetted;           /* node ids of the wetted set, ascending, each once */
     double *wetted_xyz;    /* 3 n_wetted, in that order */
     char wetted_name[FV_CASE_NSET_LEN]; /* upper case, as ccx prints it */
+    int n_shells;          /* shell elements (S3, S4, S4R, S6, S8, S8R) */
+    int *shell_id;         /* n_shells element ids */
+    int *shell_nodes;      /* 4 n_shells corner node ids (0 after the third of a triangle) */
 } fvccx_inp;
 
 /* Reads path (and what it *INCLUDEs) as docs/CALCULIX_CLIENT.md describes:
@@ -204,8 +207,9 @@ int fvccx_parse_sta(const char *text, fvccx_sta *out, fv_error *err);
  * model (docs/CALCULIX_CLIENT.md, "Your own model"): the .inp is read, the
  * mapping built and a check job run here, so that a wrong file, set or unit
  * is an FV_ERR_INVALID before the coupled run starts; solve() then takes
- * loads->node_force (mapped to the wetted nodes as *CLOAD) instead of the
- * pressures. Otherwise each solve() runs the whole analysis from
+ * loads->node_force (their parts along the lattice normals, mapped to the
+ * wetted nodes: follower pressures on the wetted shells, *CLOAD elsewhere)
+ * instead of the panel pressures. Otherwise each solve() runs the whole analysis from
  * the undeformed state with loads->panel_dp as given (the coupling loop has
  * already ramped the dynamic pressure) and gravity scaled by loads->ramp
  * (as the beam does), and returns undeformed + U. loads->node_force and

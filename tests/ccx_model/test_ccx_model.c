@@ -26,6 +26,7 @@
 
 typedef struct {
     double scale;        /* coordinates times this (1000: a model in mm) */
+    double E;            /* Young's modulus [Pa] (0: 69 GPa) */
     int with_step;       /* append a *STEP (refused) */
     int bad_material;    /* section names a material that is not there (ccx rejects) */
     const char *wetted;  /* name of the wetted set */
@@ -56,10 +57,10 @@ static int write_plate(const char *path, int nc, int ns, const plate_opts *o)
     fprintf(f, "** the wetted surface: every node of the plate\n");
     fprintf(f, "*NSET, NSET=%s, GENERATE\n1, %d, 1\n", o->wetted, (ns + 1) * (nc + 1));
     fprintf(f, "*Nset, nset=ROOT\n");
-    for (int j = 0; j <= nc; j++)
-        fprintf(f, "%d%s", 1 + j, j == nc ? "\n" : ", ");
+    for (int j = 0; j <= nc; j++) /* ccx: at most 16 entries a line */
+        fprintf(f, "%d%s", 1 + j, j == nc || j % 16 == 15 ? "\n" : ", ");
     fprintf(f, "*BOUNDARY\nROOT, 1, 6\n");
-    fprintf(f, "*MATERIAL, NAME=AL2024\n*ELASTIC\n69e9, 0.33\n*DENSITY\n2800.\n");
+    fprintf(f, "*MATERIAL, NAME=AL2024\n*ELASTIC\n%.15g, 0.33\n*DENSITY\n2800.\n", o->E > 0.0 ? o->E : 69e9);
     fprintf(f, "*SHELL SECTION, ELSET=EPLATE, MATERIAL=%s\n%.15g\n", o->bad_material ? "NOSUCH" : "AL2024",
             s * 8.124e-4);
     if (o->with_step)
@@ -67,7 +68,7 @@ static int write_plate(const char *path, int nc, int ns, const plate_opts *o)
     return fclose(f);
 }
 
-static const plate_opts GOOD = {1.0, 0, 0, "WETTED"};
+static const plate_opts GOOD = {1.0, 0.0, 0, 0, "WETTED"};
 
 static char tmpdir[256];
 
@@ -79,6 +80,10 @@ static int make_case(const fv_case *base, const char *inp, const char *wetted, f
     fv_error e;
     if (fv_case_copy(c, base, &e) != FV_OK)
         return -1;
+    /* ccx prints 7 digits and its Newton stops at 1e-7 of the residual:
+     * 1e-5 stagnated at 3e-5 m on the 16 x 40 model; CL and tip are
+     * compared to 1e-2 */
+    c->coupling.tolerance = 1e-4;
     if (inp) {
         snprintf(c->structure.input, sizeof c->structure.input, "%s", inp);
         snprintf(c->structure.wetted_nset, sizeof c->structure.wetted_nset, "%s", wetted);
@@ -129,6 +134,37 @@ static run_out couple(const fv_case *c, const fv_mesh *m)
     return o;
 }
 
+/* Largest z displacement of the plate .inp under a uniform 100 Pa, linear:
+ * the shell mesh's own bending flexibility. */
+static double uniform_tip(const char *inp, int n_nodes)
+{
+    char dir[512], path[1024];
+    fv_error e;
+    if (fvccx_job_create(tmpdir, dir, sizeof dir, &e) != FV_OK)
+        return NAN;
+    snprintf(path, sizeof path, "%s/job.inp", dir);
+    FILE *f = fopen(path, "w");
+    double w = NAN;
+    if (f) {
+        fprintf(f, "*INCLUDE, INPUT=%s\n*STEP\n*STATIC\n*DLOAD\nEPLATE, P, 100.\n*NODE PRINT, NSET=WETTED\nU\n"
+                   "*END STEP\n", inp);
+        fclose(f);
+        double *u = malloc(3 * (size_t)n_nodes * sizeof *u);
+        char *dat = NULL;
+        snprintf(path, sizeof path, "%s/job.dat", dir);
+        if (u && fvccx_run("ccx", dir, "job", 120.0, 1, NULL, &e) == FV_OK && fvccx_read_file(path, &dat, &e) == FV_OK &&
+            fvccx_parse_set_displacements(dat, "WETTED", n_nodes, NULL, u, &e) == FV_OK) {
+            w = 0.0;
+            for (int k = 0; k < n_nodes; k++)
+                w = u[3 * k + 2] > w ? u[3 * k + 2] : w;
+        }
+        free(dat);
+        free(u);
+    }
+    fvccx_job_remove(dir, &e);
+    return w;
+}
+
 static void validation(const fv_case *base, const fv_mesh *m)
 {
     fv_case c;
@@ -145,42 +181,59 @@ static void validation(const fv_case *base, const fv_mesh *m)
     static const struct {
         int nc, ns;
         const char *what;
-        double tol; /* relative, on CL and tip z */
     } meshes[] = {
-        {4, 10, "same grid, own file", 0.01},
-        {8, 20, "2x finer", 0.01},
-        {16, 40, "4x finer", 0.01},
-        {6, 15, "1.5x, not nested", 0.01},
-        {2, 5, "2x coarser", 0.05},
+        {4, 10, "same grid"}, {8, 20, "2x finer"}, {16, 40, "4x finer"}, {6, 15, "1.5x, not nested"}, {2, 5, "2x coarser"},
     };
+    enum { NM = sizeof meshes / sizeof meshes[0] };
     printf("\nCalculiX user model vs built-in plate (lattice 4 x 10, 20 m/s, 5 deg, own weight; RBF mapping)\n");
-    printf("%-24s %10s %12s %10s %12s %8s %6s\n", "mesh (chord x span)", "CL", "tip z [mm]", "dCL [%]",
-           "dtip z [%]", "ccx [s]", "runs");
-    printf("%-24s %10.6f %12.4f %10s %12s %8.2f %6d\n", "built-in 4 x 10", ref.CL, 1e3 * ref.tip_z, "-", "-",
+    printf("%-24s %10s %10s %9s %9s %12s %7s %5s\n", "structural mesh", "CL", "tip [mm]", "dCL [%]", "dtip [%]",
+           "w_unif [%]", "ccx [s]", "runs");
+    printf("%-24s %10.6f %10.4f %9s %9s %12s %7.2f %5d\n", "built-in 4 x 10", ref.CL, 1e3 * ref.tip_z, "-", "-", "-",
            ref.seconds, ref.runs);
-    for (size_t k = 0; k < sizeof meshes / sizeof meshes[0]; k++) {
-        char inp[512], label[64];
-        snprintf(label, sizeof label, "plate_%dx%d.inp", meshes[k].nc, meshes[k].ns);
-        path_in_tmp(inp, sizeof inp, label);
+    double dcl[NM], dz[NM], wu[NM];
+    for (int k = 0; k < NM; k++) {
+        char inp[512], name[64];
+        snprintf(name, sizeof name, "plate_%dx%d.inp", meshes[k].nc, meshes[k].ns);
+        path_in_tmp(inp, sizeof inp, name);
         FVT_CHECK(write_plate(inp, meshes[k].nc, meshes[k].ns, &GOOD) == 0);
+        /* the shell mesh's own convergence: its tip under a uniform load */
+        wu[k] = uniform_tip(inp, (meshes[k].nc + 1) * (meshes[k].ns + 1));
+        FVT_CHECK(wu[k] > 0.0);
         FVT_CHECK(make_case(base, inp, "wetted", &c) == 0); /* set names are case-insensitive */
-        /* the auto check (10 % of the extent) is a units guard; a coarse
+        /* the default limit (10 % of the lattice) is a units guard; a coarse
          * model's nodes lie farther from the lattice's: say so */
         if (meshes[k].ns < 10)
             c.structure.mapping.max_distance = 0.1;
         run_out u = couple(&c, m);
         fv_case_free(&c);
         if (u.rc)
-            fprintf(stderr, "%s: %s\n", label, u.msg);
+            fprintf(stderr, "%s: %s\n", name, u.msg);
         FVT_CHECK(u.rc == FV_OK);
-        double dcl = 100.0 * (u.CL - ref.CL) / ref.CL, dz = 100.0 * (u.tip_z - ref.tip_z) / ref.tip_z;
+        dcl[k] = 100.0 * (u.CL - ref.CL) / ref.CL;
+        dz[k] = 100.0 * (u.tip_z - ref.tip_z) / ref.tip_z;
+        char label[64];
         snprintf(label, sizeof label, "%d x %d (%s)", meshes[k].nc, meshes[k].ns, meshes[k].what);
-        printf("%-24s %10.6f %12.4f %+10.3f %+12.3f %8.2f %6d\n", label, u.CL, 1e3 * u.tip_z, dcl, dz, u.seconds,
-               u.runs);
-        FVT_CHECK(fabs(dcl) < 100.0 * meshes[k].tol);
-        FVT_CHECK(fabs(dz) < 100.0 * meshes[k].tol);
+        printf("%-24s %10.6f %10.4f %+9.3f %+9.3f %+12.3f %7.2f %5d\n", label, u.CL, 1e3 * u.tip_z, dcl[k], dz[k],
+               100.0 * (wu[k] / wu[0] - 1.0), u.seconds, u.runs);
     }
-    printf("\n");
+    printf("(w_unif: the mesh's tip under a uniform pressure, linear, against the 4 x 10 mesh's)\n\n");
+    /* The same grid (the mapping is the identity there): the built-in
+     * plate's answer; what is left is the load within a panel (the lattice
+     * node forces sit at the quarter chord, the plate's pressure on the
+     * whole panel). */
+    FVT_CHECK(fabs(dcl[0]) < 1.0);
+    FVT_CHECK(fabs(dz[0]) < 1.5);
+    /* Refining the structure converges: the 4x step changes less than the
+     * 2x step, for CL and tip, and the shell's own uniform-load tip moves
+     * the same way (the spread is the S4 mesh's, not the mapping's). */
+    FVT_CHECK(fabs(dcl[2] - dcl[1]) < fabs(dcl[1] - dcl[0]));
+    FVT_CHECK(fabs(dz[2] - dz[1]) < fabs(dz[1] - dz[0]));
+    FVT_CHECK(fabs(wu[2] - wu[1]) < fabs(wu[1] - wu[0]));
+    /* the not-nested 1.5x mesh lies between the 1x and 2x ones */
+    FVT_CHECK((dz[3] - dz[0]) * (dz[1] - dz[3]) > 0.0);
+    FVT_CHECK((dcl[3] - dcl[0]) * (dcl[1] - dcl[3]) > 0.0);
+    /* and the coarse one on the other side of the same grid */
+    FVT_CHECK(dz[4] < dz[0] && dcl[4] < dcl[0]);
 }
 
 /* One bad input: FV_ERR_INVALID from the library with every word of want
