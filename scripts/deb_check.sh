@@ -65,6 +65,7 @@ for p in flexvlm flexvlm-server flexvlm-beam flexvlm-ccx flexvlm-monitor; do
     [ "$(command -v $p)" = "/usr/bin/$p" ] || fail "$p is not /usr/bin/$p"
     $p --help > "$tmp/help.txt" 2>&1 || fail "$p --help"
 done
+[ "$(flexvlm --version)" = "flexvlm $version" ] || fail "flexvlm --version is not $version"
 cp /usr/share/flexvlm/examples/ae249_4x10.json "$tmp/case.json"
 flexvlm solve case.json --out out > solve.log 2>&1 || { cat solve.log; fail "flexvlm solve"; }
 grep -m1 "CL" solve.log || true

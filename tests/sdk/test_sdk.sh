@@ -65,6 +65,7 @@ done
 grep -q "ExecStart=$P/bin/flexvlm-server" "$P/share/flexvlm/systemd/flexvlm-server.service" \
     || fail "systemd unit does not name the installed server"
 grep -q "^prefix=$P\$" "$libdir/pkgconfig/flexvlm.pc" || fail "flexvlm.pc: prefix is not $P"
+[ "$("$P/bin/flexvlm" --version)" = "flexvlm $version" ] || fail "installed flexvlm --version is not $version"
 echo "installed $(find "$P" -type f | wc -l) files, $(du -sk "$P" | cut -f1) kB; version $version, SONAME major $major"
 
 step "2. headers alone: C11 and C++, only -I $P/include"
