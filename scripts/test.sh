@@ -7,6 +7,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 export CYCLONEDDS_URI="file://$root/deploy/dds/loopback.xml"
 bash "$root/scripts/build.sh" "$root/build"
 (cd "$root/build" && ctest --output-on-failure -j2)
+# The Debian package of that build: installed, used from outside the tree
+# (programs, C, CMake and Python consumers), removed (docs/INSTALL.md).
+bash "$root/scripts/deb_check.sh" "$root/build"
 bash "$root/scripts/build.sh" "$root/build-asan" -DFLEXVLM_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
