@@ -21,6 +21,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 #define SPAN 0.35
 #define CHORD 0.04
 
@@ -236,6 +239,61 @@ static void validation(const fv_case *base, const fv_mesh *m)
     FVT_CHECK(dz[4] < dz[0] && dcl[4] < dcl[0]);
 }
 
+/* The linear modes of the same-grid user model, mapped to the lattice,
+ * against the built-in plate's (the mapping is the identity there, so
+ * frequencies and shapes must agree to ccx's print precision). */
+static void modes(const fv_case *base, const fv_mesh *m)
+{
+    char inp[512];
+    path_in_tmp(inp, sizeof inp, "modes_4x10.inp");
+    FVT_CHECK(write_plate(inp, 4, 10, &GOOD) == 0);
+    fv_case cb, cu;
+    FVT_CHECK(make_case(base, NULL, NULL, &cb) == 0);
+    FVT_CHECK(make_case(base, inp, "WETTED", &cu) == 0);
+    fv_structure_solver sb, su;
+    fv_error e;
+    fv_modes mb, mu;
+    memset(&mb, 0, sizeof mb);
+    memset(&mu, 0, sizeof mu);
+    int rc = fvccx_structure_create(&cb, m, NULL, &sb, &e);
+    if (!rc)
+        rc = fvccx_structure_modes(&sb, NULL, 4, &mb, NULL, &e);
+    int ru = fvccx_structure_create(&cu, m, NULL, &su, &e);
+    if (!ru)
+        ru = fvccx_structure_modes(&su, NULL, 4, &mu, NULL, &e);
+    if (rc || ru)
+        fprintf(stderr, "modes: %s\n", e.msg);
+    FVT_CHECK(rc == FV_OK && ru == FV_OK);
+    if (!rc && !ru) {
+        FVT_CHECK(mu.n_nodes == m->n_nodes && mb.n_nodes == m->n_nodes);
+        printf("linear modes, lattice nodes: built-in plate vs user model (same grid)\n");
+        for (int k = 0; k < 4; k++) {
+            double ab = 0.0, aa = 0.0, bb = 0.0;
+            for (int i = 0; i < 3 * m->n_nodes; i++) {
+                double a = mu.shape[3 * (size_t)k * (size_t)m->n_nodes + (size_t)i];
+                double b = mb.shape[3 * (size_t)k * (size_t)m->n_nodes + (size_t)i];
+                ab += a * b;
+                aa += a * a;
+                bb += b * b;
+            }
+            double mac = ab * ab / (aa * bb);
+            printf("  mode %d: %.4f Hz vs %.4f Hz, MAC %.8f, |phi| ratio %.6f\n", k + 1, mu.omega[k] / (2 * M_PI),
+                   mb.omega[k] / (2 * M_PI), mac, sqrt(aa / bb));
+            FVT_NEAR(mu.omega[k] / mb.omega[k], 1.0, 1e-5);
+            FVT_CHECK(mac > 1.0 - 1e-6);
+            FVT_NEAR(sqrt(aa / bb), 1.0, 1e-4); /* mass-normalised both */
+        }
+    }
+    fv_modes_free(&mb);
+    fv_modes_free(&mu);
+    if (!rc)
+        sb.destroy(sb.ctx);
+    if (!ru)
+        su.destroy(su.ctx);
+    fv_case_free(&cb);
+    fv_case_free(&cu);
+}
+
 /* One bad input: FV_ERR_INVALID from the library with every word of want
  * in the message. */
 static void refused(const fv_case *base, const fv_mesh *m, const char *inp, const char *wetted, const char *w1,
@@ -366,6 +424,7 @@ int main(int argc, char **argv)
     if (fvt_case_mesh("tests/ccx/ae249_ccx_4x10.json", &base, &m) != 0)
         return 1;
     errors(&base, &m);
+    modes(&base, &m);
     validation(&base, &m);
     fv_mesh_free(&m);
     fv_case_free(&base);
