@@ -290,6 +290,8 @@ int fvc_request_loads(fvc_client *c, uint64_t handle, int increment, int iterati
                       fvc_loads_info *info, fv_error *err)
 {
     /* A synchronous call drops every reply that is not its own. */
+    if (info)
+        memset(info, 0, sizeof *info); /* no stale status from an earlier call on a refusal */
     if (c->n_pending)
         return fv_fail(err, FV_ERR_INVALID,
                        "loads: %d pipelined request(s) outstanding (fvc_send_loads): receive them first",

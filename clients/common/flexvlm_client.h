@@ -26,6 +26,15 @@ typedef struct fvc_client fvc_client;
  * client_version.c). A server refuses a hello of any other version.
  * fvc_protocol_version() is the one of the library actually loaded. */
 #define FLEXVLM_PROTOCOL_VERSION 4u
+
+/* Protocol statuses a reply's status may hold besides 0 and the library's
+ * fv_code values (the STATUS_* constants of idl/flexvlm_types.idl; tied to
+ * them at build time in client_version.c). docs/SDK.md says what to do
+ * about each. */
+#define FVC_STATUS_VERSION 100       /* protocol version mismatch (hello refused) */
+#define FVC_STATUS_HANDSHAKE 101     /* request from a client without a valid handshake */
+#define FVC_STATUS_UNKNOWN_CASE 102  /* the case handle is not (or no longer) open for this client */
+#define FVC_STATUS_SHUTDOWN 103      /* reserved: the server is shutting down */
 unsigned fvc_protocol_version(void);
 
 typedef struct {

@@ -5,10 +5,14 @@
  * carry rotations). It holds one linear operator H (aero displacements =
  * H structural displacements, "consistent") and applies its exact transpose
  * to forces (structural forces = H^T aero forces, "conservative"), so the
- * virtual work of the forces is the same on both sides; every method
- * reproduces rigid translations and (linearised) rigid rotations exactly, so
- * the total force and the total moment about any point are conserved to
- * round-off. Pure library: no I/O, no globals; not thread-safe per handle. */
+ * virtual work of the forces is the same on both sides. Every method
+ * reproduces rigid translations, so the total force is conserved to
+ * round-off; rbf and beam also reproduce (linearised) rigid rotations and so
+ * conserve the total moment about any point; ips does so only for plane
+ * structural point sets (off a plane it interpolates in the best-fit plane:
+ * moments about in-plane axes are approximate); nearest conserves force only
+ * (docs/MAPPING.md). Pure library: no I/O, no globals; not thread-safe per
+ * handle. */
 #ifndef FLEXVLM_MAPPING_H
 #define FLEXVLM_MAPPING_H
 
