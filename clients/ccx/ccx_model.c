@@ -292,7 +292,7 @@ int fvccx_user_check_forces(const fvccx_user *u, const double *node_force, fv_er
     return FV_OK;
 }
 
-/* f_normal = each node force's component along the node's normal: the
+/* fn = each node force's component along the node's normal: the
  * normalised sum of the vector areas of the panels around it on xyz. */
 static void normal_part(const fvccx_user *u, const double *xyz, const double *f, double *fn)
 {
@@ -322,8 +322,7 @@ static void normal_part(const fvccx_user *u, const double *xyz, const double *f,
     }
 }
 
-int fvccx_user_write_loads(const fvccx_user *u, FILE *f, const double *node_force, const double *xyz,
-                           double gravity, fv_error *err)
+int fvccx_user_write_loads(const fvccx_user *u, FILE *f, const double *node_force, double gravity, fv_error *err)
 {
     if (!isfinite(gravity) || gravity < 0.0)
         return fv_fail(err, FV_ERR_INVALID, "structure.gravity: must be >= 0 m/s^2 (got %g)", gravity);
@@ -331,12 +330,8 @@ int fvccx_user_write_loads(const fvccx_user *u, FILE *f, const double *node_forc
             u->inp.wetted_name);
     if (node_force) {
         int rc = fvccx_user_check_forces(u, node_force, err);
-        for (int k = 0; !rc && xyz && k < 3 * u->n_aero; k++)
-            if (!isfinite(xyz[k]))
-                rc = fv_fail(err, FV_ERR_INVALID, "loads.xyz: node %d is not finite", k / 3);
         if (!rc) {
             /* along the undeformed normals: see the top comment */
-            (void)xyz;
             normal_part(u, u->xyz0, node_force, u->f_normal);
             rc = fv_mapping_forces(u->map, u->f_normal, u->f_struct, err);
         }

@@ -25,12 +25,12 @@ int fvccx_user_n_wetted(const fvccx_user *u);
 
 /* Checks the aerodynamic node forces (3 n_aero) without writing. */
 int fvccx_user_check_forces(const fvccx_user *u, const double *node_force, fv_error *err);
-/* The loads file: the node forces' parts along the lattice's node normals
- * on xyz (the shape they were computed on; NULL: undeformed) mapped to the
- * wetted nodes (H^T f) as dead *CLOAD, and gravity (m/s^2, -z) on every
- * element read. node_force may be NULL (no aerodynamic load). */
-int fvccx_user_write_loads(const fvccx_user *u, FILE *f, const double *node_force, const double *xyz,
-                           double gravity, fv_error *err);
+/* The loads file: the node forces' parts along the undeformed lattice's
+ * node normals, mapped to the wetted nodes (H^T f): follower pressures
+ * (*DLOAD P) on the wetted shell elements, dead *CLOAD on wetted nodes of
+ * no shell; gravity (m/s^2, -z) on every element read. node_force may be
+ * NULL (no aerodynamic load). */
+int fvccx_user_write_loads(const fvccx_user *u, FILE *f, const double *node_force, double gravity, fv_error *err);
 /* Displacements of the last block of the wetted set in dat, mapped to the
  * lattice (u_aero: 3 n_aero). */
 int fvccx_user_displacements(const fvccx_user *u, const char *dat, double *u_aero, fv_error *err);

@@ -39,8 +39,6 @@ typedef struct {
     double last_ramp;        /* and its ramp; -1 before the first solve */
     fvccx_user *user;        /* the user's model (structure.input); NULL: the plate */
     double *last_force;      /* user model: node forces of the last successful solve, 3 n_nodes */
-    double *last_xyz;        /* user model: and the lattice they were computed on, 3 n_nodes */
-    const double *load_xyz;  /* user model: the lattice of the loads of the job being written (not owned) */
     fvccx_stats stats;
 } ccx_ctx;
 
@@ -77,7 +75,6 @@ static void ctx_destroy(void *p)
     free(c->last_dp);
     free(c->point_force);
     free(c->last_force);
-    free(c->last_xyz);
     fvccx_user_destroy(c->user);
     free(c->model);
     free(c->ccx_path);
@@ -151,7 +148,7 @@ static int write_loads(const ccx_ctx *c, const char *dir, const double *load, do
     FILE *f = fopen(path, "w");
     if (!f)
         return fv_fail(err, FV_ERR_IO, "calculix job: cannot write %s", path);
-    int rc = c->user ? fvccx_user_write_loads(c->user, f, load, c->load_xyz, gravity, err)
+    int rc = c->user ? fvccx_user_write_loads(c->user, f, load, gravity, err)
                      : fvccx_write_loads(f, c->n_panels, dp, c->max_pressure, gravity, err);
     if (rc == FV_OK)
         rc = fvccx_write_point_loads(f, c->n_nodes, c->point_force, ramp, err);
@@ -269,7 +266,6 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
     char dir[4096], *dat = NULL;
     fvccx_run_info info;
     const double *load = c->user ? loads->node_force : loads->panel_dp;
-    c->load_xyz = loads->xyz;
     rc = run_job(c, load, gravity, loads->ramp, 1, 0, dir, sizeof dir, &dat, &info, err);
     if (!rc)
         rc = c->user ? fvccx_user_displacements(c->user, dat, c->u, err)
@@ -284,7 +280,6 @@ static int ctx_solve(void *p, const fv_struct_loads *loads, double *xyz_out, fv_
         c->stats.total_seconds += info.seconds;
         if (c->user) {
             memcpy(c->last_force, loads->node_force, 3 * (size_t)c->n_nodes * sizeof *c->last_force);
-            memcpy(c->last_xyz, loads->xyz ? loads->xyz : c->xyz0, 3 * (size_t)c->n_nodes * sizeof *c->last_xyz);
         } else {
             memcpy(c->last_dp, loads->panel_dp, (size_t)c->n_panels * sizeof *c->last_dp);
         }
@@ -314,11 +309,9 @@ int fvccx_structure_modes(fv_structure_solver *s, const fv_struct_loads *loads, 
     if (loads) {
         rc = check_loads(c, loads, &gravity, err);
         dp = c->user ? loads->node_force : loads->panel_dp;
-        c->load_xyz = loads->xyz;
         ramp = loads->ramp;
     } else if (c->last_ramp >= 0.0) {
         dp = c->user ? c->last_force : c->last_dp;
-        c->load_xyz = c->last_xyz;
         ramp = c->last_ramp;
         gravity = c->gravity * ramp;
     }
@@ -399,7 +392,6 @@ static int check_job(ccx_ctx *c, fv_error *err)
     char dir[4096], *dat = NULL;
     fvccx_run_info info;
     double zero_gravity = 0.0;
-    c->load_xyz = NULL;
     int rc = run_job(c, NULL, zero_gravity, 0.0, 1, 0, dir, sizeof dir, &dat, &info, err);
     if (rc && dir[0]) {
         char first[400];
@@ -467,8 +459,7 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
     c->last_ramp = -1.0;
     if (user) {
         c->last_force = calloc(3 * (size_t)m->n_nodes, sizeof *c->last_force);
-        c->last_xyz = calloc(3 * (size_t)m->n_nodes, sizeof *c->last_xyz);
-        if (!c->last_force || !c->last_xyz) {
+        if (!c->last_force) {
             ctx_destroy(c);
             return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
         }
