@@ -1,15 +1,17 @@
 /* Reads what flexvlm needs from the user's CalculiX input: node ids and
- * coordinates, element ids (for the all-elements set gravity acts on) and
- * node sets. Everything else (materials, sections, boundary conditions,
- * *MASS, ...) is ccx's business: the job deck *INCLUDEs the file as it is,
- * so this reader never has to understand it, only to skip it.
+ * coordinates, element ids (for the all-elements set gravity acts on) with
+ * the corner nodes of shells (for the pressure loads), and node sets.
+ * Everything else (materials, sections, boundary conditions, *MASS, ...) is
+ * ccx's business: the job deck *INCLUDEs the file as it is, so this reader
+ * never has to understand it, only to skip it.
  *
  * The subset of the Abaqus/ccx syntax understood: keywords case-insensitive,
- * "**" comments, blank lines, *NODE (NSET=), *ELEMENT (ELSET= ignored; data lines continued by a
- * trailing comma), *NSET (repeatable, GENERATE, members that are other node
- * sets), *INCLUDE (absolute paths; a relative one is refused, because ccx
- * opens it relative to its job folder, not to the including file). *STEP is
- * refused: the client writes the steps. */
+ * "**" comments, blank lines, *NODE (NSET=), *ELEMENT (TYPE= for shells,
+ * ELSET= ignored; data lines continued by a trailing comma), *NSET
+ * (repeatable, GENERATE, members that are other node sets), *INCLUDE
+ * (absolute paths; a relative one is refused, because ccx opens it relative
+ * to its job folder, not to the including file). *STEP is refused: the
+ * client writes the steps. */
 #include "fvccx.h"
 #include "flexvlm/io.h"
 
