@@ -2,6 +2,7 @@
 
 import ctypes
 import json
+import os
 import math
 
 import numpy as np
@@ -105,7 +106,7 @@ class Case:
                 text = f.read()
         except OSError as e:
             raise BadInput("%s: %s" % (path, e.strerror or e), 5)
-        return cls(text)
+        return cls(_with_input_beside(text, path))
 
     @classmethod
     def from_dict(cls, d):
@@ -396,3 +397,20 @@ def library_path():
 
 
 __all__ = ["Case", "Results", "solve", "coupled", "flutter", "gaf", "library_version", "library_path", "Error"]
+
+
+def _with_input_beside(text, path):
+    """The case text with a relative structure.input made absolute against
+    the case file's folder, as the C programs resolve it (fv_case.base_dir);
+    the text is kept byte for byte when there is none (the server receives
+    it as written). Malformed JSON is left for the library to name."""
+    try:
+        d = json.loads(text)
+    except ValueError:
+        return text
+    st = d.get("structure") if isinstance(d, dict) else None
+    inp = st.get("input") if isinstance(st, dict) else None
+    if not isinstance(inp, str) or os.path.isabs(inp):
+        return text
+    st["input"] = os.path.join(os.path.dirname(os.path.abspath(path)), inp)
+    return json.dumps(d)
