@@ -66,6 +66,22 @@ class Solve(unittest.TestCase):
         d = example_dict("ae249_flexible.json")
         self.assertEqual(flexvlm.solve(d).to_dict(), flexvlm.solve(example("ae249_flexible.json")).to_dict())
 
+    def test_user_model_found_beside_the_case_file(self):
+        # run from another folder: the .inp named relatively must still be the one beside the case
+        path = example(os.path.join("ccx_model", "ae249_ccx_model.json"))
+        here = os.getcwd()
+        with tempfile.TemporaryDirectory() as tmp:
+            os.chdir(tmp)
+            try:
+                inp = flexvlm.Case.from_file(path).to_dict()["structure"]["input"]
+            finally:
+                os.chdir(here)
+        self.assertTrue(os.path.isabs(inp))
+        self.assertTrue(os.path.samefile(inp, os.path.join(os.path.dirname(path), "ae249_plate_8x20.inp")))
+        # without one, the text the server receives is the file's, byte for byte
+        with open(example("ae249_flexible.json"), encoding="utf-8") as f:
+            self.assertEqual(flexvlm.Case.from_file(example("ae249_flexible.json")).json, f.read())
+
     def test_case_geometry(self):
         case = flexvlm.Case.from_file(example("ae249_flexible.json"))
         self.assertEqual((case.npc, case.nb), (6, 20))
