@@ -112,51 +112,14 @@ static double dist2(const double *a, const double *b)
 
 int fv_map_grid_nearest(const fv_map_grid *g, const double q[3], int exclude, double *d)
 {
-    int c[3], best = -1;
-    double bd2 = INFINITY;
-    for (int k = 0; k < 3; k++)
-        c[k] = cell_of(g, k, q[k]);
-    int kmax = g->dim[0];
-    if (g->dim[1] > kmax)
-        kmax = g->dim[1];
-    if (g->dim[2] > kmax)
-        kmax = g->dim[2];
-    /* Chebyshev rings of cells around q's (clamped) cell: a point in ring
-     * k + 1 or beyond is at least k cells from q, so the search stops once
-     * the best distance is within k cell sizes. */
-    for (int ring = 0; ring <= kmax; ring++) {
-        int lo[3], hi[3];
-        for (int k = 0; k < 3; k++) {
-            lo[k] = c[k] - ring < 0 ? 0 : c[k] - ring;
-            hi[k] = c[k] + ring >= g->dim[k] ? g->dim[k] - 1 : c[k] + ring;
-        }
-        for (int iz = lo[2]; iz <= hi[2]; iz++)
-            for (int iy = lo[1]; iy <= hi[1]; iy++)
-                for (int ix = lo[0]; ix <= hi[0]; ix++) {
-                    int cx = abs(ix - c[0]), cy = abs(iy - c[1]), cz = abs(iz - c[2]);
-                    int cheb = cx > cy ? cx : cy;
-                    if (cz > cheb)
-                        cheb = cz;
-                    if (cheb != ring)
-                        continue;
-                    int cell = (iz * g->dim[1] + iy) * g->dim[0] + ix;
-                    for (int s = g->start[cell]; s < g->start[cell + 1]; s++) {
-                        int i = g->idx[s];
-                        if (i == exclude)
-                            continue;
-                        double d2 = dist2(&g->x[3 * i], q);
-                        if (d2 < bd2 || (d2 == bd2 && i < best)) {
-                            bd2 = d2;
-                            best = i;
-                        }
-                    }
-                }
-        double reach = ring * g->cell;
-        if (best >= 0 && bd2 < reach * reach)
-            break;
+    int i;
+    double di;
+    if (fv_map_grid_knearest(g, q, exclude, 1, &i, &di) < 1) {
+        *d = INFINITY;
+        return -1;
     }
-    *d = best >= 0 ? sqrt(bd2) : INFINITY;
-    return best;
+    *d = di;
+    return i;
 }
 
 int fv_map_grid_knearest(const fv_map_grid *g, const double q[3], int exclude, int k, int *idx, double *d)
@@ -169,8 +132,11 @@ int fv_map_grid_knearest(const fv_map_grid *g, const double q[3], int exclude, i
         kmax = g->dim[1];
     if (g->dim[2] > kmax)
         kmax = g->dim[2];
-    /* as fv_map_grid_nearest, keeping the k best (squared distances in d
-     * until the end) sorted by insertion */
+    /* Chebyshev rings of cells around q's (clamped) cell: a point in ring
+     * r + 1 or beyond is at least r cells from q, so the search stops once
+     * the k-th best distance is within r cell sizes. The k best (squared
+     * distances in d until the end) are kept sorted by insertion, ties to
+     * the lower index. */
     for (int ring = 0; ring <= kmax; ring++) {
         int lo[3], hi[3];
         for (int a = 0; a < 3; a++) {
