@@ -1,9 +1,11 @@
 /* Integration test: every accepted request gets a reply, and a case that
  * cannot fit the cache budget is refused at open (issue 10).
- * Server with --cache-mb 32. A client opens a 16 x 100 plate (1600 panels,
- * about 20 MB of solver memory) and writes, without waiting, a loads request
- * (its first factorisation takes a good fraction of a second), a close and,
- * 0.1 s later, three more loads requests, which are queued behind the close:
+ * Server with --cache-mb 32. A client opens a 16 x 115 plate (1840 panels,
+ * about 27 MB of solver memory) and writes, without waiting, a loads request
+ * (its first factorisation takes 0.15 s on a quiet machine: with 1600 panels
+ * it took 0.1 s, no longer than the pause below, and the close was done
+ * before the next requests came), a close and, 0.03 s later, three more
+ * loads requests, which are queued behind the close:
  * each must be answered with status UNKNOWN_CASE and "case closed while
  * this request was queued" (they were freed unanswered before). Then a second
  * 1600-panel case is accepted, a 24 x 128 plate (3072 panels, about 75 MB)
@@ -42,7 +44,7 @@ static void write_loads(fvc_client *c, const fvc_case_info *ci, uint64_t seq)
 
 static void queued_behind_close(fvc_client *c)
 {
-    char *json = rel_plate_json("replies", 16, 100);
+    char *json = rel_plate_json("replies", 16, 115);
     fvc_case_info ci;
     fv_error err;
     FVT_CHECK(fvc_open_case(c, json, NULL, &ci, &err) == 0);
@@ -57,7 +59,9 @@ static void queued_behind_close(fvc_client *c)
     cr.seq = close_seq;
     cr.case_handle = ci.handle;
     FVT_CHECK(dds_write(c->w_close, &cr) == DDS_RETCODE_OK);
-    nanosleep(&(struct timespec){ 0, 100000000 }, NULL);  /* the close is taken (queued) before these arrive */
+    /* the close is taken (queued) before these arrive, while the first
+     * factorisation still runs (0.15 s on a quiet machine, longer loaded) */
+    nanosleep(&(struct timespec){ 0, 30000000 }, NULL);
     for (int i = 0; i < N_BEHIND; i++) {
         behind[i] = c->next_seq++;
         write_loads(c, &ci, behind[i]);
