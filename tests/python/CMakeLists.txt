@@ -37,7 +37,7 @@ if(FLEXVLM_SANITIZE)
   list(APPEND _py_env "LD_PRELOAD=${_asan}:${_ubsan}" "ASAN_OPTIONS=detect_leaks=0")
 endif()
 
-foreach(t layout inprocess client example install)
+foreach(t layout inprocess mapping client example install)
   add_test(NAME python_${t} COMMAND ${_py} -m unittest -v test_${t} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_${t} PROPERTIES ENVIRONMENT "${_py_env}" TIMEOUT 600 LABELS python)
 endforeach()

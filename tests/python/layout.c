@@ -5,6 +5,7 @@
  * the ctypes mirrors have exactly these fields at these offsets and sizes. */
 #include "flexvlm_client.h"
 #include "flexvlm_run.h"
+#include "flexvlm/mapping.h"
 
 #include <stddef.h>
 #include <stdio.h>
@@ -184,6 +185,22 @@ int main(void)
     F(fvc_iteration, n_strips, 0);
     F(fvc_iteration, strip_y, 0);
     F(fvc_iteration, strip_load, 1);
+    E(0);
+    S(fv_mapping_options);
+    F(fv_mapping_options, method, 0);
+    F(fv_mapping_options, kernel, 0);
+    F(fv_mapping_options, support_radius, 0);
+    F(fv_mapping_options, dense_max, 0);
+    F(fv_mapping_options, max_distance, 1);
+    E(0);
+    S(fv_mapping_info);
+    F(fv_mapping_info, method, 0);
+    F(fv_mapping_info, kernel, 0);
+    F(fv_mapping_info, support_radius, 0);
+    F(fv_mapping_info, condition, 0);
+    F(fv_mapping_info, nnz, 0);
+    F(fv_mapping_info, max_distance, 0);
+    F(fv_mapping_info, t_build, 1);
     E(1);
     printf("}\n");
     return 0;

@@ -20,6 +20,9 @@ Two ways to get loads on a wing:
           h = c.open_case(case)
           r = h.loads(h.nodes)              # deformed nodes in, loads out
 
+A structural mesh that is not the lattice: :class:`Mapping` carries
+displacements to the aero nodes and forces back by its exact transpose.
+
 Errors raise :class:`Error` (:class:`BadInput` for a bad case, node array
 or value, naming the field; :class:`Unavailable` without a live server;
 :class:`Timeout`; :class:`ConvergenceError`). The shared libraries are found
@@ -30,9 +33,10 @@ install time, else by their soname. See docs/PYTHON.md.
 from ._errors import BadInput, ConvergenceError, Error, Timeout, Unavailable
 from ._core import Case, Results, coupled, flutter, gaf, library_path, library_version, solve
 from ._client import CaseHandle, Client
+from ._mapping import Mapping
 
 # help() shows them where users meet them
-for _c in (BadInput, ConvergenceError, Error, Timeout, Unavailable, Case, Results, CaseHandle, Client):
+for _c in (BadInput, ConvergenceError, Error, Timeout, Unavailable, Case, Results, CaseHandle, Client, Mapping):
     _c.__module__ = __name__
 del _c
 
@@ -54,5 +58,5 @@ def _check_version():
 
 _check_version()
 
-__all__ = ["Case", "Results", "solve", "coupled", "flutter", "gaf", "Client", "CaseHandle", "Error", "BadInput",
+__all__ = ["Case", "Results", "solve", "coupled", "flutter", "gaf", "Client", "CaseHandle", "Mapping", "Error", "BadInput",
            "Unavailable", "Timeout", "ConvergenceError", "library_version", "library_path", "__version__"]

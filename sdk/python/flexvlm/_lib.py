@@ -132,11 +132,24 @@ class fvc_gaf_info(ctypes.Structure):
 
 
 # Every mirrored struct with its C name (for the layout test).
+class fv_mapping_options(ctypes.Structure):
+    """flexvlm/mapping.h fv_mapping_options."""
+    _fields_ = [("method", _c_int), ("kernel", _c_int), ("support_radius", _c_double), ("dense_max", _c_int),
+                ("max_distance", _c_double)]
+
+
+class fv_mapping_info(ctypes.Structure):
+    """flexvlm/mapping.h fv_mapping_info."""
+    _fields_ = [("method", _c_int), ("kernel", _c_int), ("support_radius", _c_double), ("condition", _c_double),
+                ("nnz", ctypes.c_long), ("max_distance", _c_double), ("t_build", _c_double)]
+
+
 STRUCTS = {
     "fv_modes": fv_modes, "fv_gaf": fv_gaf, "fvc_gaf_info": fvc_gaf_info,
     "fv_error": fv_error, "fv_results": fv_results, "fv_run_case_info": fv_run_case_info,
     "fvc_options": fvc_options, "fvc_case_info": fvc_case_info, "fvc_call": fvc_call,
     "fvc_flow": fvc_flow, "fvc_loads_info": fvc_loads_info, "fvc_iteration": fvc_iteration,
+    "fv_mapping_options": fv_mapping_options, "fv_mapping_info": fv_mapping_info,
 }
 
 CORE_SONAME = "libflexvlm.so.0"
@@ -203,6 +216,20 @@ class _Core:
         for n in ("fv_run_solve_json", "fv_run_coupled_json", "fv_run_flutter_json"):
             _proto(lib, n, _c_int, _c_char_p, _P_char_p, _P_err)
         _proto(lib, "fv_run_free", None, _c_void_p)
+        _proto(lib, "fv_mapping_options_default", None, ctypes.POINTER(fv_mapping_options))
+        _proto(lib, "fv_map_method_from_name", _c_int, _c_char_p)
+        _proto(lib, "fv_map_method_name", _c_char_p, _c_int)
+        _proto(lib, "fv_rbf_kernel_from_name", _c_int, _c_char_p)
+        _proto(lib, "fv_rbf_kernel_name", _c_char_p, _c_int)
+        _proto(lib, "fv_mapping_create", _c_int, ctypes.POINTER(fv_mapping_options), _c_int, _P_double, _c_int,
+               _P_double, ctypes.POINTER(_c_void_p), _P_err)
+        _proto(lib, "fv_mapping_destroy", None, _c_void_p)
+        _proto(lib, "fv_mapping_struct_dof", _c_int, _c_void_p)
+        _proto(lib, "fv_mapping_n_struct", _c_int, _c_void_p)
+        _proto(lib, "fv_mapping_n_aero", _c_int, _c_void_p)
+        _proto(lib, "fv_mapping_displace", _c_int, _c_void_p, _P_double, _P_double, _P_err)
+        _proto(lib, "fv_mapping_forces", _c_int, _c_void_p, _P_double, _P_double, _P_err)
+        _proto(lib, "fv_mapping_get_info", None, _c_void_p, ctypes.POINTER(fv_mapping_info))
         _proto(lib, "fv_run_gaf", _c_int, _c_void_p, _c_char_p, _P_double, _c_int, ctypes.POINTER(fv_modes),
                ctypes.POINTER(fv_gaf), _P_err)
 
