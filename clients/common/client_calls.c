@@ -89,10 +89,21 @@ int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t 
     for (int a = 0; a <= cl.retries; a++) {
         double t0 = fvc_now(), until = t0 + cl.timeout;
         dds_return_t r = dds_write(w, request);
-        if (r < 0)
-            return fvc_dds_fail(err, r, what);
         if (attempts)
             *attempts = a + 1;
+        /* A reliable write blocks while a matched reader has not taken
+         * earlier requests: a server killed but not yet expired (its
+         * participant lease) keeps its readers matched. The write then times
+         * out although a live server is there: retry (same seq) and, with
+         * none left, report it as no answer, which callers fail over on. */
+        if (r == DDS_RETCODE_TIMEOUT) {
+            if (a < cl.retries)
+                continue;
+            return fv_fail(err, FV_ERR_IO, "%s seq %llu: not taken by the readers within the writer's blocking time "
+                           "(a server gone but not yet expired?)", what, (unsigned long long)seq);
+        }
+        if (r < 0)
+            return fvc_dds_fail(err, r, what);
         /* Wait in slices, watching our server's liveliness: a dead server
          * is noticed within its lease, not after every attempt's timeout. */
         for (;;) {
