@@ -6,6 +6,13 @@ add_library(fvtest STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/fvtest.c)
 target_include_directories(fvtest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(fvtest PUBLIC flexvlm)
 
+# The C layouts the Python and Fortran bindings mirror (common/abi_layout.c),
+# printed once for both bindings' layout tests.
+if(FLEXVLM_WITH_DDS)
+  add_executable(fv_abi_layout ${CMAKE_CURRENT_SOURCE_DIR}/common/abi_layout.c)
+  target_link_libraries(fv_abi_layout PRIVATE flexvlm_run flexvlm_client)
+endif()
+
 # fv_add_test(name source... [LIBS libs...]) builds and registers one test.
 function(fv_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "LIBS;LABELS" ${ARGN})

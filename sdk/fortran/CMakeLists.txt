@@ -64,14 +64,12 @@ configure_file(flexvlm-fortran-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/flexv
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flexvlm-fortran-config.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexvlm-fortran COMPONENT fortran)
 
-# Test programs (tests/fortran registers them). The layout check: a C program and a Fortran
-# program print the size and every member offset of each mirrored struct.
-# Built here because only this folder has Fortran enabled.
+# Test programs (tests/fortran registers them). The layout check: the
+# Fortran program prints the size and every member offset of each mirrored
+# struct, compared with the C table of tests/common/abi_layout.c. Built
+# here because only this folder has Fortran enabled.
 set(_t ${PROJECT_SOURCE_DIR}/tests/fortran)
-if(EXISTS ${_t}/layout_c.c AND EXISTS ${_t}/layout_f.f90)
-  add_executable(fvf_layout_c ${_t}/layout_c.c)
-  # Linked only for their usage requirements: the include folders, generated ones too.
-  target_link_libraries(fvf_layout_c PRIVATE flexvlm_client_shared flexvlm_shared)
+if(EXISTS ${_t}/layout_f.f90)
   add_executable(fvf_layout_f ${_t}/layout_f.f90)
   target_compile_options(fvf_layout_f PRIVATE ${FLEXVLM_FORTRAN_FLAGS})
   target_link_libraries(fvf_layout_f PRIVATE flexvlm_fortran)

@@ -8,9 +8,11 @@ if(NOT _fvf)
   return()
 endif()
 
+if(TARGET fv_abi_layout)
 add_test(NAME test_fortran_layout
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_layout.sh $<TARGET_FILE:fvf_layout_c> $<TARGET_FILE:fvf_layout_f>)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_layout.py $<TARGET_FILE:fv_abi_layout> $<TARGET_FILE:fvf_layout_f>)
 set_tests_properties(test_fortran_layout PROPERTIES ENVIRONMENT "${FLEXVLM_TEST_ENV}" TIMEOUT 60 LABELS fortran)
+endif()
 
 # Installs the whole build into a temporary prefix (so it runs after a full
 # build, as ctest does), builds examples/sdk/fortran out of tree against it

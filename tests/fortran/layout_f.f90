@@ -1,6 +1,6 @@
 ! The Fortran side of the layout check: c_sizeof and the offset of every
-! component of each bind(C) mirror of module flexvlm, printed in the format
-! and order of layout_c.c. An offset is the distance of c_loc(x%m) from
+! component of each bind(C) mirror of module flexvlm, one "name value"
+! line each (compare_layout.py checks them against tests/common/abi_layout.c). An offset is the distance of c_loc(x%m) from
 ! c_loc(x), which is what the C compiler's offsetof means.
 program layout_f
   use, intrinsic :: iso_c_binding

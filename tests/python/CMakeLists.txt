@@ -13,8 +13,6 @@ if(NOT FLEXVLM_WITH_DDS OR NOT TARGET flexvlm_client_shared)
   return()
 endif()
 
-add_executable(fvpy_layout layout.c)
-target_link_libraries(fvpy_layout PRIVATE flexvlm_run flexvlm_client)
 
 set(_py /usr/bin/python3)
 set(_py_env ${FLEXVLM_TEST_ENV}
@@ -22,7 +20,7 @@ set(_py_env ${FLEXVLM_TEST_ENV}
   "PYTHONPATH=${PROJECT_BINARY_DIR}/sdk/python/stage"
   "PYTHONDONTWRITEBYTECODE=1"
   "OPENBLAS_NUM_THREADS=1"
-  "FLEXVLM_PY_LAYOUT=$<TARGET_FILE:fvpy_layout>"
+  "FLEXVLM_PY_LAYOUT=$<TARGET_FILE:fv_abi_layout>"
   "FLEXVLM_CLI=$<TARGET_FILE:flexvlm_cli>"
   "FLEXVLM_SERVER_EXE=$<TARGET_FILE:flexvlm-server>"
   "FLEXVLM_MONITOR_EXE=$<TARGET_FILE:flexvlm_monitor>")

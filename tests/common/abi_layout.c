@@ -1,8 +1,11 @@
-/* Prints sizeof and the offset of every field of the C structs the Python
- * package mirrors with ctypes (sdk/python/flexvlm/_lib.py), as JSON:
- * {"struct": {"size": N, "fields": {"name": [offset, size], ...}}, ...}. The field
- * lists are written out here from the C headers; test_layout.py checks that
- * the ctypes mirrors have exactly these fields at these offsets and sizes. */
+/* The one table of the C layouts the bindings mirror: sizeof and the
+ * offset and size of every field of each C struct that the Python package
+ * (ctypes, sdk/python/flexvlm/_lib.py) or the Fortran module (bind(C),
+ * sdk/fortran/flexvlm.f90) mirrors, as JSON:
+ * {"struct": {"size": N, "fields": {"name": [offset, size], ...}}, ...}.
+ * The field lists are written out here from the C headers; the Python
+ * test (tests/python/test_layout.py) and the Fortran one
+ * (tests/fortran/compare_layout.py) check their mirrors against it. */
 #include "flexvlm_client.h"
 #include "flexvlm_run.h"
 #include "flexvlm/mapping.h"
