@@ -6,6 +6,7 @@
  * follows client liveliness and publishes ServerStatus. */
 #include "server.h"
 #include "log.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -128,7 +129,7 @@ static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_h
         snprintf(msg, sizeof msg, "welcome %s", h->name ? h->name : "");
     }
     if (status != FV_OK && rejected >= FVS_MAX_REJECTED) {
-        double now = fvs_now();
+        double now = fv_monotonic_seconds();
         s->count.hellos_dropped++;
         if (now - s->t_flood_log >= 1.0) {
             s->t_flood_log = now;
@@ -151,7 +152,7 @@ static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_h
         c->participant = origin.participant;
     c->origin = origin;
     c->accepted = status == FV_OK;
-    c->reap_at = c->accepted ? 0 : fvs_now() + FVS_REJECT_LINGER_SEC;
+    c->reap_at = c->accepted ? 0 : fv_monotonic_seconds() + FVS_REJECT_LINGER_SEC;
     pthread_mutex_lock(&s->lock);
     c->next = s->clients;
     s->clients = c;
@@ -168,7 +169,7 @@ static void on_hello(fvs_server *s, const flexvlm_ClientHello *h, dds_instance_h
 /* Rejected records have delivered their answer by now (lock NOT held). */
 static void reap_rejected(fvs_server *s)
 {
-    double now = fvs_now();
+    double now = fv_monotonic_seconds();
     for (;;) {
         uint8_t id[16];
         int found = 0;
@@ -367,7 +368,7 @@ static void reject(fvs_server *s, fvs_client *c, fvs_job_kind kind, const reques
 
 static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const request_head *h)
 {
-    double t_taken = fvs_now();
+    double t_taken = fv_monotonic_seconds();
     char msg[FV_ERROR_MSG_LEN];
     int status = FV_OK, cached, limited;
     size_t limit = s->cfg.max_message_bytes;
@@ -529,7 +530,7 @@ void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag)
         if (s->duplicate_id)
             break;
         reap_rejected(s);
-        double now = fvs_now();
+        double now = fv_monotonic_seconds();
         /* Changes (a case opened or freed) are published promptly, but at
          * most every 50 ms so that a busy server does not flood monitors; a
          * client joining or leaving at once, because clients choose their

@@ -11,6 +11,7 @@
 
 #include "flexvlm/gust.h"
 #include "flexvlm/section_loads.h"
+#include "flexvlm/clock.h"
 
 #include <string.h>
 
@@ -136,14 +137,14 @@ void fvs_run_gaf(fvs_server *s, fvs_case *cs, fvs_job *j)
     flexvlm_GafReply *rep = flexvlm_GafReply__alloc();
     if (!rep)
         return;
-    double t0 = fvs_now();
+    double t0 = fv_monotonic_seconds();
     rep->seq = j->seq;
     rep->case_handle = cs->handle;
     rep->t_queue = t0 - j->t_taken;
     fv_error err;
     fv_error_clear(&err);
     int rc = compute(s, cs, req, rep, &err);
-    rep->t_gaf = fvs_now() - t0;
+    rep->t_gaf = fv_monotonic_seconds() - t0;
     rep->status = rc;
     rep->message = dds_string_dup(rc ? err.msg : "ok");
     if (rc) {
@@ -151,7 +152,7 @@ void fvs_run_gaf(fvs_server *s, fvs_case *cs, fvs_job *j)
         s->count.errors++;
         pthread_mutex_unlock(&s->lock);
     }
-    rep->t_total = fvs_now() - j->t_taken;
+    rep->t_total = fv_monotonic_seconds() - j->t_taken;
     fvs_log(FVS_LOG_INFO, "gaf   client=%.8s seq=%llu case=%016llx aero=%s%s modes=%d k=%u status=%d t=%.2fms%s%s",
             j->client->hex, (unsigned long long)j->seq, (unsigned long long)cs->handle,
             req->aero ? req->aero : "", req->gust ? " gust" : "", (int)req->n_modes, req->k._length, rc, 1e3 * rep->t_total,

@@ -6,6 +6,7 @@
 #include "log.h"
 #include "flexvlm_results_map.h"
 #include "loads_admit.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -241,7 +242,7 @@ static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
     rep->seq = j->seq;
     fv_error err;
     fv_error_clear(&err);
-    double t0 = fvs_now();
+    double t0 = fv_monotonic_seconds();
     int rc = open_case(s, cs, req, rep, &err);
     rep->status = rc;
     rep->message = dup_string(rc ? err.msg : "ok");
@@ -255,7 +256,7 @@ static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
     }
     fvs_log(FVS_LOG_INFO, "open  client=%.8s seq=%llu case=%016llx status=%d panels=%d t=%.1fms%s%s",
             j->client->hex, (unsigned long long)j->seq, (unsigned long long)cs->handle, rc,
-            cs->n_panels, 1e3 * (fvs_now() - t0), rc ? " error: " : "", rc ? err.msg : "");
+            cs->n_panels, 1e3 * (fv_monotonic_seconds() - t0), rc ? " error: " : "", rc ? err.msg : "");
     fvs_reply_send(s, j->client, FVS_JOB_OPEN, j->seq, rep);
 }
 
@@ -267,7 +268,7 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
     flexvlm_LoadsReply *rep = flexvlm_LoadsReply__alloc();
     if (!rep)
         return;
-    double t0 = fvs_now();
+    double t0 = fv_monotonic_seconds();
     rep->seq = j->seq;
     rep->case_handle = cs->handle;
     rep->increment = req->increment;
@@ -290,7 +291,7 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
         s->count.solves++;
         pthread_mutex_unlock(&s->lock);
     }
-    double t1 = fvs_now();
+    double t1 = fv_monotonic_seconds();
     fv_solver_stats st;
     fv_solver_get_stats(cs->solver, &st);
     rep->n_geometry = st.n_geometry;
@@ -312,7 +313,7 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
     else
         fvs_count_path(&s->count, &cs->res);
     pthread_mutex_unlock(&s->lock);
-    rep->t_total = fvs_now() - j->t_taken;
+    rep->t_total = fv_monotonic_seconds() - j->t_taken;
     fvs_log(FVS_LOG_INFO,
             "loads client=%.8s seq=%llu case=%016llx inc=%d it=%d status=%d path=%s krylov_it=%d M=%g CL=%.6f "
             "t=%.2fms%s%s",

@@ -5,6 +5,7 @@
 #include "server.h"
 #include "log.h"
 #include "fvargs.h"
+#include "flexvlm/clock.h"
 
 #include <signal.h>
 #include <stdio.h>
@@ -78,7 +79,7 @@ static int run(int argc, char **argv)
         setenv("FLEXVLM_SERVICE", srv.cfg.service, 1);  /* read by fvw_service() */
     pthread_mutex_init(&srv.lock, NULL);
     pthread_cond_init(&srv.wake, NULL);
-    srv.t_start = fvs_now();
+    srv.t_start = fv_monotonic_seconds();
     uint16_t epoch = 0;
     if (getrandom(&epoch, sizeof epoch, 0) != (ssize_t)sizeof epoch)
         epoch = (uint16_t)(srv.t_start * 1000.0);

@@ -6,6 +6,7 @@
  * dispatcher thread only, so the list needs no lock. */
 #include "server.h"
 #include "log.h"
+#include "flexvlm/clock.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -39,7 +40,7 @@ static void on_status(fvs_server *s, const flexvlm_ServerStatus *st, const dds_s
     if (strcmp(id, s->cfg.server_id) == 0) {
         if (info->publication_handle == s->own_status_writer || s->duplicate_id)
             return;
-        double mine = fvs_now() - s->t_start;
+        double mine = fv_monotonic_seconds() - s->t_start;
         if (st->uptime >= mine) {
             fvs_log(FVS_LOG_ERROR,
                     "pool: another live server already uses server_id %s (up %.1f s, this one %.1f s): "

@@ -19,6 +19,7 @@
 #include "flexvlm/flexvlm.h"
 #include "flexvlm_wire.h"
 #include "config.h"
+#include "flexvlm/clock.h"
 
 typedef enum { FVS_JOB_OPEN = 0, FVS_JOB_LOADS, FVS_JOB_CLOSE, FVS_JOB_GAF, FVS_JOB_KINDS } fvs_job_kind;
 
@@ -57,7 +58,7 @@ struct fvs_client {
     char name[64];
     int refs;
     int accepted;                /* handshake succeeded */
-    double reap_at;              /* rejected: freed at this time (fvs_now) */
+    double reap_at;              /* rejected: freed at this time (fv_monotonic_seconds) */
     int gone;                    /* liveliness lost or disposed */
     dds_instance_handle_t hello_ih;
     uint64_t session;            /* of the ClientHello that created the record */
@@ -176,7 +177,6 @@ typedef struct fvs_server {
     dds_entity_t waitset, gc_wake;
 } fvs_server;
 
-double fvs_now(void);
 
 /* server_dds.c: entities shared by all clients. */
 int fvs_dds_open(fvs_server *s, fv_error *err);

@@ -3,17 +3,11 @@
  * dispatcher sleeps on. Per-client reply writers live in clients.c. */
 #include "server.h"
 #include "log.h"
+#include "flexvlm/clock.h"
 
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-double fvs_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int dds_check(dds_entity_t e, const char *what, fv_error *err)
 {
@@ -167,7 +161,7 @@ void fvs_publish_status(fvs_server *s)
     st.cache_bytes = s->cache_bytes;
     st.cache_budget = (uint64_t)s->cfg.cache_budget_bytes;
     pthread_mutex_unlock(&s->lock);
-    st.uptime = fvs_now() - s->t_start;
+    st.uptime = fv_monotonic_seconds() - s->t_start;
     dds_return_t r = dds_write(s->w_status, &st);
     if (r < 0)
         fvs_log(FVS_LOG_WARN, "ServerStatus write failed: %s", dds_strretcode(r));

@@ -9,6 +9,7 @@
  * failure sign). The environment is built before fork(): the DDS client is
  * multi-threaded, and only async-signal-safe calls are allowed in the child. */
 #include "fvccx.h"
+#include "flexvlm/clock.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -77,13 +78,6 @@ int fvccx_find_program(const char *ccx_path, char *resolved, size_t n, fv_error 
     }
     return fv_fail(err, FV_ERR_EXTERNAL,
                    "ccx not found: no executable '%s' in PATH (install calculix-ccx or set the ccx path)", ccx_path);
-}
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 /* Child side: never returns. Only async-signal-safe calls after fork. */
@@ -167,7 +161,7 @@ int fvccx_run(const char *ccx_path, const char *dir, const char *job, double tim
     if (!envp)
         return fv_fail(err, FV_ERR_NOMEM, "calculix run: environment");
 
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     pid_t pid = fork();
     if (pid < 0) {
         int e = errno;
@@ -189,7 +183,7 @@ int fvccx_run(const char *ccx_path, const char *dir, const char *job, double tim
             kill(-pid, SIGKILL); /* never leave a ccx running behind us */
             return fv_fail(err, FV_ERR_EXTERNAL, "calculix run: waitpid failed: %s", strerror(e));
         }
-        if (now_s() - t0 > timeout_s) {
+        if (fv_monotonic_seconds() - t0 > timeout_s) {
             kill(-pid, SIGKILL);
             kill(pid, SIGKILL);
             while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -200,7 +194,7 @@ int fvccx_run(const char *ccx_path, const char *dir, const char *job, double tim
         struct timespec nap = {0, 2000000}; /* 2 ms: runs take 0.1 s and more */
         nanosleep(&nap, NULL);
     }
-    info->seconds = now_s() - t0;
+    info->seconds = fv_monotonic_seconds() - t0;
     if (WIFEXITED(status))
         info->exit_status = WEXITSTATUS(status);
     else if (WIFSIGNALED(status))

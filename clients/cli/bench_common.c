@@ -1,15 +1,9 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "bench_common.h"
+#include "flexvlm/clock.h"
 
 #include <string.h>
 #include <time.h>
-
-double fv_bench_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 void fv_bench_random(double *v, size_t n)
 {

@@ -4,11 +4,11 @@
 #define FV_CLI_BENCH_COMMON_H
 
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
 #include <stddef.h>
 
 /* Monotonic wall clock in seconds. */
-double fv_bench_now(void);
 
 /* n values uniform in [-0.5, 0.5) from a fixed xorshift64 seed: the same
  * matrix in every run (a complex matrix takes 2 n of them, re, im). */

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "bench_common.h"
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
 #include <complex.h>
 #include <lapacke.h>
@@ -32,9 +33,9 @@ static int time_zgetrf(int n, double *seconds)
     fv_bench_random((double *)a, 2 * (size_t)n * (size_t)n); /* re, im pairs */
     for (int k = 0; k < n; k++)
         a[k + (size_t)k * n] += 2.0;
-    double t0 = fv_bench_now();
+    double t0 = fv_monotonic_seconds();
     lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
-    *seconds = fv_bench_now() - t0;
+    *seconds = fv_monotonic_seconds() - t0;
     free(a);
     free(ipiv);
     return info != 0;
@@ -94,9 +95,9 @@ int fv_bench_dlm(int n_panels, int threads, const char *json)
         gaf.mach = 0.5;
         static const double ks[BENCH_NK] = {0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0};
         memcpy(gaf.k, ks, sizeof ks); /* a flutter k list, on the semichord 0.5 m */
-        double t0 = fv_bench_now();
+        double t0 = fv_monotonic_seconds();
         rc = fv_dlm_gaf(d, &m, NULL, &md, &gaf, &err);
-        t_q = fv_bench_now() - t0;
+        t_q = fv_monotonic_seconds() - t0;
     }
     if (rc) {
         fprintf(stderr, "flexvlm bench --dlm: %s\n", err.msg);

@@ -25,6 +25,7 @@
 #include "bench_common.h"
 #include "fvargs.h"
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
 #include <lapacke.h>
 #include <stdio.h>
@@ -65,9 +66,9 @@ static int time_dgetrf(int n, double *seconds)
     fv_bench_random(a, (size_t)n * (size_t)n);
     for (int k = 0; k < n; k++)
         a[k + (size_t)k * n] += 2.0;
-    double t0 = fv_bench_now();
+    double t0 = fv_monotonic_seconds();
     lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
-    *seconds = fv_bench_now() - t0;
+    *seconds = fv_monotonic_seconds() - t0;
     free(a);
     free(ipiv);
     return info != 0;
@@ -196,9 +197,9 @@ static int bench_one(int n_panels, int threads, bench_row *row)
         f.alpha_deg = 4.0;
         f.speed = 12.0;
         fv_error err;
-        double t0 = fv_bench_now();
+        double t0 = fv_monotonic_seconds();
         rc = fv_solver_solve(h.s, h.x, &f, &h.r, &err); /* same nodes: no refactorisation */
-        row->flow_resolve = fv_bench_now() - t0;
+        row->flow_resolve = fv_monotonic_seconds() - t0;
         if (rc)
             fprintf(stderr, "bench: %s\n", err.msg);
     }

@@ -10,6 +10,7 @@
 #include "solve.h"
 
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,13 +42,6 @@ static fva_result parse_args(int argc, char **argv, options *o)
                            .about = "Aerodynamic solve of a case file (docs/CASE_FORMAT.md) by the VLM4FW method.",
                            .positional = pos, .groups = {opts}};
     return fva_parse(&spec, argc, argv);
-}
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 static const char *loads_name(fv_loads_method m) { return m == FV_LOADS_KJ ? "kj (vector Kutta-Joukowski)" : "tnd6142"; }
@@ -143,7 +137,7 @@ int fv_cmd_solve(int argc, char **argv)
     if (o.json_path && !strcmp(o.json_path, "-"))
         o.quiet = 1; /* keep standard output valid JSON */
 
-    double t0 = now();
+    double t0 = fv_monotonic_seconds();
     fv_error e;
     fv_error_clear(&e);
     fv_case c;
@@ -198,7 +192,7 @@ int fv_cmd_solve(int argc, char **argv)
     fv_solver_stats st;
     fv_solver_get_stats(s, &st);
     if (!o.quiet) {
-        print_summary(&c, &m, xyz, &r, &st, &o, now() - t0);
+        print_summary(&c, &m, xyz, &r, &st, &o, fv_monotonic_seconds() - t0);
         if (c.trim.kind != FV_TRIM_NONE)
             printf("  trim      alpha_trim %.6f deg for lift %.6g N (target %.6g N, %d secant steps, %d flow-only "
                    "solves, %ld factorisation)\n", tr.alpha_deg, tr.lift, tr.target, tr.iterations, tr.evaluations,

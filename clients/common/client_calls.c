@@ -6,6 +6,7 @@
  * sequence numbers (late duplicates of earlier answers) are dropped. */
 #include "client_internal.h"
 #include "flexvlm_results_map.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -34,7 +35,7 @@ int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t
         ws = c->ws;
         dds_waitset_attach(ws, cond, 0);
     }
-    double deadline = fvc_now() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     int rc = FV_ERR_IO;
     for (;;) {
         void *buf[1] = { out };
@@ -49,7 +50,7 @@ int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t
             memset(out, 0, desc->m_size);
             continue;
         }
-        double left = deadline - fvc_now();
+        double left = deadline - fv_monotonic_seconds();
         if (left <= 0)
             break;
         dds_waitset_wait(ws, NULL, 0, (dds_duration_t)(left * 1e9));
@@ -87,7 +88,7 @@ int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t 
     fvc_call_defaults(call_in, &cl);
     reply_key k = { c->id, seq };
     for (int a = 0; a <= cl.retries; a++) {
-        double t0 = fvc_now(), until = t0 + cl.timeout;
+        double t0 = fv_monotonic_seconds(), until = t0 + cl.timeout;
         dds_return_t r = dds_write(w, request);
         if (attempts)
             *attempts = a + 1;
@@ -107,12 +108,12 @@ int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t 
         /* Wait in slices, watching our server's liveliness: a dead server
          * is noticed within its lease, not after every attempt's timeout. */
         for (;;) {
-            double left = until - fvc_now();
+            double left = until - fv_monotonic_seconds();
             if (left <= 0)
                 break;
             if (fvc_wait_sample(c, rd, desc, reply, accept_reply, &k, left < 0.25 ? left : 0.25) == FV_OK) {
                 if (t_last)
-                    *t_last = fvc_now() - t0;
+                    *t_last = fv_monotonic_seconds() - t0;
                 return FV_OK;
             }
             if (!fvc_server_alive(c))

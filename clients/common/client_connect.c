@@ -4,6 +4,7 @@
  * the server's request readers have matched ours so the first request is not
  * sent into the void. */
 #include "client_internal.h"
+#include "flexvlm/clock.h"
 
 #include <fcntl.h>
 #include <stdio.h>
@@ -12,13 +13,6 @@
 #include <sys/random.h>
 #include <time.h>
 #include <unistd.h>
-
-double fvc_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what)
 {
@@ -81,7 +75,7 @@ static int wait_matched(dds_entity_t w, double deadline)
         dds_publication_matched_status_t st;
         if (dds_get_publication_matched_status(w, &st) >= 0 && st.current_count > 0)
             return 1;
-        if (fvc_now() > deadline)
+        if (fv_monotonic_seconds() > deadline)
             return 0;
         dds_sleepfor(DDS_MSECS(5));
     }
@@ -97,7 +91,7 @@ static int wait_reader_matched(dds_entity_t r, double deadline)
         dds_subscription_matched_status_t st;
         if (dds_get_subscription_matched_status(r, &st) >= 0 && st.current_count > 0)
             return 1;
-        if (fvc_now() > deadline)
+        if (fv_monotonic_seconds() > deadline)
             return 0;
         dds_sleepfor(DDS_MSECS(2));
     }
@@ -247,7 +241,7 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
      * with the same (fixed) id can never match this one's requests. */
     uint64_t rnd[2] = { 0, 0 };
     if (getrandom(rnd, sizeof rnd, 0) != (ssize_t)sizeof rnd) {
-        rnd[0] = (uint64_t)getpid() ^ (uint64_t)(fvc_now() * 1e9);
+        rnd[0] = (uint64_t)getpid() ^ (uint64_t)(fv_monotonic_seconds() * 1e9);
         rnd[1] = rnd[0] * 0x9e3779b97f4a7c15ULL;
     }
     c->session = rnd[0] | 1;
@@ -272,7 +266,7 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
         return drc;
     }
     double timeout = opts->connect_timeout > 0 ? opts->connect_timeout : 10.0;
-    double deadline = fvc_now() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
 
     int rc = create_entities(c, dom, err);
     if (rc) {
@@ -301,7 +295,7 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     }
     flexvlm_HelloReply hr;
     memset(&hr, 0, sizeof hr);
-    double left = deadline - fvc_now();
+    double left = deadline - fv_monotonic_seconds();
     rc = fvc_wait_sample(c, c->r_hello_reply, &flexvlm_HelloReply_desc, &hr, accept_my_hello, c,
                          left > 0.1 ? left : 0.1);
     if (rc) {

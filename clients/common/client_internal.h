@@ -6,6 +6,7 @@
 #include "flexvlm_client.h"
 #include "flexvlm_monitor.h"
 #include "flexvlm_wire.h"
+#include "flexvlm/clock.h"
 
 struct fvc_client {
     uint8_t id[16];
@@ -37,7 +38,6 @@ struct fvc_client {
     uint64_t status_seen;                /* source timestamp of the last status read */
 };
 
-double fvc_now(void);
 int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what);
 /* Waits until a sample on rd passes accept(sample, arg) and copies it into
  * out (own memory, caller frees contents); others are taken and dropped. */

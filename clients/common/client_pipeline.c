@@ -6,6 +6,7 @@
  * FVW_REPLY_DEPTH replies, at least FVC_MAX_PIPELINE, so none of a full
  * pipeline is pushed out before it is taken. */
 #include "client_internal.h"
+#include "flexvlm/clock.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -42,7 +43,7 @@ int fvc_send_loads(fvc_client *c, uint64_t handle, int increment, int iteration,
         return fvc_dds_fail(err, w, "LoadsRequest");
     struct fvc_pending *p = &c->pending[c->n_pending++];
     p->seq = c->last_loads->seq;
-    p->t_sent = fvc_now();
+    p->t_sent = fv_monotonic_seconds();
     p->reply = NULL;
     if (seq)
         *seq = p->seq;
@@ -77,10 +78,10 @@ int fvc_receive_loads(fvc_client *c, uint64_t seq, double timeout, fv_results *r
     memset(info, 0, sizeof *info);
     info->seq = seq;
     info->attempts = 1;
-    double until = fvc_now() + (timeout > 0 ? timeout : 30.0);
+    double until = fv_monotonic_seconds() + (timeout > 0 ? timeout : 30.0);
     pending_key key = { c };
     while (!c->pending[at].reply) {
-        double left = until - fvc_now();
+        double left = until - fv_monotonic_seconds();
         if (left <= 0)
             return fv_fail(err, FV_ERR_IO, "LoadsRequest seq %llu: no reply from %s within %.1f s%s",
                            (unsigned long long)seq, c->server_id, timeout > 0 ? timeout : 30.0,
@@ -101,7 +102,7 @@ int fvc_receive_loads(fvc_client *c, uint64_t seq, double timeout, fv_results *r
     struct fvc_pending p = c->pending[at];
     memmove(&c->pending[at], &c->pending[at + 1], sizeof p * (size_t)(c->n_pending - at - 1));
     c->n_pending--;
-    info->t_round_trip = fvc_now() - p.t_sent;
+    info->t_round_trip = fv_monotonic_seconds() - p.t_sent;
     int rc = fvc_loads_unpack(p.reply, res, info, err);
     dds_sample_free(p.reply, &flexvlm_LoadsReply_desc, DDS_FREE_ALL);
     return rc;

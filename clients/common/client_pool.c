@@ -7,6 +7,7 @@
  * status samples are only ever read, never taken, so that every caller sees
  * every server. */
 #include "client_internal.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -100,7 +101,7 @@ static int load_cmp(const fvc_server_info *a, const fvc_server_info *b)
 int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double timeout, fv_error *err)
 {
     pool_entry pool[POOL_MAX];
-    double t0 = fvc_now(), deadline = t0 + timeout, t_first = -1;
+    double t0 = fv_monotonic_seconds(), deadline = t0 + timeout, t_first = -1;
     int n = 0;
     /* Discovery brings the servers one by one: after the first status, wait
      * until every matched status writer has delivered its sample (and at
@@ -108,7 +109,7 @@ int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double time
      * over the whole pool and not over whoever was discovered first. */
     for (;;) {
         n = read_pool(c, pool, POOL_MAX);
-        double now = fvc_now();
+        double now = fv_monotonic_seconds();
         if (n > 0 && t_first < 0)
             t_first = now;
         int found_wanted = 0;
@@ -146,7 +147,7 @@ int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double time
     } else {
         uint32_t rnd = 0;
         if (getrandom(&rnd, sizeof rnd, 0) != (ssize_t)sizeof rnd)
-            rnd = (uint32_t)(fvc_now() * 1e6);
+            rnd = (uint32_t)(fv_monotonic_seconds() * 1e6);
         int ties = 0;
         for (int i = 0; i < n; i++) {
             if (pool[i].info.protocol_version != flexvlm_PROTOCOL_VERSION)
@@ -213,7 +214,7 @@ int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, doubl
     dds_time_t stamp = 0, seen = (dds_time_t)c->status_seen;
     if (wait_newer && read_mine(c, &tmp, &stamp) && stamp > seen)
         seen = stamp;  /* only a sample published from now on */
-    double deadline = fvc_now() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     for (;;) {
         if (read_mine(c, &tmp, &stamp) && (!wait_newer || stamp > seen)) {
             peers_of(c, &tmp);
@@ -221,7 +222,7 @@ int fvc_server_status(fvc_client *c, fvc_server_info *out, int wait_newer, doubl
             c->status_seen = (uint64_t)stamp;
             return FV_OK;
         }
-        if (fvc_now() > deadline)
+        if (fv_monotonic_seconds() > deadline)
             return fv_fail(err, FV_ERR_IO, "no ServerStatus from %s within %.1f s", c->server_id, timeout);
         dds_sleepfor(DDS_MSECS(5));
     }

@@ -3,17 +3,11 @@
 #include "cosim_link.h"
 #include "flexvlm_types.h"
 #include "flexvlm_wire.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int stopped(const fvcosim_link *l)
 {
@@ -67,7 +61,7 @@ int fvcosim_link_open(fvcosim_link *l, fv_error *err)
  * the same id back after a restart), re-open the case there. */
 static int link_reconnect(fvcosim_link *l, fv_error *err)
 {
-    double deadline = now_s() + l->reconnect_timeout;
+    double deadline = fv_monotonic_seconds() + l->reconnect_timeout;
     char lost[128];
     snprintf(lost, sizeof lost, "%s", l->client ? fvc_server_id(l->client) : "?");
     fvc_disconnect(l->client);
@@ -75,9 +69,9 @@ static int link_reconnect(fvcosim_link *l, fv_error *err)
     fprintf(stderr, "%s: server %s died (liveliness lost); looking for a live server for up to %.0f s\n", l->program,
             lost, l->reconnect_timeout);
     int rc = FV_ERR_IO;
-    while (now_s() < deadline && !stopped(l)) {
+    while (fv_monotonic_seconds() < deadline && !stopped(l)) {
         fvc_options o = l->copts;
-        double left = deadline - now_s();
+        double left = deadline - fv_monotonic_seconds();
         o.connect_timeout = left < 5.0 ? (left > 0.5 ? left : 0.5) : 5.0;
         rc = fvc_connect(&o, &l->client, err);
         if (!rc)
@@ -131,8 +125,8 @@ static int with_failover(fvcosim_link *l, request_fn request, void *arg, fv_erro
         /* Calls shorter than the server's lease can time out before its
          * liveliness lapses: give it one lease to show whether it is gone. */
         if (rc == FV_ERR_IO && attempt < 3 && l->reconnect_timeout > 0) {
-            double until = now_s() + FVW_LEASE_SEC + 1.0;
-            while (fvc_server_alive(l->client) && now_s() < until) {
+            double until = fv_monotonic_seconds() + FVW_LEASE_SEC + 1.0;
+            while (fvc_server_alive(l->client) && fv_monotonic_seconds() < until) {
                 struct timespec pause = {0, 50000000};
                 nanosleep(&pause, NULL);
             }

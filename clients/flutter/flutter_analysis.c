@@ -33,6 +33,7 @@
 #include "flexvlm/nastran.h"
 
 #include "cli_structure.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -56,13 +57,6 @@ void fv_cli_flutter_free(fv_cli_flutter *f)
     fv_gaf_free(&f->gaf);
     fv_flutter_result_free(&f->res);
     memset(f, 0, sizeof *f);
-}
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 /* The Q(k) producer the case names; a doublet lattice is made in *dlm
@@ -772,7 +766,7 @@ static void progress(void *ctx, int index, int n_speeds, double speed, const dou
         if (damping[b] > damping[worst])
             worst = b;
     fprintf(stderr, "%s[%3d/%d] V %8.3f m/s  max damping %+.4f (mode %d, %.3f Hz)  %.2f s\n", p->label, index + 1,
-            n_speeds, speed, damping[worst], worst + 1, omega[worst] / (2.0 * 3.14159265358979323846), now() - p->t0);
+            n_speeds, speed, damping[worst], worst + 1, omega[worst] / (2.0 * 3.14159265358979323846), fv_monotonic_seconds() - p->t0);
 }
 
 /* The Nastran SOL 145 deck of the wing as analysed here: the beam in its
@@ -816,7 +810,7 @@ int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int mat
                        fv_cli_flutter *out, fv_error *err)
 {
     memset(out, 0, sizeof *out);
-    double t0 = now();
+    double t0 = fv_monotonic_seconds();
     state s;
     memset(&s, 0, sizeof s);
     s.m = m;
@@ -912,7 +906,7 @@ int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int mat
         memset(&s.modes, 0, sizeof s.modes);
         memset(&s.gaf, 0, sizeof s.gaf);
     }
-    out->seconds = now() - t0;
+    out->seconds = fv_monotonic_seconds() - t0;
     out->matched_stats = s.ms;
     for (int i = 0; i < MATCHED_KEEP; i++)
         point_free(&s.pts[i]);

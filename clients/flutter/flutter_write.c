@@ -591,8 +591,10 @@ static void figure_title(const fv_case *c, const fv_cli_flutter *f, const char *
     char name[160], crit[192];
     fvplot_title(c->name, name, sizeof name);
     fv_cli_flutter_criterion(&f->res, crit, sizeof crit);
-    snprintf(buf, n, "%s: %s\\n%s, %s; criterion %s", name, what, c->flutter.method == 1 ? "g-method" : "p-k",
-             c->flutter.aero == FV_FLUTTER_AERO_DLM ? "doublet lattice" : "strip theory", crit);
+    /* a title longer than the figure's width is cut, not refused */
+    if (snprintf(buf, n, "%s: %s\\n%s, %s; criterion %s", name, what, c->flutter.method == 1 ? "g-method" : "p-k",
+                 c->flutter.aero == FV_FLUTTER_AERO_DLM ? "doublet lattice" : "strip theory", crit) >= (int)n)
+        buf[n - 1] = '\0';
 }
 
 int fv_cli_flutter_write_figure(const char *dir, const char *name, const fv_case *c, const fv_cli_flutter *f,

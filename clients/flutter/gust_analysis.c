@@ -9,6 +9,7 @@
 
 #include "flexvlm/coupling.h"
 #include "flexvlm/section_loads.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -21,13 +22,6 @@
 #define RHO0 1.225 /* ISA sea-level density: EAS = TAS sqrt(rho / rho0) */
 
 const char *const fv_gust_quantity_key[FV_GQ_N] = {"root_shear", "root_bending", "root_torque", "tip_deflection"};
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 double fv_cli_gust_u_ds(const fv_case *c, double H)
 {
@@ -282,7 +276,7 @@ int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_c
                     fv_error *err)
 {
     memset(out, 0, sizeof *out);
-    double t0 = now();
+    double t0 = fv_monotonic_seconds();
     if (!c->has_gust)
         return fv_fail(err, FV_ERR_INVALID, "gust: the case has no gust object (docs/GUST.md)");
     if (!c->has_structure || c->structure.model != FV_STRUCT_BEAM)
@@ -351,34 +345,34 @@ int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_c
         out->n_write = (int)fmin((double)out->n, ceil(keep / out->dt) + 1);
         hmin_used = hmin;
     }
-    out->seconds_setup = now() - t0;
+    out->seconds_setup = fv_monotonic_seconds() - t0;
     say(o, rc, "structure, static state and %g modes: %.2f s", md.n_modes, out->seconds_setup);
-    double t1 = now();
+    double t1 = fv_monotonic_seconds();
     if (!rc)
         rc = gust_table(c, m, xyz, &md, out->b_ref, out->speed, out->n, out->dt, hmin_used, o, &ga, err);
     out->n_k = ga.n_k;
     out->x_ref = ga.x_ref;
-    out->seconds_table = now() - t1;
+    out->seconds_table = fv_monotonic_seconds() - t1;
     say(o, rc, "gust table, %g reduced frequencies: %.2f s", ga.n_k, out->seconds_table);
     fv_gust_model gm = {.modes = &md, .aero = &ga, .inertia = inertia, .tip = tip, .speed = out->speed,
                         .density = out->density, .structural_damping = c->gust.structural_damping};
     if (!rc)
         progress(o, c, &gm, 0);
-    t1 = now();
+    t1 = fv_monotonic_seconds();
     if (!rc && c->gust.has_discrete)
         rc = discrete(c, &gm, o, out, err);
-    out->seconds_discrete = now() - t1;
+    out->seconds_discrete = fv_monotonic_seconds() - t1;
     if (c->gust.has_discrete)
         say(o, rc, "%g discrete gradients: %.2f s", c->gust.n_gradients, out->seconds_discrete);
-    t1 = now();
+    t1 = fv_monotonic_seconds();
     if (!rc && c->gust.has_continuous)
         rc = continuous(c, &gm, out, md.omega[0], err);
     if (!rc && c->gust.has_continuous)
         progress(o, c, &gm, fv_cli_gust_n_steps(c) - 1);
-    out->seconds_continuous = now() - t1;
+    out->seconds_continuous = fv_monotonic_seconds() - t1;
     if (c->gust.has_continuous)
         say(o, rc, "turbulence, step %.4g rad/s: %.2f s", out->d_omega, out->seconds_continuous);
-    out->seconds = now() - t0;
+    out->seconds = fv_monotonic_seconds() - t0;
     if (have_st && st.destroy)
         st.destroy(st.ctx);
     fv_modes_free(&md);

@@ -15,6 +15,7 @@
 #include "monitor_flutter.h"
 #include "monitor_plot.h"
 #include "monitor_runs.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <signal.h>
@@ -66,13 +67,6 @@ static fva_result parse_args(int argc, char **argv, mon_options *o)
                            .groups = {opts},
                            .epilog = "DDS: CYCLONEDDS_URI selects the configuration, FLEXVLM_DOMAIN_ID the domain.\n"};
     return fva_parse(&spec, argc, argv);
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static void print_point(const fvc_iteration_sample *s)
@@ -198,9 +192,9 @@ static int run(int argc, char **argv)
                       .gnuplot = o.gnuplot, .quiet = o.quiet};
     int converged_runs = 0, rc = 0;
     long warned_rejected = 0;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     while (!g_stop && buf && fbuf) {
-        if (o.duration > 0 && now_s() - t0 >= o.duration)
+        if (o.duration > 0 && fv_monotonic_seconds() - t0 >= o.duration)
             break;
         int n = 0;
         if (fvc_monitor_take(m, buf, BATCH, 0.2, &n, &err) != FV_OK) {

@@ -30,6 +30,7 @@
  * - dp = F . n / panel area (true area), dCp = dp / q. */
 #include "loads.h"
 #include "flexvlm/drag.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -37,13 +38,6 @@
 #include <time.h>
 
 #define DEG (180.0 / 3.14159265358979323846)
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Direction of the TN D-6142 lift of a panel: the panel normal with its
  * free-stream component removed, scaled to unit vertical (lift) part. */
@@ -185,7 +179,7 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
         planar &= fabs(edge_z[l] - edge_z[0]) <= 1e-12 * span_arc;
 
     /* Induced drag (Kalman, Giesing & Rodden). */
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     r->CDi = r->CDi_tip_corrected = r->CDi_CL2 = 0.0;
     memset(ai, 0, sizeof(double) * (size_t)nk);
     memset(cdi, 0, sizeof(double) * (size_t)nk);
@@ -239,7 +233,7 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
         r->CDi_tip_corrected = dout.CDi;
         r->CDi_CL2 = isnormal(r->CL * r->CL) ? r->CDi / (r->CL * r->CL) : 0.0;
     }
-    *t_drag = now_s() - t0;
+    *t_drag = fv_monotonic_seconds() - t0;
     for (int i = 0; i < nb; i++) {
         r->strip_cdi[i] = cdi[d + i];
         r->strip_alpha_i_deg[i] = ai[d + i] * DEG;

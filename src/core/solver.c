@@ -8,18 +8,12 @@
 #include "solver_internal.h"
 #include "parallel.h"
 #include "results_plausible.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void free_basis(fv_solver *s)
 {
@@ -140,7 +134,7 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
     if (!(fabs(fl->alpha_deg) < 90.0))
         return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: %g is not in (-90, 90)", fl->alpha_deg);
     const double *nodes = xyz ? xyz : s->m.xyz;
-    double t_start = now_s();
+    double t_start = fv_monotonic_seconds();
     s->st.t_geometry = s->st.t_assemble = s->st.t_factorise = 0.0;
     s->st.t_solve = s->st.t_krylov = s->st.t_loads = s->st.t_drag = 0.0;
     s->st.last_path = FV_PATH_REUSED;
@@ -149,7 +143,7 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
 
     /* The stretched lattice depends on Mach: a Mach change is a geometry change. */
     if (!s->have_geo || fl->mach != s->geo_mach || !same_nodes(s, nodes)) {
-        double t0 = now_s();
+        double t0 = fv_monotonic_seconds();
         s->have_geo = 0;
         s->basis_valid = 0;
         int rc = fv_solver_build_geometry(s, nodes, fl->mach, err);
@@ -159,7 +153,7 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         memcpy(s->geo_xyz, nodes, sizeof(double) * 3 * (size_t)s->m.n_nodes);
         s->have_geo = 1;
         s->st.n_geometry++;
-        s->st.t_geometry = now_s() - t0;
+        s->st.t_geometry = fv_monotonic_seconds() - t0;
     }
     if (!s->basis_valid) {
         int rc = ensure_basis_arrays(s, err);
@@ -168,7 +162,7 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         if (rc)
             return rc;
     }
-    double t_drag = 0.0, t0 = now_s();
+    double t_drag = 0.0, t0 = fv_monotonic_seconds();
     int rc = fv_loads_compute(s, fl, res, err, &t_drag);
     if (rc)
         return rc;
@@ -177,7 +171,7 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         rc = fv_results_check_plausible(res, &s->m, nodes, s->c.s_ref, err);
     if (rc)
         return rc;
-    s->st.t_loads += now_s() - t0 - t_drag;
+    s->st.t_loads += fv_monotonic_seconds() - t0 - t_drag;
     s->st.t_drag = t_drag;
     if (s->st.last_path == FV_PATH_REUSED && s->have_flow && !same_flow(&s->last_flow, fl))
         s->st.last_path = FV_PATH_FLOW_ONLY;
@@ -188,7 +182,7 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
                         s->st.last_path == FV_PATH_KRYLOV_REFACTORISED;
     res->krylov = s->st.last_path == FV_PATH_KRYLOV;
     res->krylov_iterations = s->st.last_krylov_steps;
-    s->st.t_total = now_s() - t_start;
+    s->st.t_total = fv_monotonic_seconds() - t_start;
     return FV_OK;
 }
 

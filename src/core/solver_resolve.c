@@ -22,6 +22,7 @@
 #include "solver_internal.h"
 #include "krylov.h"
 #include "parallel.h"
+#include "flexvlm/clock.h"
 
 #include <lapacke.h>
 #include <sys/mman.h>
@@ -35,13 +36,6 @@
  * for ill-conditioned lattices. */
 #define FV_KRYLOV_RTOL 1e-14
 #define FV_KRYLOV_RESTART 30
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* The N x N buffers: first touching 8 N^2 bytes of fresh 4 KiB pages costs
  * as much as the whole assembly here, so ask for transparent huge pages
@@ -114,11 +108,11 @@ static void factors_fresh(fv_solver *s)
 static int factorise(fv_solver *s, fv_error *err)
 {
     const int n = s->g.n_sys;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     s->lu_valid = 0;
     lapack_int info = LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n, n, s->lu, n, s->ipiv);
     s->st.n_factorise++;
-    s->st.t_factorise += now_s() - t0;
+    s->st.t_factorise += fv_monotonic_seconds() - t0;
     if (info != 0)
         return fv_fail(err, FV_ERR_SINGULAR, "influence matrix: singular (dgetrf info %d)", (int)info);
     s->lu_valid = 1;
@@ -138,11 +132,11 @@ static void basis_rhs(const fv_panels *g, double *b)
 static int direct_solve(fv_solver *s, fv_error *err)
 {
     const int n = s->g.n_sys;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     basis_rhs(&s->g, s->g_basis);
     int info = fv_lu_solve(s->lu, s->ipiv, n, 2, s->g_basis);
     s->st.n_solve++;
-    s->st.t_solve += now_s() - t0;
+    s->st.t_solve += fv_monotonic_seconds() - t0;
     if (info != 0)
         return fv_fail(err, FV_ERR_SINGULAR, "influence system: dgetrs info %d", info);
     return FV_OK;
@@ -154,10 +148,10 @@ static int refactorise(fv_solver *s, fv_error *err)
     if (rc)
         return rc;
     s->lu_valid = 0;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     fv_influence_assemble(&s->g, s->lu, s->n_threads);
     s->st.n_assemble++;
-    s->st.t_assemble += now_s() - t0;
+    s->st.t_assemble += fv_monotonic_seconds() - t0;
     if (!(rc = factorise(s, err)))
         rc = direct_solve(s, err);
     s->st.last_path = FV_PATH_REFACTORISED;
@@ -201,9 +195,9 @@ static int gmres_solve(fv_solver *s, const krylov_start *k, int max_steps, int a
     fv_gmres_options o = {.rtol = FV_KRYLOV_RTOL, .restart = FV_KRYLOV_RESTART, .max_steps = max_steps,
                           .abandon_early = abandon};
     memcpy(s->g_basis, k->x0, sizeof(double) * 2 * (size_t)n);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = fv_gmres(&S, &o, 2, k->b, s->g_basis, rep, err);
-    s->st.t_krylov += now_s() - t0;
+    s->st.t_krylov += fv_monotonic_seconds() - t0;
     s->st.last_krylov_steps += rep->steps;
     s->st.last_residual = fmax(rep->rel_residual[0], rep->rel_residual[1]);
     *ok = 0;
@@ -267,7 +261,7 @@ static int refactorise_single(fv_solver *s, const krylov_start *k, int *ok, fv_e
     int rc = alloc_factors((void **)&s->lu32, &s->ipiv32, n, sizeof(float), "influence factors (single)", err);
     if (rc)
         return rc;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     /* threaded: the first pass over a fresh buffer is mostly page faults,
      * which this machine's hypervisor serves about as fast per thread */
     round_job J = {s->amat, s->lu32, (size_t)n};
@@ -276,7 +270,7 @@ static int refactorise_single(fv_solver *s, const krylov_start *k, int *ok, fv_e
     lapack_int info = LAPACKE_sgetrf_work(LAPACK_COL_MAJOR, n, n, s->lu32, n, s->ipiv32);
     s->st.n_factorise++;
     s->st.n_factorise_single++;
-    s->st.t_factorise += now_s() - t0;
+    s->st.t_factorise += fv_monotonic_seconds() - t0;
     s->lu32_valid = info == 0;
     if (s->lu32_valid) {
         factors_fresh(s);
@@ -325,7 +319,7 @@ static int resolve_on_matrix(fv_solver *s, fv_error *err)
     k.ax0 = mem + 2 * n2;
     basis_rhs(&s->g, k.b);
     /* the initial residual's product A x0 is formed by the assembly */
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     if (s->have_solution) {
         memcpy(k.x0, s->g_basis, sizeof(double) * n2);
         fv_influence_assemble_product(&s->g, s->amat, k.x0, k.ax0, s->n_threads);
@@ -335,7 +329,7 @@ static int resolve_on_matrix(fv_solver *s, fv_error *err)
         fv_influence_assemble(&s->g, s->amat, s->n_threads);
     }
     s->st.n_assemble++;
-    s->st.t_assemble += now_s() - t0;
+    s->st.t_assemble += fv_monotonic_seconds() - t0;
 
     int have_factors = s->lu_valid || s->lu32_valid;
     int attempt = have_factors && s->have_solution &&
@@ -375,12 +369,12 @@ int fv_solver_update_basis(fv_solver *s, fv_error *err)
             return fv_fail(err, FV_ERR_SINGULAR, "influence system: non-finite circulation at panel %d",
                            m % n);
     s->have_solution = 1;
-    double t1 = now_s();
+    double t1 = fv_monotonic_seconds();
     const double *gx = s->g_basis, *gz = s->g_basis + n;
     int kj = s->c.solver.loads == FV_LOADS_KJ;
     fv_influence_field(g, kj ? FV_FIELD_BOUND_MID : FV_FIELD_BACKWASH, gx, gz, s->field_a, s->n_threads);
     fv_influence_field(g, kj ? FV_FIELD_PIECES : FV_FIELD_SIDEWASH, gx, gz, s->field_b, s->n_threads);
-    s->st.t_loads = now_s() - t1; /* the O(N^2) part of the loads; loads.c adds its O(N) part */
+    s->st.t_loads = fv_monotonic_seconds() - t1; /* the O(N^2) part of the loads; loads.c adds its O(N) part */
     s->basis_valid = 1;
     return FV_OK;
 }

@@ -6,6 +6,7 @@
  * refreshed after every aero call, so that a failure anywhere leaves the
  * last consistent state (shape + loads) in the result. */
 #include "flexvlm/coupling.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -66,13 +67,6 @@ static int aero_loads(loop *L, const double *xyz, const fv_flow *flow, double ra
     if (rc == FV_OK)
         L->alpha = tr.alpha_deg;
     return rc;
-}
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 static double dist(int n, const double *a, const double *b)
@@ -187,7 +181,7 @@ static int report_increment(loop *L, const fv_increment_summary *s,
 static int rigid_solve(loop *L, fv_error *err)
 {
     fv_coupled_result *o = L->out;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = aero_loads(L, L->m->xyz, &L->c->flow, 1.0, 0, 0, &o->rigid, err);
     if (rc != FV_OK)
         return pass_on(err, rc, "rigid aerodynamic solve", 0, 0);
@@ -197,7 +191,7 @@ static int rigid_solve(loop *L, fv_error *err)
         .increment = 0, .n_increments = L->c->coupling.increments, .iteration = 0,
         .ramp = 1.0, .CL = o->rigid.CL, .CDi = o->rigid.CDi, .lift = o->rigid.lift, .alpha_deg = L->alpha,
         .path = o->rigid.path, .refactorised = o->rigid.refactorised, .krylov = o->rigid.krylov,
-        .krylov_iterations = o->rigid.krylov_iterations, .t_aero = now_s() - t0,
+        .krylov_iterations = o->rigid.krylov_iterations, .t_aero = fv_monotonic_seconds() - t0,
         .omega = 0.0, .converged = 1,
     };
     count_time(L, it.t_aero, 0.0);
@@ -215,12 +209,12 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
 {
     fv_coupled_result *o = L->out;
     const fv_mesh *m = L->m;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = aero_loads(L, L->x, flow, ramp, inc, iter, &o->results, err);
     if (rc != FV_OK)
         return pass_on(err, rc, "aerodynamic solve", inc, iter);
     memcpy(o->xyz, L->x, sizeof(double) * (size_t)L->n);
-    double t1 = now_s();
+    double t1 = fv_monotonic_seconds();
     fv_struct_loads loads = {
         .n_nodes = m->n_nodes, .n_panels = m->n_panels, .xyz = L->x,
         .node_force = o->results.node_force, .panel_dp = o->results.panel_dp, .ramp = ramp,
@@ -228,7 +222,7 @@ static int evaluate(loop *L, int inc, int iter, const fv_flow *flow, double ramp
     rc = L->st->solve(L->st->ctx, &loads, L->sx, err);
     if (rc != FV_OK)
         return pass_on(err, rc, L->st->name ? L->st->name : "structure", inc, iter);
-    double t2 = now_s();
+    double t2 = fv_monotonic_seconds();
     count_time(L, t1 - t0, t2 - t1);
     int bad = first_nonfinite(L->n, L->sx);
     if (bad >= 0)

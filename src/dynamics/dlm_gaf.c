@@ -4,6 +4,7 @@
  * normalwash of modes, the pressures and the generalized forces. A new
  * geometry (any node coordinate changes bit-wise) drops everything. */
 #include "dlm_internal.h"
+#include "flexvlm/clock.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -32,13 +33,6 @@ struct fv_dlm {
     long clock;
     fv_dlm_stats st;
 };
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 void fv_dlm_options_default(fv_dlm_options *o)
 {
@@ -164,9 +158,9 @@ static int ensure_steady(fv_dlm *d, const fv_mesh *m, double mach, fv_error *err
         d->d0 = malloc(n * n * sizeof(double));
     if (!d->d0)
         return fv_fail(err, FV_ERR_NOMEM, "doublet lattice: steady part %zu x %zu", n, n);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = fv_dlm_steady(m, d->xyz, &d->bx, mach, d->o.mirror, d->o.y_sym, d->d0, err);
-    d->st.t_steady += now_s() - t0;
+    d->st.t_steady += fv_monotonic_seconds() - t0;
     if (rc) {
         free(d->d0);
         d->d0 = NULL;
@@ -248,10 +242,10 @@ static int get_factor(fv_dlm *d, const fv_mesh *m, double mach, double k, double
         free(e.ipiv);
         return fv_fail(err, FV_ERR_NOMEM, "doublet lattice: matrix %d x %d (complex)", n, n);
     }
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     long n_kernel = 0;
     rc = fv_dlm_assemble(&d->bx, d->d0, k / b_ref, mach, d->o.threads, 0, e.lu, &n_kernel, err);
-    double t1 = now_s();
+    double t1 = fv_monotonic_seconds();
     d->st.n_kernel += n_kernel;
     if (rc) {
         free(e.lu);
@@ -260,7 +254,7 @@ static int get_factor(fv_dlm *d, const fv_mesh *m, double mach, double k, double
     }
     lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, e.lu, n, e.ipiv);
     d->st.t_kernel += t1 - t0;
-    d->st.t_factor += now_s() - t1;
+    d->st.t_factor += fv_monotonic_seconds() - t1;
     d->st.n_assemble++;
     if (info != 0) {
         free(e.lu);
@@ -444,7 +438,7 @@ int fv_dlm_gaf(void *ctx, const fv_mesh *m, const double *xyz, const fv_modes *m
             rc = pressures(d, m, nodes, gaf->mach, gaf->k[l], gaf->b_ref, nm, w, w, &scratch, err);
         if (rc)
             break;
-        double t0 = now_s();
+        double t0 = fv_monotonic_seconds();
         double *Q = gaf->Q + 2 * (size_t)l * nm * nm;
         for (int j = 0; j < nm; j++)
             for (int i = 0; i < nm; i++) {
@@ -457,7 +451,7 @@ int fv_dlm_gaf(void *ctx, const fv_mesh *m, const double *xyz, const fv_modes *m
                 Q[2 * (i + (size_t)nm * j)] = re;
                 Q[2 * (i + (size_t)nm * j) + 1] = im;
             }
-        d->st.t_gaf += now_s() - t0;
+        d->st.t_gaf += fv_monotonic_seconds() - t0;
         for (size_t q = 0; q < 2 * (size_t)nm * nm; q++)
             if (!isfinite(Q[q]))
                 rc = fv_fail(err, FV_ERR_SINGULAR, "doublet lattice: non-finite Q at k = %g", gaf->k[l]);

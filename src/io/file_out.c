@@ -273,7 +273,8 @@ static int join3(char *buf, size_t n, const char *dir, const char *name, const c
 {
     int len = snprintf(buf, n, "%s/%s%s", dir && dir[0] ? dir : ".", name, suffix);
     if (len < 0 || (size_t)len >= n)
-        return fv_fail(err, FV_ERR_LIMIT, "output path too long: %s/%s%s", dir, name, suffix);
+        return fv_fail(err, FV_ERR_LIMIT, "output path too long: %s/%s%s", dir && dir[0] ? dir : ".", name,
+                       suffix);
     return FV_OK;
 }
 

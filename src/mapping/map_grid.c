@@ -112,8 +112,8 @@ static double dist2(const double *a, const double *b)
 
 int fv_map_grid_nearest(const fv_map_grid *g, const double q[3], int exclude, double *d)
 {
-    int i;
-    double di;
+    int i = -1;
+    double di = INFINITY;
     if (fv_map_grid_knearest(g, q, exclude, 1, &i, &di) < 1) {
         *d = INFINITY;
         return -1;

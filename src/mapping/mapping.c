@@ -3,6 +3,7 @@
  * beam links, and the application of H and H^T (docs/MAPPING.md). */
 #include "map_grid.h"
 #include "map_internal.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -159,13 +160,6 @@ static int spacing(const fv_map_grid *g, const char *what, double tol, int k, do
     return FV_OK;
 }
 
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static int build_rbf(fv_mapping *m, const fv_mapping_options *o, const double *xs, const double *xa, double h10,
                      fv_error *err)
 {
@@ -264,7 +258,7 @@ int fv_mapping_create(const fv_mapping_options *o, int n_struct, const double *x
         return fv_fail(err, FV_ERR_INVALID, "mapping: NULL %s points", !xs ? "structural" : "aero");
     if ((rc = check_points("structural", n_struct, xs, err)) || (rc = check_points("aero", n_aero, xa, err)))
         return rc;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     fv_mapping *m = calloc(1, sizeof *m);
     if (!m)
         return fv_fail(err, FV_ERR_NOMEM, "mapping");
@@ -316,7 +310,7 @@ int fv_mapping_create(const fv_mapping_options *o, int n_struct, const double *x
         fv_mapping_destroy(m);
         return rc;
     }
-    m->t_build = now_s() - t0;
+    m->t_build = fv_monotonic_seconds() - t0;
     *out = m;
     return FV_OK;
 }

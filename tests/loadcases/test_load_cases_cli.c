@@ -59,11 +59,10 @@ static int single_case(int k, char *name, size_t n, const char *path)
     cJSON_DeleteItemFromObjectCaseSensitive(ex, "load_cases");
     cJSON *flow = cJSON_GetObjectItemCaseSensitive(ex, "flow");
     const char *lname = cJSON_GetObjectItemCaseSensitive(lc, "name")->valuestring;
-    snprintf(name, n, "ae249_load_cases_");
-    for (const char *p = lname; *p; p++) {
-        char ch = (*p == ' ') ? '_' : *p;
-        strncat(name, &ch, 1);
-    }
+    size_t len = (size_t)snprintf(name, n, "ae249_load_cases_");
+    for (const char *p = lname; *p && len + 1 < n; p++)
+        name[len++] = (*p == ' ') ? '_' : *p;
+    name[len] = '\0';
     cJSON_DeleteItemFromObjectCaseSensitive(ex, "name");
     cJSON_AddStringToObject(ex, "name", name);
     double V = cJSON_GetObjectItemCaseSensitive(lc, "speed")->valuedouble;

@@ -67,8 +67,8 @@ static void queued_behind_close(fvc_client *c)
         write_loads(c, &ci, behind[i]);
     }
     int got_first = 0, got_behind = 0, got_close = 0;
-    double deadline = fvc_now() + 20.0;
-    while (got_first + got_behind < 1 + N_BEHIND && fvc_now() < deadline) {
+    double deadline = fv_monotonic_seconds() + 20.0;
+    while (got_first + got_behind < 1 + N_BEHIND && fv_monotonic_seconds() < deadline) {
         flexvlm_LoadsReply r;
         memset(&r, 0, sizeof r);
         if (fvc_wait_sample(c, c->r_loads_reply, &flexvlm_LoadsReply_desc, &r, accept_any, NULL, 1.0) != FV_OK)

@@ -22,6 +22,7 @@
 #include "section_loads.h"
 #include "load_cases.h"
 #include "mapping.h"
+#include "clock.h"
 
 #ifdef __cplusplus
 extern "C" {
