@@ -291,7 +291,7 @@ void fv_beam_point_position(const fv_beam *b, int k, const double arm[3], double
 {
     double R[9], a[3];
     fvb_quat_to_matrix(&b->q[4 * k], R);
-    fvb_mat_vec(R, arm, a);
+    fv_m3_vec(R, arm, a);
     for (int i = 0; i < 3; i++)
         out[i] = b->X[3 * k + i] + b->u[3 * k + i] + a[i];
 }

@@ -14,19 +14,19 @@
 int fvb_element_init(fvb_element *e, const double xa[3], const double xb[3], const double ref[3])
 {
     double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-    double l = fvb_norm(d);
+    double l = fv_v3_norm(d);
     if (!(l > 0))
         return 1;
     double e1[3] = {d[0] / l, d[1] / l, d[2] / l}, e2[3], e3[3];
-    double r = fvb_dot(ref, e1);
+    double r = fv_v3_dot(ref, e1);
     for (int k = 0; k < 3; k++)
         e2[k] = ref[k] - r * e1[k];
-    double n2 = fvb_norm(e2);
-    if (!(n2 > 1e-9 * fvb_norm(ref)))
+    double n2 = fv_v3_norm(e2);
+    if (!(n2 > 1e-9 * fv_v3_norm(ref)))
         return 2;
     for (int k = 0; k < 3; k++)
         e2[k] /= n2;
-    fvb_cross(e1, e2, e3);
+    fv_v3_cross(e1, e2, e3);
     e->l0 = l;
     for (int k = 0; k < 3; k++)
         e->D0[k] = d[k];
@@ -49,7 +49,7 @@ static void node_frame_of(const fvb_element *e, const double qn[4], node_frame *
 {
     double e20[3] = {e->E0[1], e->E0[4], e->E0[7]};
     fvb_quat_to_matrix(qn, nf->R);
-    fvb_mat_vec(nf->R, e20, nf->p);
+    fv_m3_vec(nf->R, e20, nf->p);
 }
 
 /* The corotated frame Rr (columns e1, e2, e3), the mean q of the nodal chord
@@ -58,17 +58,17 @@ static void frame(const fvb_element *e, const double du[3], const node_frame *A,
                   double Rr[9], double *l)
 {
     double d[3] = {e->D0[0] + du[0], e->D0[1] + du[1], e->D0[2] + du[2]};
-    *l = fvb_norm(d);
+    *l = fv_v3_norm(d);
     double e1[3], e2[3], e3[3];
     for (int k = 0; k < 3; k++) {
         e1[k] = d[k] / *l;
         q[k] = 0.5 * (A->p[k] + B->p[k]);
     }
-    fvb_cross(e1, q, e3);
-    double nc = fvb_norm(e3);
+    fv_v3_cross(e1, q, e3);
+    double nc = fv_v3_norm(e3);
     for (int k = 0; k < 3; k++)
         e3[k] /= nc;
-    fvb_cross(e3, e1, e2);
+    fv_v3_cross(e3, e1, e2);
     for (int k = 0; k < 3; k++) {
         Rr[3 * k + 0] = e1[k];
         Rr[3 * k + 1] = e2[k];
@@ -96,7 +96,7 @@ static void force_parts(const fvb_element *e, const double du[3], const node_fra
     frame(e, du, A, B, q, Rr, &l);
     const double *pa = A->p, *pb = B->p;
     double e1[3] = {Rr[0], Rr[3], Rr[6]}, e2[3] = {Rr[1], Rr[4], Rr[7]}, e3[3] = {Rr[2], Rr[5], Rr[8]};
-    double q1 = fvb_dot(q, e1), q2 = fvb_dot(q, e2); /* q2 = |e1 x q| > 0 */
+    double q1 = fv_v3_dot(q, e1), q2 = fv_v3_dot(q, e2); /* q2 = |e1 x q| > 0 */
     /* local rotations: rotation vectors of Rr^T R E0 */
     double Qa[9], Qb[9], ta[3], tb[3];
     fvb_mat_tmul(Rr, A->R, Qa);
@@ -107,7 +107,7 @@ static void force_parts(const fvb_element *e, const double du[3], const node_fra
     fvb_matrix_to_rotvec(Qb, tb);
 
     /* l - l0 = (2 D0.du + du.du) / (l + l0), free of cancellation */
-    double L0 = e->l0, u = (2.0 * fvb_dot(e->D0, du) + fvb_dot(du, du)) / (l + L0);
+    double L0 = e->l0, u = (2.0 * fv_v3_dot(e->D0, du) + fv_v3_dot(du, du)) / (l + L0);
     double N = with_axial ? e->EA / L0 * u : 0.0;
     double mt = e->GJ / L0 * (tb[0] - ta[0]);
     double ma[3] = {-mt, e->EI2 / L0 * (4 * ta[1] + 2 * tb[1]), e->EI3 / L0 * (4 * ta[2] + 2 * tb[2])};
@@ -128,10 +128,10 @@ static void force_parts(const fvb_element *e, const double du[3], const node_fra
     double h[3], ca[3], cb[3], ma_g[3], mb_g[3];
     for (int k = 0; k < 3; k++)
         h[k] = (-S[2] * e2[k] + S[1] * e3[k] + S[0] * q1 / q2 * e3[k]) / l;
-    fvb_cross(pa, e3, ca);
-    fvb_cross(pb, e3, cb);
-    fvb_mat_vec(Rr, Sa, ma_g);
-    fvb_mat_vec(Rr, Sb, mb_g);
+    fv_v3_cross(pa, e3, ca);
+    fv_v3_cross(pb, e3, cb);
+    fv_m3_vec(Rr, Sa, ma_g);
+    fv_m3_vec(Rr, Sb, mb_g);
     double s1 = S[0] / (2 * q2);
     for (int k = 0; k < 3; k++) {
         f[k] = -N * e1[k] - h[k];
@@ -159,8 +159,8 @@ void fvb_element_tangent(const fvb_element *e, const double ua[3], const double 
      * ~EA (h/l)^2, into the far softer bending modes and stall Newton. */
     double du[3] = {ub[0] - ua[0], ub[1] - ua[1], ub[2] - ua[2]};
     double d[3] = {e->D0[0] + du[0], e->D0[1] + du[1], e->D0[2] + du[2]};
-    double l = fvb_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
-    double N = e->EA / e->l0 * (2.0 * fvb_dot(e->D0, du) + fvb_dot(du, du)) / (l + e->l0);
+    double l = fv_v3_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
+    double N = e->EA / e->l0 * (2.0 * fv_v3_dot(e->D0, du) + fv_v3_dot(du, du)) / (l + e->l0);
     /* step of the rest: relative to the element length for translations,
      * absolute (radians) for spins. The translation columns come from
      * differencing in du = ub - ua, on which alone the force depends: the
@@ -209,4 +209,18 @@ void fvb_element_tangent(const fvb_element *e, const double ua[3], const double 
             K[12 * i + j + 6] -= k;
             K[12 * (i + 6) + j] -= k;
         }
+}
+
+void fvb_element_scatter(const double Ke[144], int e, double *G, size_t col_stride)
+{
+    for (int i = 0; i < 12; i++) {
+        int gi = 6 * e + i - 6;
+        if (gi < 0)
+            continue;
+        for (int j = 0; j < 12; j++) {
+            int gj = 6 * e + j - 6;
+            if (gj >= 0)
+                G[(size_t)gj * col_stride + gi] += Ke[12 * i + j];
+        }
+    }
 }

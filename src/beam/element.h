@@ -12,6 +12,8 @@
 #ifndef FLEXVLM_BEAM_ELEMENT_H
 #define FLEXVLM_BEAM_ELEMENT_H
 
+#include <stddef.h>
+
 typedef struct {
     double l0;
     double D0[3];   /* undeformed chord xb - xa */
@@ -40,5 +42,12 @@ void fvb_element_frame(const fvb_element *e, const double ua[3], const double ub
 /* K (12 x 12, row-major) = d f / d (dxa, dwa, dxb, dwb), dw spins applied as q <- exp(dw) q. */
 void fvb_element_tangent(const fvb_element *e, const double ua[3], const double ub[3],
                          const double qa[4], const double qb[4], double K[144]);
+
+/* Adds the 12 x 12 row-major matrix Ke of element e (nodes e, e + 1) into
+ * a global matrix of the free dofs (node k >= 1 at 6 (k - 1); the root's
+ * six are clamped and dropped) whose entry (gi, gj) is
+ * G[gj col_stride + gi]: a dense column-major nd x nd matrix with
+ * col_stride nd, or LAPACK's band storage from its diagonal offset. */
+void fvb_element_scatter(const double Ke[144], int e, double *G, size_t col_stride);
 
 #endif

@@ -68,7 +68,7 @@ void fvb_gravity_end_moment(const fv_beam *b, const fvb_nodal_set *s, int e, dou
     double d[3], qz = -b->emass[e] * s->g, c = el->l0 * el->l0 / 12.0;
     for (int i = 0; i < 3; i++)
         d[i] = el->D0[i] + b->u[3 * e + 3 + i] - b->u[3 * e + i];
-    double l = fvb_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
+    double l = fv_v3_norm(d), e1[3] = {d[0] / l, d[1] / l, d[2] / l};
     /* e1 x (0, 0, qz) */
     ma[0] = c * e1[1] * qz;
     ma[1] = -c * e1[0] * qz;

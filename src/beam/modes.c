@@ -140,7 +140,7 @@ static void point_mass(const fv_beam *b, int p, double Ms[36])
     const fv_beam_point_mass *pm = &b->pm[p];
     double R[9], r[3], J[9], RJ[9];
     fvb_quat_to_matrix(&b->q[4 * pm->node], R);
-    fvb_mat_vec(R, pm->arm, r);
+    fv_m3_vec(R, pm->arm, r);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             RJ[3 * i + j] = R[3 * i + j] * pm->inertia[j];
@@ -160,22 +160,6 @@ static void point_mass(const fv_beam *b, int p, double Ms[36])
  * unstrained, and its tangent taken there. With no internal forces and no
  * applied loads the tangent is the linear material stiffness alone: no
  * geometric stiffness of the preload, no load stiffness. */
-/* Adds a 12 x 12 element matrix of element e into the nd x nd global one
- * (column-major); the root node's six degrees of freedom are clamped. */
-static void add_element(double *G, int nd, int e, const double Ge[144])
-{
-    for (int i = 0; i < 12; i++) {
-        int gi = 6 * e + i - 6;
-        if (gi < 0)
-            continue;
-        for (int j = 0; j < 12; j++) {
-            int gj = 6 * e + j - 6;
-            if (gj >= 0)
-                G[(size_t)gj * nd + gi] += Ge[12 * i + j];
-        }
-    }
-}
-
 static int deformed_linear_stiffness(const fv_beam *b, double *K, fv_error *err)
 {
     int n = b->n, nd = 6 * (n - 1);
@@ -198,7 +182,7 @@ static int deformed_linear_stiffness(const fv_beam *b, double *K, fv_error *err)
         fresh.EI2 = el->EI2;
         fresh.EI3 = el->EI3;
         fvb_element_tangent(&fresh, zero, zero, id, id, Ke);
-        add_element(K, nd, e, Ke);
+        fvb_element_scatter(Ke, e, K, (size_t)nd);
     }
     return FV_OK;
 }
@@ -246,7 +230,7 @@ int fv_beam_modal_matrices_kind(fv_beam *b, fv_beam_modal_stiffness kind, double
         double Me[144];
         for (int e = 0; e < n - 1; e++) {
             element_mass(b, e, Me);
-            add_element(M, nd, e, Me);
+            fvb_element_scatter(Me, e, M, (size_t)nd);
         }
         for (int p = 0; p < b->n_pm; p++) {
             int k = b->pm[p].node;

@@ -89,16 +89,8 @@ static void eval_tangent(fv_beam *b)
     double K[144];
     for (int e = 0; e < n - 1; e++) {
         fvb_element_tangent(&b->el[e], &b->u[3 * e], &b->u[3 * e + 3], &b->q[4 * e], &b->q[4 * e + 4], K);
-        for (int i = 0; i < 12; i++) {
-            int gi = 6 * e + i - 6;
-            if (gi < 0)
-                continue;
-            for (int j = 0; j < 12; j++) {
-                int gj = 6 * e + j - 6;
-                if (gj >= 0)
-                    band_add(b->ab, gi, gj, K[12 * i + j]);
-            }
-        }
+        /* band entry (i, j) is ab[j (LDAB - 1) + i + KL + KU] */
+        fvb_element_scatter(K, e, b->ab + KL + KU, LDAB - 1);
     }
     if (b->path.g != 0.0)
         for (int e = 0; e < n - 1; e++) {

@@ -9,7 +9,7 @@
 
 void fvb_quat_from_rotvec(const double th[3], double q[4])
 {
-    double phi = fvb_norm(th);
+    double phi = fv_v3_norm(th);
     /* sin(phi/2)/phi, series below 1e-4 where the quotient loses digits */
     double s = phi < 1e-4 ? 0.5 - phi * phi / 48.0 : sin(0.5 * phi) / phi;
     q[0] = cos(0.5 * phi);
@@ -37,7 +37,7 @@ void fvb_quat_to_rotvec(const double q[4], double th[3])
         v[1] = -v[1];
         v[2] = -v[2];
     }
-    double s = fvb_norm(v);
+    double s = fv_v3_norm(v);
     double phi = 2.0 * atan2(s, w);
     /* phi / sin(phi/2) with sin(phi/2) = s; series for tiny s */
     double f = s < 1e-8 ? 2.0 / (w > 0 ? w : 1.0) : phi / s;
@@ -82,12 +82,12 @@ void fvb_jinv_t(const double th[3], const double m[3], double out[3])
 {
     /* J^{-1} = I - [th]/2 + c [th]^2, so J^{-T} m = m + th x m / 2 + c th x (th x m),
      * c = 1/phi^2 - (1 + cos phi) / (2 phi sin phi) -> 1/12 + phi^2/720 */
-    double phi2 = fvb_dot(th, th), phi = sqrt(phi2);
+    double phi2 = fv_v3_dot(th, th), phi = sqrt(phi2);
     double c = phi < 1e-3 ? 1.0 / 12.0 + phi2 / 720.0
                           : 1.0 / phi2 - (1.0 + cos(phi)) / (2.0 * phi * sin(phi));
     double a[3], b[3];
-    fvb_cross(th, m, a);
-    fvb_cross(th, a, b);
+    fv_v3_cross(th, m, a);
+    fv_v3_cross(th, a, b);
     for (int k = 0; k < 3; k++)
         out[k] = m[k] + 0.5 * a[k] + c * b[k];
 }

@@ -9,6 +9,8 @@
 
 #include <math.h>
 
+#include "../core/vec3.h"
+
 /* q = (w, x, y, z), unit. */
 void fvb_quat_from_rotvec(const double th[3], double q[4]);
 /* q <- exp(dw) q, renormalised. */
@@ -22,23 +24,9 @@ void fvb_matrix_to_rotvec(const double R[9], double th[3]);
 /* out = J^{-T}(th) m, J the left Jacobian of exp: exp(th + d) = exp(J d) exp(th). */
 void fvb_jinv_t(const double th[3], const double m[3], double out[3]);
 
-/* The small vector, quaternion and matrix (row-major 3x3) helpers are
- * inline: the element calls them tens of times per force evaluation, and a
+/* The quaternion and matrix (row-major 3x3) helpers are inline (the
+ * vector ones are in core/vec3.h): the element calls them tens of times per force evaluation, and a
  * call costs about as much as the arithmetic. */
-static inline void fvb_cross(const double a[3], const double b[3], double out[3])
-{
-    double x = a[1] * b[2] - a[2] * b[1];
-    double y = a[2] * b[0] - a[0] * b[2];
-    double z = a[0] * b[1] - a[1] * b[0];
-    out[0] = x;
-    out[1] = y;
-    out[2] = z;
-}
-
-static inline double fvb_dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-static inline double fvb_norm(const double a[3]) { return sqrt(fvb_dot(a, a)); }
-
 static inline void fvb_quat_mul(const double a[4], const double b[4], double out[4])
 {
     double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
@@ -85,28 +73,6 @@ static inline void fvb_mat_tmul(const double A[9], const double B[9], double C[9
             T[3 * i + j] = A[i] * B[j] + A[3 + i] * B[3 + j] + A[6 + i] * B[6 + j];
     for (int k = 0; k < 9; k++)
         C[k] = T[k];
-}
-
-/* A v */
-static inline void fvb_mat_vec(const double A[9], const double v[3], double out[3])
-{
-    double x = A[0] * v[0] + A[1] * v[1] + A[2] * v[2];
-    double y = A[3] * v[0] + A[4] * v[1] + A[5] * v[2];
-    double z = A[6] * v[0] + A[7] * v[1] + A[8] * v[2];
-    out[0] = x;
-    out[1] = y;
-    out[2] = z;
-}
-
-/* A^T v */
-static inline void fvb_mat_tvec(const double A[9], const double v[3], double out[3])
-{
-    double x = A[0] * v[0] + A[3] * v[1] + A[6] * v[2];
-    double y = A[1] * v[0] + A[4] * v[1] + A[7] * v[2];
-    double z = A[2] * v[0] + A[5] * v[1] + A[8] * v[2];
-    out[0] = x;
-    out[1] = y;
-    out[2] = z;
 }
 
 #endif

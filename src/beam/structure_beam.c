@@ -188,6 +188,69 @@ static void link_aero_nodes(beam_ctx *b, const fv_case *c, const fv_mesh *m, con
     b->first[m->n_nodes] = nl;
 }
 
+/* The beam node of every station (-1 where a coarse beam has none) and
+ * the station of every beam node. */
+static void beam_stations(beam_ctx *b, const int *stations, int n)
+{
+    const int nb = b->nb, refine = b->refine, coarse = b->coarse;
+    for (int i = 0; i <= nb; i++)
+        b->station_node[i] = coarse ? -1 : i * refine;
+    if (coarse)
+        for (int k = 0; k < n; k++)
+            b->station_node[stations[k]] = k;
+    for (int k = 0; k < n; k++)
+        b->node_station[k] = coarse ? (double)stations[k] : (double)k / refine;
+}
+
+/* The nodes (xyz, n = ne + 1), chord references and sections of the ne
+ * elements: the chord direction is the sum of the chords (TE - LE) at
+ * the element's two stations (of its strip when strips are split). */
+static void beam_elements(const fv_case *c, const fv_mesh *m, const int *stations, int coarse, int refine, int ne,
+                          double *xyz, double *ref, int *sec)
+{
+    for (int e = 0; e < ne; e++) {
+        int ia = coarse ? stations[e] : e / refine, ib = coarse ? stations[e + 1] : ia + 1, s = e - ia * refine;
+        double pa[3], pb[3];
+        station_point(c, m, ia, pa);
+        station_point(c, m, ib, pb);
+        const double *ta = &m->xyz[3 * fv_mesh_node(m, ia, m->npc)], *la = &m->xyz[3 * fv_mesh_node(m, ia, 0)];
+        const double *tb = &m->xyz[3 * fv_mesh_node(m, ib, m->npc)], *lb = &m->xyz[3 * fv_mesh_node(m, ib, 0)];
+        for (int k = 0; k < 3; k++) {
+            xyz[3 * e + k] = coarse ? pa[k] : pa[k] + (double)s / refine * (pb[k] - pa[k]);
+            ref[3 * e + k] = ta[k] - la[k] + tb[k] - lb[k];
+        }
+        sec[e] = m->strip_region[ia];
+        if (e == ne - 1)
+            memcpy(&xyz[3 * ne], pb, sizeof pb);
+    }
+}
+
+/* Point masses and loads, rigidly linked to the nearest beam node (of
+ * the n at xyz). */
+static void point_links(beam_ctx *b, const fv_case *c, const fv_mesh *m, const double *xyz, int n,
+                        fv_beam_point_mass *pm, int npm, int npl)
+{
+    for (int p = 0; p < npm; p++) {
+        const fv_point_mass *x = &c->structure.point_masses[p];
+        pm[p].node = nearest_node(xyz, n, x->position);
+        pm[p].mass = x->mass;
+        for (int k = 0; k < 3; k++) {
+            pm[p].arm[k] = x->position[k] - xyz[3 * pm[p].node + k];
+            pm[p].inertia[k] = x->inertia[k];
+        }
+    }
+    for (int p = 0; p < npl; p++) {
+        const fv_point_load *x = &c->structure.point_loads[p];
+        int q = b->first[m->n_nodes] + p, k = nearest_node(xyz, n, x->position);
+        b->point_node[q] = k;
+        b->point_w[q] = 1.0;
+        for (int i = 0; i < 3; i++) {
+            b->point_arm[3 * q + i] = x->position[i] - xyz[3 * k + i];
+            b->load_force[3 * p + i] = x->force[i];
+        }
+    }
+}
+
 int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_options *opt,
                              fv_structure_solver *out, fv_error *err)
 {
@@ -236,53 +299,12 @@ int fv_beam_structure_create(const fv_case *c, const fv_mesh *m, const fv_beam_o
     b->refine = refine;
     b->coarse = coarse;
     b->n_aero = m->n_nodes;
-    for (int i = 0; i <= nb; i++)
-        b->station_node[i] = coarse ? -1 : i * refine;
-    if (coarse)
-        for (int k = 0; k < n; k++)
-            b->station_node[stations[k]] = k;
-    for (int k = 0; k < n; k++)
-        b->node_station[k] = coarse ? (double)stations[k] : (double)k / refine;
-    /* elements: the chord direction is the sum of the chords (TE - LE) at
-     * the element's two stations (of its strip when strips are split) */
-    for (int e = 0; e < ne; e++) {
-        int ia = coarse ? stations[e] : e / refine, ib = coarse ? stations[e + 1] : ia + 1, s = e - ia * refine;
-        double pa[3], pb[3];
-        station_point(c, m, ia, pa);
-        station_point(c, m, ib, pb);
-        const double *ta = &m->xyz[3 * fv_mesh_node(m, ia, m->npc)], *la = &m->xyz[3 * fv_mesh_node(m, ia, 0)];
-        const double *tb = &m->xyz[3 * fv_mesh_node(m, ib, m->npc)], *lb = &m->xyz[3 * fv_mesh_node(m, ib, 0)];
-        for (int k = 0; k < 3; k++) {
-            xyz[3 * e + k] = coarse ? pa[k] : pa[k] + (double)s / refine * (pb[k] - pa[k]);
-            ref[3 * e + k] = ta[k] - la[k] + tb[k] - lb[k];
-        }
-        sec[e] = m->strip_region[ia];
-        if (e == ne - 1)
-            memcpy(&xyz[3 * ne], pb, sizeof pb);
-    }
+    beam_stations(b, stations, n);
+    beam_elements(c, m, stations, coarse, refine, ne, xyz, ref, sec);
     link_aero_nodes(b, c, m, stations, n_st, lo);
     free(stations);
     b->n_links = b->first[m->n_nodes] + npl;
-    /* point masses and loads: rigidly linked to the nearest beam node */
-    for (int p = 0; p < npm; p++) {
-        const fv_point_mass *x = &c->structure.point_masses[p];
-        pm[p].node = nearest_node(xyz, n, x->position);
-        pm[p].mass = x->mass;
-        for (int k = 0; k < 3; k++) {
-            pm[p].arm[k] = x->position[k] - xyz[3 * pm[p].node + k];
-            pm[p].inertia[k] = x->inertia[k];
-        }
-    }
-    for (int p = 0; p < npl; p++) {
-        const fv_point_load *x = &c->structure.point_loads[p];
-        int q = b->first[m->n_nodes] + p, k = nearest_node(xyz, n, x->position);
-        b->point_node[q] = k;
-        b->point_w[q] = 1.0;
-        for (int i = 0; i < 3; i++) {
-            b->point_arm[3 * q + i] = x->position[i] - xyz[3 * k + i];
-            b->load_force[3 * p + i] = x->force[i];
-        }
-    }
+    point_links(b, c, m, xyz, n, pm, npm, npl);
     fv_beam_def d = {.n_nodes = n,
                      .xyz = xyz,
                      .chord_ref = ref,

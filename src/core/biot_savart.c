@@ -86,6 +86,22 @@ static void seg_dir(const fv_bs_row *row, int l, double t[3])
     t[0] = dx * s; t[1] = dy * s; t[2] = dz * s;
 }
 
+/* Start and unit direction of the segment that ends at node line l of a
+ * row; the first line has none (direction zero, start at line 0). */
+typedef struct {
+    double px, py, pz, tx, ty, tz;
+} seg_before;
+
+static inline seg_before segment_before(const fv_bs_row *row, int l)
+{
+    double t[3] = {0.0, 0.0, 0.0};
+    int lp = l > 0 ? l - 1 : 0;
+    if (l > 0)
+        seg_dir(row, l - 1, t);
+    seg_before s = {row->qx[lp], row->qy[lp], row->qz[lp], t[0], t[1], t[2]};
+    return s;
+}
+
 /* Both sweeps are written without branches in the target loop: the first
  * node line has no segment before it (its direction is zero, which the
  * kernel maps to zero) and the column after the last line goes to scratch,
@@ -112,12 +128,8 @@ void row_columns(const fv_bs_row *row, const fv_bs_targets *tg, double *first_co
         ip[m] = im[m] = 0.0;
     for (int l = 0; l < nq; l++) {
         const double qx = row->qx[l], qy = row->qy[l], qz = row->qz[l];
-        double t[3] = {0.0, 0.0, 0.0};
-        int lp = l > 0 ? l - 1 : 0;
-        if (l > 0)
-            seg_dir(row, l - 1, t);
-        const double px0 = row->qx[lp], py0 = row->qy[lp], pz0 = row->qz[lp];
-        const double tx = t[0], ty = t[1], tz = t[2];
+        const seg_before sg = segment_before(row, l);
+        const double px0 = sg.px, py0 = sg.py, pz0 = sg.pz, tx = sg.tx, ty = sg.ty, tz = sg.tz;
         const double w0 = prod && l > 0 ? pr->x0[l - 1] : 0.0, w1 = prod && l > 0 ? pr->x1[l - 1] : 0.0;
         double *restrict cprev = l > 0 ? first_col + (long)(l - 1) * ld : scratch;
         double *restrict ccur = l < nq - 1 ? first_col + (long)l * ld : scratch;
@@ -200,12 +212,8 @@ void row_field(const fv_bs_row *row, const fv_bs_targets *tg, const double *gam0
         const double g1 = (l > 0 ? gam1[l - 1] : 0.0) - (l < nq - 1 ? gam1[l] : 0.0);
         const double b0 = l > 0 ? gam0[l - 1] : 0.0, b1 = l > 0 ? gam1[l - 1] : 0.0;
         const double lined = tg->line ? (double)l : NAN;
-        double t[3] = {0.0, 0.0, 0.0};
-        int lp = l > 0 ? l - 1 : 0;
-        if (l > 0)
-            seg_dir(row, l - 1, t);
-        const double px0 = row->qx[lp], py0 = row->qy[lp], pz0 = row->qz[lp];
-        const double tx = t[0], ty = t[1], tz = t[2];
+        const seg_before sg = segment_before(row, l);
+        const double px0 = sg.px, py0 = sg.py, pz0 = sg.pz, tx = sg.tx, ty = sg.ty, tz = sg.tz;
         FV_IVDEP
         for (int m = 0; m < n; m++) {
             double x = X[m], y = Y[m], z = Z[m], yi = ys2 - y;

@@ -278,22 +278,27 @@ static int hopeless(const rhs_state *st, int taken, int max_steps, double rtol)
     return need > max_steps;
 }
 
-int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, const double *b,
-             double *x, fv_gmres_report *rep, fv_error *err)
+/* The work arrays of one fv_gmres call, cut from one allocation: each
+ * right-hand side's Krylov state, then the residuals r, the block w of
+ * vectors in flight, their products z, the small solve y and the
+ * single-precision scratch of the preconditioner. */
+typedef struct {
+    double *mem;
+    rhs_state st[2];
+    double *r, *w, *z, *y;
+    float *work32;
+} gmres_work;
+
+static int work_open(gmres_work *wk, int n, int m, int nrhs, const double *b)
 {
-    const int n = S->n, m = o->restart < 1 ? 1 : o->restart;
-    memset(rep, 0, sizeof *rep);
-    if (nrhs < 1 || nrhs > 2 || n < 1)
-        return fv_fail(err, FV_ERR_INVALID, "fv_gmres: %d right-hand sides of size %d", nrhs, n);
     size_t per = (size_t)n * (3 * m + 1) + (size_t)(m + 1) * m + 3 * (size_t)m + 1;
-    if (!S->lu && !S->lu32)
-        return fv_fail(err, FV_ERR_INVALID, "fv_gmres: no preconditioning factors");
     size_t nf = (size_t)n / 2 + 1; /* n floats of single-precision scratch */
     double *mem = malloc(sizeof(double) * (per * nrhs + 3 * (size_t)n * nrhs + (size_t)m + nf));
     if (!mem)
-        return fv_fail(err, FV_ERR_NOMEM, "GMRES work arrays (%d x %d)", n, m + 1);
-    rhs_state st[2];
-    memset(st, 0, sizeof st);
+        return 0;
+    wk->mem = mem;
+    rhs_state *st = wk->st;
+    memset(st, 0, sizeof wk->st);
     double *p = mem;
     for (int k = 0; k < nrhs; k++) {
         st[k].v = p; p += (size_t)n * (m + 1);
@@ -305,15 +310,108 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
         st[k].g = p; p += m + 1;
         st[k].bnorm = norm2(b + (size_t)k * n, n);
     }
-    double *r = p, *w = p + (size_t)n * nrhs, *z = p + 2 * (size_t)n * nrhs;
-    double *y = p + 3 * (size_t)n * nrhs;
-    float *work32 = (float *)(y + m);
-    int rc = FV_OK, taken = 0, gave_up = 0, slot[2];
+    wk->r = p, wk->w = p + (size_t)n * nrhs, wk->z = p + 2 * (size_t)n * nrhs;
+    wk->y = p + 3 * (size_t)n * nrhs;
+    wk->work32 = (float *)(wk->y + m);
+    return 1;
+}
+
+/* A new cycle: every open right-hand side restarts its basis from its
+ * current residual. */
+static void cycle_start(gmres_work *wk, int nrhs, int n, int m)
+{
+    for (int k = 0; k < nrhs; k++) {
+        rhs_state *s = &wk->st[k];
+        s->steps = 0;
+        s->inner = !s->done;
+        if (s->done)
+            continue;
+        double beta = s->res * s->bnorm;
+        const double *rk = wk->r + (size_t)k * n;
+        for (int l = 0; l < n; l++)
+            s->v[l] = rk[l] / beta;
+        memset(s->g, 0, sizeof(double) * (size_t)(m + 1));
+        s->g[0] = beta;
+    }
+}
+
+/* The Arnoldi steps of one cycle, one block product for all right-hand
+ * sides still extending their basis, until none is, *taken reaches
+ * max_steps or one gives up (*gave_up). */
+static int cycle_steps(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, int m, gmres_work *wk,
+                       int *taken, int *gave_up, fv_error *err)
+{
+    const int n = S->n;
+    rhs_state *st = wk->st;
+    double *w = wk->w, *z = wk->z;
+    int slot[2];
+    for (;;) {
+        int nc = 0;
+        for (int k = 0; k < nrhs; k++)
+            if (st[k].inner) {
+                memcpy(w + (size_t)nc * n, st[k].v + (size_t)st[k].steps * n, sizeof(double) * (size_t)n);
+                slot[nc++] = k;
+            }
+        if (!nc || *taken >= o->max_steps)
+            break;
+        int rc = precondition(S, nc, w, wk->work32, err);
+        if (rc)
+            return rc;
+        for (int c = 0; c < nc; c++)
+            memcpy(st[slot[c]].zp + (size_t)st[slot[c]].steps * n, w + (size_t)c * n,
+                   sizeof(double) * (size_t)n);
+        fv_matvec(S->a, n, nc, w, z, S->n_threads);
+        (*taken)++;
+        for (int c = 0; c < nc; c++) {
+            rhs_state *s = &st[slot[c]];
+            memcpy(s->az + (size_t)s->steps * n, z + (size_t)c * n, sizeof(double) * (size_t)n);
+            if (arnoldi_step(s, n, m, z + (size_t)c * n, o->rtol)) {
+                s->inner = 0;
+                *gave_up = 1; /* not finite: the system is (numerically) singular */
+            }
+            if (o->abandon_early && s->inner && hopeless(s, *taken, o->max_steps, o->rtol))
+                *gave_up = 1;
+        }
+        if (*gave_up)
+            break;
+    }
+    return FV_OK;
+}
+
+/* x += Z y and r -= A Z y for every right-hand side that moved */
+static void cycle_end(const fv_gmres_options *o, int nrhs, int n, int m, gmres_work *wk, double *x)
+{
+    double *w = wk->w;
+    for (int k = 0; k < nrhs; k++)
+        if (!wk->st[k].done && wk->st[k].steps > 0) {
+            correction(&wk->st[k], n, m, w, wk->y);
+            double *xk = x + (size_t)k * n, *rk = wk->r + (size_t)k * n;
+            for (int l = 0; l < n; l++)
+                xk[l] += w[l];
+            update_residual(&wk->st[k], n, wk->y, w, rk);
+            residual_norm(o, rk, n, &wk->st[k]);
+        }
+}
+
+int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, const double *b,
+             double *x, fv_gmres_report *rep, fv_error *err)
+{
+    const int n = S->n, m = o->restart < 1 ? 1 : o->restart;
+    memset(rep, 0, sizeof *rep);
+    if (nrhs < 1 || nrhs > 2 || n < 1)
+        return fv_fail(err, FV_ERR_INVALID, "fv_gmres: %d right-hand sides of size %d", nrhs, n);
+    if (!S->lu && !S->lu32)
+        return fv_fail(err, FV_ERR_INVALID, "fv_gmres: no preconditioning factors");
+    gmres_work wk;
+    if (!work_open(&wk, n, m, nrhs, b))
+        return fv_fail(err, FV_ERR_NOMEM, "GMRES work arrays (%d x %d)", n, m + 1);
+    rhs_state *st = wk.st;
+    int rc = FV_OK, taken = 0, gave_up = 0;
 
     for (int k = 0; k < nrhs; k++)
         if (st[k].bnorm == 0.0)
             memset(x + (size_t)k * n, 0, sizeof(double) * (size_t)n);
-    true_residuals(S, o, nrhs, b, x, r, st);
+    true_residuals(S, o, nrhs, b, x, wk.r, st);
     for (int k = 0; k < nrhs; k++)
         st[k].res0 = st[k].res;
     for (;;) {
@@ -322,60 +420,12 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
             open += !st[k].done;
         if (!open || taken >= o->max_steps || gave_up)
             break;
-        for (int k = 0; k < nrhs; k++) {
-            rhs_state *s = &st[k];
-            s->steps = 0;
-            s->inner = !s->done;
-            if (s->done)
-                continue;
-            double beta = s->res * s->bnorm;
-            const double *rk = r + (size_t)k * n;
-            for (int l = 0; l < n; l++)
-                s->v[l] = rk[l] / beta;
-            memset(s->g, 0, sizeof(double) * (size_t)(m + 1));
-            s->g[0] = beta;
-        }
-        for (;;) {
-            int nc = 0;
-            for (int k = 0; k < nrhs; k++)
-                if (st[k].inner) {
-                    memcpy(w + (size_t)nc * n, st[k].v + (size_t)st[k].steps * n, sizeof(double) * (size_t)n);
-                    slot[nc++] = k;
-                }
-            if (!nc || taken >= o->max_steps)
-                break;
-            if ((rc = precondition(S, nc, w, work32, err)))
-                goto out;
-            for (int c = 0; c < nc; c++)
-                memcpy(st[slot[c]].zp + (size_t)st[slot[c]].steps * n, w + (size_t)c * n,
-                       sizeof(double) * (size_t)n);
-            fv_matvec(S->a, n, nc, w, z, S->n_threads);
-            taken++;
-            for (int c = 0; c < nc; c++) {
-                rhs_state *s = &st[slot[c]];
-                memcpy(s->az + (size_t)s->steps * n, z + (size_t)c * n, sizeof(double) * (size_t)n);
-                if (arnoldi_step(s, n, m, z + (size_t)c * n, o->rtol)) {
-                    s->inner = 0;
-                    gave_up = 1; /* not finite: the system is (numerically) singular */
-                }
-                if (o->abandon_early && s->inner && hopeless(s, taken, o->max_steps, o->rtol))
-                    gave_up = 1;
-            }
-            if (gave_up)
-                break;
-        }
+        cycle_start(&wk, nrhs, n, m);
+        if ((rc = cycle_steps(S, o, nrhs, m, &wk, &taken, &gave_up, err)))
+            goto out;
         if (gave_up)
             break;
-        /* x += Z y and r -= A Z y for every right-hand side that moved */
-        for (int k = 0; k < nrhs; k++)
-            if (!st[k].done && st[k].steps > 0) {
-                correction(&st[k], n, m, w, y);
-                double *xk = x + (size_t)k * n, *rk = r + (size_t)k * n;
-                for (int l = 0; l < n; l++)
-                    xk[l] += w[l];
-                update_residual(&st[k], n, y, w, rk);
-                residual_norm(o, rk, n, &st[k]);
-            }
+        cycle_end(o, nrhs, n, m, &wk, x);
     }
     rep->converged = 1;
     for (int k = 0; k < nrhs; k++) {
@@ -384,6 +434,6 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
     }
 out:
     rep->steps = taken;
-    free(mem);
+    free(wk.mem);
     return rc;
 }

@@ -7,16 +7,12 @@
  * strongly deformed wings and the independent check of TN D-6142. A
  * chordwise vortex on the symmetry plane is cancelled by its image and
  * carries no load. */
-#include "loads.h"
+#include "panel_lift.h"
+#include "panel_field.h"
+#include "vec3.h"
 
 #include <math.h>
 
-static void cross(const double a[3], const double b[3], double o[3])
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 void fv_loads_kj(const fv_solver *s, fv_panel_lift *pl)
 {
@@ -34,7 +30,7 @@ void fv_loads_kj(const fv_solver *s, fv_panel_lift *pl)
         for (int c = 0; c < 3; c++)
             vl[c] = vinf[c] + v[c];
         dl[0] = g->abx[p]; dl[1] = g->aby[p]; dl[2] = g->abz[p];
-        cross(vl, dl, f);
+        fv_v3_cross(vl, dl, f);
         for (int c = 0; c < 3; c++)
             pl->force[3 * (size_t)p + c] = rho * gm * f[c];
         pl->ls[p] = (f[0] * eL[0] + f[2] * eL[2]) * rho * gm / qS;
@@ -56,7 +52,7 @@ void fv_loads_kj(const fv_solver *s, fv_panel_lift *pl)
             fv_field_at(s->field_b, np, (int)k, V, pl->ca, pl->sa, v);
             for (int c = 0; c < 3; c++)
                 vl[c] = vinf[c] + v[c];
-            cross(vl, e, f);
+            fv_v3_cross(vl, e, f);
             for (int side = 0; side < 2; side++) {
                 double w = fv_piece_share(l, side, nb);
                 if (w == 0.0)

@@ -9,7 +9,8 @@
  * any dihedral. Edge values go half to each neighbouring strip (the
  * interpolation to the panel mid-span of the dissertation, done so that the
  * total is conserved). */
-#include "loads.h"
+#include "panel_lift.h"
+#include "panel_field.h"
 
 #include <math.h>
 

@@ -5,6 +5,7 @@
  * so that the O(N^2) loops only read arrays. The 3-D quarter-chord form
  * (A = LE_A + 0.25 (TE_A - LE_A)) is used, correct for twisted panels. */
 #include "panel_geometry.h"
+#include "vec3.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -69,10 +70,6 @@ static void sys_corner(const fv_panels *g, const double *xyz, int is, int j, int
     out[2] = p[2];
 }
 
-static void sub(const double a[3], const double b[3], double o[3])
-{
-    o[0] = a[0] - b[0]; o[1] = a[1] - b[1]; o[2] = a[2] - b[2];
-}
 
 static void lerp(const double a[3], const double b[3], double t, double o[3])
 {
@@ -80,7 +77,6 @@ static void lerp(const double a[3], const double b[3], double t, double o[3])
         o[k] = a[k] + t * (b[k] - a[k]);
 }
 
-static double norm3(const double a[3]) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
 /* Region of real strip i (regions in order, n_span strips each). */
 static int region_of_strip(const fv_case *c, int i)
@@ -118,11 +114,9 @@ static int check_nodes(const fv_panels *g, const double *xyz, double *extent, fv
     return e > 0.0 ? FV_OK : fv_fail(err, FV_ERR_GEOMETRY, "mesh: all nodes coincide");
 }
 
-int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
-                    const double *xyz, fv_error *err)
+/* Sizes the arrays for this mesh and root (kept when they already fit). */
+static int panels_shape(fv_panels *g, const fv_case *c, const fv_mesh *m, fv_error *err)
 {
-    if (m->nb < 1 || m->npc < 1)
-        return fv_fail(err, FV_ERR_INVALID, "mesh: nb and npc must be >= 1");
     int dummy = c->root_gap == FV_ROOT_GAP_DUMMY;
     if (!g->qx || g->nb != m->nb || g->npc != m->npc || g->dummy != dummy) {
         fv_panels_free(g);
@@ -139,16 +133,13 @@ int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
         if (rc)
             return rc;
     }
-    g->ysym = c->root_gap == FV_ROOT_GAP_OFFSET ? c->y_offset : 0.0;
+    return FV_OK;
+}
 
-    double extent = 0.0;
-    int rc = check_nodes(g, xyz, &extent, err);
-    if (rc)
-        return rc;
-    const double tol = 1e-9 * extent;
-    const int nb = g->nb, npc = g->npc, ns = g->ns, nq = g->nq;
-
-    /* Quarter-chord points of every system node line. */
+/* Quarter-chord points of every system node line. */
+static void quarter_chord_lines(fv_panels *g, const double *xyz)
+{
+    const int npc = g->npc, ns = g->ns, nq = g->nq;
     for (int j = 0; j < npc; j++)
         for (int l = 0; l < nq; l++) {
             double le[3], te[3], q[3];
@@ -159,7 +150,13 @@ int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
             size_t k = (size_t)l + (size_t)j * nq;
             g->qx[k] = q[0]; g->qy[k] = q[1]; g->qz[k] = q[2];
         }
+}
 
+/* Control points, normals, the real panels' geometry and the vortex core
+ * of every system panel, each checked against tol. */
+static int system_panels(fv_panels *g, const fv_case *c, const double *xyz, double tol, fv_error *err)
+{
+    const int nb = g->nb, npc = g->npc, ns = g->ns, dummy = g->dummy;
     double hmin = INFINITY;
     for (int j = 0; j < npc; j++)
         for (int is = 0; is < ns; is++) {
@@ -172,32 +169,30 @@ int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
             lerp(lb, tb, 0.75, b3);
             for (int k = 0; k < 3; k++)
                 cp[k] = 0.5 * (a3[k] + b3[k]);
-            sub(tb, la, d1);
-            sub(lb, ta, d2);
-            n[0] = d1[1] * d2[2] - d1[2] * d2[1];
-            n[1] = d1[2] * d2[0] - d1[0] * d2[2];
-            n[2] = d1[0] * d2[1] - d1[1] * d2[0];
-            double nn = norm3(n);
+            fv_v3_sub(tb, la, d1);
+            fv_v3_sub(lb, ta, d2);
+            fv_v3_cross(d1, d2, n);
+            double nn = fv_v3_norm(n);
             double ca[3], cb[3], ab[3];
-            sub(ta, la, ca);
-            sub(tb, lb, cb);
+            fv_v3_sub(ta, la, ca);
+            fv_v3_sub(tb, lb, cb);
             double qa[3], qb[3];
             lerp(la, ta, 0.25, qa);
             lerp(lb, tb, 0.25, qb);
-            sub(qb, qa, ab);
-            double cA = norm3(ca), cB = norm3(cb), sAB = sqrt(ab[1] * ab[1] + ab[2] * ab[2]);
+            fv_v3_sub(qb, qa, ab);
+            double cA = fv_v3_norm(ca), cB = fv_v3_norm(cb), sAB = sqrt(ab[1] * ab[1] + ab[2] * ab[2]);
             int i = is - dummy;
             const char *what = NULL;
             if (!(cA > tol) || !(cB > tol))
                 what = "zero chord";
-            else if (!(0.5 * nn > tol * tol) || !(0.5 * nn > 1e-6 * 0.5 * (cA + cB) * norm3(ab)))
+            else if (!(0.5 * nn > tol * tol) || !(0.5 * nn > 1e-6 * 0.5 * (cA + cB) * fv_v3_norm(ab)))
                 what = "collapsed (zero area)";
             else if (!(sAB > tol))
                 what = "bound vortex parallel to the x axis";
             /* A panel whose control point lies on the symmetry plane (to 1e-6
              * of its size) coincides with its own mirror image: the system is
              * singular, or nearly so and its answers absurd. */
-            if (!what && i >= 0 && fabs(cp[1] - g->ysym) <= 1e-6 * fmin(0.5 * (cA + cB), norm3(ab)))
+            if (!what && i >= 0 && fabs(cp[1] - g->ysym) <= 1e-6 * fmin(0.5 * (cA + cB), fv_v3_norm(ab)))
                 return fv_fail(err, FV_ERR_GEOMETRY,
                                "wing.regions[%d]: panel %d (strip %d, row %d) lies on the symmetry plane y = %g "
                                "(control point %.3g m off it): it coincides with its mirror image, which the "
@@ -236,8 +231,13 @@ int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
             g->pnx[p] = g->nx[ps]; g->pny[p] = g->ny[ps]; g->pnz[p] = g->nz[ps];
         }
     g->rc2 = (1e-4 * hmin) * (1e-4 * hmin);
+    return FV_OK;
+}
 
-    /* On-wing leg pieces along the real node lines. */
+/* On-wing leg pieces along the real node lines. */
+static void leg_pieces(fv_panels *g, const double *xyz)
+{
+    const int nb = g->nb, npc = g->npc, nq = g->nq, dummy = g->dummy;
     for (int j = 0; j < npc; j++)
         for (int i = 0; i <= nb; i++) {
             int l = i + dummy;
@@ -263,5 +263,27 @@ int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
             g->pdz[k] = 0.0;
             g->piece_line[k] = (double)l;
         }
+}
+
+int fv_panels_build(fv_panels *g, const fv_case *c, const fv_mesh *m,
+                    const double *xyz, fv_error *err)
+{
+    if (m->nb < 1 || m->npc < 1)
+        return fv_fail(err, FV_ERR_INVALID, "mesh: nb and npc must be >= 1");
+    int rc = panels_shape(g, c, m, err);
+    if (rc)
+        return rc;
+    g->ysym = c->root_gap == FV_ROOT_GAP_OFFSET ? c->y_offset : 0.0;
+
+    double extent = 0.0;
+    rc = check_nodes(g, xyz, &extent, err);
+    if (rc)
+        return rc;
+    const double tol = 1e-9 * extent;
+    quarter_chord_lines(g, xyz);
+    rc = system_panels(g, c, xyz, tol, err);
+    if (rc)
+        return rc;
+    leg_pieces(g, xyz);
     return FV_OK;
 }

@@ -7,23 +7,16 @@
  * of the wing (deformed, swept, with dihedral), and the root holds them all,
  * so its values equal the totals of the solver (and of the structure). */
 #include "flexvlm/section_loads.h"
+#include "vec3.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static void cross(const double a[3], const double b[3], double c[3])
-{
-    c[0] = a[1] * b[2] - a[2] * b[1];
-    c[1] = a[2] * b[0] - a[0] * b[2];
-    c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static double dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 static int unit(double a[3])
 {
-    double l = sqrt(dot(a, a));
+    double l = sqrt(fv_v3_dot(a, a));
     if (!(l > 0.0) || !isfinite(l))
         return 0;
     for (int k = 0; k < 3; k++)
@@ -66,20 +59,20 @@ static int frames(const fv_mesh *m, const double *x, double f, fv_section_statio
         /* a pointed tip has no chord: the body x axis, or z for an axis along x */
         static const double fallback[2][3] = {{1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}};
         for (int tries = 0;; tries++) {
-            double ct = dot(c, t);
+            double ct = fv_v3_dot(c, t);
             for (int k = 0; k < 3; k++)
                 c[k] -= ct * t[k];
-            if (sqrt(dot(c, c)) > 1e-9 * (sqrt(dot(c, c)) + fabs(ct)) && unit(c))
+            if (sqrt(fv_v3_dot(c, c)) > 1e-9 * (sqrt(fv_v3_dot(c, c)) + fabs(ct)) && unit(c))
                 break;
             if (tries == 2)
                 return fv_fail(err, FV_ERR_GEOMETRY, "section loads: station %d has no chord direction", i);
             memcpy(c, fallback[tries], sizeof fallback[tries]);
         }
-        cross(c, t, n);
+        fv_v3_cross(c, t, n);
         if (i > 0) {
             double d[3] = {out[i].point[0] - out[i - 1].point[0], out[i].point[1] - out[i - 1].point[1],
                            out[i].point[2] - out[i - 1].point[2]};
-            out[i].s = out[i - 1].s + sqrt(dot(d, d));
+            out[i].s = out[i - 1].s + sqrt(fv_v3_dot(d, d));
         }
     }
     return FV_OK;
@@ -113,7 +106,7 @@ int fv_section_stations(const fv_mesh *m, const double *xyz, double axis_fractio
     for (int p = 0; p < n_items; p++) {
         const fv_section_item *it = &items[p];
         double *a = acc + 6 * (size_t)item_bucket(it, nb), pf[3];
-        cross(it->point, it->force, pf);
+        fv_v3_cross(it->point, it->force, pf);
         for (int k = 0; k < 3; k++) {
             a[k] += it->force[k];
             a[3 + k] += pf[k] + it->moment[k];
@@ -127,17 +120,17 @@ int fv_section_stations(const fv_mesh *m, const double *xyz, double axis_fractio
             Mo[k] += acc[6 * (size_t)i + 3 + k];
         }
         double rf[3];
-        cross(s->point, F, rf); /* M about R = M about the origin - R x F */
+        fv_v3_cross(s->point, F, rf); /* M about R = M about the origin - R x F */
         for (int k = 0; k < 3; k++) {
             s->force[k] = F[k];
             s->moment[k] = Mo[k] - rf[k];
         }
-        s->axial = dot(s->force, s->axis);
-        s->shear = dot(s->force, s->normal);
-        s->shear_chord = dot(s->force, s->chord);
-        s->bending = dot(s->moment, s->chord);
-        s->bending_chord = dot(s->moment, s->normal);
-        s->torque = dot(s->moment, s->axis);
+        s->axial = fv_v3_dot(s->force, s->axis);
+        s->shear = fv_v3_dot(s->force, s->normal);
+        s->shear_chord = fv_v3_dot(s->force, s->chord);
+        s->bending = fv_v3_dot(s->moment, s->chord);
+        s->bending_chord = fv_v3_dot(s->moment, s->normal);
+        s->torque = fv_v3_dot(s->moment, s->axis);
         if (!isfinite(s->shear) || !isfinite(s->bending) || !isfinite(s->torque) || !isfinite(s->axial) ||
             !isfinite(s->shear_chord) || !isfinite(s->bending_chord)) {
             free(acc);

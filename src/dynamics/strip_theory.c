@@ -7,6 +7,7 @@
  * over the strips gives Q_ij. */
 #include "flexvlm/flutter.h"
 #include "strip_internal.h"
+#include "../core/vec3.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -16,14 +17,6 @@
 #define PI 3.14159265358979323846
 
 
-static void sub(const double *a, const double *b, double *o) { for (int d = 0; d < 3; d++) o[d] = a[d] - b[d]; }
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-static void cross(const double *a, const double *b, double *o)
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 /* Mid-span point of chord row j of strip s. */
 static void row_point(const fv_mesh *m, const double *xyz, int s, int j, double p[3])
@@ -41,8 +34,8 @@ int fv_strip_geometry(const fv_mesh *m, const double *xyz, int s, double ea_frac
     double le[3], te[3], c[3], e[3];
     row_point(m, xyz, s, 0, le);
     row_point(m, xyz, s, m->npc, te);
-    sub(te, le, c);
-    double chord = sqrt(dot3(c, c));
+    fv_v3_sub(te, le, c);
+    double chord = sqrt(fv_v3_dot(c, c));
     const double *la = xyz + 3 * fv_mesh_node(m, s, 0), *lb = xyz + 3 * fv_mesh_node(m, s + 1, 0);
     const double *ta = xyz + 3 * fv_mesh_node(m, s, m->npc), *tb = xyz + 3 * fv_mesh_node(m, s + 1, m->npc);
     for (int d = 0; d < 3; d++)
@@ -51,20 +44,20 @@ int fv_strip_geometry(const fv_mesh *m, const double *xyz, int s, double ea_frac
         return fv_fail(err, FV_ERR_GEOMETRY, "strip theory: strip %d has a zero chord", s);
     for (int d = 0; d < 3; d++)
         t[d] = c[d] / chord;
-    double et = dot3(e, t);
+    double et = fv_v3_dot(e, t);
     double w[3] = { e[0] - et * t[0], e[1] - et * t[1], e[2] - et * t[2] };
-    f->width = sqrt(dot3(w, w));
+    f->width = sqrt(fv_v3_dot(w, w));
     if (!(f->width > 0.0))
         return fv_fail(err, FV_ERR_GEOMETRY, "strip theory: strip %d has a zero width", s);
-    cross(t, w, n);
-    double nn = sqrt(dot3(n, n));
+    fv_v3_cross(t, w, n);
+    double nn = sqrt(fv_v3_dot(n, n));
     for (int d = 0; d < 3; d++)
         n[d] /= nn;
     for (int j = 0; j <= m->npc; j++) {
         double p[3], r[3];
         row_point(m, xyz, s, j, p);
-        sub(p, le, r);
-        xi[j] = dot3(r, t);
+        fv_v3_sub(p, le, r);
+        xi[j] = fv_v3_dot(r, t);
     }
     double xi_ea = m->ea_row >= 0 ? xi[m->ea_row] : ea_fraction * chord;
     f->b = 0.5 * chord;
@@ -84,7 +77,7 @@ void fv_strip_motion(const fv_mesh *m, const fv_modes *md, int mode, int s, cons
         const double *pa = md->shape + 3 * ((size_t)mode * md->n_nodes + fv_mesh_node(m, s, j));
         const double *pb = md->shape + 3 * ((size_t)mode * md->n_nodes + fv_mesh_node(m, s + 1, j));
         double u[3] = { 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2]) };
-        double w = dot3(u, n);
+        double w = fv_v3_dot(u, n);
         sx += xi[j];
         sw += w;
         sxx += xi[j] * xi[j];

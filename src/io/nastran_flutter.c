@@ -24,6 +24,7 @@
 
 #include "file_out.h"
 #include "nastran_card.h"
+#include "../core/vec3.h"
 
 #define FVN_E_REF 1.0e10         /* MAT1 E [Pa]: reference only, PBAR divides by it */
 #define FVN_G_REF 4.0e9          /* MAT1 G (nu 0.25), exact in a small field too */
@@ -49,21 +50,6 @@ int fv_nastran_id_base(const fv_nastran_flutter *d)
 }
 
 static int finite3(const double *v) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-static void cross3(const double *a, const double *b, double *c)
-{
-    c[0] = a[1] * b[2] - a[2] * b[1];
-    c[1] = a[2] * b[0] - a[0] * b[2];
-    c[2] = a[0] * b[1] - a[1] * b[0];
-}
-static double unit3(double *v)
-{
-    double n = sqrt(dot3(v, v));
-    if (n > 0.0)
-        for (int i = 0; i < 3; i++)
-            v[i] /= n;
-    return n;
-}
 
 static int check(const fv_nastran_flutter *d, fv_error *err)
 {
@@ -90,10 +76,10 @@ static int check(const fv_nastran_flutter *d, fv_error *err)
         double t[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3];
         if (!finite3(d->element_chord + 3 * e))
             return fv_fail(err, FV_ERR_INVALID, "nastran.element_chord[%d]: not finite", e);
-        cross3(t, d->element_chord + 3 * e, v);
-        if (!(unit3(t) > 0.0))
+        fv_v3_cross(t, d->element_chord + 3 * e, v);
+        if (!(fv_v3_unit(t) > 0.0))
             return fv_fail(err, FV_ERR_GEOMETRY, "nastran.beam_xyz: element %d has zero length", e);
-        if (!(sqrt(dot3(v, v)) > 1e-9 * sqrt(dot3(d->element_chord + 3 * e, d->element_chord + 3 * e))))
+        if (!(sqrt(fv_v3_dot(v, v)) > 1e-9 * sqrt(fv_v3_dot(d->element_chord + 3 * e, d->element_chord + 3 * e))))
             return fv_fail(err, FV_ERR_GEOMETRY, "nastran.element_chord[%d]: parallel to the element or zero", e);
         int s = d->element_section ? d->element_section[e] : 0;
         if (s < 0 || s >= d->n_sections)
@@ -159,25 +145,25 @@ static void strip_frame(const fv_mesh *m, const double *xyz, int i, double o[3],
         s[d] = lb[d] - la[d];
     }
     memcpy(ex, c, sizeof c);
-    unit3(ex);
-    cross3(ex, s, ez);
-    unit3(ez);
-    cross3(ez, ex, ey);
+    fv_v3_unit(ex);
+    fv_v3_cross(ex, s, ez);
+    fv_v3_unit(ez);
+    fv_v3_cross(ez, ex, ey);
 }
 
 static void local(const double o[3], const double ex[3], const double ey[3], const double ez[3], const double *p,
                   double out[3])
 {
     double r[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
-    out[0] = dot3(r, ex);
-    out[1] = dot3(r, ey);
-    out[2] = dot3(r, ez);
+    out[0] = fv_v3_dot(r, ex);
+    out[1] = fv_v3_dot(r, ey);
+    out[2] = fv_v3_dot(r, ez);
 }
 
 static double dist3(const double *a, const double *b)
 {
     double r[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    return sqrt(dot3(r, r));
+    return sqrt(fv_v3_dot(r, r));
 }
 
 /* Chordwise division fractions of strip i (mean of its two stations). */

@@ -216,61 +216,82 @@ static void s_solve(const fv_map_wendland *w, double *v, int nc)
     }
 }
 
-int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int np, double r, fv_error *err)
-{
-    const int n = m->ns, na = m->na;
-    fv_map_wendland *w = calloc(1, sizeof *w);
-    if (!w)
-        return fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland operator");
-    m->w = w;
-    w->n = n;
-    w->np = np;
-    cholmod_start(&w->cc);
-    w->cc.print = 0; /* the library never prints: failures come back as fv_error */
+/* The structural points within the support radius of a point: the grid
+ * and the list it fills, reused from point to point. */
+typedef struct {
     fv_map_grid g;
-    if (fv_map_grid_build(&g, ys, n))
-        return fv_fail(err, FV_ERR_NOMEM, "mapping: neighbour grid");
-    int *nb = NULL, nnb = 0, cap = 0, rc = FV_OK;
-    /* Phi's upper triangle, column by column: rows i <= j within the support */
+    int *nb, nnb, cap;
+} neighbours;
+
+/* Sorted indices of the structural points within r of x in nh->nb. */
+static int neighbours_of(neighbours *nh, const double x[3], double r, fv_error *err)
+{
+    nh->nnb = 0;
+    if (fv_map_grid_range(&nh->g, x, r, &nh->nb, &nh->nnb, &nh->cap))
+        return fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland neighbours");
+    qsort(nh->nb, (size_t)nh->nnb, sizeof(int), cmp_int);
+    return FV_OK;
+}
+
+static double kernel_at(const double *a, const double *b, double r)
+{
+    double d = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                    (a[2] - b[2]) * (a[2] - b[2]));
+    return wendland(d / r);
+}
+
+/* Phi's upper triangle, column by column (rows i <= j within the support),
+ * into the CSC arrays *Ap, *Ai, *Ax (the caller frees them) with nz entries. */
+static int kernel_matrix(const double *ys, int n, double r, neighbours *nh, int **Ap, int **Ai, double **Ax,
+                         size_t *nz_out, fv_error *err)
+{
     size_t nz = 0, zcap = (size_t)n * 16;
-    int *Ap = malloc(sizeof(int) * ((size_t)n + 1)), *Ai = malloc(sizeof(int) * zcap);
-    double *Ax = malloc(sizeof(double) * zcap);
-    if (!Ap || !Ai || !Ax)
+    int rc = FV_OK;
+    *Ap = malloc(sizeof(int) * ((size_t)n + 1)), *Ai = malloc(sizeof(int) * zcap);
+    *Ax = malloc(sizeof(double) * zcap);
+    if (!*Ap || !*Ai || !*Ax)
         rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland matrix");
     for (int j = 0; !rc && j < n; j++) {
-        Ap[j] = (int)nz;
-        nnb = 0;
-        if (fv_map_grid_range(&g, &ys[3 * j], r, &nb, &nnb, &cap)) {
-            rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland neighbours");
+        (*Ap)[j] = (int)nz;
+        if ((rc = neighbours_of(nh, &ys[3 * j], r, err)))
             break;
-        }
-        qsort(nb, (size_t)nnb, sizeof(int), cmp_int);
-        for (int s = 0; s < nnb && nb[s] <= j; s++) {
+        for (int s = 0; s < nh->nnb && nh->nb[s] <= j; s++) {
             if (nz == zcap) {
                 size_t nc = 2 * zcap;
-                int *pi = realloc(Ai, sizeof(int) * nc);
+                int *pi = realloc(*Ai, sizeof(int) * nc);
                 if (pi)
-                    Ai = pi;
-                double *px = pi ? realloc(Ax, sizeof(double) * nc) : NULL;
+                    *Ai = pi;
+                double *px = pi ? realloc(*Ax, sizeof(double) * nc) : NULL;
                 if (!px) {
                     rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland matrix of %zu nonzeros", nc);
                     break;
                 }
-                Ax = px;
+                *Ax = px;
                 zcap = nc;
             }
-            const double *a = &ys[3 * nb[s]], *b = &ys[3 * j];
-            double d = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                            (a[2] - b[2]) * (a[2] - b[2]));
-            Ai[nz] = nb[s];
-            Ax[nz++] = wendland(d / r);
+            (*Ai)[nz] = nh->nb[s];
+            (*Ax)[nz++] = kernel_at(&ys[3 * nh->nb[s]], &ys[3 * j], r);
         }
     }
     if (!rc && nz > (size_t)0x7fffffff)
         rc = fv_fail(err, FV_ERR_LIMIT, "mapping.support_radius: %zu nonzeros in the Wendland matrix", nz);
+    if (!rc)
+        (*Ap)[n] = (int)nz;
+    *nz_out = nz;
+    return rc;
+}
+
+/* The CHOLMOD factor w->L of Phi, and its condition into m. */
+static int kernel_factor(fv_mapping *m, fv_map_wendland *w, const double *ys, double r, neighbours *nh,
+                         fv_error *err)
+{
+    const int n = w->n;
+    int *Ap = NULL, *Ai = NULL;
+    double *Ax = NULL;
+    size_t nz = 0;
+    int rc = kernel_matrix(ys, n, r, nh, &Ap, &Ai, &Ax, &nz, err);
     cholmod_sparse *A = NULL;
     if (!rc) {
-        Ap[n] = (int)nz;
         A = cholmod_allocate_sparse((size_t)n, (size_t)n, nz, 1, 1, 1, CHOLMOD_REAL, &w->cc);
         if (!A)
             rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland matrix");
@@ -301,9 +322,16 @@ int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int
     free(Ap);
     free(Ai);
     free(Ax);
-    /* W = Phi^-1 P and the Schur complement S = P^T W */
+    return rc;
+}
+
+/* W = Phi^-1 P and the Cholesky factor of the Schur complement S = P^T W. */
+static int polynomial_part(fv_map_wendland *w, const double *ys, fv_error *err)
+{
+    const int n = w->n, np = w->np;
+    int rc = FV_OK;
     cholmod_dense *P = NULL, *Wd = NULL;
-    if (!rc && !(P = cholmod_allocate_dense((size_t)n, (size_t)np, (size_t)n, CHOLMOD_REAL, &w->cc)))
+    if (!(P = cholmod_allocate_dense((size_t)n, (size_t)np, (size_t)n, CHOLMOD_REAL, &w->cc)))
         rc = fv_fail(err, FV_ERR_NOMEM, "mapping: polynomial columns");
     if (!rc) {
         double *px = P->x;
@@ -330,27 +358,29 @@ int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int
     }
     cholmod_free_dense(&P, &w->cc);
     cholmod_free_dense(&Wd, &w->cc);
-    /* E: the kernel rows of the aero points, and their polynomial rows */
-    if (!rc) {
-        w->erow = malloc(sizeof(int) * ((size_t)na + 1));
-        w->Pa = malloc(sizeof(double) * (size_t)na * (size_t)np);
-        w->B = cholmod_allocate_dense((size_t)n, 3, (size_t)n, CHOLMOD_REAL, &w->cc);
-        if (!w->erow || !w->Pa || !w->B)
-            rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland aero rows");
-    }
-    size_t ecap = 0;
-    nz = 0;
+    return rc;
+}
+
+/* E: the kernel rows of the aero points (CSR), and their polynomial rows. */
+static int aero_rows(fv_map_wendland *w, const double *ys, const double *ya, int na, double r, neighbours *nh,
+                     fv_error *err)
+{
+    const int np = w->np;
+    int rc = FV_OK;
+    w->erow = malloc(sizeof(int) * ((size_t)na + 1));
+    w->Pa = malloc(sizeof(double) * (size_t)na * (size_t)np);
+    w->B = cholmod_allocate_dense((size_t)w->n, 3, (size_t)w->n, CHOLMOD_REAL, &w->cc);
+    if (!w->erow || !w->Pa || !w->B)
+        rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland aero rows");
+    size_t ecap = 0, nz = 0;
     for (int j = 0; !rc && j < na; j++) {
         w->erow[j] = (int)nz;
         for (int k = 0; k < np; k++)
             w->Pa[(size_t)j * np + k] = poly(k, &ya[3 * j]);
-        nnb = 0;
-        if (fv_map_grid_range(&g, &ya[3 * j], r, &nb, &nnb, &cap)) {
-            rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland neighbours");
+        if ((rc = neighbours_of(nh, &ya[3 * j], r, err)))
             break;
-        }
-        if (nz + (size_t)nnb > ecap) {
-            size_t nc = 2 * (nz + (size_t)nnb) + 64;
+        if (nz + (size_t)nh->nnb > ecap) {
+            size_t nc = 2 * (nz + (size_t)nh->nnb) + 64;
             int *pi = realloc(w->ecol, sizeof(int) * nc);
             if (pi)
                 w->ecol = pi;
@@ -362,26 +392,29 @@ int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int
             w->eval = px;
             ecap = nc;
         }
-        qsort(nb, (size_t)nnb, sizeof(int), cmp_int);
-        for (int s = 0; s < nnb; s++) {
-            const double *a = &ys[3 * nb[s]], *b = &ya[3 * j];
-            double d = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                            (a[2] - b[2]) * (a[2] - b[2]));
-            w->ecol[nz] = nb[s];
-            w->eval[nz++] = wendland(d / r);
+        for (int s = 0; s < nh->nnb; s++) {
+            w->ecol[nz] = nh->nb[s];
+            w->eval[nz++] = kernel_at(&ys[3 * nh->nb[s]], &ya[3 * j], r);
         }
     }
     if (!rc)
         w->erow[na] = (int)nz;
-    /* Rescaling (Deparis, Forti & Quarteroni, SIAM J. Sci. Comput. 36,
-     * 2014): g = E Phi^-1 1 is the kernel part's interpolant of the constant
-     * 1, which sags between the points of a compact support (at edges
-     * most); the kernel part of the displacement is divided by it at each
-     * aero point. H stays linear, its rows at the structural points are
-     * unchanged (g = 1 there), and linear fields stay exact (their kernel
-     * part is zero); with a fixed number of neighbours per support the
-     * error then still converges instead of saturating (docs/MAPPING.md). */
-    if (!rc && !(w->ginv = malloc(sizeof(double) * (size_t)na)))
+    return rc;
+}
+
+/* Rescaling (Deparis, Forti & Quarteroni, SIAM J. Sci. Comput. 36,
+ * 2014): g = E Phi^-1 1 is the kernel part's interpolant of the constant
+ * 1, which sags between the points of a compact support (at edges
+ * most); the kernel part of the displacement is divided by it at each
+ * aero point. H stays linear, its rows at the structural points are
+ * unchanged (g = 1 there), and linear fields stay exact (their kernel
+ * part is zero); with a fixed number of neighbours per support the
+ * error then still converges instead of saturating (docs/MAPPING.md). */
+static int rescaling(fv_map_wendland *w, int na, fv_error *err)
+{
+    const int n = w->n;
+    int rc = FV_OK;
+    if (!(w->ginv = malloc(sizeof(double) * (size_t)na)))
         rc = fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland rescaling");
     if (!rc) {
         double *b = w->B->x;
@@ -399,8 +432,32 @@ int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int
          * with the auto radius) is left unscaled rather than amplified */
         w->ginv[j] = g > 0.1 ? 1.0 / g : 1.0;
     }
-    free(nb);
-    fv_map_grid_free(&g);
+    return rc;
+}
+
+int fv_map_wendland_build(fv_mapping *m, const double *ys, const double *ya, int np, double r, fv_error *err)
+{
+    const int n = m->ns, na = m->na;
+    fv_map_wendland *w = calloc(1, sizeof *w);
+    if (!w)
+        return fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland operator");
+    m->w = w;
+    w->n = n;
+    w->np = np;
+    cholmod_start(&w->cc);
+    w->cc.print = 0; /* the library never prints: failures come back as fv_error */
+    neighbours nh = {.nb = NULL, .nnb = 0, .cap = 0};
+    if (fv_map_grid_build(&nh.g, ys, n))
+        return fv_fail(err, FV_ERR_NOMEM, "mapping: neighbour grid");
+    int rc = kernel_factor(m, w, ys, r, &nh, err);
+    if (!rc)
+        rc = polynomial_part(w, ys, err);
+    if (!rc)
+        rc = aero_rows(w, ys, ya, na, r, &nh, err);
+    if (!rc)
+        rc = rescaling(w, na, err);
+    free(nh.nb);
+    fv_map_grid_free(&nh.g);
     return rc;
 }
 
@@ -410,6 +467,17 @@ static int w_solve(const fv_map_wendland *cw, fv_error *err)
     if (!cholmod_solve2(CHOLMOD_A, w->L, w->B, NULL, &w->X, NULL, &w->Y, &w->E, &w->cc))
         return fv_fail(err, FV_ERR_NOMEM, "mapping: Wendland solve (CHOLMOD status %d)", w->cc.status);
     return FV_OK;
+}
+
+/* (W^T b)_kc: column k of W against column c of the n x 3 b */
+static double wt_b(const fv_map_wendland *w, const double *b, int k, int c)
+{
+    const int n = w->n;
+    double s = 0;
+    const double *wk = &w->W[(size_t)n * k];
+    for (int i = 0; i < n; i++)
+        s += wk[i] * b[i + (size_t)n * c];
+    return s;
 }
 
 int fv_map_wendland_displace(const fv_mapping *m, const double *us, double *ua, fv_error *err)
@@ -423,13 +491,8 @@ int fv_map_wendland_displace(const fv_mapping *m, const double *us, double *ua, 
     /* beta = S^-1 W^T u, gamma = Phi^-1 u - W beta */
     double beta[12] = {0};
     for (int k = 0; k < np; k++)
-        for (int c = 0; c < 3; c++) {
-            double s = 0;
-            const double *wk = &w->W[(size_t)n * k];
-            for (int i = 0; i < n; i++)
-                s += wk[i] * b[i + (size_t)n * c];
-            beta[k + np * c] = s;
-        }
+        for (int c = 0; c < 3; c++)
+            beta[k + np * c] = wt_b(w, b, k, c);
     s_solve(w, beta, 3);
     int rc = w_solve(w, err);
     if (rc)
@@ -483,13 +546,8 @@ int fv_map_wendland_forces(const fv_mapping *m, const double *fa, double *fs, fv
     }
     /* z = S^-1 (q - W^T g); f_s = Phi^-1 g + W z */
     for (int k = 0; k < np; k++)
-        for (int c = 0; c < 3; c++) {
-            double s = 0;
-            const double *wk = &w->W[(size_t)n * k];
-            for (int i = 0; i < n; i++)
-                s += wk[i] * b[i + (size_t)n * c];
-            q[k + np * c] -= s;
-        }
+        for (int c = 0; c < 3; c++)
+            q[k + np * c] -= wt_b(w, b, k, c);
     s_solve(w, q, 3);
     int rc = w_solve(w, err);
     if (rc)
