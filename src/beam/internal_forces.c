@@ -31,9 +31,7 @@ int fv_beam_internal_forces(const fv_beam *b, double *force, double *moment, fv_
     for (int i = 0; i < 3; i++)
         d[i] = b->X[3 + i] + b->u[3 + i] - b->X[i] - b->u[i];
     const double *fb = &force[3], *mb = &moment[3];
-    dxf[0] = d[1] * fb[2] - d[2] * fb[1];
-    dxf[1] = d[2] * fb[0] - d[0] * fb[2];
-    dxf[2] = d[0] * fb[1] - d[1] * fb[0];
+    fv_v3_cross(d, fb, dxf);
     for (int i = 0; i < 3; i++) {
         force[i] = b->applied.F[i] + fb[i];
         moment[i] = m0[i] + ma[i] + mb[i] + dxf[i];

@@ -421,18 +421,17 @@ int fv_gmres(const fv_gmres_system *S, const fv_gmres_options *o, int nrhs, cons
         if (!open || taken >= o->max_steps || gave_up)
             break;
         cycle_start(&wk, nrhs, n, m);
-        if ((rc = cycle_steps(S, o, nrhs, m, &wk, &taken, &gave_up, err)))
-            goto out;
-        if (gave_up)
+        if ((rc = cycle_steps(S, o, nrhs, m, &wk, &taken, &gave_up, err)) || gave_up)
             break;
         cycle_end(o, nrhs, n, m, &wk, x);
     }
-    rep->converged = 1;
-    for (int k = 0; k < nrhs; k++) {
-        rep->converged &= st[k].done && !gave_up;
-        rep->rel_residual[k] = st[k].res;
+    if (!rc) {
+        rep->converged = 1;
+        for (int k = 0; k < nrhs; k++) {
+            rep->converged &= st[k].done && !gave_up;
+            rep->rel_residual[k] = st[k].res;
+        }
     }
-out:
     rep->steps = taken;
     free(wk.mem);
     return rc;

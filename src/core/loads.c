@@ -29,6 +29,7 @@
  *   reproduce the panel force and its moment exactly.
  * - dp = F . n / panel area (true area), dCp = dp / q. */
 #include "panel_lift.h"
+#include "vec3.h"
 #include "flexvlm/drag.h"
 #include "flexvlm/clock.h"
 
@@ -296,10 +297,11 @@ static void panel_forces(const fv_solver *s, const fv_flow *flow, const fv_panel
             r->panel_normal[3 * (size_t)p + k] = nn[k];
             r->force[k] += f[k];
         }
-        r->moment[0] += P[1] * f[2] - P[2] * f[1];
-        r->moment[1] += P[2] * f[0] - P[0] * f[2];
-        r->moment[2] += P[0] * f[1] - P[1] * f[0];
-        double fn = f[0] * nn[0] + f[1] * nn[1] + f[2] * nn[2];
+        double pf[3];
+        fv_v3_cross(P, f, pf);
+        for (int k = 0; k < 3; k++)
+            r->moment[k] += pf[k];
+        double fn = fv_v3_dot(f, nn);
         r->panel_dp[p] = fn / gr->area[p];
         r->panel_dcp[p] = r->panel_dp[p] / q;
     }
@@ -329,23 +331,20 @@ int fv_loads_compute(const fv_solver *s, const fv_flow *flow, fv_results *r, fv_
     wing_strips(s, &pl, a, &w, r);
     drag_chain ch = drag_strips(s, V, &w, r);
     int rc = induced_drag(s, &ch, &w, r, err, t_drag);
-    if (rc) {
-        free(w.buf);
-        return rc;
+    if (!rc) {
+        for (int i = 0; i < nb; i++) {
+            r->strip_cdi[i] = w.cdi[d + i];
+            r->strip_alpha_i_deg[i] = w.ai[d + i] * DEG;
+            r->strip_alpha_eff_deg[i] = flow->alpha_deg + w.theta[i] * DEG - w.ai[d + i] * DEG;
+        }
+        r->lift = r->CL * q * S;
+        r->induced_drag = r->CDi * q * S;
+        r->nz = c->weight > 0.0 ? r->lift / c->weight : 0.0;
+        r->alpha_deg = flow->alpha_deg;
+        r->mach = flow->mach;
+        panel_forces(s, flow, &pl, &w, r);
+        nodal_forces(s, r);
     }
-    for (int i = 0; i < nb; i++) {
-        r->strip_cdi[i] = w.cdi[d + i];
-        r->strip_alpha_i_deg[i] = w.ai[d + i] * DEG;
-        r->strip_alpha_eff_deg[i] = flow->alpha_deg + w.theta[i] * DEG - w.ai[d + i] * DEG;
-    }
-    r->lift = r->CL * q * S;
-    r->induced_drag = r->CDi * q * S;
-    r->nz = c->weight > 0.0 ? r->lift / c->weight : 0.0;
-    r->alpha_deg = flow->alpha_deg;
-    r->mach = flow->mach;
-
-    panel_forces(s, flow, &pl, &w, r);
-    nodal_forces(s, r);
     free(w.buf);
-    return FV_OK;
+    return rc;
 }

@@ -5,6 +5,7 @@
  * loads at their nearest node). */
 #include "flexvlm/coupling.h"
 #include "flexvlm/section_loads.h"
+#include "../core/vec3.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -14,9 +15,11 @@ static double panel_area(const fv_mesh *m, int i, int j)
 {
     const double *a = m->xyz + 3 * fv_mesh_node(m, i, j), *b = m->xyz + 3 * fv_mesh_node(m, i + 1, j + 1);
     const double *c = m->xyz + 3 * fv_mesh_node(m, i + 1, j), *d = m->xyz + 3 * fv_mesh_node(m, i, j + 1);
-    double p[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, q[3] = {d[0] - c[0], d[1] - c[1], d[2] - c[2]};
-    double x[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
-    return 0.5 * sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    double p[3], q[3], x[3];
+    fv_v3_sub(b, a, p);
+    fv_v3_sub(d, c, q);
+    fv_v3_cross(p, q, x);
+    return 0.5 * fv_v3_norm(x);
 }
 
 int fv_section_structure_items(const fv_case *c, const fv_mesh *m, const double *xyz, double ramp,

@@ -4,6 +4,7 @@
 #include "map_grid.h"
 #include "map_internal.h"
 #include "flexvlm/clock.h"
+#include "../core/vec3.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -387,11 +388,12 @@ int fv_mapping_forces(const fv_mapping *m, const double *fa, double *fs, fv_erro
         for (int j = 0; j < na; j++) {
             double *F = &fs[6 * m->near[j]], *M = F + 3;
             const double *f = &fa[3 * j], *r = &m->arm[3 * j];
-            for (int c = 0; c < 3; c++)
+            double rf[3];
+            fv_v3_cross(r, f, rf);
+            for (int c = 0; c < 3; c++) {
                 F[c] += f[c];
-            M[0] += r[1] * f[2] - r[2] * f[1];
-            M[1] += r[2] * f[0] - r[0] * f[2];
-            M[2] += r[0] * f[1] - r[1] * f[0];
+                M[c] += rf[c];
+            }
         }
         return FV_OK;
     default:
