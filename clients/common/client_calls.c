@@ -13,55 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void fvc_call_defaults(const fvc_call *in, fvc_call *out)
-{
-    out->timeout = in && in->timeout > 0 ? in->timeout : 30.0;
-    out->retries = in && in->retries >= 0 ? in->retries : 2;
-    if (!in)
-        out->retries = 2;
-}
-
-int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
-                    int (*accept)(const void *sample, void *arg), void *arg, double timeout)
-{
-    dds_entity_t ws = 0, cond = 0;
-    for (int i = 0; i < c->n_wait; i++)
-        if (c->wait_rd[i] == rd)
-            ws = c->wait_ws[i];
-    if (!ws) {
-        cond = dds_create_readcondition(rd, DDS_ANY_STATE);
-        if (cond < 0)
-            return FV_ERR_EXTERNAL;
-        ws = c->ws;
-        dds_waitset_attach(ws, cond, 0);
-    }
-    double deadline = fv_monotonic_seconds() + timeout;
-    int rc = FV_ERR_IO;
-    for (;;) {
-        void *buf[1] = { out };
-        dds_sample_info_t info;
-        dds_return_t n = dds_take(rd, buf, &info, 1, 1);
-        if (n > 0) {
-            if (info.valid_data && accept(out, arg)) {
-                rc = FV_OK;
-                break;
-            }
-            dds_sample_free(out, desc, DDS_FREE_CONTENTS);
-            memset(out, 0, desc->m_size);
-            continue;
-        }
-        double left = deadline - fv_monotonic_seconds();
-        if (left <= 0)
-            break;
-        dds_waitset_wait(ws, NULL, 0, (dds_duration_t)(left * 1e9));
-    }
-    if (cond) {
-        dds_waitset_detach(ws, cond);
-        dds_delete(cond);
-    }
-    return rc;
-}
-
 typedef struct {
     const uint8_t *id;
     uint64_t seq;
@@ -124,12 +75,6 @@ int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t 
     return fv_fail(err, FV_ERR_IO, "%s seq %llu: no reply from %s after %d attempt(s) of %.1f s%s", what,
                    (unsigned long long)seq, c->server_id, cl.retries + 1, cl.timeout,
                    fvc_server_alive(c) ? "" : " (server not alive)");
-}
-
-int fvc_status_error(int status, const char *msg, const char *what, fv_error *err)
-{
-    return fv_fail(err, status > 0 && status < 100 ? status : FV_ERR_INVALID, "%s: server error %d: %s", what,
-                   status, msg ? msg : "");
 }
 
 void fvc_case_info_free(fvc_case_info *ci)

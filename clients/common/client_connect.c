@@ -14,11 +14,6 @@
 #include <time.h>
 #include <unistd.h>
 
-int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what)
-{
-    return fv_fail(err, FV_ERR_EXTERNAL, "dds: %s: %s", what, dds_strretcode(rc));
-}
-
 void fvc_options_init(fvc_options *o)
 {
     memset(o, 0, sizeof *o);
@@ -205,23 +200,10 @@ static int open_server_writers(fvc_client *c, int legacy, fv_error *err)
     return FV_OK;
 }
 
-int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
+/* A new handle with its identity: the fixed (FLEXVLM_CLIENT_ID) or random
+ * id, the name, a random session and seq base. */
+static int new_client(const fvc_options *opts, fvc_client **out, fv_error *err)
 {
-    *out = NULL;
-    fvc_options def;
-    if (!opts) {
-        fvc_options_init(&def);
-        opts = &def;
-    }
-    /* Every name that goes into a partition passes the one check
-     * (fvw_name_check) before any DDS entity exists: FLEXVLM_SERVICE='*'
-     * would otherwise reach the servers and clients of every service. */
-    const char *wanted = opts->server && *opts->server ? opts->server : getenv("FLEXVLM_SERVER");
-    if (fvw_service_check(err) ||
-        (wanted && *wanted &&
-         fvw_name_check(opts->server && *opts->server ? "server (fvc_options.server, --server)" : "FLEXVLM_SERVER",
-                        wanted, 0, err)))
-        return err->code;
     fvc_client *c = calloc(1, sizeof *c);
     if (!c)
         return fv_fail(err, FV_ERR_NOMEM, "client: out of memory");
@@ -259,6 +241,59 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
             c->next_seq = s48 | 1;
         }
     }
+    *out = c;
+    return FV_OK;
+}
+
+/* The hello and the server's HelloReply (accepting or rejecting us). */
+static int handshake(fvc_client *c, const fvc_options *opts, double deadline, double timeout, fv_error *err)
+{
+    flexvlm_ClientHello h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.client_id, c->id, 16);
+    h.protocol_version = opts->protocol_version ? opts->protocol_version : flexvlm_PROTOCOL_VERSION;
+    h.name = c->name;
+    h.pid = (long long)getpid();
+    h.session = c->session;
+    dds_return_t w = dds_write(c->w_hello, &h);
+    if (w < 0)
+        return fvc_dds_fail(err, w, "ClientHello write");
+    flexvlm_HelloReply hr;
+    memset(&hr, 0, sizeof hr);
+    double left = deadline - fv_monotonic_seconds();
+    int rc = fvc_wait_sample(c, c->r_hello_reply, &flexvlm_HelloReply_desc, &hr, accept_my_hello, c,
+                             left > 0.1 ? left : 0.1);
+    if (rc)
+        return fv_fail(err, FV_ERR_IO, "handshake: no HelloReply within %.1f s", timeout);
+    snprintf(c->server_id, sizeof c->server_id, "%s", hr.server_id ? hr.server_id : "");
+    if (hr.status != 0)
+        rc = fv_fail(err, hr.status < 100 ? hr.status : FV_ERR_INVALID, "handshake rejected by %s: %s",
+                     c->server_id, hr.message ? hr.message : "");
+    dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
+    return rc;
+}
+
+int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
+{
+    *out = NULL;
+    fvc_options def;
+    if (!opts) {
+        fvc_options_init(&def);
+        opts = &def;
+    }
+    /* Every name that goes into a partition passes the one check
+     * (fvw_name_check) before any DDS entity exists: FLEXVLM_SERVICE='*'
+     * would otherwise reach the servers and clients of every service. */
+    const char *wanted = opts->server && *opts->server ? opts->server : getenv("FLEXVLM_SERVER");
+    if (fvw_service_check(err) ||
+        (wanted && *wanted &&
+         fvw_name_check(opts->server && *opts->server ? "server (fvc_options.server, --server)" : "FLEXVLM_SERVER",
+                        wanted, 0, err)))
+        return err->code;
+    fvc_client *c = NULL;
+    int rc = new_client(opts, &c, err);
+    if (rc)
+        return rc;
     dds_domainid_t dom;
     int drc = fvw_domain_id(opts->domain_id, "domain_id", &dom, err);
     if (drc) {
@@ -268,49 +303,17 @@ int fvc_connect(const fvc_options *opts, fvc_client **out, fv_error *err)
     double timeout = opts->connect_timeout > 0 ? opts->connect_timeout : 10.0;
     double deadline = fv_monotonic_seconds() + timeout;
 
-    int rc = create_entities(c, dom, err);
-    if (rc) {
-        fvc_disconnect(c);
-        return rc;
-    }
-    rc = fvc_choose_server(c, wanted && *wanted ? wanted : NULL, (int)dom, timeout, err);
+    rc = create_entities(c, dom, err);
+    if (!rc)
+        rc = fvc_choose_server(c, wanted && *wanted ? wanted : NULL, (int)dom, timeout, err);
     if (!rc)
         rc = open_server_writers(c, opts->legacy_hello, err);
+    if (!rc)
+        rc = handshake(c, opts, deadline, timeout, err);
     if (rc) {
         fvc_disconnect(c);
         return rc;
     }
-
-    flexvlm_ClientHello h;
-    memset(&h, 0, sizeof h);
-    memcpy(h.client_id, c->id, 16);
-    h.protocol_version = opts->protocol_version ? opts->protocol_version : flexvlm_PROTOCOL_VERSION;
-    h.name = c->name;
-    h.pid = (long long)getpid();
-    h.session = c->session;
-    dds_return_t w = dds_write(c->w_hello, &h);
-    if (w < 0) {
-        fvc_disconnect(c);
-        return fvc_dds_fail(err, w, "ClientHello write");
-    }
-    flexvlm_HelloReply hr;
-    memset(&hr, 0, sizeof hr);
-    double left = deadline - fv_monotonic_seconds();
-    rc = fvc_wait_sample(c, c->r_hello_reply, &flexvlm_HelloReply_desc, &hr, accept_my_hello, c,
-                         left > 0.1 ? left : 0.1);
-    if (rc) {
-        fvc_disconnect(c);
-        return fv_fail(err, FV_ERR_IO, "handshake: no HelloReply within %.1f s", timeout);
-    }
-    snprintf(c->server_id, sizeof c->server_id, "%s", hr.server_id ? hr.server_id : "");
-    if (hr.status != 0) {
-        rc = fv_fail(err, hr.status < 100 ? hr.status : FV_ERR_INVALID, "handshake rejected by %s: %s",
-                     c->server_id, hr.message ? hr.message : "");
-        dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
-        fvc_disconnect(c);
-        return rc;
-    }
-    dds_sample_free(&hr, &flexvlm_HelloReply_desc, DDS_FREE_CONTENTS);
     if (!wait_matched(c->w_open, deadline) || !wait_matched(c->w_loads, deadline) ||
         !wait_matched(c->w_close, deadline) || !wait_reader_matched(c->r_open_reply, deadline) ||
         !wait_reader_matched(c->r_loads_reply, deadline) || !wait_reader_matched(c->r_close_reply, deadline) ||

@@ -8,12 +8,28 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* One GafRequest and its reply (rep: free with dds_sample_free when the
- * call returned FV_OK); the status of the reply is the caller's to read. */
-static int call_gaf(fvc_client *c, uint64_t handle, const char *aero, const double *xyz, int n_values,
-                    const fv_modes *modes, double mach, double *k, int n_k, double b_ref, int gust,
-                    const fvc_call *cl, fvc_gaf_info *info, flexvlm_GafReply *rep, fv_error *err)
+static int check_args(int n_values, const double *xyz, const fv_modes *modes, int n_modes, fv_error *err)
 {
+    if (n_values < 0 || (n_values > 0 && !xyz))
+        return fv_fail(err, FV_ERR_INVALID, "gaf: n_values = %d with %s xyz", n_values, xyz ? "a" : "no");
+    if (!modes || modes->n_modes != n_modes)
+        return fv_fail(err, FV_ERR_INVALID, "gaf: the table is not allocated for the modes' count");
+    return FV_OK;
+}
+
+/* The arguments checked against the table's n_modes, one GafRequest and
+ * its reply (rep: free with dds_sample_free when the call returned FV_OK);
+ * a server error reply is returned as the error of `what` (gaf, gust). */
+static int call_gaf(fvc_client *c, uint64_t handle, const char *aero, const double *xyz, int n_values,
+                    const fv_modes *modes, int n_modes, double mach, double *k, int n_k, double b_ref, int gust,
+                    const char *what, const fvc_call *cl, fvc_gaf_info *info, flexvlm_GafReply *rep, fv_error *err)
+{
+    int rc = check_args(n_values, xyz, modes, n_modes, err);
+    if (rc)
+        return rc;
+    fvc_gaf_info local;
+    if (!info)
+        info = &local;
     memset(info, 0, sizeof *info);
     flexvlm_GafRequest req;
     memset(&req, 0, sizeof req);
@@ -35,8 +51,8 @@ static int call_gaf(fvc_client *c, uint64_t handle, const char *aero, const doub
     req.gust = gust != 0;
     info->seq = req.seq;
     memset(rep, 0, sizeof *rep);
-    int rc = fvc_call_reply(c, c->w_gaf, &req, req.seq, c->r_gaf_reply, &flexvlm_GafReply_desc, rep, cl,
-                            "GafRequest", &info->attempts, &info->t_round_trip, err);
+    rc = fvc_call_reply(c, c->w_gaf, &req, req.seq, c->r_gaf_reply, &flexvlm_GafReply_desc, rep, cl, "GafRequest",
+                        &info->attempts, &info->t_round_trip, err);
     if (rc)
         return rc;
     info->status = rep->status;
@@ -44,7 +60,11 @@ static int call_gaf(fvc_client *c, uint64_t handle, const char *aero, const doub
     info->t_queue = rep->t_queue;
     info->t_gaf = rep->t_gaf;
     info->t_server = rep->t_total;
-    return FV_OK;
+    if (rep->status) {
+        rc = fvc_status_error(rep->status, rep->message, what, err);
+        dds_sample_free(rep, &flexvlm_GafReply_desc, DDS_FREE_CONTENTS);
+    }
+    return rc;
 }
 
 /* A reply array of the expected length and finite values (a reply is
@@ -60,34 +80,18 @@ static int reply_array(const dds_sequence_double *q, size_t n, const char *field
     return FV_OK;
 }
 
-static int check_args(int n_values, const double *xyz, const fv_modes *modes, int n_modes, fv_error *err)
-{
-    if (n_values < 0 || (n_values > 0 && !xyz))
-        return fv_fail(err, FV_ERR_INVALID, "gaf: n_values = %d with %s xyz", n_values, xyz ? "a" : "no");
-    if (!modes || modes->n_modes != n_modes)
-        return fv_fail(err, FV_ERR_INVALID, "gaf: the table is not allocated for the modes' count");
-    return FV_OK;
-}
-
 int fvc_request_gaf(fvc_client *c, uint64_t handle, const char *aero, const double *xyz, int n_values,
                     const fv_modes *modes, fv_gaf *gaf, const fvc_call *cl, fvc_gaf_info *info, fv_error *err)
 {
     if (!gaf)
         return fv_fail(err, FV_ERR_INVALID, "gaf: no fv_gaf");
-    int rc = check_args(n_values, xyz, modes, gaf->n_modes, err);
+    flexvlm_GafReply rep;
+    int rc = call_gaf(c, handle, aero, xyz, n_values, modes, gaf->n_modes, gaf->mach, gaf->k, gaf->n_k, gaf->b_ref, 0,
+                      "gaf", cl, info, &rep, err);
     if (rc)
         return rc;
-    fvc_gaf_info local;
-    if (!info)
-        info = &local;
-    flexvlm_GafReply rep;
-    if ((rc = call_gaf(c, handle, aero, xyz, n_values, modes, gaf->mach, gaf->k, gaf->n_k, gaf->b_ref, 0, cl, info,
-                       &rep, err)))
-        return rc;
     size_t nq = 2 * (size_t)gaf->n_k * (size_t)gaf->n_modes * (size_t)gaf->n_modes;
-    if (rep.status)
-        rc = fvc_status_error(rep.status, rep.message, "gaf", err);
-    else if (rep.n_modes != gaf->n_modes || rep.n_k != gaf->n_k)
+    if (rep.n_modes != gaf->n_modes || rep.n_k != gaf->n_k)
         rc = fv_fail(err, FV_ERR_IO, "gaf: reply of %d modes x %d k, %d x %d asked", (int)rep.n_modes, (int)rep.n_k,
                      gaf->n_modes, gaf->n_k);
     if (rc == FV_OK)
@@ -102,20 +106,13 @@ int fvc_request_gust(fvc_client *c, uint64_t handle, const char *aero, const dou
 {
     if (!ga)
         return fv_fail(err, FV_ERR_INVALID, "gust: no fv_gust_aero");
-    int rc = check_args(n_values, xyz, modes, ga->n_modes, err);
+    flexvlm_GafReply rep;
+    int rc = call_gaf(c, handle, aero, xyz, n_values, modes, ga->n_modes, ga->mach, ga->k, ga->n_k, ga->b_ref, 1,
+                      "gust", cl, info, &rep, err);
     if (rc)
         return rc;
-    fvc_gaf_info local;
-    if (!info)
-        info = &local;
-    flexvlm_GafReply rep;
-    if ((rc = call_gaf(c, handle, aero, xyz, n_values, modes, ga->mach, ga->k, ga->n_k, ga->b_ref, 1, cl, info,
-                       &rep, err)))
-        return rc;
     size_t n = (size_t)ga->n_modes, nk = (size_t)ga->n_k, nl = (size_t)FV_GUST_N_LOADS(ga->nb);
-    if (rep.status)
-        rc = fvc_status_error(rep.status, rep.message, "gust", err);
-    else if (rep.n_modes != ga->n_modes || rep.n_k != ga->n_k || rep.n_loads != (int32_t)nl)
+    if (rep.n_modes != ga->n_modes || rep.n_k != ga->n_k || rep.n_loads != (int32_t)nl)
         rc = fv_fail(err, FV_ERR_IO, "gust: reply of %d modes x %d k x %d load rows, %d x %d x %zu asked",
                      (int)rep.n_modes, (int)rep.n_k, (int)rep.n_loads, ga->n_modes, ga->n_k, nl);
     else if (!isfinite(rep.x_ref))

@@ -38,42 +38,49 @@ struct fvc_client {
     uint64_t status_seen;                /* source timestamp of the last status read */
 };
 
+/* client_base.c: the bottom layer, calling nothing else of the library.
+ * Every other client_*.c file may use these; they call down only. */
 int fvc_dds_fail(fv_error *err, dds_return_t rc, const char *what);
+/* A server error reply as an fv_code and message. */
+int fvc_status_error(int status, const char *msg, const char *what, fv_error *err);
+void fvc_call_defaults(const fvc_call *in, fvc_call *out);
 /* Waits until a sample on rd passes accept(sample, arg) and copies it into
  * out (own memory, caller frees contents); others are taken and dropped. */
-/* Writes request (already carrying seq) and waits for the reply carrying
- * seq on rd, resending on timeout (client_calls.c). */
+int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
+                    int (*accept)(const void *sample, void *arg), void *arg, double timeout);
+/* A string of a received sample into dst (n bytes, cut if longer; NULL =
+ * ""), control characters replaced by '?'. */
+void fvc_copy_wire_text(char *dst, size_t n, const char *src);
+/* Loads reply -> fv_results (allocating res when it is zeroed). */
+int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err);
+
+/* client_pool.c: picks the server (wanted = its id, NULL = the least loaded
+ * live one of our protocol) from the ServerStatus samples; sets server_id
+ * and server_ih. */
+int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double timeout, fv_error *err);
+
+/* client_calls.c: writes request (already carrying seq) and waits for the
+ * reply carrying seq on rd, resending on timeout. */
 int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq, dds_entity_t rd,
                    const dds_topic_descriptor_t *desc, void *reply, const fvc_call *call_in, const char *what,
                    int *attempts, double *t_last, fv_error *err);
-/* A server error reply as an fv_code and message. */
-int fvc_status_error(int status, const char *msg, const char *what, fv_error *err);
-int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t *desc, void *out,
-                    int (*accept)(const void *sample, void *arg), void *arg, double timeout);
-void fvc_call_defaults(const fvc_call *in, fvc_call *out);
 /* Fills c->last_loads with the next seq (client_calls.c). */
 int fvc_fill_loads(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
                    int n_values, const fvc_flow *flow, fv_error *err);
 /* A loads reply into res and info (status, path, counters, timings). */
 int fvc_loads_unpack(const flexvlm_LoadsReply *rep, fv_results *res, fvc_loads_info *info, fv_error *err);
-/* Frees the replies of pipelined requests never received (disconnect). */
+
+/* client_pipeline.c: frees the replies of pipelined requests never received
+ * (disconnect). */
 void fvc_pending_free(fvc_client *c);
-/* Loads reply -> fv_results (allocating res when it is zeroed). */
+
 /* client_flutter.c: a received FlutterStatus as plain C, checked (sizes,
  * then fvc_flutter_check); *s holds the identity and what could be read
  * even when the sample is refused. */
 int fvc_flutter_from_wire(const flexvlm_FlutterStatus *w, double source_time, fvc_flutter_status *s, fv_error *err);
-/* client_monitor.c: a string of a received sample into dst (n bytes, cut
- * if longer; NULL = ""), control characters replaced by '?'. */
-void fvc_copy_wire_text(char *dst, size_t n, const char *src);
 /* client_monitor.c: a received IterationStatus as plain C (the monitor's
  * sample), FV_ERR_INVALID naming the field of one it must drop. */
 int fvc_iteration_from_wire(const flexvlm_IterationStatus *s, double source_time, fvc_iteration_sample *o,
                             fv_error *err);
-int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err);
-/* client_pool.c: picks the server (wanted = its id, NULL = the least loaded
- * live one of our protocol) from the ServerStatus samples; sets server_id
- * and server_ih. */
-int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double timeout, fv_error *err);
 
 #endif

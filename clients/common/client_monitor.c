@@ -19,11 +19,6 @@ struct fvc_monitor {
     fv_error why;                /* of the last rejected sample */
 };
 
-static int dds_err(fv_error *err, dds_return_t rc, const char *what)
-{
-    return fv_fail(err, FV_ERR_EXTERNAL, "dds: %s: %s", what, dds_strretcode(rc));
-}
-
 /* The flutter reader is optional: a monitor whose DDS Security permissions
  * predate the topic still follows the iterations. */
 static void open_flutter(fvc_monitor *m)
@@ -70,14 +65,14 @@ int fvc_monitor_create(int domain_id, fvc_monitor **out, fv_error *err)
     m->t_iteration = dds_create_topic(m->participant, &flexvlm_IterationStatus_desc, FVW_TOPIC_ITERATION, qit, NULL);
     m->t_status = dds_create_topic(m->participant, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, qpres, NULL);
     if (m->t_iteration < 0 || m->t_status < 0)
-        rc = dds_err(err, m->t_iteration < 0 ? m->t_iteration : m->t_status, "monitor topics");
+        rc = fvc_dds_fail(err, m->t_iteration < 0 ? m->t_iteration : m->t_status, "monitor topics");
     if (!rc) {
         /* Shared topics live in the service partition (FLEXVLM_SERVICE). */
         dds_entity_t sub = fvw_subscriber(m->participant, fvw_service());
         m->r_iteration = dds_create_reader(sub, m->t_iteration, qit, NULL);
         m->r_status = dds_create_reader(sub, m->t_status, qpres, NULL);
         if (m->r_iteration < 0 || m->r_status < 0)
-            rc = dds_err(err, m->r_iteration < 0 ? m->r_iteration : m->r_status, "monitor readers");
+            rc = fvc_dds_fail(err, m->r_iteration < 0 ? m->r_iteration : m->r_status, "monitor readers");
     }
     dds_delete_qos(qit);
     dds_delete_qos(qpres);
@@ -104,17 +99,6 @@ void fvc_monitor_destroy(fvc_monitor *m)
     if (m->participant > 0)
         dds_delete(m->participant);
     free(m);
-}
-
-void fvc_copy_wire_text(char *dst, size_t n, const char *src)
-{
-    snprintf(dst, n, "%s", src ? src : "");
-    /* Any participant can write the monitor topics: a name with an escape
-     * sequence or a newline would rewrite the operator's terminal or split
-     * a CSV row. */
-    for (char *p = dst; *p; p++)
-        if ((unsigned char)*p < 0x20 || *p == 0x7f)
-            *p = '?';
 }
 
 /* 0, or FV_ERR_INVALID naming the field (the sample is then not used). */
@@ -170,7 +154,7 @@ static int take_all(fvc_monitor *m, dds_entity_t rd, int max, int *n, take_one_f
         int want = max - *n < TAKE_BATCH ? max - *n : TAKE_BATCH;
         dds_return_t got = dds_take(rd, ptrs, info, (size_t)want, (uint32_t)want);
         if (got < 0)
-            return dds_err(err, got, "monitor take");
+            return fvc_dds_fail(err, got, "monitor take");
         if (got == 0)
             break;
         for (int i = 0; i < got; i++)
@@ -208,7 +192,7 @@ int fvc_monitor_take(fvc_monitor *m, fvc_iteration_sample *buf, int max, double 
     *n = 0;
     dds_return_t w = dds_waitset_wait(m->ws, NULL, 0, timeout > 0 ? DDS_SECS(timeout) : 0);
     if (w < 0)
-        return dds_err(err, w, "monitor wait");
+        return fvc_dds_fail(err, w, "monitor wait");
     return take_all(m, m->r_iteration, max, n, one_iteration, buf, err);
 }
 

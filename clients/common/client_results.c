@@ -1,15 +1,10 @@
-/* LoadsReply -> fv_results (the mapping is idl/flexvlm_results_map.c, shared
- * with the server), and the coupling-loop adapter (fv_aero_fn) that turns a
- * server behind DDS into just another aerodynamic evaluator. */
+/* The coupling-loop adapter (fv_aero_fn) that turns a server behind DDS into
+ * just another aerodynamic evaluator. (LoadsReply -> fv_results, the map of
+ * idl/flexvlm_results_map.c shared with the server, is in client_base.c:
+ * the calls use it, and this file calls them.) */
 #include "client_internal.h"
-#include "flexvlm_results_map.h"
 
 #include <string.h>
-
-int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err)
-{
-    return fvw_reply_to_results(r, res, err);
-}
 
 int fvc_aero_eval(void *ctx, const double *xyz, const fv_flow *flow, int increment, int iteration,
                   fv_results *res, fv_error *err)
