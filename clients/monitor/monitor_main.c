@@ -138,16 +138,18 @@ static int check_outputs(const mon_options *o, fv_error *err)
     return rc;
 }
 
-static int run(int argc, char **argv)
+/* Arguments, the output plan, the domain and the CSV with its header
+ * (*csv, NULL without --csv): -1 to go on and listen, else the exit status. */
+static int prepare(int argc, char **argv, mon_options *o, FILE **csv)
 {
-    mon_options o;
-    fva_result pr = parse_args(argc, argv, &o);
+    *csv = NULL;
+    fva_result pr = parse_args(argc, argv, o);
     if (pr != FVA_PARSED)
         return fva_exit_status(pr);
     /* Output folders made and checked before listening; the CSV is a live
      * log (one line per iteration as it arrives), written in place. */
     fv_error err;
-    if (check_outputs(&o, &err) != FV_OK) {
+    if (check_outputs(o, &err) != FV_OK) {
         fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
         return 2;
     }
@@ -158,126 +160,187 @@ static int run(int argc, char **argv)
         fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
         return 2;
     }
-    FILE *csv = NULL;
-    if (o.csv_path) {
-        csv = fopen(o.csv_path, "w");
-        if (!csv) {
-            fprintf(stderr, "flexvlm-monitor: --csv %s: cannot write\n", o.csv_path);
+    if (o->csv_path) {
+        *csv = fopen(o->csv_path, "w");
+        if (!*csv) {
+            fprintf(stderr, "flexvlm-monitor: --csv %s: cannot write\n", o->csv_path);
             return 2;
         }
-        fprintf(csv, "client_id,client,case_handle,case,increment,n_increments,iteration,residual,CL,CDi,"
-                     "tip_deflection,refactorised,solve_path,krylov_iterations,solve_time,converged\n");
+        fprintf(*csv, "client_id,client,case_handle,case,increment,n_increments,iteration,residual,CL,CDi,"
+                      "tip_deflection,refactorised,solve_path,krylov_iterations,solve_time,converged\n");
     }
+    return -1;
+}
+
+enum { BATCH = 32 };
+
+/* What one listening session holds between batches. */
+typedef struct {
+    mon_options o;
+    FILE *csv;
+    fvc_monitor *m;
+    fvc_iteration_sample *buf;
+    fvc_flutter_sample *fbuf;
+    mon_runs runs;
+    mon_flutter fl;
+    int converged_runs;
+    long warned_rejected;
+} listener;
+
+/* One iteration sample past the filters: added to its run, printed,
+ * logged, and the run's summary when it has just converged. 0, or 1 when
+ * out of memory. */
+static int on_iteration(listener *l, const fvc_iteration_sample *s)
+{
+    int was_converged = 0, is_new = 0;
+    for (int r = 0; r < l->runs.n_runs; r++)
+        if (l->runs.runs[r].case_handle == s->case_handle && !strcmp(l->runs.runs[r].client_hex, s->client_hex))
+            was_converged = l->runs.runs[r].converged;
+    mon_run *run = mon_runs_add(&l->runs, s, &is_new);
+    if (!run)
+        return 1;
+    if (!is_new)
+        return 0;
+    if (!l->o.quiet)
+        print_point(s);
+    if (l->csv)
+        write_csv_row(l->csv, s);
+    if (run->converged && !was_converged) {
+        print_summary(run);
+        l->converged_runs++;
+    }
+    return 0;
+}
+
+/* The iteration samples that arrived within 0.2 s. 0, or 1 when the monitor
+ * failed (stop listening); out of memory sets *rc and g_stop only. */
+static int take_iterations(listener *l, int *rc)
+{
+    fv_error err;
+    int n = 0;
+    if (fvc_monitor_take(l->m, l->buf, BATCH, 0.2, &n, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
+        *rc = 1;
+        return 1;
+    }
+    long rejected;
+    const char *why = fvc_monitor_rejected(l->m, &rejected);
+    if (rejected > l->warned_rejected) {
+        fprintf(stderr, "flexvlm-monitor: warning: %ld iteration sample(s) dropped so far, last: %s\n", rejected,
+                why);
+        l->warned_rejected = rejected;
+    }
+    for (int i = 0; i < n; i++) {
+        const fvc_iteration_sample *s = &l->buf[i];
+        if ((l->o.case_filter && strcmp(l->o.case_filter, s->case_name)) ||
+            (l->o.client_filter && strcmp(l->o.client_filter, s->client_name)))
+            continue;
+        if (on_iteration(l, s)) {
+            fprintf(stderr, "flexvlm-monitor: out of memory\n");
+            g_stop = 1;
+            *rc = 1;
+            break;
+        }
+    }
+    return 0;
+}
+
+/* One batch of iteration then flutter samples, and the plots SIGUSR1 asked
+ * for. 0 to go on, 1 to stop listening (a failure, in *rc, or all the runs
+ * and sweeps wanted were seen). */
+static int listen_once(listener *l, int *rc)
+{
+    if (take_iterations(l, rc))
+        return 1;
+    fv_error err;
+    int n = 0;
+    if (fvc_monitor_take_flutter(l->m, l->fbuf, BATCH, &n, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
+        *rc = 1;
+        return 1;
+    }
+    for (int i = 0; i < n && !g_stop; i++)
+        if (mon_flutter_handle(&l->fl, &l->fbuf[i]) != 0) {
+            fprintf(stderr, "flexvlm-monitor: out of memory\n");
+            g_stop = 1;
+            *rc = 1;
+        }
+    fflush(stdout);
+    if ((l->o.runs_wanted > 0 || l->o.sweeps_wanted > 0) && l->converged_runs >= l->o.runs_wanted &&
+        l->fl.finished >= l->o.sweeps_wanted)
+        return 1;
+    if (g_plot_now && l->o.plot_dir) {
+        g_plot_now = 0;
+        plot(&l->runs, &l->o, l->fl.sweeps.n_sweeps);
+        mon_flutter_plot_unfinished(&l->fl);
+    }
+    return 0;
+}
+
+/* The final plots, the summary line and the CSV closed: rc, or 1 when one
+ * of them failed. Frees what the listener holds. */
+static int finish(listener *l, int rc)
+{
+    if (l->o.plot_dir && plot(&l->runs, &l->o, l->fl.sweeps.n_sweeps) != 0)
+        rc = 1;
+    mon_flutter_plot_unfinished(&l->fl);
+    if (l->fl.plot_failures)
+        rc = 1;
+    printf("flexvlm-monitor: %d runs seen, %d converged; %d flutter sweeps seen, %d finished, %ld bad flutter "
+           "samples refused\n",
+           l->runs.n_runs, l->converged_runs, l->fl.sweeps.n_sweeps, l->fl.finished, l->fl.bad);
+    if (l->csv) {
+        int bad = ferror(l->csv);
+        if (fclose(l->csv) != 0 || bad) {
+            fprintf(stderr, "flexvlm-monitor: --csv %s: write failed\n", l->o.csv_path);
+            rc = 1;
+        }
+    }
+    free(l->buf);
+    free(l->fbuf);
+    mon_runs_free(&l->runs);
+    mon_flutter_free(&l->fl);
+    fvc_monitor_destroy(l->m);
+    return rc;
+}
+
+static int run(int argc, char **argv)
+{
+    listener l = {0};
+    int status = prepare(argc, argv, &l.o, &l.csv);
+    if (status >= 0)
+        return status;
     signal(SIGINT, on_stop);
     signal(SIGTERM, on_stop);
     signal(SIGUSR1, on_usr1);
 
-    fvc_monitor *m = NULL;
-    if (fvc_monitor_create(-1, &m, &err) != FV_OK) {
+    fv_error err;
+    if (fvc_monitor_create(-1, &l.m, &err) != FV_OK) {
         fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
-        if (csv)
-            fclose(csv);
+        if (l.csv)
+            fclose(l.csv);
         return 1;
     }
-    if (fvc_monitor_warning(m))
-        fprintf(stderr, "flexvlm-monitor: %s\n", fvc_monitor_warning(m));
-    fprintf(stderr, "flexvlm-monitor: listening%s%s%s%s\n", o.case_filter ? " case=" : "",
-            o.case_filter ? o.case_filter : "", o.client_filter ? " client=" : "", o.client_filter ? o.client_filter : "");
+    const mon_options *o = &l.o;
+    if (fvc_monitor_warning(l.m))
+        fprintf(stderr, "flexvlm-monitor: %s\n", fvc_monitor_warning(l.m));
+    fprintf(stderr, "flexvlm-monitor: listening%s%s%s%s\n", o->case_filter ? " case=" : "",
+            o->case_filter ? o->case_filter : "", o->client_filter ? " client=" : "",
+            o->client_filter ? o->client_filter : "");
 
-    enum { BATCH = 32 };
-    fvc_iteration_sample *buf = malloc(BATCH * sizeof *buf);
-    fvc_flutter_sample *fbuf = malloc(BATCH * sizeof *fbuf);
-    mon_runs runs = {0};
-    mon_flutter fl = {.case_filter = o.case_filter, .client_filter = o.client_filter, .plot_dir = o.plot_dir,
-                      .gnuplot = o.gnuplot, .quiet = o.quiet};
-    int converged_runs = 0, rc = 0;
-    long warned_rejected = 0;
+    l.buf = malloc(BATCH * sizeof *l.buf);
+    l.fbuf = malloc(BATCH * sizeof *l.fbuf);
+    l.fl = (mon_flutter){.case_filter = o->case_filter, .client_filter = o->client_filter, .plot_dir = o->plot_dir,
+                         .gnuplot = o->gnuplot, .quiet = o->quiet};
+    int rc = 0;
     double t0 = fv_monotonic_seconds();
-    while (!g_stop && buf && fbuf) {
-        if (o.duration > 0 && fv_monotonic_seconds() - t0 >= o.duration)
+    while (!g_stop && l.buf && l.fbuf) {
+        if (o->duration > 0 && fv_monotonic_seconds() - t0 >= o->duration)
             break;
-        int n = 0;
-        if (fvc_monitor_take(m, buf, BATCH, 0.2, &n, &err) != FV_OK) {
-            fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
-            rc = 1;
+        if (listen_once(&l, &rc))
             break;
-        }
-        long rejected;
-        const char *why = fvc_monitor_rejected(m, &rejected);
-        if (rejected > warned_rejected) {
-            fprintf(stderr, "flexvlm-monitor: warning: %ld iteration sample(s) dropped so far, last: %s\n",
-                    rejected, why);
-            warned_rejected = rejected;
-        }
-        for (int i = 0; i < n; i++) {
-            const fvc_iteration_sample *s = &buf[i];
-            if ((o.case_filter && strcmp(o.case_filter, s->case_name)) ||
-                (o.client_filter && strcmp(o.client_filter, s->client_name)))
-                continue;
-            int was_converged = 0, is_new = 0;
-            for (int r = 0; r < runs.n_runs; r++)
-                if (runs.runs[r].case_handle == s->case_handle && !strcmp(runs.runs[r].client_hex, s->client_hex))
-                    was_converged = runs.runs[r].converged;
-            mon_run *run = mon_runs_add(&runs, s, &is_new);
-            if (!run) {
-                fprintf(stderr, "flexvlm-monitor: out of memory\n");
-                g_stop = 1;
-                rc = 1;
-                break;
-            }
-            if (!is_new)
-                continue;
-            if (!o.quiet)
-                print_point(s);
-            if (csv)
-                write_csv_row(csv, s);
-            if (run->converged && !was_converged) {
-                print_summary(run);
-                converged_runs++;
-            }
-        }
-        if (fvc_monitor_take_flutter(m, fbuf, BATCH, &n, &err) != FV_OK) {
-            fprintf(stderr, "flexvlm-monitor: %s\n", err.msg);
-            rc = 1;
-            break;
-        }
-        for (int i = 0; i < n && !g_stop; i++)
-            if (mon_flutter_handle(&fl, &fbuf[i]) != 0) {
-                fprintf(stderr, "flexvlm-monitor: out of memory\n");
-                g_stop = 1;
-                rc = 1;
-            }
-        fflush(stdout);
-        if ((o.runs_wanted > 0 || o.sweeps_wanted > 0) && converged_runs >= o.runs_wanted &&
-            fl.finished >= o.sweeps_wanted)
-            break;
-        if (g_plot_now && o.plot_dir) {
-            g_plot_now = 0;
-            plot(&runs, &o, fl.sweeps.n_sweeps);
-            mon_flutter_plot_unfinished(&fl);
-        }
     }
-    if (o.plot_dir && plot(&runs, &o, fl.sweeps.n_sweeps) != 0)
-        rc = 1;
-    mon_flutter_plot_unfinished(&fl);
-    if (fl.plot_failures)
-        rc = 1;
-    printf("flexvlm-monitor: %d runs seen, %d converged; %d flutter sweeps seen, %d finished, %ld bad flutter "
-           "samples refused\n",
-           runs.n_runs, converged_runs, fl.sweeps.n_sweeps, fl.finished, fl.bad);
-    if (csv) {
-        int bad = ferror(csv);
-        if (fclose(csv) != 0 || bad) {
-            fprintf(stderr, "flexvlm-monitor: --csv %s: write failed\n", o.csv_path);
-            rc = 1;
-        }
-    }
-    free(buf);
-    free(fbuf);
-    mon_runs_free(&runs);
-    mon_flutter_free(&fl);
-    fvc_monitor_destroy(m);
-    return rc;
+    return finish(&l, rc);
 }
 
 int main(int argc, char **argv)

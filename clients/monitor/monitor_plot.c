@@ -28,12 +28,29 @@ static const char *run_title(const mon_run *r, char *buf, size_t n)
     return fvplot_title(raw, buf, n);
 }
 
-static int write_convergence_data(const mon_runs *runs, const char *path)
+/* Writes blocks(f, runs) to path: 0, or -1 when the file could not be
+ * written. */
+static int write_data(const mon_runs *runs, const char *path, void (*blocks)(FILE *f, const mon_runs *runs))
 {
     FILE *f;
     fv_error err;
     if (fv_output_open(path, &f, &err) != FV_OK)
         return -1;
+    blocks(f, runs);
+    return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
+}
+
+/* Ends a gnuplot data block (two blank lines); a block of no rows gets the
+ * row `empty` so that block indices stay aligned with the runs. */
+static void end_block(FILE *f, int rows, const char *empty)
+{
+    if (rows == 0)
+        fputs(empty, f);
+    fprintf(f, "\n\n");
+}
+
+static void convergence_blocks(FILE *f, const mon_runs *runs)
+{
     for (int i = 0; i < runs->n_runs; i++) {
         const mon_run *r = &runs->runs[i];
         fprintf(f, "# run %d: %s/%s\n# global_iteration increment iteration residual CL tip\n", i,
@@ -46,11 +63,8 @@ static int write_convergence_data(const mon_runs *runs, const char *path)
             fprintf(f, "%d %d %d %.9e %.9e %.9e\n", ++k, pt->increment, pt->iteration, pt->residual, pt->CL,
                     pt->tip_deflection);
         }
-        if (k == 0)
-            fprintf(f, "0 0 0 NaN NaN NaN\n");
-        fprintf(f, "\n\n");
+        end_block(f, k, "0 0 0 NaN NaN NaN\n");
     }
-    return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
 }
 
 /* Index of the first run whose rigid span loading equals run i's (itself if
@@ -74,12 +88,8 @@ static int rigid_leader(const mon_runs *runs, int i)
     return i;
 }
 
-static int write_span_data(const mon_runs *runs, const char *path)
+static void span_blocks(FILE *f, const mon_runs *runs)
 {
-    FILE *f;
-    fv_error err;
-    if (fv_output_open(path, &f, &err) != FV_OK)
-        return -1;
     for (int i = 0; i < runs->n_runs; i++) {
         const mon_run *r = &runs->runs[i];
         /* The undeformed station of each strip, when the rigid solve of the
@@ -88,9 +98,7 @@ static int write_span_data(const mon_runs *runs, const char *path)
         fprintf(f, "# run %d: %s/%s\n# y_undeformed cl*c/c_ref\n", i, r->case_name, r->client_name);
         for (int s = 0; s < r->n_strips; s++)
             fprintf(f, "%.9e %.9e\n", y[s], r->strip_load[s] * r->span_CL);
-        if (r->n_strips == 0)
-            fprintf(f, "NaN NaN\n");
-        fprintf(f, "\n\n");
+        end_block(f, r->n_strips, "NaN NaN\n");
     }
     /* Blocks n_runs.. hold the rigid span loading of each run (drawn only
      * for the first run of each group of equal ones). */
@@ -99,11 +107,8 @@ static int write_span_data(const mon_runs *runs, const char *path)
         fprintf(f, "# run %d rigid\n", i);
         for (int s = 0; s < r->n_rigid; s++)
             fprintf(f, "%.9e %.9e\n", r->rigid_y[s], r->rigid_load[s] * r->CL_rigid);
-        if (r->n_rigid == 0)
-            fprintf(f, "NaN NaN\n");
-        fprintf(f, "\n\n");
+        end_block(f, r->n_rigid, "NaN NaN\n");
     }
-    return fv_output_close(f, path, &err) == FV_OK ? 0 : -1;
 }
 
 /* "rigid: A / x, B / y" for the runs sharing run i's rigid curve. */
@@ -159,12 +164,12 @@ int mon_write_plots(const mon_runs *runs, const char *dir, const char *gnuplot, 
         return 1;
     }
     snprintf(path, sizeof path, "%s/convergence.dat", dir);
-    if (write_convergence_data(runs, path) != 0) {
+    if (write_data(runs, path, convergence_blocks) != 0) {
         snprintf(msg, n, "cannot write %s", path);
         return -1;
     }
     snprintf(path, sizeof path, "%s/span_load.dat", dir);
-    if (write_span_data(runs, path) != 0) {
+    if (write_data(runs, path, span_blocks) != 0) {
         snprintf(msg, n, "cannot write %s", path);
         return -1;
     }

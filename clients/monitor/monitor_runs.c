@@ -35,19 +35,29 @@ static void keep_span(int n, const double *y, const double *l, int *pn, double *
     *pn = n;
 }
 
+/* The array items (n used of *cap, each size bytes) with room for one
+ * more: itself, or grown to twice *cap (first when empty); NULL when out of
+ * memory, items then unchanged. */
+static void *room_for_one(void *items, int n, int *cap, int first, size_t size)
+{
+    if (n < *cap)
+        return items;
+    int c = *cap ? 2 * *cap : first;
+    void *p = realloc(items, (size_t)c * size);
+    if (p)
+        *cap = c;
+    return p;
+}
+
 static mon_run *find_or_create(mon_runs *r, const fvc_iteration_sample *s)
 {
     for (int i = 0; i < r->n_runs; i++)
         if (r->runs[i].case_handle == s->case_handle && strcmp(r->runs[i].client_hex, s->client_hex) == 0)
             return &r->runs[i];
-    if (r->n_runs == r->cap_runs) {
-        int cap = r->cap_runs ? 2 * r->cap_runs : 8;
-        mon_run *nr = realloc(r->runs, (size_t)cap * sizeof *nr);
-        if (!nr)
-            return NULL;
-        r->runs = nr;
-        r->cap_runs = cap;
-    }
+    mon_run *nr = room_for_one(r->runs, r->n_runs, &r->cap_runs, 8, sizeof *nr);
+    if (!nr)
+        return NULL;
+    r->runs = nr;
     mon_run *run = &r->runs[r->n_runs++];
     memset(run, 0, sizeof *run);
     memcpy(run->client_hex, s->client_hex, sizeof run->client_hex);
@@ -67,14 +77,10 @@ mon_run *mon_runs_add(mon_runs *r, const fvc_iteration_sample *s, int *is_new)
     for (int i = run->n_points - 1; i >= 0; i--)
         if (run->points[i].increment == s->increment && run->points[i].iteration == s->iteration)
             return run;
-    if (run->n_points == run->cap_points) {
-        int cap = run->cap_points ? 2 * run->cap_points : 32;
-        mon_point *np = realloc(run->points, (size_t)cap * sizeof *np);
-        if (!np)
-            return NULL;
-        run->points = np;
-        run->cap_points = cap;
-    }
+    mon_point *np = room_for_one(run->points, run->n_points, &run->cap_points, 32, sizeof *np);
+    if (!np)
+        return NULL;
+    run->points = np;
     run->points[run->n_points++] = (mon_point){s->increment, s->iteration, s->residual, s->CL, s->CDi,
                                                s->tip_deflection, s->solve_time, s->refactorised, s->converged};
     *is_new = 1;
