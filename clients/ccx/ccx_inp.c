@@ -331,12 +331,123 @@ static int nset_line(reader *r, char *line, inp_set *set, int generate, const wh
 
 static int read_file(reader *r, const char *path, int depth, const where *from, fv_error *err);
 
-static int process(reader *r, const char *path, const char *text, int depth, fv_error *err)
+/* What the last keyword line set up for the data lines after it. */
+typedef struct {
+    kmode mode;
+    inp_set *set;     /* the NSET= of *NODE or *NSET, NULL if none */
+    int generate;     /* *NSET, GENERATE */
+    int elem_cont;    /* the last *ELEMENT line ended in a comma */
+    int corners;      /* corner nodes of the *ELEMENT's shells, 0 if not shells */
+} section;
+
+/* A keyword line (kw: its text after the '*') at kw_line: the section it
+ * opens in *st, or the *INCLUDE it reads. */
+static int keyword_line(reader *r, section *st, const char *kw, const char *path, int kw_line, int depth,
+                        fv_error *err)
+{
+    /* No continuation of keyword lines: ccx 2.20 reads the next
+     * line as data (the check run would refuse it anyway). */
+    where at = {path, kw_line};
+    char name[32];
+    keyword_name(kw, name, sizeof name);
+    st->mode = K_SKIP;
+    st->set = NULL;
+    st->elem_cont = 0;
+    char up[FV_CASE_NSET_LEN];
+    int rc = FV_OK;
+    if (!strcmp(name, "STEP")) {
+        rc = fv_fail(err, FV_ERR_INVALID,
+                     "%s:%d: *STEP: the model file must hold no steps (the client writes the static and "
+                     "frequency steps and their loads)", path, kw_line);
+    } else if (!strcmp(name, "NODE") || !strcmp(name, "NSET")) {
+        int has = 0, node = !strcmp(name, "NODE");
+        rc = set_param(kw, "NSET", up, &has, &at, err);
+        if (!rc && !has && !node)
+            rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *NSET needs NSET=name", path, kw_line);
+        if (!rc && has && !(st->set = get_set(r, up)))
+            rc = fv_fail(err, FV_ERR_NOMEM, "%s: sets (at most %d)", path, INP_MAX_SETS);
+        if (!rc && node) {
+            char v[256];
+            if (param(kw, "SYSTEM", v, sizeof v))
+                rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *NODE, SYSTEM=: only Cartesian coordinates "
+                                                  "are read", path, kw_line);
+            st->mode = K_NODE;
+        } else if (!rc) {
+            char v[8];
+            st->generate = param(kw, "GENERATE", v, sizeof v);
+            st->mode = K_NSET;
+        }
+    } else if (!strcmp(name, "ELEMENT")) {
+        st->mode = K_ELEMENT;
+        /* shells: their corner nodes, for the pressure loads */
+        char type[32] = "";
+        param(kw, "TYPE", type, sizeof type);
+        upper_copy(type, sizeof type, type, strlen(type));
+        st->corners = !strcmp(type, "S3") || !strcmp(type, "S6")                          ? 3
+                      : !strcmp(type, "S4") || !strcmp(type, "S4R") || !strcmp(type, "S8") ||
+                                !strcmp(type, "S8R")
+                          ? 4
+                          : 0;
+    } else if (!strcmp(name, "INCLUDE")) {
+        char file[FV_CASE_PATH_LEN];
+        if (!param(kw, "INPUT", file, sizeof file) || !file[0])
+            rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *INCLUDE needs INPUT=file", path, kw_line);
+        else if (file[0] != '/')
+            rc = fv_fail(err, FV_ERR_INVALID,
+                         "%s:%d: *INCLUDE, INPUT=%s: give an absolute path (ccx runs in its own job "
+                         "folder and opens relative names there)", path, kw_line, file);
+        else if (depth + 1 > INP_MAX_DEPTH)
+            rc = fv_fail(err, FV_ERR_LIMIT, "%s:%d: *INCLUDE nested more than %d deep", path, kw_line,
+                         INP_MAX_DEPTH);
+        else
+            rc = read_file(r, file, depth + 1, &at, err);
+    }
+    return rc;
+}
+
+/* The first line of an element (its id, and the corner nodes of a shell). */
+static int element_line(reader *r, char *buf, int corners, const where *w, fv_error *err)
 {
     fvccx_inp *m = r->m;
-    kmode mode = K_SKIP;
-    inp_set *set = NULL;
-    int generate = 0, elem_cont = 0, corners = 0;
+    const char *path = w->file;
+    char *f[32];
+    int nf = split(buf, f, 32);
+    long id;
+    if (!id_field(f[0], &id) || id < 1 || id > INT_MAX)
+        return fv_fail(err, FV_ERR_INVALID, "%s:%d: *ELEMENT line must start with the element id (>= 1)", path,
+                       w->line);
+    int rc = FV_OK;
+    if (grow((void **)&m->element_id, &r->cap_elements, m->n_elements + 1, sizeof *m->element_id))
+        rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
+    else
+        m->element_id[m->n_elements++] = (int)id;
+    if (!rc && corners > 0) {
+        long nd[4] = {0, 0, 0, 0};
+        for (int k = 0; k < corners; k++)
+            if (k + 1 >= nf || !id_field(f[k + 1], &nd[k]) || nd[k] < 1 || nd[k] > INT_MAX) {
+                rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: shell element %ld: corner node %d is not a node id", path,
+                             w->line, id, k + 1);
+                break;
+            }
+        if (!rc && grow((void **)&m->shell_id, &r->cap_shells, m->n_shells + 1, sizeof *m->shell_id))
+            rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
+        if (!rc) {
+            int *q = realloc(m->shell_nodes, 4 * (size_t)r->cap_shells * sizeof *q);
+            if (!q)
+                return fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
+            m->shell_nodes = q;
+            m->shell_id[m->n_shells] = (int)id;
+            for (int k = 0; k < 4; k++)
+                q[4 * m->n_shells + k] = k < corners ? (int)nd[k] : 0;
+            m->n_shells++;
+        }
+    }
+    return rc;
+}
+
+static int process(reader *r, const char *path, const char *text, int depth, fv_error *err)
+{
+    section st = {K_SKIP, NULL, 0, 0, 0};
     where w = {path, 0};
     const char *p = text;
     char *buf = NULL;
@@ -363,113 +474,22 @@ static int process(reader *r, const char *path, const char *text, int depth, fv_
         memcpy(buf, line, n);
         buf[n] = '\0';
         if (line[0] == '*') {
-            /* No continuation of keyword lines: ccx 2.20 reads the next
-             * line as data (the check run would refuse it anyway). */
-            int kw_line = w.line;
-            where kw = {path, kw_line};
-            char name[32];
-            keyword_name(buf + 1, name, sizeof name);
-            mode = K_SKIP;
-            set = NULL;
-            elem_cont = 0;
-            char up[FV_CASE_NSET_LEN];
-            if (!strcmp(name, "STEP")) {
-                rc = fv_fail(err, FV_ERR_INVALID,
-                             "%s:%d: *STEP: the model file must hold no steps (the client writes the static and "
-                             "frequency steps and their loads)", path, kw_line);
-            } else if (!strcmp(name, "NODE") || !strcmp(name, "NSET")) {
-                int has = 0, node = !strcmp(name, "NODE");
-                rc = set_param(buf + 1, "NSET", up, &has, &kw, err);
-                if (!rc && !has && !node)
-                    rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *NSET needs NSET=name", path, kw_line);
-                if (!rc && has && !(set = get_set(r, up)))
-                    rc = fv_fail(err, FV_ERR_NOMEM, "%s: sets (at most %d)", path, INP_MAX_SETS);
-                if (!rc && node) {
-                    char v[256];
-                    if (param(buf + 1, "SYSTEM", v, sizeof v))
-                        rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *NODE, SYSTEM=: only Cartesian coordinates "
-                                                          "are read", path, kw_line);
-                    mode = K_NODE;
-                } else if (!rc) {
-                    char v[8];
-                    generate = param(buf + 1, "GENERATE", v, sizeof v);
-                    mode = K_NSET;
-                }
-            } else if (!strcmp(name, "ELEMENT")) {
-                mode = K_ELEMENT;
-                /* shells: their corner nodes, for the pressure loads */
-                char type[32] = "";
-                param(buf + 1, "TYPE", type, sizeof type);
-                upper_copy(type, sizeof type, type, strlen(type));
-                corners = !strcmp(type, "S3") || !strcmp(type, "S6")                          ? 3
-                          : !strcmp(type, "S4") || !strcmp(type, "S4R") || !strcmp(type, "S8") ||
-                                    !strcmp(type, "S8R")
-                              ? 4
-                              : 0;
-            } else if (!strcmp(name, "INCLUDE")) {
-                char file[FV_CASE_PATH_LEN];
-                if (!param(buf + 1, "INPUT", file, sizeof file) || !file[0])
-                    rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *INCLUDE needs INPUT=file", path, kw_line);
-                else if (file[0] != '/')
-                    rc = fv_fail(err, FV_ERR_INVALID,
-                                 "%s:%d: *INCLUDE, INPUT=%s: give an absolute path (ccx runs in its own job "
-                                 "folder and opens relative names there)", path, kw_line, file);
-                else if (depth + 1 > INP_MAX_DEPTH)
-                    rc = fv_fail(err, FV_ERR_LIMIT, "%s:%d: *INCLUDE nested more than %d deep", path, kw_line,
-                                 INP_MAX_DEPTH);
-                else
-                    rc = read_file(r, file, depth + 1, &kw, err);
-            }
+            rc = keyword_line(r, &st, buf + 1, path, w.line, depth, err);
             continue;
         }
-        switch (mode) {
+        switch (st.mode) {
         case K_NODE:
-            rc = node_line(r, buf, set, &w, err);
+            rc = node_line(r, buf, st.set, &w, err);
             break;
         case K_ELEMENT: {
-            int cont = elem_cont;
-            elem_cont = n > 0 && buf[n - 1] == ',';
-            if (cont)
-                break; /* more nodes of the element before */
-            char *f[32];
-            int nf = split(buf, f, 32);
-            long id;
-            if (!id_field(f[0], &id) || id < 1 || id > INT_MAX) {
-                rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: *ELEMENT line must start with the element id (>= 1)",
-                             path, w.line);
-                break;
-            }
-            if (grow((void **)&m->element_id, &r->cap_elements, m->n_elements + 1, sizeof *m->element_id))
-                rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
-            else
-                m->element_id[m->n_elements++] = (int)id;
-            if (!rc && corners > 0) {
-                long nd[4] = {0, 0, 0, 0};
-                for (int k = 0; k < corners; k++)
-                    if (k + 1 >= nf || !id_field(f[k + 1], &nd[k]) || nd[k] < 1 || nd[k] > INT_MAX) {
-                        rc = fv_fail(err, FV_ERR_INVALID, "%s:%d: shell element %ld: corner node %d is not a node id",
-                                     path, w.line, id, k + 1);
-                        break;
-                    }
-                if (!rc && grow((void **)&m->shell_id, &r->cap_shells, m->n_shells + 1, sizeof *m->shell_id))
-                    rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
-                if (!rc) {
-                    int *q = realloc(m->shell_nodes, 4 * (size_t)r->cap_shells * sizeof *q);
-                    if (!q) {
-                        rc = fv_fail(err, FV_ERR_NOMEM, "%s: elements", path);
-                        break;
-                    }
-                    m->shell_nodes = q;
-                    m->shell_id[m->n_shells] = (int)id;
-                    for (int k = 0; k < 4; k++)
-                        q[4 * m->n_shells + k] = k < corners ? (int)nd[k] : 0;
-                    m->n_shells++;
-                }
-            }
+            int cont = st.elem_cont;
+            st.elem_cont = n > 0 && buf[n - 1] == ',';
+            if (!cont) /* else more nodes of the element before */
+                rc = element_line(r, buf, st.corners, &w, err);
             break;
         }
         case K_NSET:
-            rc = nset_line(r, buf, set, generate, &w, err);
+            rc = nset_line(r, buf, st.set, st.generate, &w, err);
             break;
         default:
             break;

@@ -478,21 +478,9 @@ static int check_job(ccx_ctx *c, fv_error *err)
     return finish_job(c, dir, rc, err);
 }
 
-int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_options *o, fv_structure_solver *out,
-                           fv_error *err)
+/* The calculix.* options the solver is created with, checked. */
+static int check_options(const fvccx_options *o, fv_error *err)
 {
-    if (!out)
-        return fv_fail(err, FV_ERR_INVALID, "calculix: output solver is required");
-    memset(out, 0, sizeof *out);
-    fvccx_options defaults;
-    if (!o) {
-        fvccx_options_init(&defaults);
-        o = &defaults;
-    }
-    int user = cs && cs->structure.input[0];
-    int rc = user ? check_user_mesh(cs, m, err) : fvccx_check_model(cs, m, err);
-    if (rc)
-        return rc;
     if (!(o->initial_increment > 0.0 && o->initial_increment <= 1.0))
         return fv_fail(err, FV_ERR_INVALID, "calculix.initial_increment: must be in (0, 1] (got %g)",
                        o->initial_increment);
@@ -502,7 +490,14 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         return fv_fail(err, FV_ERR_INVALID, "calculix.max_pressure: must be > 0 Pa (got %g)", o->max_pressure);
     if (!(o->gravity_scale >= 0.0))
         return fv_fail(err, FV_ERR_INVALID, "calculix.gravity_scale: must be >= 0 (got %g)", o->gravity_scale);
+    return FV_OK;
+}
 
+/* The solver's state for mesh m, its buffers allocated (user: the user's
+ * model, without the plate's section data), the options copied. */
+static int ctx_new(const fv_case *cs, const fv_mesh *m, const fvccx_options *o, int user, ccx_ctx **out,
+                   fv_error *err)
+{
     ccx_ctx *c = calloc(1, sizeof *c);
     if (!c)
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
@@ -555,12 +550,19 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver");
     }
     memcpy(c->xyz0, m->xyz, 3 * (size_t)m->n_nodes * sizeof *c->xyz0);
+    *out = c;
+    return FV_OK;
+}
 
+/* The model deck (and for the plate its undeformed modal deck and the case
+ * and mesh copies the deformed one needs; for the user's model its own
+ * deck) rendered into c. On failure the caller destroys c. */
+static int render_models(ccx_ctx *c, const fv_case *cs, const fv_mesh *m, int user, fv_error *err)
+{
+    int rc;
     FILE *f = open_memstream(&c->model, &c->model_len);
-    if (!f) {
-        ctx_destroy(c);
+    if (!f)
         return fv_fail(err, FV_ERR_NOMEM, "calculix solver: model buffer");
-    }
     rc = user ? FV_OK : fvccx_write_model_data(f, cs, m, err);
     if (fclose(f) != 0 && rc == FV_OK)
         rc = fv_fail(err, FV_ERR_NOMEM, "calculix solver: model buffer");
@@ -584,13 +586,34 @@ int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_opti
         c->model = NULL;
         rc = fvccx_user_create(cs, m, &c->user, &c->model, &c->model_len, err);
     }
-    if (rc) {
-        ctx_destroy(c);
-        return rc;
+    return rc;
+}
+
+int fvccx_structure_create(const fv_case *cs, const fv_mesh *m, const fvccx_options *o, fv_structure_solver *out,
+                           fv_error *err)
+{
+    if (!out)
+        return fv_fail(err, FV_ERR_INVALID, "calculix: output solver is required");
+    memset(out, 0, sizeof *out);
+    fvccx_options defaults;
+    if (!o) {
+        fvccx_options_init(&defaults);
+        o = &defaults;
     }
+    int user = cs && cs->structure.input[0];
+    int rc = user ? check_user_mesh(cs, m, err) : fvccx_check_model(cs, m, err);
+    if (!rc)
+        rc = check_options(o, err);
+    ccx_ctx *c = NULL;
+    if (!rc)
+        rc = ctx_new(cs, m, o, user, &c, err);
+    if (rc)
+        return rc;
+    rc = render_models(c, cs, m, user, err);
     /* Fail early and clearly if ccx is not there, not at the first solve. */
     char prog[4096];
-    rc = fvccx_find_program(c->ccx_path, prog, sizeof prog, err);
+    if (!rc)
+        rc = fvccx_find_program(c->ccx_path, prog, sizeof prog, err);
     if (!rc && user)
         rc = check_job(c, err);
     if (rc) {
