@@ -70,3 +70,15 @@ double plate_eb_tip(double q)
     double I = b * PLATE_T * PLATE_T * PLATE_T / 12.0;
     return q * b * L * L * L * L / (8.0 * PLATE_E * I);
 }
+
+void plate_pair_end(plate *p, fv_structure_solver *sc, fv_structure_solver *sbm, double *xyz, double *xb, double *zero,
+                    double *dp)
+{
+    free(xyz);
+    free(xb);
+    free(zero);
+    free(dp);
+    sc->destroy(sc->ctx);
+    sbm->destroy(sbm->ctx);
+    plate_free(p);
+}

@@ -6,6 +6,7 @@
 
 #include "flexvlm/case.h"
 #include "flexvlm/mesh.h"
+#include "flexvlm/structure.h"
 
 typedef struct {
     fv_case c;
@@ -28,5 +29,10 @@ double plate_tip_w(const plate *p, const double *xyz_deformed);
 /* Euler-Bernoulli tip deflection of the plate as a beam under a uniform
  * pressure q: q b L^4 / (8 E I), I = b t^3 / 12. */
 double plate_eb_tip(double q);
+/* Ends a comparison of the ccx (sc) and the beam (sbm) solver of plate p:
+ * both destroyed, their node sets (xyz, xb) and the zero loads (zero, dp)
+ * freed, the plate freed. */
+void plate_pair_end(plate *p, fv_structure_solver *sc, fv_structure_solver *sbm, double *xyz, double *xb, double *zero,
+                    double *dp);
 
 #endif

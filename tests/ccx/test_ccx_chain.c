@@ -466,13 +466,7 @@ static void lateral_torsion(int npc, int nb, double *ratio_pre, double *ratio_fr
         fv_modes_free(&bp);
         fv_modes_free(&bf);
     }
-    free(xyz);
-    free(xb);
-    free(zero);
-    free(dp);
-    sc.destroy(sc.ctx);
-    sbm.destroy(sbm.ctx);
-    plate_free(&p);
+    plate_pair_end(&p, &sc, &sbm, xyz, xb, zero, dp);
 }
 
 static void test_lateral_torsion(void)

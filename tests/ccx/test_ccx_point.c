@@ -247,13 +247,7 @@ static void test_beam_vs_ccx(void)
         fv_modes_free(&b0);
         fv_modes_free(&b1);
     }
-    free(xyz);
-    free(xb);
-    free(zero);
-    free(dp);
-    sc.destroy(sc.ctx);
-    sbm.destroy(sbm.ctx);
-    plate_free(&p);
+    plate_pair_end(&p, &sc, &sbm, xyz, xb, zero, dp);
 }
 
 int main(void)

@@ -73,6 +73,14 @@ cJSON *fvt_load_json(const char *path)
     return j;
 }
 
+cJSON *fvt_read_json(const char *path)
+{
+    cJSON *j = fvt_load_json(path);
+    if (!j)
+        fprintf(stderr, "cannot read %s\n", path);
+    return j;
+}
+
 int fvt_local_open(const char *json, fvt_local_case *lc, fv_error *err)
 {
     memset(lc, 0, sizeof *lc);

@@ -18,6 +18,8 @@ char *fvt_read_file(const char *path);
 int fvt_same_file(const char *a, const char *b);
 /* Parsed JSON file (cJSON_Delete it), NULL if unreadable or invalid. */
 struct cJSON *fvt_load_json(const char *path);
+/* fvt_load_json, saying on stderr which file it could not read. */
+struct cJSON *fvt_read_json(const char *path);
 /* A case solved in-process, for comparing the server's answers with. */
 #include "flexvlm/flexvlm.h"
 typedef struct {

@@ -20,7 +20,7 @@ target_compile_definitions(test_cosim_flutter PRIVATE FLEXVLM_BEAM_EXE="$<TARGET
 add_dependencies(test_cosim_flutter flexvlm-server flexvlm_beam_client flexvlm_ccx_client flexvlm_cli)
 
 # The Q(k) path of the client link across server restarts.
-fv_add_test(test_cosim_gaf_restart test_cosim_gaf_restart.c LIBS fvs_test_driver flexvlm_cosim LABELS "cosim;server;flutter" TIMEOUT 120)
+fv_add_test(test_cosim_gaf_restart test_cosim_gaf_restart.c restart_common.c LIBS fvs_test_driver flexvlm_cosim LABELS "cosim;server;flutter" TIMEOUT 120)
 add_dependencies(test_cosim_gaf_restart flexvlm-server)
 
 # --gust of the beam client against the in-process `flexvlm gust`.
@@ -30,5 +30,5 @@ target_compile_definitions(test_cosim_gust PRIVATE FLEXVLM_BEAM_EXE="$<TARGET_FI
 add_dependencies(test_cosim_gust flexvlm-server flexvlm_beam_client flexvlm_cli flexvlm_monitor)
 
 # The gust table path of the client link across server restarts.
-fv_add_test(test_cosim_gust_restart test_cosim_gust_restart.c LIBS fvs_test_driver flexvlm_cosim LABELS "cosim;server;gust" TIMEOUT 120)
+fv_add_test(test_cosim_gust_restart test_cosim_gust_restart.c restart_common.c LIBS fvs_test_driver flexvlm_cosim LABELS "cosim;server;gust" TIMEOUT 120)
 add_dependencies(test_cosim_gust_restart flexvlm-server)

@@ -9,85 +9,56 @@
  *     link gives the server a lease to show whether it is gone, repeats,
  *     and the restarted server's "unknown case" (or, once the liveliness
  *     has lapsed, the search for a live server) leads to the re-open. */
-#include "cosim_link.h"
-#include "driver.h"
+#include "restart_common.h"
 #include "fvtest.h"
-#include "flexvlm/beam.h"
 
-#include <signal.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define N_MODES 4
 #define N_K 5
-
-static int restart_later(fvp_child *srv, const char *id)
-{
-    char cmd[2048];
-    snprintf(cmd, sizeof cmd, "sleep 4; exec '%s' --id %s --status-period-ms 200 --workers 2", fvp_server_exe(), id);
-    const char *argv[] = {"/bin/sh", "-c", cmd, NULL};
-    return fvp_spawn(srv, (char *const *)argv, 0);
-}
 
 int main(int argc, char **argv)
 {
     (void)argc;
     fvp_single_blas_thread(argv);
     fvp_test_env(151);
-    fv_case c;
-    fv_mesh m;
     fv_error err;
-    char *json = fvp_load_example("goland.json", &c, &m);
-    if (!json)
+    rs_wing w;
+    if (!rs_wing_load(&w, N_MODES)) {
+        rs_wing_free(&w);
         return 1;
-    fv_structure_solver st;
-    fv_modes md;
-    memset(&st, 0, sizeof st);
-    FVT_CHECK(fv_beam_structure_create(&c, &m, NULL, &st, &err) == 0);
-    FVT_CHECK(fv_beam_structure_modes(&st, N_MODES, &md, &err) == 0);
+    }
+    fv_mesh *m = &w.m;
+    const fv_modes *md = &w.md;
     const double k[N_K] = {0.0, 0.1, 0.3, 0.6, 1.0};
     fv_gaf local, g[3];
     fv_gaf *all[] = {&local, &g[0], &g[1], &g[2]};
     for (int i = 0; i < 4; i++) {
         FVT_CHECK(fv_gaf_alloc(all[i], N_MODES, N_K, &err) == 0);
         memcpy(all[i]->k, k, sizeof k);
-        all[i]->b_ref = 0.5 * c.c_ref;
+        all[i]->b_ref = 0.5 * w.c.c_ref;
     }
-    fv_strip_options so = {.axis_chord_fraction = c.structure.axis_chord_fraction};
-    FVT_CHECK(fv_strip_gaf(&so, &m, m.xyz, &md, &local, &err) == 0);
+    fv_strip_options so = {.axis_chord_fraction = w.c.structure.axis_chord_fraction};
+    FVT_CHECK(fv_strip_gaf(&so, m, m->xyz, md, &local, &err) == 0);
     size_t nq = 2 * (size_t)N_K * N_MODES * N_MODES * sizeof(double);
 
     fvp_child srv;
     FVT_CHECK(fvd_start_server(&srv, "gaf-restart", NULL));
     fvcosim_link l;
-    memset(&l, 0, sizeof l);
-    fvc_options_init(&l.copts);
-    l.copts.name = "gaf-restart-client";
-    l.copts.connect_timeout = 30.0;
-    l.call = (fvc_call){.timeout = 2.0, .retries = 1};
-    l.case_json = json;
-    l.mesh = &m;
-    l.gaf_aero = "strip";
-    l.reconnect_timeout = 60.0;
-    l.program = "test_cosim_gaf_restart";
+    rs_link_init(&l, &w, "gaf-restart-client", "test_cosim_gaf_restart");
     int rc = fvcosim_link_open(&l, &err);
     if (rc)
         printf("connect: %s\n", err.msg);
     FVT_CHECK(rc == 0);
     if (rc == 0) {
-        FVT_CHECK(fvcosim_link_gaf(&l, &m, m.xyz, &md, &g[0], &err) == 0);
+        FVT_CHECK(fvcosim_link_gaf(&l, m, m->xyz, md, &g[0], &err) == 0);
         FVT_CHECK(memcmp(g[0].Q, local.Q, nq) == 0);
         uint64_t h0 = l.ci.handle;
 
         /* 1: killed and restarted at once */
-        fvp_signal(&srv, SIGKILL);
-        FVT_CHECK(fvp_wait(&srv, 10.0) == 128 + SIGKILL);
-        FVT_CHECK(fvd_start_server(&srv, "gaf-restart", NULL));
-        fvc_client *watch = fvd_connect("gaf-restart-watch", 30.0); /* the new server is up */
-        FVT_CHECK(watch != NULL);
-        fvc_disconnect(watch);
-        rc = fvcosim_link_gaf(&l, &m, m.xyz, &md, &g[1], &err);
+        rs_kill_restart(&srv, "gaf-restart", 0.0);
+        rc = fvcosim_link_gaf(&l, m, m->xyz, md, &g[1], &err);
         if (rc)
             printf("after the restart: %s\n", err.msg);
         FVT_CHECK(rc == 0);
@@ -98,10 +69,8 @@ int main(int argc, char **argv)
         FVT_CHECK(l.restarts == 1 && l.ci.handle != h0);
 
         /* 2: killed, back after 4 s (longer than the lease) */
-        fvp_signal(&srv, SIGKILL);
-        FVT_CHECK(fvp_wait(&srv, 10.0) == 128 + SIGKILL);
-        FVT_CHECK(restart_later(&srv, "gaf-restart"));
-        rc = fvcosim_link_gaf(&l, &m, m.xyz, &md, &g[2], &err);
+        rs_kill_restart(&srv, "gaf-restart", 4.0);
+        rc = fvcosim_link_gaf(&l, m, m->xyz, md, &g[2], &err);
         if (rc)
             printf("after the late restart: %s\n", err.msg);
         FVT_CHECK(rc == 0);
@@ -114,11 +83,6 @@ int main(int argc, char **argv)
     FVT_CHECK(fvd_stop_server(&srv) == 0);
     for (int i = 0; i < 4; i++)
         fv_gaf_free(all[i]);
-    fv_modes_free(&md);
-    if (st.destroy)
-        st.destroy(st.ctx);
-    fv_mesh_free(&m);
-    fv_case_free(&c);
-    free(json);
+    rs_wing_free(&w);
     return fvt_finish("test_cosim_gaf_restart");
 }

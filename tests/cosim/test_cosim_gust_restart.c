@@ -5,14 +5,10 @@
  * restart (the case re-opened on the new server) is bit for bit the first
  * one and the in-process fv_gust_strip_aero table: Q, Q_g, the section-load
  * rows, x_ref and the splines fv_gust_aero_finish makes of them. */
-#include "cosim_link.h"
-#include "driver.h"
+#include "restart_common.h"
 #include "fvtest.h"
-#include "flexvlm/beam.h"
 
-#include <signal.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define N_MODES 4
@@ -33,20 +29,7 @@ static int same_table(const fv_gust_aero *a, const fv_gust_aero *b)
 static int after_restart(fvp_child *srv, double delay, fvcosim_link *l, const fv_mesh *m, const fv_modes *md,
                          fv_gust_aero *ga)
 {
-    fvp_signal(srv, SIGKILL);
-    FVT_CHECK(fvp_wait(srv, 10.0) == 128 + SIGKILL);
-    if (delay > 0) {
-        char cmd[2048];
-        snprintf(cmd, sizeof cmd, "sleep %g; exec '%s' --id gust-restart --status-period-ms 200 --workers 2", delay,
-                 fvp_server_exe());
-        const char *argv[] = {"/bin/sh", "-c", cmd, NULL};
-        FVT_CHECK(fvp_spawn(srv, (char *const *)argv, 0));
-    } else {
-        FVT_CHECK(fvd_start_server(srv, "gust-restart", NULL));
-        fvc_client *watch = fvd_connect("gust-restart-watch", 30.0); /* the new server is up */
-        FVT_CHECK(watch != NULL);
-        fvc_disconnect(watch);
-    }
+    rs_kill_restart(srv, "gust-restart", delay);
     fv_error err;
     int rc = fvcosim_link_gust(l, m, m->xyz, md, ga, &err);
     if (rc)
@@ -59,54 +42,42 @@ int main(int argc, char **argv)
     (void)argc;
     fvp_single_blas_thread(argv);
     fvp_test_env(154);
-    fv_case c;
-    fv_mesh m;
     fv_error err;
-    char *json = fvp_load_example("goland.json", &c, &m);
-    if (!json)
+    rs_wing w;
+    if (!rs_wing_load(&w, N_MODES)) {
+        rs_wing_free(&w);
         return 1;
-    fv_structure_solver st;
-    fv_modes md;
-    memset(&st, 0, sizeof st);
-    FVT_CHECK(fv_beam_structure_create(&c, &m, NULL, &st, &err) == 0);
-    FVT_CHECK(fv_beam_structure_modes(&st, N_MODES, &md, &err) == 0);
+    }
+    fv_mesh *m = &w.m;
+    const fv_modes *md = &w.md;
     const double k[N_K] = {0.0, 0.05, 0.1, 0.3, 0.6, 1.0};
     fv_gust_aero t[4];
     memset(t, 0, sizeof t);
     for (int i = 0; i < 4; i++) {
-        FVT_CHECK(fv_gust_aero_alloc(&t[i], N_MODES, N_K, m.nb, &err) == 0);
+        FVT_CHECK(fv_gust_aero_alloc(&t[i], N_MODES, N_K, m->nb, &err) == 0);
         memcpy(t[i].k, k, sizeof k);
-        t[i].b_ref = 0.5 * c.c_ref;
+        t[i].b_ref = 0.5 * w.c.c_ref;
     }
-    t[0].x_ref = fv_gust_x_leading(&m, m.xyz);
-    FVT_CHECK(fv_gust_strip_aero(&m, m.xyz, &md, c.structure.axis_chord_fraction, &t[0], &err) == 0);
+    t[0].x_ref = fv_gust_x_leading(m, m->xyz);
+    FVT_CHECK(fv_gust_strip_aero(m, m->xyz, md, w.c.structure.axis_chord_fraction, &t[0], &err) == 0);
 
     fvp_child srv;
     FVT_CHECK(fvd_start_server(&srv, "gust-restart", NULL));
     fvcosim_link l;
-    memset(&l, 0, sizeof l);
-    fvc_options_init(&l.copts);
-    l.copts.name = "gust-restart-client";
-    l.copts.connect_timeout = 30.0;
-    l.call = (fvc_call){.timeout = 2.0, .retries = 1};
-    l.case_json = json;
-    l.mesh = &m;
-    l.gaf_aero = "strip";
-    l.reconnect_timeout = 60.0;
-    l.program = "test_cosim_gust_restart";
+    rs_link_init(&l, &w, "gust-restart-client", "test_cosim_gust_restart");
     int rc = fvcosim_link_open(&l, &err);
     FVT_CHECK(rc == 0);
     if (rc == 0) {
-        FVT_CHECK(fvcosim_link_gust(&l, &m, m.xyz, &md, &t[1], &err) == 0);
+        FVT_CHECK(fvcosim_link_gust(&l, m, m->xyz, md, &t[1], &err) == 0);
         printf("first table: %s the in-process one\n", same_table(&t[1], &t[0]) ? "bit for bit" : "DIFFERENT from");
         FVT_CHECK(same_table(&t[1], &t[0]));
         uint64_t h0 = l.ci.handle;
-        FVT_CHECK(after_restart(&srv, 0.0, &l, &m, &md, &t[2]) == 0);
+        FVT_CHECK(after_restart(&srv, 0.0, &l, m, md, &t[2]) == 0);
         printf("restart at once: restarts %d, handle %llu -> %llu, table %s\n", l.restarts, (unsigned long long)h0,
                (unsigned long long)l.ci.handle, same_table(&t[2], &t[0]) ? "bit for bit equal" : "DIFFERENT");
         FVT_CHECK(same_table(&t[2], &t[0]));
         FVT_CHECK(l.restarts == 1 && l.ci.handle != h0);
-        FVT_CHECK(after_restart(&srv, 4.0, &l, &m, &md, &t[3]) == 0);
+        FVT_CHECK(after_restart(&srv, 4.0, &l, m, md, &t[3]) == 0);
         printf("restart after 4 s: restarts %d, table %s\n", l.restarts,
                same_table(&t[3], &t[0]) ? "bit for bit equal" : "DIFFERENT");
         FVT_CHECK(same_table(&t[3], &t[0]));
@@ -116,11 +87,6 @@ int main(int argc, char **argv)
     FVT_CHECK(fvd_stop_server(&srv) == 0);
     for (int i = 0; i < 4; i++)
         fv_gust_aero_free(&t[i]);
-    fv_modes_free(&md);
-    if (st.destroy)
-        st.destroy(st.ctx);
-    fv_mesh_free(&m);
-    fv_case_free(&c);
-    free(json);
+    rs_wing_free(&w);
     return fvt_finish("test_cosim_gust_restart");
 }

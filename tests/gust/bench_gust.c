@@ -5,7 +5,9 @@
  * (and 100 x 20 = 2000 with FV_BENCH_LARGE=1 in the environment). */
 #define _POSIX_C_SOURCE 200809L
 #include "../cli/clirun.h"
+#include "gust_example.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <cjson/cJSON.h>
 #include <stdio.h>
@@ -13,19 +15,9 @@
 #include <string.h>
 #include <time.h>
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static int make_case(int nb, int nc, const char *path)
 {
-    char src[1024];
-    char *text = fvt_read_file(fvt_source_path("examples/gust_goland.json", src, sizeof src));
-    cJSON *c = text ? cJSON_Parse(text) : NULL;
-    free(text);
+    cJSON *c = gust_example_read();
     if (!c)
         return -1;
     cJSON *reg = cJSON_GetArrayItem(cJSON_GetObjectItem(cJSON_GetObjectItem(c, "wing"), "regions"), 0);
@@ -37,14 +29,7 @@ static int make_case(int nb, int nc, const char *path)
     cJSON_ReplaceItemInObject(g, "modes", cJSON_CreateNumber(8));
     cJSON_AddItemToObject(c, "flutter", cJSON_Parse("{\"aero\":\"dlm\",\"method\":\"pk\",\"modes\":8,\"deformed\":true,"
                                                     "\"speeds\":{\"min\":130,\"max\":200,\"step\":5}}"));
-    char *out = cJSON_Print(c);
-    cJSON_Delete(c);
-    FILE *f = fopen(path, "w");
-    int rc = f && out && fputs(out, f) >= 0 ? 0 : -1;
-    if (f)
-        fclose(f);
-    free(out);
-    return rc;
+    return gust_example_write(c, path);
 }
 
 static void one(const char *exe, int nb, int nc)
@@ -54,9 +39,9 @@ static void one(const char *exe, int nb, int nc)
     snprintf(jp, sizeof jp, "%s/goland_%d_gust.json", clirun_dir(), nb * nc);
     FVT_CHECK(make_case(nb, nc, casep) == 0);
     snprintf(args, sizeof args, "gust '%s' --json '%s' --quiet", casep, jp);
-    double t0 = now();
+    double t0 = fv_monotonic_seconds();
     clirun_result r = clirun(exe, args);
-    double tg = now() - t0;
+    double tg = fv_monotonic_seconds() - t0;
     FVT_CHECK(r.rc == 0);
     clirun_free(&r);
     cJSON *j = fvt_load_json(jp);
@@ -67,9 +52,9 @@ static void one(const char *exe, int nb, int nc)
     int nk = (int)cJSON_GetNumberValue(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "grid"), "reduced_frequencies"));
     cJSON_Delete(j);
     snprintf(args, sizeof args, "flutter '%s' --quiet", casep);
-    t0 = now();
+    t0 = fv_monotonic_seconds();
     r = clirun(exe, args);
-    double tf = now() - t0;
+    double tf = fv_monotonic_seconds() - t0;
     FVT_CHECK(r.rc == 0);
     clirun_free(&r);
     printf("%5d panels: flexvlm gust %.2f s (table %.2f s for %d k, 10 gradients +- %.2f s, turbulence %.2f s); "

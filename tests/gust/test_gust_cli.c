@@ -6,6 +6,7 @@
  * undeformed analyses of compare, and bad gust objects refused by key. */
 #include "fvtest.h"
 #include "../cli/clirun.h"
+#include "gust_example.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -31,24 +32,14 @@ static double num(const cJSON *o, const char *a, const char *b, const char *c)
 /* The example with its gust object replaced by gust (JSON text) into path. */
 static int make_case(const char *gust, const char *path)
 {
-    char src[1024];
-    char *text = fvt_read_file(fvt_source_path("examples/gust_goland.json", src, sizeof src));
-    cJSON *c = text ? cJSON_Parse(text) : NULL;
-    free(text);
+    cJSON *c = gust_example_read();
     if (!c)
         return -1;
     if (gust)
         cJSON_ReplaceItemInObject(c, "gust", cJSON_Parse(gust));
     else
         cJSON_DeleteItemFromObject(c, "gust");
-    char *out = cJSON_Print(c);
-    cJSON_Delete(c);
-    FILE *f = fopen(path, "w");
-    int rc = f && out && fputs(out, f) >= 0 ? 0 : -1;
-    if (f)
-        fclose(f);
-    free(out);
-    return rc;
+    return gust_example_write(c, path);
 }
 
 static cJSON *run_json(const char *gust, const char *tag, const char *extra)

@@ -22,16 +22,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static cJSON *read_json(const char *path)
-{
-    char *text = fvt_read_file(path);
-    cJSON *j = text ? cJSON_Parse(text) : NULL;
-    free(text);
-    if (!j)
-        fprintf(stderr, "cannot read %s\n", path);
-    return j;
-}
-
 static double num(const cJSON *o, const char *key)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
@@ -64,7 +54,7 @@ static int same_array(const cJSON *a, const cJSON *b)
 
 static int write_case(const char *src, const char *mode, const char *out)
 {
-    cJSON *c = read_json(src);
+    cJSON *c = fvt_read_json(src);
     if (!c)
         return 0;
     cJSON *solver = cJSON_GetObjectItemCaseSensitive(c, "solver");
@@ -115,7 +105,7 @@ static void run_mode(const char *dir, const char *example, const char *mode, cou
         monitor_krylov_lines += line[0] == '[' && strstr(line, "  krylov ") && !strstr(line, "refactorised");
     FVT_CHECK(fvp_wait(&mon, 30.0) == 0);
 
-    cJSON *a = read_json(local_json), *b = read_json(remote_json);
+    cJSON *a = fvt_read_json(local_json), *b = fvt_read_json(remote_json);
     FVT_CHECK(a && b);
     if (!a || !b) {
         cJSON_Delete(a);

@@ -26,16 +26,6 @@
 /* The guarantee of docs/SERVER.md ("A pool of servers", Failover). */
 #define FVS_MOVED_REL 1e-12
 
-static cJSON *read_json(const char *path)
-{
-    char *text = fvt_read_file(path);
-    cJSON *j = text ? cJSON_Parse(text) : NULL;
-    free(text);
-    if (!j)
-        fprintf(stderr, "cannot read %s\n", path);
-    return j;
-}
-
 static double num(const cJSON *o, const char *key)
 {
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
@@ -117,7 +107,7 @@ int main(int argc, char **argv)
     printf("killed mv-A at inc 1 it 3 under flexvlm-beam (resolve auto): moved to mv-B %s\n", moved ? "yes" : "NO");
     FVT_CHECK(moved);
 
-    cJSON *r = read_json(ref_json), *m = read_json(moved_json);
+    cJSON *r = fvt_read_json(ref_json), *m = fvt_read_json(moved_json);
     FVT_CHECK(r && m);
     if (r && m) {
         printf("iterations: in process %g, moved %g\n", num(r, "iterations"), num(m, "iterations"));
