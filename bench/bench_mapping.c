@@ -15,6 +15,8 @@
  *
  *   build-dir/bench/bench_mapping [--tps] [--radius R]
  */
+#include "flexvlm/clock.h"
+
 #include <flexvlm/mapping.h>
 
 #include <math.h>
@@ -22,13 +24,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* process CPU time (all threads): less disturbed than the wall clock by
  * other work on a shared machine */
@@ -65,12 +60,12 @@ static int run(const char *name, fv_rbf_kernel kernel, double radius, int ns, co
     o.support_radius = radius;
     fv_mapping *m;
     fv_error err;
-    double t0 = now_s(), c0 = cpu_s();
+    double t0 = fv_monotonic_seconds(), c0 = cpu_s();
     if (fv_mapping_create(&o, ns, xs, na, xa, &m, &err)) {
         fprintf(stderr, "bench_mapping: %s\n", err.msg);
         return 1;
     }
-    double t_build = now_s() - t0, c_build = cpu_s() - c0;
+    double t_build = fv_monotonic_seconds() - t0, c_build = cpu_s() - c0;
     fv_mapping_info info;
     fv_mapping_get_info(m, &info);
     double *us = malloc(sizeof(double) * 3 * ns), *fs = malloc(sizeof(double) * 3 * ns);
@@ -88,12 +83,12 @@ static int run(const char *name, fv_rbf_kernel kernel, double radius, int ns, co
     enum { REP = 21 };
     double td[REP], tf[REP], cd[REP], cf[REP];
     for (int r = 0; r < REP; r++) {
-        double a = now_s(), ca = cpu_s();
+        double a = fv_monotonic_seconds(), ca = cpu_s();
         fv_mapping_displace(m, us, ua, &err);
-        double b = now_s(), cb = cpu_s();
+        double b = fv_monotonic_seconds(), cb = cpu_s();
         fv_mapping_forces(m, fa, fs, &err);
         td[r] = b - a;
-        tf[r] = now_s() - b;
+        tf[r] = fv_monotonic_seconds() - b;
         cd[r] = cb - ca;
         cf[r] = cpu_s() - cb;
     }

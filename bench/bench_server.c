@@ -21,6 +21,7 @@
  */
 #include "flexvlm_client.h"
 #include "flexvlm_wire.h"
+#include "flexvlm/clock.h"
 
 #include <dds/dds.h>
 #include <math.h>
@@ -31,13 +32,6 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int cmp_d(const void *a, const void *b)
 {
@@ -180,7 +174,7 @@ static int echo_open(echo_client *e)
     e->r_rep = dds_create_reader(fvw_subscriber(e->pp, part), trep, qrep, NULL);
     e->ws = dds_create_waitset(e->pp);
     dds_waitset_attach(e->ws, dds_create_readcondition(e->r_rep, DDS_ANY_STATE), 0);
-    double t_end = now_s() + 10;
+    double t_end = fv_monotonic_seconds() + 10;
     for (;;) {
         dds_publication_matched_status_t a;
         dds_subscription_matched_status_t b;
@@ -188,7 +182,7 @@ static int echo_open(echo_client *e)
         dds_get_subscription_matched_status(e->r_rep, &b);
         if (a.current_count > 0 && b.current_count > 0)
             break;
-        if (now_s() > t_end)
+        if (fv_monotonic_seconds() > t_end)
             return 0;
         dds_sleepfor(DDS_MSECS(5));
     }
@@ -205,7 +199,7 @@ static double echo_once(echo_client *e, int n_panels, int n_strips, int n_nodes,
     e->req.case_handle = (uint64_t)n_panels;
     e->req.nodes._buffer = (double *)xyz;
     e->req.nodes._length = e->req.nodes._maximum = (uint32_t)(3 * n_nodes);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     dds_write(e->w_req, &e->req);
     for (;;) {
         void *buf[1] = { NULL };
@@ -215,10 +209,10 @@ static double echo_once(echo_client *e, int n_panels, int n_strips, int n_nodes,
             int mine = info.valid_data && r->seq == e->req.seq;
             dds_return_loan(e->r_rep, buf, 1);
             if (mine)
-                return now_s() - t0;
+                return fv_monotonic_seconds() - t0;
             continue;
         }
-        if (now_s() - t0 > 30)
+        if (fv_monotonic_seconds() - t0 > 30)
             return NAN;
         dds_waitset_wait(e->ws, NULL, 0, DDS_SECS(1));
     }
@@ -350,14 +344,14 @@ static void bench_head_of_line(fvc_client *c, char *self)
     }
     int cap = 200000, n = 0;
     double *t = malloc(sizeof(double) * (size_t)cap), worst = 0;
-    double t_end = now_s() + 60;
+    double t_end = fv_monotonic_seconds() + 60;
     int st = 0;
     dds_sleepfor(DDS_MSECS(1500));  /* let the hog connect and start solving */
-    while (n < cap && now_s() < t_end) {
+    while (n < cap && fv_monotonic_seconds() < t_end) {
         fvc_loads_info info;
-        double t0 = now_s();
+        double t0 = fv_monotonic_seconds();
         fvc_request_loads(c, ci.handle, 1, n, NULL, 0, NULL, NULL, &r, &info, &err);
-        t[n] = now_s() - t0;
+        t[n] = fv_monotonic_seconds() - t0;
         if (t[n] > worst)
             worst = t[n];
         n++;
@@ -438,15 +432,15 @@ static void bench_size(fvc_client *c, int n_chord, int n_span, int quick, row *o
                     xyz = x;
                 }
                 fvc_flow ff = { fl.alpha_deg, fl.speed, fl.density, fl.mach };
-                double t0 = now_s();
+                double t0 = fv_monotonic_seconds();
                 if (side == 0) {
                     fv_solver_solve(sol, xyz, &fl, &lr, &err);
-                    t[i] = now_s() - t0;
+                    t[i] = fv_monotonic_seconds() - t0;
                 } else {
                     fvc_loads_info info;
                     if (fvc_request_loads(c, ci.handle, 1, i, xyz, 3 * nn, &ff, &call, &r, &info, &err))
                         fprintf(stderr, "request: %s\n", err.msg);
-                    t[i] = now_s() - t0;
+                    t[i] = fv_monotonic_seconds() - t0;
                 }
             }
             (side ? out->srv : out->lib)[mode] = median(t, reps);
@@ -514,7 +508,7 @@ static int pool_round(const char *self, int n_servers, const char *workers, int 
     int seen = 0, failed = 0;
     if (fvc_connect(&o, &c, &err) == FV_OK) {
         fvc_server_info pool[8];
-        for (double t_end = now_s() + 20.0; now_s() < t_end && seen != n_servers;) {
+        for (double t_end = fv_monotonic_seconds() + 20.0; fv_monotonic_seconds() < t_end && seen != n_servers;) {
             fvc_pool_list(c, pool, 8, &seen);
             if (seen != n_servers)
                 dds_sleepfor(DDS_MSECS(50));
@@ -530,7 +524,7 @@ static int pool_round(const char *self, int n_servers, const char *workers, int 
     for (int s = 0; s < n_servers; s++)
         cpu0[s] = cpu_seconds(srv[s]);
     pid_t kids[8];
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     for (int k = 0; !failed && k < n_clients; k++) {
         char ks[16], ms[16];
         snprintf(ks, sizeof ks, "%d", k);
@@ -543,7 +537,7 @@ static int pool_round(const char *self, int n_servers, const char *workers, int 
         waitpid(kids[k], &st, 0);
         failed += !(WIFEXITED(st) && WEXITSTATUS(st) == 0);
     }
-    double dt = now_s() - t0;
+    double dt = fv_monotonic_seconds() - t0;
     printf("%d server(s): %d clients x %d requests in %.2f s = %.0f replies/s (incl. client start-up); "
            "failed clients %d; server CPU s:", n_servers, n_clients, m, dt, n_clients * m / dt, failed);
     for (int s = 0; s < n_servers; s++)
@@ -631,7 +625,7 @@ int main(int argc, char **argv)
     int n_clients = 8, m = quick ? 20 : 200;
     printf("\n%d concurrent clients, %d requests each (1000 panels, each its own alpha):\n", n_clients, m);
     pid_t kids[8];
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     for (int k = 0; k < n_clients; k++) {
         char ks[16], ms[16];
         snprintf(ks, sizeof ks, "%d", k);
@@ -645,7 +639,7 @@ int main(int argc, char **argv)
         waitpid(kids[k], &st, 0);
         failed += !(WIFEXITED(st) && WEXITSTATUS(st) == 0);
     }
-    double dt = now_s() - t0;
+    double dt = fv_monotonic_seconds() - t0;
     printf("%d clients x %d requests in %.2f s (%.0f replies/s incl. start-up), clients with a lost or "
            "misrouted reply: %d\n", n_clients, m, dt, n_clients * m / dt, failed);
     kill(srv, SIGTERM);

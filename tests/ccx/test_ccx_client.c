@@ -7,6 +7,7 @@
  * the call timeout, partial JSON with the error kept). */
 #include "driver.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <cjson/cJSON.h>
 #include <signal.h>
@@ -15,13 +16,6 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static double num(const cJSON *j, const char *key)
 {
@@ -67,10 +61,10 @@ int main(void)
     snprintf(out_fail, sizeof out_fail, "%s/fail.json", dir);
 
     /* No server at all: a clear failure after the connect timeout. */
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     const char *noserver[] = {FVCCX_CLIENT_EXE, case_path, "--connect-timeout", "1", "--quiet", NULL};
     int st = run(noserver, 60);
-    printf("no server: exit %d after %.1f s\n", st, now_s() - t0);
+    printf("no server: exit %d after %.1f s\n", st, fv_monotonic_seconds() - t0);
     FVT_CHECK(st == 1);
 
     /* ccx missing: refused before connecting. */
@@ -86,13 +80,13 @@ int main(void)
     FVT_CHECK(chdir(dir) == 0);
     const char *dds[] = {FVCCX_CLIENT_EXE, case_path, "--json", out_dds, "--name", "test-ccx-client",
                          "--connect-timeout", "30", "--work-dir", "jobs/relative", NULL};
-    t0 = now_s();
+    t0 = fv_monotonic_seconds();
     st = run(dds, 240);
-    double t_dds = now_s() - t0;
+    double t_dds = fv_monotonic_seconds() - t0;
     const char *inproc[] = {FLEXVLM_CLI_EXE, "coupled", case_path, "--json", out_inp, "--quiet", NULL};
-    t0 = now_s();
+    t0 = fv_monotonic_seconds();
     int st2 = run(inproc, 240);
-    printf("client-server exit %d (%.2f s), in-process exit %d (%.2f s)\n", st, t_dds, st2, now_s() - t0);
+    printf("client-server exit %d (%.2f s), in-process exit %d (%.2f s)\n", st, t_dds, st2, fv_monotonic_seconds() - t0);
     FVT_CHECK(st == 0 && st2 == 0);
 
     cJSON *a = fvt_load_json(out_dds), *b = fvt_load_json(out_inp);
@@ -132,12 +126,12 @@ int main(void)
         seen = strncmp(line, "inc 1/", 6) == 0;
     FVT_CHECK(seen);
     fvp_signal(&srv, SIGKILL);
-    t0 = now_s();
+    t0 = fv_monotonic_seconds();
     while (fvp_read_line(&cl, line, sizeof line, 30.0)) {
     }
     st = fvp_wait(&cl, 60);
     fvp_wait(&srv, 10);
-    printf("server killed: client exit %d after %.1f s\n", st, now_s() - t0);
+    printf("server killed: client exit %d after %.1f s\n", st, fv_monotonic_seconds() - t0);
     FVT_CHECK(st == 1);
     cJSON *f = fvt_load_json(out_fail);
     FVT_CHECK(f != NULL);

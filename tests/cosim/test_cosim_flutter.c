@@ -11,6 +11,7 @@
 #include "driver.h"
 #include "fvtest.h"
 #include "../flutter/goland_case.h"
+#include "flexvlm/clock.h"
 
 #include <cjson/cJSON.h>
 #include <stdio.h>
@@ -21,17 +22,10 @@
 
 static char dir[] = "/tmp/fvcflXXXXXX";
 
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 /* Runs a program to its end (stdout drained); its exit status. */
 static int run(const char *const *argv, double *seconds)
 {
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     fvp_child c;
     if (!fvp_spawn(&c, (char *const *)argv, 1))
         return -1;
@@ -40,7 +34,7 @@ static int run(const char *const *argv, double *seconds)
         ;
     int rc = fvp_wait(&c, 120.0);
     if (seconds)
-        *seconds = now_s() - t0;
+        *seconds = fv_monotonic_seconds() - t0;
     return rc;
 }
 

@@ -11,6 +11,7 @@
 #include "fvtest.h"
 #include "flexvlm/beam.h"
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -29,13 +30,6 @@ typedef struct {
     int rc, converged, total, n_inc, per_inc[64];
     double CL, CL_rigid, tip, seconds;
 } outcome;
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void run_one(const fv_case *c0, const fv_mesh *m, const method *me, outcome *o)
 {
@@ -57,13 +51,13 @@ static void run_one(const fv_case *c0, const fv_mesh *m, const method *me, outco
     memset(&st, 0, sizeof st);
     fv_coupled_result r;
     memset(&r, 0, sizeof r);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = fv_solver_create(&c, m, &s, &err);
     if (rc == FV_OK)
         rc = fv_beam_structure_create(&c, m, NULL, &st, &err);
     if (rc == FV_OK)
         rc = fv_coupled_run(&c, m, fv_aero_solver_fn, s, &st, NULL, &r, &err);
-    o->seconds = now_s() - t0;
+    o->seconds = fv_monotonic_seconds() - t0;
     o->rc = rc;
     if (rc != FV_OK)
         printf("  %s: %s\n", me->label, err.msg);

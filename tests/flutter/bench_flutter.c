@@ -5,17 +5,11 @@
 #include "../cli/clirun.h"
 #include "fvtest.h"
 #include "goland_case.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void library(void)
 {
@@ -35,13 +29,13 @@ static void library(void)
     fv_gaf g;
     fv_flutter_result r;
     int reps = 20, ok = fv_mesh_build(&c, &m, &err) == FV_OK && fv_beam_structure_create(&c, &m, NULL, &st, &err) == FV_OK;
-    double t0 = now();
+    double t0 = fv_monotonic_seconds();
     for (int i = 0; ok && i < reps; i++) {
         if (i)
             fv_modes_free(&md);
         ok = fv_beam_structure_modes(&st, 8, &md, &err) == FV_OK;
     }
-    double t_modes = (now() - t0) / reps;
+    double t_modes = (fv_monotonic_seconds() - t0) / reps;
     double ks[FV_FLUTTER_MAX_K];
     int nk = ok ? fv_default_reduced_frequencies(md.omega[7], 0.5 * c.c_ref, 50.0, ks, FV_FLUTTER_MAX_K) : 0;
     ok = ok && fv_gaf_alloc(&g, 8, nk, &err) == FV_OK;
@@ -49,10 +43,10 @@ static void library(void)
     if (ok) {
         memcpy(g.k, ks, (size_t)nk * sizeof *ks);
         g.b_ref = 0.5 * c.c_ref;
-        t0 = now();
+        t0 = fv_monotonic_seconds();
         for (int i = 0; ok && i < reps; i++)
             ok = fv_strip_gaf(NULL, &m, m.xyz, &md, &g, &err) == FV_OK;
-        t_gaf = (now() - t0) / reps;
+        t_gaf = (fv_monotonic_seconds() - t0) / reps;
         fv_flutter_options o;
         fv_flutter_options_default(&o);
         o.density = c.flow.density;
@@ -61,13 +55,13 @@ static void library(void)
         o.v_step = 10; /* 20 speeds */
         for (int meth = 0; ok && meth < 2; meth++) {
             o.method = meth ? FV_FLUTTER_G : FV_FLUTTER_PK;
-            t0 = now();
+            t0 = fv_monotonic_seconds();
             for (int i = 0; ok && i < reps; i++) {
                 ok = fv_flutter_solve(&md, &g, &o, &r, &err) == FV_OK && r.n_speeds == 20;
                 if (i < reps - 1 || !ok)
                     fv_flutter_result_free(&r);
             }
-            *(meth ? &t_g : &t_pk) = (now() - t0) / reps;
+            *(meth ? &t_g : &t_pk) = (fv_monotonic_seconds() - t0) / reps;
             if (ok) {
                 printf("  %s: flutter %.3f m/s, %.3f rad/s\n", meth ? "g" : "p-k", r.flutter_speed, r.flutter_omega);
                 fv_flutter_result_free(&r);
@@ -105,9 +99,9 @@ static void command(void)
             snprintf(args, sizeof args, "flutter '%s' --quiet --out '%s/out'", casep, clirun_dir());
         else
             snprintf(args, sizeof args, "flutter '%s' --quiet --json '%s/r.json'", i ? cmp : casep, clirun_dir());
-        double t0 = now();
+        double t0 = fv_monotonic_seconds();
         clirun_result r = clirun(exe, args);
-        double t = now() - t0;
+        double t = fv_monotonic_seconds() - t0;
         FVT_CHECK(r.rc == 0);
         printf("flexvlm flutter goland (%s): %.3f s wall   %s", what[i], t, r.out);
         clirun_free(&r);

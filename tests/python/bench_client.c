@@ -7,6 +7,7 @@
  * {"median_s": ..., "p90_s": ..., "n": ...} on standard output. Nothing is
  * asserted (a benchmark). */
 #include "flexvlm_client.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,13 +15,6 @@
 #include <time.h>
 
 #define WARMUP 10 /* as bench_python.py */
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int cmp_d(const void *a, const void *b)
 {
@@ -67,9 +61,9 @@ int main(int argc, char **argv)
         if (changed)
             for (int i = 0; i < ci.n_nodes; i++)
                 x[3 * i + 2] = ci.nodes[3 * i + 2] + 1e-4 * (k + 1) * ci.nodes[3 * i + 1];
-        double t0 = now_s();
+        double t0 = fv_monotonic_seconds();
         rc = fvc_request_loads(c, ci.handle, 1, k + 1, x, 3 * ci.n_nodes, NULL, NULL, &r, NULL, &err);
-        t[k] = now_s() - t0;
+        t[k] = fv_monotonic_seconds() - t0;
     }
     if (rc != FV_OK)
         fprintf(stderr, "bench_client: %s\n", err.msg);

@@ -87,7 +87,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
     fv_results r;
     memset(&r, 0, sizeof r);
     int bad = 0, done = 0;
-    double t0 = rel_now();
+    double t0 = fv_monotonic_seconds();
     const double *xyz = NULL;
     for (int k = 0; k < n_req; k++) {
         fvc_flow flow = { ci.alpha_deg, ci.speed, ci.density, ci.mach }, *fl = NULL;
@@ -100,7 +100,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
         }
         fvc_loads_info info;
         int rc = fvc_request_loads(c, ci.handle, 1, k, xyz, xyz ? 3 * nn : 0, fl, &call, &r, &info, &err);
-        double t = rel_now();
+        double t = fv_monotonic_seconds();
         if (rc) {
             fprintf(stderr, "[%s] request %d: %s\n", tag, k, err.msg);
             bad++;
@@ -133,7 +133,7 @@ static int run_load(const char *tag, int seed, int nc, int ns, int n_req, int ch
         }
         (void)t;
     }
-    double wall = rel_now() - t0;
+    double wall = fv_monotonic_seconds() - t0;
     write_latencies(lat_path, lat, done);
     double p50 = rel_percentile(lat, done, 50), p90 = rel_percentile(lat, done, 90),
            p99 = rel_percentile(lat, done, 99), pmax = rel_percentile(lat, done, 100);

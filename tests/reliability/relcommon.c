@@ -10,13 +10,6 @@
 #include <time.h>
 #include <unistd.h>
 
-double rel_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 void rel_single_thread_blas(char **argv)
 {
     const char *v = getenv("OPENBLAS_NUM_THREADS");

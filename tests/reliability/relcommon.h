@@ -7,8 +7,8 @@
 
 #include <stddef.h>
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
-double rel_now(void);
 /* Re-executes this program with OPENBLAS_NUM_THREADS=1 unless it is set so:
  * OpenBLAS reads it when it loads, and only single-threaded BLAS gives the
  * same bits as the (single-threaded) server, so a driver that compares with

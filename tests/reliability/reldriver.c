@@ -49,21 +49,21 @@ int rel_spawn_load_lat(fvp_child *c, const char *tag, int seed, int nc, int ns, 
 
 int rel_wait_line(fvp_child *c, const char *want, double timeout)
 {
-    double deadline = rel_now() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     char line[512];
-    while (rel_now() < deadline)
-        if (fvp_read_line(c, line, sizeof line, deadline - rel_now()) && strcmp(line, want) == 0)
+    while (fv_monotonic_seconds() < deadline)
+        if (fvp_read_line(c, line, sizeof line, deadline - fv_monotonic_seconds()) && strcmp(line, want) == 0)
             return 1;
     return 0;
 }
 
 int rel_read_done(fvp_child *c, rel_done *d, double timeout)
 {
-    double deadline = rel_now() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     char line[512];
     memset(d, 0, sizeof *d);
-    while (rel_now() < deadline) {
-        if (!fvp_read_line(c, line, sizeof line, deadline - rel_now()))
+    while (fv_monotonic_seconds() < deadline) {
+        if (!fvp_read_line(c, line, sizeof line, deadline - fv_monotonic_seconds()))
             return 0;
         if (sscanf(line, "done %d %d %lf %lf %lf %lf %lf", &d->n, &d->bad, &d->p50, &d->p90, &d->p99, &d->max,
                    &d->wall) == 7)

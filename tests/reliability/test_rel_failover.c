@@ -98,7 +98,7 @@ int main(void)
     if (victim < 0)
         victim = 0;
     fvp_signal(&srv[victim], SIGKILL);
-    double t_kill = rel_now();
+    double t_kill = fv_monotonic_seconds();
     FVT_CHECK(fvp_wait(&srv[victim], 10.0) == 128 + SIGKILL);
     fvp_signal(&cl[0], SIGCONT);
     int moved = 0, restarted = 0;
@@ -109,7 +109,7 @@ int main(void)
     }
     int st = fvp_wait(&cl[0], 60.0);
     printf("victim: server %s killed at inc 1 it 3; client exit %d %.2f s after the kill, moved %d, "
-           "restart claimed %d\n", ids[victim], st, rel_now() - t_kill, moved, restarted);
+           "restart claimed %d\n", ids[victim], st, fv_monotonic_seconds() - t_kill, moved, restarted);
     FVT_CHECK(st == 0 && moved && !restarted);
     for (int i = 1; i < 3; i++) {
         while (fvp_read_line(&cl[i], line, sizeof line, 120.0)) {
@@ -130,12 +130,12 @@ int main(void)
             fvp_signal(&srv[i], SIGKILL);
             fvp_wait(&srv[i], 10.0);
         }
-    t_kill = rel_now();
+    t_kill = fv_monotonic_seconds();
     fvp_signal(&cl[3], SIGCONT);
     while (fvp_read_line(&cl[3], line, sizeof line, 60.0)) {
     }
     st = fvp_wait(&cl[3], 60.0);
-    double t_fail = rel_now() - t_kill;
+    double t_fail = fv_monotonic_seconds() - t_kill;
     cJSON *f = fvt_load_json(js[3]);
     const cJSON *e = f ? cJSON_GetObjectItemCaseSensitive(f, "error") : NULL;
     printf("all servers killed: client exit %d after %.2f s: %s\n", st, t_fail,

@@ -57,8 +57,8 @@ static void check_inflight(fvc_client *c, const fvc_case_info *ci)
     }
     int ok = 0, limited = 0, got = 0;
     char msg[FV_ERROR_MSG_LEN] = "";
-    double deadline = rel_now() + 60.0;
-    while (got < 8 && rel_now() < deadline) {
+    double deadline = fv_monotonic_seconds() + 60.0;
+    while (got < 8 && fv_monotonic_seconds() < deadline) {
         flexvlm_LoadsReply rep;
         memset(&rep, 0, sizeof rep);
         void *buf[1] = { &rep };

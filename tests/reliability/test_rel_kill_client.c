@@ -40,16 +40,16 @@ int main(void)
     FVT_CHECK(st.cache_bytes > bytes_before);
 
     fvp_signal(&victim, SIGKILL);
-    double t_kill = rel_now();
+    double t_kill = fv_monotonic_seconds();
     FVT_CHECK(fvp_wait(&victim, 10.0) == 128 + SIGKILL);
     /* One case (the survivor's, while it runs) or none left, one client
      * fewer; the victim's case is gone within a few leases. */
     int freed = 0;
     double t_freed = 0;
-    while (rel_now() - t_kill < 4.0 * FVW_LEASE_SEC + 5.0) {
+    while (fv_monotonic_seconds() - t_kill < 4.0 * FVW_LEASE_SEC + 5.0) {
         if (fvc_server_status(watch, &st, 1, 1.0, NULL) == 0 && st.clients <= 2 && st.cases <= 1) {
             freed = 1;
-            t_freed = rel_now() - t_kill;
+            t_freed = fv_monotonic_seconds() - t_kill;
             break;
         }
     }

@@ -118,7 +118,7 @@ static int run_phase(fvp_child *srv, const char *phase, int n, int r, int nc, in
 {
     run_client cl[MAX_CLIENTS];
     memset(cl, 0, sizeof cl);
-    double t0 = rel_now();
+    double t0 = fv_monotonic_seconds();
     int ok = 1;
     for (int i = 0; i < n; i++) {
         char tag[40];
@@ -127,7 +127,7 @@ static int run_phase(fvp_child *srv, const char *phase, int n, int r, int nc, in
         ok &= rel_spawn_load_lat(&cl[i].ch, tag, seed0 + i, nc, ns, r, 1, cl[i].lat);
     }
     int left = n;
-    while (left > 0 && rel_now() - t0 < timeout && !server_gone(srv)) {
+    while (left > 0 && fv_monotonic_seconds() - t0 < timeout && !server_gone(srv)) {
         sample(w, ws, budget);
         for (int i = 0; i < n; i++) {
             if (cl[i].finished)
@@ -144,7 +144,7 @@ static int run_phase(fvp_child *srv, const char *phase, int n, int r, int nc, in
             }
         }
     }
-    *wall = rel_now() - t0;
+    *wall = fv_monotonic_seconds() - t0;
     for (int i = 0; i < n; i++) {
         if (!cl[i].finished) {
             if (!server_died)
@@ -258,9 +258,9 @@ int main(int argc, char **argv)
         FVT_CHECK(rel_spawn_load_lat(&bigc, "big", 3, BNC, BNS, BR, 0, blat));
         /* Small clients start once the big case's first factorisation is
          * running, and make fewer requests, so that they overlap it. */
-        double tw = rel_now();
+        double tw = fv_monotonic_seconds();
         fvc_server_info st;
-        while (rel_now() - tw < 120.0)
+        while (fv_monotonic_seconds() - tw < 120.0)
             if (fvc_server_status(w, &st, 1, 1.0, NULL) == 0 && st.cases >= 1 && (st.busy_workers >= 1 || st.solves > 0))
                 break;
         int R2 = R / 4 > 10 ? R / 4 : 10;

@@ -50,12 +50,12 @@ int main(int argc, char **argv)
     fvp_child srv, cl;
     FVT_CHECK(fvd_start_server(&srv, "rel-restart-1", NULL));
     const char *plain[] = { FVREL_BEAM_EXE, case_path, "--json", out1, "--connect-timeout", "30", NULL };
-    double t0 = rel_now();
+    double t0 = fv_monotonic_seconds();
     FVT_CHECK(fvp_spawn(&cl, (char *const *)plain, 1));
     while (fvp_read_line(&cl, line, sizeof line, 120.0)) {
     }
     int st = fvp_wait(&cl, 60.0);
-    printf("uninterrupted run: exit %d in %.2f s\n", st, rel_now() - t0);
+    printf("uninterrupted run: exit %d in %.2f s\n", st, fv_monotonic_seconds() - t0);
     FVT_CHECK(st == 0);
     FVT_CHECK(fvd_stop_server(&srv) == 0);
 
@@ -70,16 +70,16 @@ int main(int argc, char **argv)
         seen += strncmp(line, "inc 1/", 6) == 0;
     FVT_CHECK(seen == 3);
     fvp_signal(&srv, SIGKILL);
-    double t_kill = rel_now();
+    double t_kill = fv_monotonic_seconds();
     FVT_CHECK(fvp_wait(&srv, 10.0) == 128 + SIGKILL);
     struct timespec pause = { (time_t)delay, (long)(1e9 * (delay - (double)(time_t)delay)) };
     nanosleep(&pause, NULL);
     FVT_CHECK(fvd_start_server(&srv, "rel-restart-2", NULL));
-    double t_restart = rel_now() - t_kill, t_next = -1;
+    double t_restart = fv_monotonic_seconds() - t_kill, t_next = -1;
     int reconnected = 0;
     while (fvp_read_line(&cl, line, sizeof line, 120.0)) {
         if (t_next < 0 && strncmp(line, "inc ", 4) == 0)
-            t_next = rel_now() - t_kill;
+            t_next = fv_monotonic_seconds() - t_kill;
         if (strstr(line, "server restarted: case re-opened 1 time(s) on rel-restart-2"))
             reconnected = 1;
         if (strstr(line, "moved") || strstr(line, "went away"))
@@ -88,7 +88,7 @@ int main(int argc, char **argv)
     st = fvp_wait(&cl, 60.0);
     printf("killed run: server killed at inc 1 it 3, new server %.2f s later, next iteration %.2f s after the "
            "kill, client exit %d after %.2f s, reconnect reported %d\n",
-           t_restart, t_next, st, rel_now() - t_kill, reconnected);
+           t_restart, t_next, st, fv_monotonic_seconds() - t_kill, reconnected);
     FVT_CHECK(st == 0);
     FVT_CHECK(reconnected == 1);
     FVT_CHECK(fvd_stop_server(&srv) == 0);

@@ -46,7 +46,7 @@ int main(void)
     const char *argv[] = { rel_client_exe(), "stall", "10", "100", "16", NULL };
     FVT_CHECK(fvp_spawn(&stall, (char *const *)argv, 1));
     FVT_CHECK(rel_wait_line(&stall, "sent", 60.0));
-    double t0 = rel_now();
+    double t0 = fv_monotonic_seconds();
     FVT_CHECK(run_good("beside stalled client", &during));
     double bound = 2000.0 + 5.0 * base.max;
     printf("worst latency beside the stalled client %.1f ms (bound %.1f ms)\n", during.max, bound);
@@ -55,7 +55,7 @@ int main(void)
     /* The server worked through the stalled client's requests as well. */
     fvc_server_info st;
     int drained = 0;
-    while (rel_now() - t0 < 120.0 && !drained)
+    while (fv_monotonic_seconds() - t0 < 120.0 && !drained)
         drained = fvc_server_status(watch, &st, 1, 1.0, NULL) == 0 && st.queued == 0 && st.busy_workers == 0;
     printf("server drained: %d (queued %d, busy %d, solves %llu)\n", drained, st.queued, st.busy_workers,
            (unsigned long long)st.solves);

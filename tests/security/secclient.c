@@ -13,6 +13,7 @@
 
 #include "flexvlm_client.h"
 #include "flexvlm/flexvlm.h"
+#include "flexvlm/clock.h"
 
 static char *read_text(const char *path)
 {
@@ -93,17 +94,16 @@ int main(int argc, char **argv)
     fv_error err;
     fv_error_clear(&err);
     fvc_client *c = NULL;
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    double t0 = fv_monotonic_seconds();
     int rc = fvc_connect(&o, &c, &err);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double t1 = fv_monotonic_seconds();
     if (rc) {
         printf("connect failed %s\n", err.msg);
         free(json);
         return 3;
     }
     printf("connect ok\nclient_id %s\nconnect_ms %.1f\n", fvc_client_id_hex(c),
-           1e3 * ((double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)));
+           1e3 * (t1 - t0));
     fvc_call call = { 10.0, 1 };
     fvc_case_info ci;
     memset(&ci, 0, sizeof ci);

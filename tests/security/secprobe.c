@@ -21,18 +21,12 @@
 #include <dds/dds.h>
 #include "flexvlm_types.h"
 #include "flexvlm_wire.h"
+#include "flexvlm/clock.h"
 
 #define MAX_CLIENTS 16
 
 static volatile sig_atomic_t stop_flag = 0;
 static void on_signal(int sig) { (void)sig; stop_flag = 1; }
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int parse_id(const char *hex, uint8_t id[16])
 {
@@ -132,13 +126,13 @@ static int run_server(int domain, double secs)
     dds_waitset_attach(ws, rc, 0);
     printf("ready 1\n");
     fflush(stdout);
-    double t0 = now_s(), last_status = -1.0;
-    while (!stop_flag && now_s() - t0 < secs) {
-        if (now_s() - last_status > 0.5) {
+    double t0 = fv_monotonic_seconds(), last_status = -1.0;
+    while (!stop_flag && fv_monotonic_seconds() - t0 < secs) {
+        if (fv_monotonic_seconds() - last_status > 0.5) {
             status.requests = (unsigned long long)total;
-            status.uptime = now_s() - t0;
+            status.uptime = fv_monotonic_seconds() - t0;
             dds_write(st, &status);
-            last_status = now_s();
+            last_status = fv_monotonic_seconds();
         }
         dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
         void *buf[8] = { NULL };
@@ -202,8 +196,8 @@ static int cmp_double(const void *a, const void *b)
 
 static int wait_matched(dds_entity_t wr, dds_entity_t rd, double timeout)
 {
-    double t0 = now_s();
-    while (now_s() - t0 < timeout) {
+    double t0 = fv_monotonic_seconds();
+    while (fv_monotonic_seconds() - t0 < timeout) {
         dds_publication_matched_status_t pm;
         dds_subscription_matched_status_t sm;
         if (dds_get_publication_matched_status(wr, &pm) == 0 && pm.current_count > 0 &&
@@ -223,7 +217,7 @@ static int run_client(int domain, const char *hex, int n, double timeout)
         return 2;
     }
     fvw_client_partition(id, part);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     dds_entity_t pp = make_participant(domain);
     if (pp < 0)
         return 3;
@@ -240,7 +234,7 @@ static int run_client(int domain, const char *hex, int n, double timeout)
         dds_delete(pp);
         return 5;
     }
-    printf("matched 1\nhandshake_ms %.1f\n", 1e3 * (now_s() - t0));
+    printf("matched 1\nhandshake_ms %.1f\n", 1e3 * (fv_monotonic_seconds() - t0));
     fflush(stdout);
     double *rtt = calloc((size_t)n, sizeof *rtt);
     int got = 0, wrong = 0;
@@ -254,11 +248,11 @@ static int run_client(int domain, const char *hex, int n, double timeout)
         rq.seq = (uint64_t)s;
         rq.increment = 1;
         rq.iteration = s;
-        double ts = now_s();
+        double ts = fv_monotonic_seconds();
         if (dds_write(wr, &rq) < 0)
             break;
         int done = 0;
-        while (!done && now_s() - ts < timeout) {
+        while (!done && fv_monotonic_seconds() - ts < timeout) {
             dds_waitset_wait(ws, NULL, 0, DDS_MSECS(50));
             void *buf[4] = { NULL };
             dds_sample_info_t info[4];
@@ -277,7 +271,7 @@ static int run_client(int domain, const char *hex, int n, double timeout)
         }
         if (!done)
             break;
-        rtt[got++] = now_s() - ts;
+        rtt[got++] = fv_monotonic_seconds() - ts;
     }
     printf("replies %d\nwrong %d\n", got, wrong);
     if (got > 0) {
@@ -312,13 +306,13 @@ static int run_snoop(int domain, const char *read_hex, const char *write_hex, do
     dds_entity_t wr = make_writer(pp, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, request_partition(), fvw_qos_request(), "request_writer");
     dds_entity_t st = make_reader(pp, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_service(), fvw_qos_presence(), "status_reader");
     long received = 0, status_seen = 0, written = 0, wmatched = 0;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     /* SECPROBE_SEQ0: first sequence number written (the id-spoofing
      * experiment of docs/SECURITY.md pre-empts a victim's future seqs) */
     const char *seq0 = getenv("SECPROBE_SEQ0");
     uint64_t seq = seq0 && *seq0 ? strtoull(seq0, NULL, 10) : 1000;
     for (;;) {
-        double t = now_s() - t0;
+        double t = fv_monotonic_seconds() - t0;
         if (stop_flag || t >= max_secs)
             break;
         if (t >= secs && (max_secs <= secs || (status_seen > 0 && wmatched > 0)))
@@ -371,8 +365,8 @@ static int run_monitor(int domain, double secs)
     dds_entity_t rr = make_reader(pp, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, part, fvw_qos_reply(), "reply_reader");
     (void)it; (void)wr; (void)sw; (void)rr;
     long seen = 0;
-    double t0 = now_s();
-    while (st >= 0 && !stop_flag && now_s() - t0 < secs && seen < 3) {
+    double t0 = fv_monotonic_seconds();
+    while (st >= 0 && !stop_flag && fv_monotonic_seconds() - t0 < secs && seen < 3) {
         void *buf[4] = { NULL };
         dds_sample_info_t info[4];
         int m = dds_take(st, buf, info, 4, 4);

@@ -1,5 +1,6 @@
 /* Child process helpers of the security tests (see secproc.h). */
 #include "secproc.h"
+#include "flexvlm/clock.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -18,13 +19,6 @@ static void sleep_ms(int ms)
 {
     struct timespec ts = { ms / 1000, (long)(ms % 1000) * 1000000L };
     nanosleep(&ts, NULL);
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 pid_t sp_spawn_env(const char *config, const char *out_path, char *const argv[], char *const extra_env[])
@@ -67,7 +61,7 @@ int sp_wait(pid_t pid, double timeout_s)
 {
     if (pid <= 0)
         return -1;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     for (;;) {
         int st;
         pid_t r = waitpid(pid, &st, WNOHANG);
@@ -75,7 +69,7 @@ int sp_wait(pid_t pid, double timeout_s)
             return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
         if (r < 0)
             return -1;
-        if (now_s() - t0 > timeout_s) {
+        if (fv_monotonic_seconds() - t0 > timeout_s) {
             kill(pid, SIGKILL);
             waitpid(pid, &st, 0);
             return -2;
@@ -142,9 +136,9 @@ const char *sp_word(const char *path, const char *key, char *buf, size_t n)
 
 int sp_wait_for_line(const char *path, const char *key, double timeout_s)
 {
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     char rest[1024];
-    while (now_s() - t0 < timeout_s) {
+    while (fv_monotonic_seconds() - t0 < timeout_s) {
         if (find_line(path, key, rest, sizeof rest))
             return 1;
         sleep_ms(20);
@@ -218,7 +212,7 @@ int sp_mkdirs(const char *dir)
 
 int sp_wait_for_text(const char *path, const char *needle, double timeout_s)
 {
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     do {
         FILE *f = fopen(path, "r");
         if (f) {
@@ -231,7 +225,7 @@ int sp_wait_for_text(const char *path, const char *needle, double timeout_s)
                 return 1;
         }
         sleep_ms(20);
-    } while (now_s() - t0 < timeout_s);
+    } while (fv_monotonic_seconds() - t0 < timeout_s);
     return 0;
 }
 

@@ -27,16 +27,10 @@
 
 #include "fvtest.h"
 #include "secproc.h"
+#include "flexvlm/clock.h"
 
 #define DOMAIN_SECURE 216
 #define DOMAIN_PLAIN 217
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 typedef struct {
     long packets, bytes, marker_hits, topic_hits, handshake_topic_hits;
@@ -126,8 +120,8 @@ static void sniff(int fd, int domain, const char *marker, double secs, capture *
 {
     unsigned lo = 7400u + 250u * (unsigned)domain, hi = lo + 249u;
     unsigned char buf[70000];
-    double t_end = now_s() + secs;
-    while (now_s() < t_end) {
+    double t_end = fv_monotonic_seconds() + secs;
+    while (fv_monotonic_seconds() < t_end) {
         struct pollfd pfd = { fd, POLLIN, 0 };
         if (poll(&pfd, 1, 50) <= 0)
             continue;

@@ -1,6 +1,7 @@
 /* Test-driver steps shared by the server integration tests (driver.h). */
 #include "driver.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <signal.h>
 #include <stdlib.h>
@@ -34,19 +35,12 @@ fvc_client *fvd_connect(const char *name, double timeout)
     return c;
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int fvd_wait_status(fvc_client *c, int want_cases, int want_clients, double timeout, fvc_server_info *st)
 {
-    double deadline = now_s() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     fv_error err;
     memset(st, 0, sizeof *st);
-    while (now_s() < deadline) {
+    while (fv_monotonic_seconds() < deadline) {
         if (fvc_server_status(c, st, 1, 1.0, &err) == 0 && st->cases == want_cases &&
             (want_clients < 0 || st->clients == want_clients))
             return 1;

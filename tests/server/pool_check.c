@@ -1,18 +1,12 @@
 /* Steps shared by the server pool tests (see pool_check.h). */
 #include "pool_check.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <dds/dds.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 void fvpc_work(fvc_client *c, const char *json, int *n_sent, double *worst_gamma)
 {
@@ -67,8 +61,8 @@ int fvpc_pool_size(fvc_client *c, fvc_server_info *pool, int max)
  * reports that many peers). */
 int fvpc_wait_pool(fvc_client *c, int want, int peers_each, double timeout, fvc_server_info *pool)
 {
-    double deadline = now_s() + timeout;
-    while (now_s() < deadline) {
+    double deadline = fv_monotonic_seconds() + timeout;
+    while (fv_monotonic_seconds() < deadline) {
         int n = fvpc_pool_size(c, pool, 8), ok = n == want;
         for (int i = 0; ok && peers_each >= 0 && i < n; i++) {
             int commas = 0;

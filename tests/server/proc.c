@@ -1,6 +1,7 @@
 /* Process helpers of the server integration tests (see proc.h). */
 #include "proc.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <errno.h>
 #include <poll.h>
@@ -11,13 +12,6 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int fvp_spawn(fvp_child *c, char *const argv[], int capture)
 {
@@ -50,7 +44,7 @@ int fvp_spawn(fvp_child *c, char *const argv[], int capture)
 
 int fvp_read_line(fvp_child *c, char *line, int n, double timeout)
 {
-    double deadline = now_s() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     for (;;) {
         char *nl = memchr(c->buf, '\n', (size_t)c->len);
         if (nl) {
@@ -60,7 +54,7 @@ int fvp_read_line(fvp_child *c, char *line, int n, double timeout)
             c->len -= k + 1;
             return 1;
         }
-        double left = deadline - now_s();
+        double left = deadline - fv_monotonic_seconds();
         if (left <= 0 || c->out_fd < 0 || c->len >= (int)sizeof c->buf - 1)
             return 0;
         struct pollfd p = { c->out_fd, POLLIN, 0 };
@@ -75,13 +69,13 @@ int fvp_read_line(fvp_child *c, char *line, int n, double timeout)
 
 int fvp_wait(fvp_child *c, double timeout)
 {
-    double deadline = now_s() + timeout;
+    double deadline = fv_monotonic_seconds() + timeout;
     int st = 0;
     for (;;) {
         pid_t r = waitpid(c->pid, &st, WNOHANG);
         if (r == c->pid)
             break;
-        if (now_s() > deadline) {
+        if (fv_monotonic_seconds() > deadline) {
             kill(c->pid, SIGKILL);
             waitpid(c->pid, &st, 0);
             if (c->out_fd >= 0)

@@ -12,6 +12,7 @@
 #include "driver.h"
 #include "fvtest.h"
 #include "flexvlm_wire.h"
+#include "flexvlm/clock.h"
 
 #include <dds/dds.h>
 #include <stdio.h>
@@ -19,13 +20,6 @@
 #include <string.h>
 #include <sys/random.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static long rss_kb(pid_t pid)
 {
@@ -72,10 +66,10 @@ static double timed_loads(fvc_client *c, uint64_t handle, int k)
     fv_results res;
     memset(&res, 0, sizeof res);
     fv_error err;
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = fvc_request_loads(c, handle, 1, k, NULL, 0, NULL, &call, &res, NULL, &err);
     fv_results_free(&res);
-    return rc == FV_OK ? now_s() - t0 : -1;
+    return rc == FV_OK ? fv_monotonic_seconds() - t0 : -1;
 }
 
 int main(void)
@@ -103,7 +97,7 @@ int main(void)
     fvw_server_partition("flood", part);
     dds_entity_t w_addr = hello_writer(pp, part), w_legacy = hello_writer(pp, fvw_service());
     FVT_CHECK(pp > 0 && w_addr > 0 && w_legacy > 0);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     flood(w_addr, 3000, flexvlm_PROTOCOL_VERSION);
     flood(w_legacy, 1000, 999);
     double worst = 0;
@@ -119,7 +113,7 @@ int main(void)
     FVT_CHECK(fvc_server_status(c, &st, 1, 5.0, &err) == FV_OK);
     printf("flood of 4000 hellos (%.1f s): server RSS %ld -> %ld kB (+%.1f MB), clients %d (max_clients 3), "
            "worst latency of the client connected before %.1f ms\n",
-           now_s() - t0, rss0, rss1, (rss1 - rss0) / 1024.0, st.clients, 1e3 * worst);
+           fv_monotonic_seconds() - t0, rss0, rss1, (rss1 - rss0) / 1024.0, st.clients, 1e3 * worst);
     FVT_CHECK(rss1 - rss0 < 40 * 1024);
     FVT_CHECK(st.clients <= 3);
     FVT_CHECK(worst < 2.0);

@@ -4,18 +4,12 @@
 #include "driver.h"
 #include "flexvlm_wire.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int main(void)
 {
@@ -39,11 +33,11 @@ int main(void)
     FVT_CHECK(fvd_wait_status(watch, 2, 2, 10.0, &st));
     printf("client holding: cases %d clients %d\n", st.cases, st.clients);
     fvp_signal(&h, SIGKILL);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     FVT_CHECK(fvp_wait(&h, 10.0) == 128 + SIGKILL);
     int ok = fvd_wait_status(watch, 0, 1, 4.0 * FVW_LEASE_SEC + 5.0, &st);
     printf("after SIGKILL: cases %d clients %d, freed after %.2f s (lease %d s)\n", st.cases, st.clients,
-           now_s() - t0, FVW_LEASE_SEC);
+           fv_monotonic_seconds() - t0, FVW_LEASE_SEC);
     FVT_CHECK(ok);
 
     /* A client with a fixed id (FLEXVLM_CLIENT_ID, as with DDS Security)

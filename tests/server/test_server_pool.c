@@ -16,6 +16,7 @@
 #include "driver.h"
 #include "fvtest.h"
 #include "pool_check.h"
+#include "flexvlm/clock.h"
 
 #include <dds/dds.h>
 #include <math.h>
@@ -31,13 +32,6 @@
 static const char *json;
 static int n_requests_sent;
 static double worst_gamma;
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void work(fvc_client *c) { fvpc_work(c, json, &n_requests_sent, &worst_gamma); }
 
@@ -162,12 +156,12 @@ int main(void)
             on_b_client = cl[i];
     fvp_signal(&b, SIGKILL);
     FVT_CHECK(fvp_wait(&b, 10.0) == 128 + SIGKILL);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     fvc_call call = {.timeout = 30.0, .retries = 2};
     fv_results res;
     memset(&res, 0, sizeof res);
     rc = on_b_client ? fvc_request_loads(on_b_client, 1, 1, 0, NULL, 0, NULL, &call, &res, NULL, &err) : -1;
-    double t_fail = now_s() - t0;
+    double t_fail = fv_monotonic_seconds() - t0;
     printf("request to the killed server: rc %d after %.2f s: %s\n", rc, t_fail, err.msg);
     FVT_CHECK(rc == FV_ERR_IO && strstr(err.msg, "pool-B is gone") && t_fail < 10.0);
     fv_results_free(&res);

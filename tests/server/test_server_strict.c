@@ -21,18 +21,12 @@
 #include "flexvlm_monitor.h"
 #include "flexvlm_wire.h"
 #include "fvtest.h"
+#include "flexvlm/clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* The server started with FLEXVLM_SERVICE = bad exits 2 naming it. */
 static void server_refuses_service(const char *label, const char *bad)
@@ -56,9 +50,9 @@ static void clients_refuse_service(const char *bad)
     fvc_client *c = NULL;
     fv_error err;
     fv_error_clear(&err);
-    double t0 = now_s();
+    double t0 = fv_monotonic_seconds();
     int rc = fvc_connect(&o, &c, &err);
-    double dt = now_s() - t0;
+    double dt = fv_monotonic_seconds() - t0;
     printf("client with FLEXVLM_SERVICE=%s: rc %d in %.3f s: %s\n", bad[0] >= 0x20 ? bad : "(control)", rc, dt,
            err.msg);
     FVT_CHECK(rc == FV_ERR_INVALID && c == NULL);
