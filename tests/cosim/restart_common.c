@@ -10,13 +10,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-int rs_wing_load(rs_wing *w, int n_modes)
+int rs_start(char **argv, int domain, rs_wing *w, int n_modes)
 {
+    fvp_single_blas_thread(argv);
+    fvp_test_env(domain);
     fv_error err;
     memset(w, 0, sizeof *w);
     w->json = fvp_load_example("goland.json", &w->c, &w->m);
-    if (!w->json)
+    if (!w->json) {
+        rs_wing_free(w);
         return 0;
+    }
     FVT_CHECK(fv_beam_structure_create(&w->c, &w->m, NULL, &w->st, &err) == 0);
     FVT_CHECK(fv_beam_structure_modes(&w->st, n_modes, &w->md, &err) == 0);
     return 1;

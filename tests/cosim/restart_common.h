@@ -16,9 +16,10 @@ typedef struct {
     fv_modes md;
 } rs_wing;
 
-/* examples/goland.json, its mesh and n_modes beam modes; 0 if it could not
- * be read (w is then safe to free). */
-int rs_wing_load(rs_wing *w, int n_modes);
+/* The test's start (single-threaded BLAS, the environment of DDS domain
+ * domain) and examples/goland.json, its mesh and n_modes beam modes into
+ * w; 0 if it could not be read (w is then freed). */
+int rs_start(char **argv, int domain, rs_wing *w, int n_modes);
 void rs_wing_free(rs_wing *w);
 /* A link (not yet opened) of client name to the case of w, as program. */
 void rs_link_init(fvcosim_link *l, const rs_wing *w, const char *name, const char *program);

@@ -21,16 +21,12 @@
 int main(int argc, char **argv)
 {
     (void)argc;
-    fvp_single_blas_thread(argv);
-    fvp_test_env(151);
-    fv_error err;
     rs_wing w;
-    if (!rs_wing_load(&w, N_MODES)) {
-        rs_wing_free(&w);
+    if (!rs_start(argv, 151, &w, N_MODES))
         return 1;
-    }
     fv_mesh *m = &w.m;
     const fv_modes *md = &w.md;
+    fv_error err;
     const double k[N_K] = {0.0, 0.1, 0.3, 0.6, 1.0};
     fv_gaf local, g[3];
     fv_gaf *all[] = {&local, &g[0], &g[1], &g[2]};

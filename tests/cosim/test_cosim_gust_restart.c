@@ -40,16 +40,12 @@ static int after_restart(fvp_child *srv, double delay, fvcosim_link *l, const fv
 int main(int argc, char **argv)
 {
     (void)argc;
-    fvp_single_blas_thread(argv);
-    fvp_test_env(154);
-    fv_error err;
     rs_wing w;
-    if (!rs_wing_load(&w, N_MODES)) {
-        rs_wing_free(&w);
+    if (!rs_start(argv, 154, &w, N_MODES))
         return 1;
-    }
     fv_mesh *m = &w.m;
     const fv_modes *md = &w.md;
+    fv_error err;
     const double k[N_K] = {0.0, 0.05, 0.1, 0.3, 0.6, 1.0};
     fv_gust_aero t[4];
     memset(t, 0, sizeof t);
