@@ -13,23 +13,12 @@ static int make_beam(void *ctx, const fv_case *c, const fv_mesh *m, fv_structure
     return fv_beam_structure_create(c, m, NULL, out, err);
 }
 
-static int run(int argc, char **argv)
-{
-    fvcosim_args a;
-    fvcosim_args_init(&a);
-    fva_result pr = fvcosim_parse("flexvlm-beam",
-                                  "  Static aeroelastic equilibrium: the built-in geometrically nonlinear beam\n"
-                                  "  (this process) with the aerodynamic loads from flexvlm-server over DDS.",
-                                  NULL, argc, argv, &a);
-    if (pr != FVA_PARSED)
-        return fva_exit_status(pr);
-    fvcosim_structure s = {.program = "flexvlm-beam", .model = FV_STRUCT_BEAM, .model_name = "beam",
-                           .create = make_beam};
-    return fvcosim_run(&a, &s);
-}
-
 int main(int argc, char **argv)
 {
-    fva_program_start();
-    return fva_finish("flexvlm-beam", run(argc, argv));
+    const fvcosim_structure s = {.program = "flexvlm-beam", .model = FV_STRUCT_BEAM, .model_name = "beam",
+                                 .create = make_beam};
+    return fvcosim_main(&s,
+                        "  Static aeroelastic equilibrium: the built-in geometrically nonlinear beam\n"
+                        "  (this process) with the aerodynamic loads from flexvlm-server over DDS.",
+                        NULL, NULL, argc, argv);
 }

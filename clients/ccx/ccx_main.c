@@ -28,10 +28,21 @@ static void ccx_summary(void *ctx, const fv_structure_solver *st, FILE *say)
                 stats.runs ? stats.total_seconds / stats.runs : 0.0);
 }
 
-static int run(int argc, char **argv)
+/* The job folder is an output: created and checked writable before the
+ * case is run or a server is contacted (a file there is bad usage). */
+static int check_work_dir(void *ctx)
 {
-    fvcosim_args a;
-    fvcosim_args_init(&a);
+    const fvccx_options *co = ctx;
+    fv_error err;
+    if (co->work_base && fv_output_check_dir("--work-dir", co->work_base, &err) != FV_OK) {
+        fprintf(stderr, "flexvlm-ccx: %s\n", err.msg);
+        return FVA_EXIT_USAGE;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
     fvccx_options co;
     fvccx_options_init(&co);
     const fva_option own[] = {
@@ -44,26 +55,10 @@ static int run(int argc, char **argv)
          .flags = FVA_LO_OPEN, .help = "limit per ccx run (default 300)"},
         {.kind = FVA_END},
     };
-    fva_result pr = fvcosim_parse("flexvlm-ccx",
-                                  "  Static aeroelastic equilibrium: CalculiX shells (this process, ccx runs)\n"
-                                  "  with the aerodynamic loads from flexvlm-server over DDS.",
-                                  own, argc, argv, &a);
-    if (pr != FVA_PARSED)
-        return fva_exit_status(pr);
-    /* The job folder is an output: created and checked writable before the
-     * case is run or a server is contacted (a file there is bad usage). */
-    fv_error err;
-    if (co.work_base && fv_output_check_dir("--work-dir", co.work_base, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm-ccx: %s\n", err.msg);
-        return FVA_EXIT_USAGE;
-    }
-    fvcosim_structure s = {.program = "flexvlm-ccx", .model = FV_STRUCT_CALCULIX, .model_name = "calculix",
-                           .ctx = &co, .create = make_ccx, .summary = ccx_summary};
-    return fvcosim_run(&a, &s);
-}
-
-int main(int argc, char **argv)
-{
-    fva_program_start();
-    return fva_finish("flexvlm-ccx", run(argc, argv));
+    const fvcosim_structure s = {.program = "flexvlm-ccx", .model = FV_STRUCT_CALCULIX, .model_name = "calculix",
+                                 .ctx = &co, .create = make_ccx, .summary = ccx_summary};
+    return fvcosim_main(&s,
+                        "  Static aeroelastic equilibrium: CalculiX shells (this process, ccx runs)\n"
+                        "  with the aerodynamic loads from flexvlm-server over DDS.",
+                        own, check_work_dir, argc, argv);
 }

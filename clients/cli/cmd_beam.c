@@ -77,34 +77,34 @@ static int node_index(const cJSON *item, const char *where, int n, fv_error *e)
     return (int)k->valuedouble;
 }
 
+/* item's [x, y, z] key, when given, added to sum. */
+static int add_vec3(const cJSON *item, const char *where, const char *key, double sum[3], fv_error *e)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(item, key);
+    if (!v)
+        return FV_OK;
+    char w[96];
+    snprintf(w, sizeof w, "%s.%s", where, key);
+    double x[3];
+    int rc = vec3(v, w, x, e);
+    if (!rc)
+        for (int i = 0; i < 3; i++)
+            sum[i] += x[i];
+    return rc;
+}
+
 static int add_entry(const cJSON *item, const char *where, int n, double *force, double *moment, fv_error *e)
 {
-    char w[96];
     for (const cJSON *m = item->child; m; m = m->next)
         if (strcmp(m->string, "node") && strcmp(m->string, "force") && (!moment || strcmp(m->string, "moment")))
             return fv_fail(e, FV_ERR_PARSE, "loads: %s: unknown key \"%s\"", where, m->string);
     int k = node_index(item, where, n, e);
     if (k < 0)
         return FV_ERR_PARSE;
-    const cJSON *f = cJSON_GetObjectItemCaseSensitive(item, "force");
-    const cJSON *mo = moment ? cJSON_GetObjectItemCaseSensitive(item, "moment") : NULL;
-    double v[3];
-    int rc;
-    if (f) {
-        snprintf(w, sizeof w, "%s.force", where);
-        if ((rc = vec3(f, w, v, e)))
-            return rc;
-        for (int i = 0; i < 3; i++)
-            force[3 * k + i] += v[i];
-    }
-    if (mo) {
-        snprintf(w, sizeof w, "%s.moment", where);
-        if ((rc = vec3(mo, w, v, e)))
-            return rc;
-        for (int i = 0; i < 3; i++)
-            moment[3 * k + i] += v[i];
-    }
-    return FV_OK;
+    int rc = add_vec3(item, where, "force", &force[3 * k], e);
+    if (!rc && moment)
+        rc = add_vec3(item, where, "moment", &moment[3 * k], e);
+    return rc;
 }
 
 static int parse_members(const cJSON *root, int n_aero, int n_beam, fvcli_beam_loads *L, fv_error *e)
@@ -234,7 +234,42 @@ static int write_json(const char *path, cJSON *j, fv_error *e)
     return rc;
 }
 
-int fv_cmd_beam(int argc, char **argv)
+/* The loads file (its text freed here): the three load arrays allocated,
+ * zeroed and filled; a message of the file's prefixed with its path. */
+static int read_loads(const char *path, int n_aero, int n_beam, loads_in *L, fv_error *e)
+{
+    L->aero_force = calloc((size_t)3 * n_aero, sizeof(double));
+    L->beam_force = calloc((size_t)3 * n_beam, sizeof(double));
+    L->beam_moment = calloc((size_t)3 * n_beam, sizeof(double));
+    if (!L->aero_force || !L->beam_force || !L->beam_moment)
+        return fv_fail(e, FV_ERR_NOMEM, "beam loads");
+    char *text = NULL;
+    int rc = fv_read_text_file(path, (size_t)64 << 20, &text, e);
+    if (!rc && (rc = fvcli_beam_loads_parse(text, n_aero, n_beam, L, e)) != FV_OK) {
+        char msg[FV_ERROR_MSG_LEN];
+        snprintf(msg, sizeof msg, "%s", e->msg);
+        fv_fail(e, e->code, "%s: %s", path, msg);
+    }
+    free(text);
+    return rc;
+}
+
+static void print_report(const options *o, const fv_case *c, const fv_structure_solver *s, int rc)
+{
+    const fv_beam *b = fv_beam_structure_beam(s);
+    const fv_beam_report *rep = fv_beam_last_report(b);
+    int nbeam = fv_beam_n_nodes(b);
+    double u[3], r[3];
+    fv_beam_structure_tip_displacement(s, u);
+    fv_beam_node_rotation(b, nbeam - 1, r);
+    printf("flexvlm beam: %s (%s), %d beam nodes, loads %s\n", c->name, o->case_path, nbeam, o->loads_path);
+    printf("  %s: %d load steps, %d Newton iterations, %d cut-backs, load reached %.6g\n",
+           rc == FV_OK ? "converged" : "FAILED", rep->steps, rep->iterations, rep->cutbacks, rep->load_reached);
+    printf("  tip displacement  %.6e %.6e %.6e m\n", u[0], u[1], u[2]);
+    printf("  tip rotation      %.6e %.6e %.6e rad\n", r[0], r[1], r[2]);
+}
+
+int cli_cmd_beam(int argc, char **argv)
 {
     options o;
     fva_result a = parse_args(argc, argv, &o);
@@ -249,7 +284,6 @@ int fv_cmd_beam(int argc, char **argv)
     fv_structure_solver s;
     loads_in L = {0};
     double *xyz = NULL;
-    char *text = NULL;
     int have_case = 0, have_mesh = 0, have_s = 0, status = 1, bad_input = 1;
     memset(&s, 0, sizeof s);
     const char *inputs[] = {o.case_path, o.loads_path, NULL};
@@ -271,22 +305,13 @@ int fv_cmd_beam(int argc, char **argv)
     have_s = 1;
     fv_beam *b = fv_beam_structure_beam(&s);
     int nbeam = fv_beam_n_nodes(b);
-    L.aero_force = calloc((size_t)3 * m.n_nodes, sizeof(double));
-    L.beam_force = calloc((size_t)3 * nbeam, sizeof(double));
-    L.beam_moment = calloc((size_t)3 * nbeam, sizeof(double));
     xyz = malloc(sizeof(double) * 3 * (size_t)m.n_nodes);
-    if (!L.aero_force || !L.beam_force || !L.beam_moment || !xyz) {
+    if (!xyz) {
         fv_fail(&e, FV_ERR_NOMEM, "beam loads");
         goto fail;
     }
-    if (fv_read_text_file(o.loads_path, (size_t)64 << 20, &text, &e) != FV_OK)
+    if (read_loads(o.loads_path, m.n_nodes, nbeam, &L, &e) != FV_OK)
         goto fail;
-    if (fvcli_beam_loads_parse(text, m.n_nodes, nbeam, &L, &e) != FV_OK) {
-        char msg[FV_ERROR_MSG_LEN];
-        snprintf(msg, sizeof msg, "%s", e.msg);
-        fv_fail(&e, e.code, "%s: %s", o.loads_path, msg);
-        goto fail;
-    }
     bad_input = 0;
     if (L.steps > 1) {
         fv_beam_options opt;
@@ -298,17 +323,8 @@ int fv_cmd_beam(int argc, char **argv)
     fv_struct_loads aero = {.n_nodes = m.n_nodes, .n_panels = m.n_panels, .xyz = m.xyz,
                             .node_force = L.aero_force, .ramp = L.gravity_scale};
     int rc = fv_beam_structure_solve_extra(&s, &aero, L.beam_force, L.beam_moment, xyz, &e);
-    const fv_beam_report *rep = fv_beam_last_report(b);
-    if (!o.quiet) {
-        double u[3], r[3];
-        fv_beam_structure_tip_displacement(&s, u);
-        fv_beam_node_rotation(b, nbeam - 1, r);
-        printf("flexvlm beam: %s (%s), %d beam nodes, loads %s\n", c.name, o.case_path, nbeam, o.loads_path);
-        printf("  %s: %d load steps, %d Newton iterations, %d cut-backs, load reached %.6g\n",
-               rc == FV_OK ? "converged" : "FAILED", rep->steps, rep->iterations, rep->cutbacks, rep->load_reached);
-        printf("  tip displacement  %.6e %.6e %.6e m\n", u[0], u[1], u[2]);
-        printf("  tip rotation      %.6e %.6e %.6e rad\n", r[0], r[1], r[2]);
-    }
+    if (!o.quiet)
+        print_report(&o, &c, &s, rc);
     if (o.json_path) {
         cJSON *j = result_json(&c, &s, &m, xyz, rc, &e);
         fv_error we;
@@ -330,7 +346,6 @@ fail:
     fva_error("flexvlm beam", NULL, e.msg);
     status = bad_input ? 2 : 1;
 done:
-    free(text);
     free(xyz);
     free(L.aero_force);
     free(L.beam_force);

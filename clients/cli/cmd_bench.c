@@ -279,7 +279,7 @@ static void write_json(FILE *f, const bench_row *rows, int n, int threads)
     fprintf(f, "  ]\n}\n");
 }
 
-int fv_cmd_bench(int argc, char **argv)
+int cli_cmd_bench(int argc, char **argv)
 {
     int sizes[6] = {256, 512, 1024, 2048, 4096, 8192}, n_sizes = 6, panels = 0, dlm = 0, threads = 0, from = 0;
     int matched = 0, exact = 0;

@@ -10,6 +10,7 @@
 #include "cli_structure.h"
 #include "commands.h"
 #include "coupling_opts.h"
+#include "load_case_expand.h"
 #include "load_case_report.h"
 #include "report.h"
 
@@ -108,17 +109,11 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
 {
     fv_error err;
     fv_error_clear(&err);
-    fv_mesh m;
-    memset(&m, 0, sizeof m);
+    fv_mesh m = {0};
     fv_solver *solver = NULL;
-    fv_structure_solver st;
-    memset(&st, 0, sizeof st);
-    run_ctx ctx;
-    memset(&ctx, 0, sizeof ctx);
-    ctx.quiet = o->quiet;
-    ctx.semi_span = 0.5 * c->b_ref;
-    fv_coupled_result res;
-    memset(&res, 0, sizeof res);
+    fv_structure_solver st = {0};
+    run_ctx ctx = {.quiet = o->quiet, .semi_span = 0.5 * c->b_ref};
+    fv_coupled_result res = {0};
 
     int rc = fv_mesh_build(c, &m, &err);
     if (rc == FV_OK)
@@ -182,15 +177,7 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
 static int load_case(const options *o, const fv_case *base, const char *text, int k, fv_case *ck, char *json,
                      size_t n, fv_error *err)
 {
-    char *t = NULL;
-    int rc = fv_load_case_json(text, base, k, &t, err);
-    if (!rc)
-        rc = fv_case_parse_json(t, ck, err);
-    free(t);
-    if (!rc)
-        rc = fv_case_set_base_dir(ck, o->case_path, err);
-    if (!rc)
-        rc = fva_coupling_apply(&o->overrides, ck, err);
+    int rc = fva_load_case_coupled(text, base, k, o->case_path, &o->overrides, ck, err);
     if (rc)
         return rc;
     snprintf(json, n, "%s/%s_coupled.json", o->out_dir ? o->out_dir : ".", ck->name);
@@ -226,16 +213,12 @@ static int run_load_cases(const options *o, const fv_case *c)
     for (int k = 0; k < n && !rc; k++) {
         fv_case ck;
         rc = load_case(o, c, text, k, &ck, json, sizeof json, &err);
+        if (rc)
+            break;
+        rc = plan_load_case(o, &ck, json, &plan, &err);
         if (!rc)
-            rc = plan_load_case(o, &ck, json, &plan, &err);
-        if (!rc)
-            fv_load_case_outcome_init(&out[k], c, k, ck.name);
-        char warn[256], key[64];
-        snprintf(key, sizeof key, "load_cases[%d].mach", k);
-        if (!rc && fv_mach_warning(ck.flow.mach, key, warn, sizeof warn))
-            fprintf(stderr, "flexvlm coupled: warning: %s\n", warn);
-        if (!rc)
-            fv_case_free(&ck);
+            fva_load_case_begin("flexvlm coupled", c, k, &ck, &out[k]);
+        fv_case_free(&ck);
     }
     if (!rc)
         rc = fva_load_case_files_plan(&files, &plan, &err);
@@ -274,7 +257,7 @@ static int run_load_cases(const options *o, const fv_case *c)
     return failed ? 1 : 0;
 }
 
-int fv_cmd_coupled(int argc, char **argv)
+int cli_cmd_coupled(int argc, char **argv)
 {
     options o;
     fva_result pr = parse_args(argc, argv, &o);

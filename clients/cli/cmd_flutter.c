@@ -74,7 +74,7 @@ static int run(const options *o, const fv_case *c, fv_cli_flutter_outputs *w)
     return status;
 }
 
-int fv_cmd_flutter(int argc, char **argv)
+int cli_cmd_flutter(int argc, char **argv)
 {
     options o;
     fva_result pr = parse_args(argc, argv, &o);

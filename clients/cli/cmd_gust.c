@@ -103,7 +103,7 @@ static int check_outputs(const options *o, const fv_case *c, const char *json_pa
     return rc;
 }
 
-int fv_cmd_gust(int argc, char **argv)
+int cli_cmd_gust(int argc, char **argv)
 {
     options o;
     fva_result pr = parse_args(argc, argv, &o);

@@ -17,7 +17,7 @@
 #include <string.h>
 #include <time.h>
 
-typedef fv_solve_options options;
+typedef cli_solve_options options;
 
 static fva_result parse_args(int argc, char **argv, options *o)
 {
@@ -128,7 +128,7 @@ static int write_outputs(const options *o, const fv_case *c, const fv_mesh *m, c
     return 0;
 }
 
-int fv_cmd_solve(int argc, char **argv)
+int cli_cmd_solve(int argc, char **argv)
 {
     options o;
     fva_result a = parse_args(argc, argv, &o);
@@ -152,7 +152,7 @@ int fv_cmd_solve(int argc, char **argv)
         goto fail;
     have_case = 1;
     if (c.n_load_cases > 0) {
-        status = fv_solve_load_cases(&o, &c);
+        status = cli_solve_load_cases(&o, &c);
         goto done;
     }
     char warn[256];

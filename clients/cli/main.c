@@ -17,12 +17,12 @@ typedef struct {
 } command;
 
 static const command COMMANDS[] = {
-    { "solve", fv_cmd_solve, "rigid aerodynamic solve of a case (VLM4FW method), writes loads and mesh files" },
-    { "coupled", fv_cmd_coupled, "static aeroelastic equilibrium in one process (VLM + beam or CalculiX)" },
-    { "flutter", fv_cmd_flutter, "flutter and divergence (modes, strip theory, p-k / g), undeformed or deformed" },
-    { "gust", fv_cmd_gust, "gust loads: 1-cos gusts and von Karman turbulence about the static equilibrium" },
-    { "beam", fv_cmd_beam, "nonlinear beam under given loads" },
-    { "bench", fv_cmd_bench, "speed and memory benchmark of the solver" },
+    { "solve", cli_cmd_solve, "rigid aerodynamic solve of a case (VLM4FW method), writes loads and mesh files" },
+    { "coupled", cli_cmd_coupled, "static aeroelastic equilibrium in one process (VLM + beam or CalculiX)" },
+    { "flutter", cli_cmd_flutter, "flutter and divergence (modes, strip theory, p-k / g), undeformed or deformed" },
+    { "gust", cli_cmd_gust, "gust loads: 1-cos gusts and von Karman turbulence about the static equilibrium" },
+    { "beam", cli_cmd_beam, "nonlinear beam under given loads" },
+    { "bench", cli_cmd_bench, "speed and memory benchmark of the solver" },
 };
 
 static void usage(FILE *f)

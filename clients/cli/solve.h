@@ -8,13 +8,13 @@
 typedef struct {
     const char *case_path, *nodes_path, *out_dir, *json_path;
     int quiet, no_files;
-} fv_solve_options;
+} cli_solve_options;
 
 /* Every load case of c (read from o->case_path) solved rigidly on the case's
  * nodes (or --nodes), one solver per Mach number so that the load cases of
  * one Mach share one factorisation; per-case files as `flexvlm solve` of the
  * load case's own case, then the tables and the envelope. Returns the exit
  * status. */
-int fv_solve_load_cases(const fv_solve_options *o, const fv_case *c);
+int cli_solve_load_cases(const cli_solve_options *o, const fv_case *c);
 
 #endif

@@ -8,6 +8,7 @@
  * groups run in the order of their first load case, every solver starting
  * fresh, so each load case gets the bits of a separate run. */
 #include "solve.h"
+#include "load_case_expand.h"
 #include "load_case_report.h"
 #include "report.h"
 
@@ -17,7 +18,7 @@
 #include <string.h>
 
 typedef struct {
-    const fv_solve_options *o;
+    const cli_solve_options *o;
     const fv_mesh *m;
     const double *xyz;          /* --nodes, NULL = the mesh */
     double tip_dz;              /* of xyz against the mesh */
@@ -47,30 +48,64 @@ static int solve_one(const run_env *env, fv_solver *s, const fv_case *ck, fv_res
     return rc;
 }
 
+/* The load cases not yet done with the Mach number of load case g, in
+ * order, on one fresh solver; done[k] set for each. Returns how many failed
+ * (each reported). */
+static int solve_group(const run_env *env, const fv_case *cases, int n, int g, char *done, fv_load_case_outcome *out)
+{
+    fv_error e;
+    fv_error_clear(&e);
+    fv_solver *s = NULL;
+    fv_results r;
+    memset(&r, 0, sizeof r);
+    int failed = 0;
+    int rc = fv_solver_create(&cases[g], env->m, &s, &e);
+    if (!rc)
+        rc = fv_solver_results_alloc(s, &r, &e);
+    for (int k = g; k < n; k++) {
+        if (done[k] || cases[k].flow.mach != cases[g].flow.mach)
+            continue;
+        done[k] = 1;
+        if (!rc) {
+            fv_error ek;
+            fv_solver_stats before, after;
+            fv_solver_get_stats(s, &before);
+            int rck = solve_one(env, s, &cases[k], &r, &out[k], &ek);
+            fv_solver_get_stats(s, &after);
+            out[k].factorisations = (int)(after.n_factorise - before.n_factorise);
+            if (rck != FV_OK) {
+                fva_error("flexvlm solve", out[k].case_name, ek.msg);
+                out[k].ok = 0;
+                failed++;
+            }
+        } else {
+            fva_error("flexvlm solve", out[k].case_name, e.msg);
+            failed++;
+        }
+    }
+    if (s) {
+        fv_results_free(&r);
+        fv_solver_destroy(s);
+    }
+    return failed;
+}
+
 /* The load cases' own cases, checked and their output files too. */
-static int derive_cases(const fv_solve_options *o, const fv_case *c, const char *text, fv_case *cases,
+static int derive_cases(const cli_solve_options *o, const fv_case *c, const char *text, fv_case *cases,
                         fv_load_case_outcome *out, fv_output_plan *plan, fv_error *e)
 {
     for (int k = 0; k < c->n_load_cases; k++) {
-        char *t = NULL;
-        int rc = fv_load_case_json(text, c, k, &t, e);
-        if (!rc)
-            rc = fv_case_parse_json(t, &cases[k], e);
-        free(t);
+        int rc = fv_load_case_case(text, c, k, &cases[k], NULL, e);
         if (rc)
             return rc;
-        fv_load_case_outcome_init(&out[k], c, k, cases[k].name);
-        char warn[256], key[64];
-        snprintf(key, sizeof key, "load_cases[%d].mach", k);
-        if (fv_mach_warning(cases[k].flow.mach, key, warn, sizeof warn))
-            fprintf(stderr, "flexvlm solve: warning: %s\n", warn);
+        fva_load_case_begin("flexvlm solve", c, k, &cases[k], &out[k]);
         if (!o->no_files && fv_output_plan_add_write_all(plan, "--out", o->out_dir, &cases[k], e) != FV_OK)
             return e->code;
     }
     return FV_OK;
 }
 
-int fv_solve_load_cases(const fv_solve_options *o, const fv_case *c)
+int cli_solve_load_cases(const cli_solve_options *o, const fv_case *c)
 {
     const int n = c->n_load_cases;
     fv_error e;
@@ -119,41 +154,9 @@ int fv_solve_load_cases(const fv_solve_options *o, const fv_case *c)
     }
     if (!o->quiet && !o->json_path)
         printf("flexvlm solve: %s (%s), %d load cases, %d panels\n", c->name, o->case_path, n, m.n_panels);
-    for (int g = 0; g < n; g++) {
-        if (done[g])
-            continue;
-        fv_solver *s = NULL;
-        fv_results r;
-        memset(&r, 0, sizeof r);
-        rc = fv_solver_create(&cases[g], &m, &s, &e);
-        if (!rc)
-            rc = fv_solver_results_alloc(s, &r, &e);
-        for (int k = g; k < n; k++) {
-            if (done[k] || cases[k].flow.mach != cases[g].flow.mach)
-                continue;
-            done[k] = 1;
-            if (!rc) {
-                fv_error ek;
-                fv_solver_stats before, after;
-                fv_solver_get_stats(s, &before);
-                int rck = solve_one(&env, s, &cases[k], &r, &out[k], &ek);
-                fv_solver_get_stats(s, &after);
-                out[k].factorisations = (int)(after.n_factorise - before.n_factorise);
-                if (rck != FV_OK) {
-                    fva_error("flexvlm solve", out[k].case_name, ek.msg);
-                    out[k].ok = 0;
-                    failed++;
-                }
-            } else {
-                fva_error("flexvlm solve", out[k].case_name, e.msg);
-                failed++;
-            }
-        }
-        if (s) {
-            fv_results_free(&r);
-            fv_solver_destroy(s);
-        }
-    }
+    for (int g = 0; g < n; g++)
+        if (!done[g])
+            failed += solve_group(&env, cases, n, g, done, out);
     fv_envelope envl;
     fv_envelope_compute(out, n, &envl);
     if (!o->quiet && !(o->json_path && !strcmp(o->json_path, "-")))

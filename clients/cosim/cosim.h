@@ -67,4 +67,12 @@ const char *fvcosim_signal_name(int sig);
  * the partial summary written and the resume command printed. */
 int fvcosim_run(const fvcosim_args *a, const fvcosim_structure *s);
 
+/* The main of a structural client program: fva_program_start, its
+ * arguments (own: its own options, may be NULL) through fvcosim_parse,
+ * ready (may be NULL) checking its own options before any work (a non-zero
+ * exit status ends the program there), fvcosim_run, then fva_finish.
+ * Returns the exit status. */
+int fvcosim_main(const fvcosim_structure *s, const char *about, const fva_option *own, int (*ready)(void *ctx),
+                 int argc, char **argv);
+
 #endif

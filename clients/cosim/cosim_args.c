@@ -86,3 +86,22 @@ fva_result fvcosim_parse(const char *program, const char *about, const fva_optio
     }
     return r;
 }
+
+static int parse_and_run(const fvcosim_structure *s, const char *about, const fva_option *own, int (*ready)(void *ctx),
+                         int argc, char **argv)
+{
+    fvcosim_args a;
+    fvcosim_args_init(&a);
+    fva_result pr = fvcosim_parse(s->program, about, own, argc, argv, &a);
+    if (pr != FVA_PARSED)
+        return fva_exit_status(pr);
+    int status = ready ? ready(s->ctx) : 0;
+    return status ? status : fvcosim_run(&a, s);
+}
+
+int fvcosim_main(const fvcosim_structure *s, const char *about, const fva_option *own, int (*ready)(void *ctx),
+                 int argc, char **argv)
+{
+    fva_program_start();
+    return fva_finish(s->program, parse_and_run(s, about, own, ready, argc, argv));
+}

@@ -9,6 +9,7 @@
 #include "cosim_link.h"
 #include "flutter_deliver.h"
 #include "gust_write.h"
+#include "load_case_expand.h"
 #include "load_case_report.h"
 #include "report.h"
 
@@ -265,74 +266,103 @@ static int run_gust(const fvcosim_args *a, const fvcosim_structure *s, const fv_
     return rc;
 }
 
-/* One coupled run of case c (text: its JSON, sent to the server) on the
- * link's server, connecting first if the link has no client yet. outcome
- * (may be NULL): filled when the run converged. Returns the exit status. */
-static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_link *link, const char *text, fv_case *c,
-                    fv_load_case_outcome *outcome)
-{
-    fv_error err;
-    fv_error_clear(&err);
+/* The state of one run_case: what it computed and what it must free. */
+typedef struct {
+    fvcosim_args a;              /* the run's arguments (a load case: its own outputs) */
+    const fvcosim_structure *s;
+    fvcosim_link *link;
+    fv_case *c;
+    fv_load_case_outcome *outcome;  /* NULL: not a load case */
     fv_mesh m;
-    memset(&m, 0, sizeof m);
     fv_structure_solver st;
-    memset(&st, 0, sizeof st);
     fv_coupled_result res;
-    memset(&res, 0, sizeof res);
     run_ctx ctx;
-    memset(&ctx, 0, sizeof ctx);
-    ctx.quiet = a->quiet;
-    ctx.say = say_stream(a);
-    ctx.link = link;
-    ctx.program = s->program;
+    fv_cli_flutter_outputs fw;
+    const char *json_path;
     char json_buf[4096], cp_buf[4096], fl_json_buf[4096];
-    fv_cli_flutter_outputs fw = {.out_dir = a->out_dir, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
-                                 .quiet = a->quiet, .stdout_taken = say_stream(a) != stdout};
-    double *start_xyz = NULL;
-    int start_increment = 0;
-    const char *json_path = a->json_path;
-    int ran = 0;
-    fvcosim_args ca = *a;
+    double *start_xyz;
+    int start_increment;
+    int ran;                     /* fv_coupled_run was called: res holds its state */
+    int bad_case;                /* the failure is the case's or the arguments' fault: exit 2 */
+    fv_error err;
+} one_run;
+
+static void one_run_init(one_run *r, const fvcosim_args *a, const fvcosim_structure *s, fvcosim_link *link, fv_case *c,
+                         fv_load_case_outcome *outcome)
+{
+    memset(r, 0, sizeof *r);
+    fv_error_clear(&r->err);
+    r->ctx.quiet = a->quiet;
+    r->ctx.say = say_stream(a);
+    r->ctx.link = link;
+    r->ctx.program = s->program;
+    r->fw = (fv_cli_flutter_outputs){.out_dir = a->out_dir, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
+                                     .quiet = a->quiet, .stdout_taken = say_stream(a) != stdout};
+    r->json_path = a->json_path;
+    r->a = *a;
+    r->s = s;
+    r->link = link;
+    r->c = c;
+    r->outcome = outcome;
     if (outcome) {
         /* A load case: its summary into DIR (or the current folder) under
          * its own name; --json is the load-case table. */
-        ca.json_path = NULL;
-        ca.out_dir = a->out_dir ? a->out_dir : ".";
+        r->a.json_path = NULL;
+        r->a.out_dir = a->out_dir ? a->out_dir : ".";
     }
-    int rc = check_outputs(&ca, c, !outcome && a->flutter ? &fw : NULL, fl_json_buf, json_buf, cp_buf,
-                           sizeof json_buf, &json_path, &ctx.checkpoint, &err);
-    int bad_case = rc != FV_OK;
-    if (!a->out_dir && outcome) {
-        ca.out_dir = NULL; /* no VTK series nor checkpoints without --out */
-        ctx.checkpoint.path = NULL;
+}
+
+/* The checkpoint is input: read and checked against this case before a
+ * server is contacted; a corrupt or mismatched one is bad input. */
+static int read_resume(one_run *r)
+{
+    const fv_case *c = r->c;
+    const char *path = r->ctx.checkpoint.path;
+    r->start_xyz = malloc(sizeof(double) * 3 * (size_t)r->m.n_nodes);
+    int rc = r->start_xyz ? fv_coupled_checkpoint_read(path, c->name, c->coupling.increments, r->m.n_nodes,
+                                                       &r->start_increment, r->start_xyz, &r->err)
+                          : fv_fail(&r->err, FV_ERR_NOMEM, "resume: out of memory");
+    if (!rc)
+        rc = fv_coupled_checkpoint_check(path, &r->m, r->start_xyz, &r->err);
+    if (!rc && r->start_increment == c->coupling.increments)
+        rc = fv_fail(&r->err, FV_ERR_INVALID, "%s: all %d increments are done already", path, r->start_increment);
+    r->bad_case = rc != FV_OK && rc != FV_ERR_NOMEM;
+    if (!rc)
+        fprintf(r->ctx.say, "resuming after increment %d/%d from %s\n", r->start_increment, c->coupling.increments,
+                path);
+    return rc;
+}
+
+/* Outputs checked, the mesh, the structure and, with --resume, the
+ * checkpoint: everything before the server is contacted. */
+static int prepare(one_run *r, const fvcosim_args *a)
+{
+    int rc = check_outputs(&r->a, r->c, !r->outcome && a->flutter ? &r->fw : NULL, r->fl_json_buf, r->json_buf,
+                           r->cp_buf, sizeof r->json_buf, &r->json_path, &r->ctx.checkpoint, &r->err);
+    r->bad_case = rc != FV_OK;
+    if (!a->out_dir && r->outcome) {
+        r->a.out_dir = NULL; /* no VTK series nor checkpoints without --out */
+        r->ctx.checkpoint.path = NULL;
     }
     if (!rc)
-        rc = fv_mesh_build(c, &m, &err);
+        rc = fv_mesh_build(r->c, &r->m, &r->err);
     if (!rc) {
-        rc = s->create(s->ctx, c, &m, &st, &err);
+        rc = r->s->create(r->s->ctx, r->c, &r->m, &r->st, &r->err);
         /* a structure the case describes wrongly (a model file, set or unit) is bad input */
-        bad_case = rc && fva_exit_status_of(rc) == FVA_EXIT_USAGE;
+        r->bad_case = rc && fva_exit_status_of(rc) == FVA_EXIT_USAGE;
     }
-    /* The checkpoint is input: read and checked against this case before a
-     * server is contacted; a corrupt or mismatched one is bad input. */
-    if (!rc && a->resume) {
-        start_xyz = malloc(sizeof(double) * 3 * (size_t)m.n_nodes);
-        rc = start_xyz ? fv_coupled_checkpoint_read(ctx.checkpoint.path, c->name, c->coupling.increments, m.n_nodes,
-                                                    &start_increment, start_xyz, &err)
-                       : fv_fail(&err, FV_ERR_NOMEM, "resume: out of memory");
-        if (!rc)
-            rc = fv_coupled_checkpoint_check(ctx.checkpoint.path, &m, start_xyz, &err);
-        if (!rc && start_increment == c->coupling.increments)
-            rc = fv_fail(&err, FV_ERR_INVALID, "%s: all %d increments are done already", ctx.checkpoint.path,
-                         start_increment);
-        bad_case = rc != FV_OK && rc != FV_ERR_NOMEM;
-        if (!rc)
-            fprintf(ctx.say, "resuming after increment %d/%d from %s\n", start_increment, c->coupling.increments,
-                    ctx.checkpoint.path);
-    }
+    if (!rc && a->resume)
+        rc = read_resume(r);
+    return rc;
+}
+
+/* The link set up for this case (its client options the first time). */
+static void link_prepare(one_run *r, const fvcosim_args *a, const char *text)
+{
+    fvcosim_link *link = r->link;
     if (!link->client) {
         fvc_options_init(&link->copts);
-        link->copts.name = a->name ? a->name : s->program;
+        link->copts.name = a->name ? a->name : r->s->program;
         link->copts.domain_id = a->domain_id;
         link->copts.server = a->server;
         if (a->connect_timeout > 0)
@@ -341,100 +371,156 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
     link->call = (fvc_call){.timeout = a->call_timeout > 0 ? a->call_timeout : 30.0, .retries = 2};
     link->gaf_call = (fvc_call){.timeout = 20.0 * link->call.timeout, .retries = 2};
     link->case_json = text;
-    link->mesh = &m;
+    link->mesh = &r->m;
     link->last = NULL;
-    link->gaf_aero = c->flutter.aero == FV_FLUTTER_AERO_DLM ? "dlm" : "strip";
-    if (!rc) {
-        rc = fvcosim_link_open(link, &err);
-        if (!rc && !a->quiet)
-            fprintf(ctx.say, "connected to server %s\n", fvc_server_id(link->client));
-    }
-    if (!rc && ca.out_dir)
-        rc = fv_vtk_series_create(ca.out_dir, c->name, &ctx.vtk, &err);
-    if (!rc) {
-        ctx.case_name = c->name;
-        fv_coupled_hooks hooks = {.on_iteration = on_iteration, .iteration_ctx = &ctx, .on_increment = on_increment,
-                                  .increment_ctx = &ctx, .start_increment = start_increment, .start_xyz = start_xyz};
-        rc = fv_coupled_run(c, &m, fvcosim_link_aero, link, &st, &hooks, &res, &err);
-        ran = 1;
-        print_summary(ctx.say, c, &m, s->model_name, &res, link);
-        if (s->summary)
-            s->summary(s->ctx, &st, ctx.say);
-    }
-    int status = rc == FV_OK ? 0 : bad_case ? 2 : 1;
+    link->gaf_aero = r->c->flutter.aero == FV_FLUTTER_AERO_DLM ? "dlm" : "strip";
+}
+
+/* Connected, the VTK series opened, and the coupled run with its summary. */
+static int equilibrium(one_run *r, const fvcosim_args *a)
+{
+    const fv_case *c = r->c;
+    int rc = fvcosim_link_open(r->link, &r->err);
+    if (!rc && !a->quiet)
+        fprintf(r->ctx.say, "connected to server %s\n", fvc_server_id(r->link->client));
+    if (!rc && r->a.out_dir)
+        rc = fv_vtk_series_create(r->a.out_dir, c->name, &r->ctx.vtk, &r->err);
+    if (rc)
+        return rc;
+    r->ctx.case_name = c->name;
+    fv_coupled_hooks hooks = {.on_iteration = on_iteration, .iteration_ctx = &r->ctx, .on_increment = on_increment,
+                              .increment_ctx = &r->ctx, .start_increment = r->start_increment,
+                              .start_xyz = r->start_xyz};
+    rc = fv_coupled_run(c, &r->m, fvcosim_link_aero, r->link, &r->st, &hooks, &r->res, &r->err);
+    r->ran = 1;
+    print_summary(r->ctx.say, c, &r->m, r->s->model_name, &r->res, r->link);
+    if (r->s->summary)
+        r->s->summary(r->s->ctx, &r->st, r->ctx.say);
+    return rc;
+}
+
+/* The exit status of the coupled run that returned rc, its failure or
+ * interruption reported. */
+static int run_status(one_run *r, const fvcosim_args *a, int rc)
+{
+    const char *program = r->s->program;
+    int status = rc == FV_OK ? 0 : r->bad_case ? 2 : 1;
     int sig = rc ? fvcosim_signal() : 0;
     if (sig) {
         status = 128 + sig;
-        if (outcome) {
-            fprintf(ctx.say, "\n%s: interrupted by %s in load case %s: the load cases after it did not run and\n"
+        if (r->outcome) {
+            fprintf(r->ctx.say, "\n%s: interrupted by %s in load case %s: the load cases after it did not run and\n"
                     "  no table was written (a run with load_cases cannot be resumed: run it again)\n",
-                    s->program, fvcosim_signal_name(sig), outcome->name);
-            fflush(ctx.say);
+                    program, fvcosim_signal_name(sig), r->outcome->name);
+            fflush(r->ctx.say);
         } else {
-            print_interrupted(a, s, &ctx, sig, c->coupling.increments);
+            print_interrupted(a, r->s, &r->ctx, sig, r->c->coupling.increments);
         }
     } else if (rc) {
-        fva_error(s->program, outcome ? c->name : a->case_path, err.msg);
+        fva_error(program, r->outcome ? r->c->name : a->case_path, r->err.msg);
     }
-    if (ran && outcome)
-        outcome->factorisations = res.timing.factorisations;
-    if (rc == FV_OK && outcome) {
-        if (fv_coupled_load_case_outcome(outcome, c, &m, &res, &err) != FV_OK) {
-            fva_error(s->program, c->name, err.msg);
+    return status;
+}
+
+/* What the run leaves behind after fv_coupled_run returned rc: the load
+ * case's outcome, the summary JSON, the section loads and the series.
+ * Returns the status, 1 when one of them failed. */
+static int deliver(one_run *r, const fvcosim_args *a, int rc, int status)
+{
+    const fv_case *c = r->c;
+    const char *program = r->s->program;
+    if (r->ran && r->outcome)
+        r->outcome->factorisations = r->res.timing.factorisations;
+    if (rc == FV_OK && r->outcome) {
+        if (fv_coupled_load_case_outcome(r->outcome, c, &r->m, &r->res, &r->err) != FV_OK) {
+            fva_error(program, c->name, r->err.msg);
             status = 1;
         }
     }
-    if (ran && json_path) {
+    if (r->ran && r->json_path) {
         fv_error werr;
-        if (fv_coupled_write_json(json_path, c, &m, &res, &ctx.log, rc ? err.msg : NULL, &werr) != FV_OK) {
-            fprintf(stderr, "%s: %s\n", s->program, werr.msg);
+        if (fv_coupled_write_json(r->json_path, c, &r->m, &r->res, &r->ctx.log, rc ? r->err.msg : NULL, &werr) !=
+            FV_OK) {
+            fprintf(stderr, "%s: %s\n", program, werr.msg);
             status = 1;
-        } else if (!a->quiet && strcmp(json_path, "-")) {
-            fprintf(ctx.say, "  wrote %s\n", json_path);
+        } else if (!a->quiet && strcmp(r->json_path, "-")) {
+            fprintf(r->ctx.say, "  wrote %s\n", r->json_path);
         }
     }
-    if (ran && a->out_dir && fva_write_section_outputs(s->program, a->out_dir, c, &m, &res, a->quiet || ctx.say != stdout))
+    if (r->ran && a->out_dir &&
+        fva_write_section_outputs(program, a->out_dir, c, &r->m, &r->res, a->quiet || r->ctx.say != stdout))
         status = 1;
-    if (ran && ctx.vtk && !a->quiet)
-        fprintf(ctx.say, "  wrote %s/%s.pvd (%d files)\n", ca.out_dir, c->name, fv_vtk_series_count(ctx.vtk));
-    if (ran && rc == FV_OK && status == 0 && a->flutter && !outcome) {
-        if (!res.converged)
-            rc = fv_fail(&err, FV_ERR_CONVERGENCE, "flutter: the static equilibrium did not converge");
+    if (r->ran && r->ctx.vtk && !a->quiet)
+        fprintf(r->ctx.say, "  wrote %s/%s.pvd (%d files)\n", r->a.out_dir, c->name, fv_vtk_series_count(r->ctx.vtk));
+    return status;
+}
+
+/* The status of the --flutter or --gust analysis (what) that returned rc
+ * after a converged run with status 0. */
+static int analysis_status(const one_run *r, const fvcosim_args *a, const char *what, int rc)
+{
+    int sig = rc ? fvcosim_signal() : 0;
+    if (sig) {
+        fprintf(r->ctx.say, "\n%s: interrupted by %s during the %s analysis\n", r->s->program,
+                fvcosim_signal_name(sig), what);
+        return 128 + sig;
+    }
+    if (rc) {
+        fva_error(r->s->program, a->case_path, r->err.msg);
+        return fva_exit_status_of(rc);
+    }
+    return 0;
+}
+
+/* --flutter and --gust after a run that converged with status 0. */
+static int analyses(one_run *r, const fvcosim_args *a, int rc, int status)
+{
+    if (r->ran && rc == FV_OK && status == 0 && a->flutter && !r->outcome) {
+        if (!r->res.converged)
+            rc = fv_fail(&r->err, FV_ERR_CONVERGENCE, "flutter: the static equilibrium did not converge");
         else
-            rc = run_flutter(a, s, c, &m, &st, &res, link, &fw, &err);
-        sig = rc ? fvcosim_signal() : 0;
-        if (sig) {
-            status = 128 + sig;
-            fprintf(ctx.say, "\n%s: interrupted by %s during the flutter analysis\n", s->program,
-                    fvcosim_signal_name(sig));
-        } else if (rc) {
-            fva_error(s->program, a->case_path, err.msg);
-            status = fva_exit_status_of(rc);
-        }
+            rc = run_flutter(a, r->s, r->c, &r->m, &r->st, &r->res, r->link, &r->fw, &r->err);
+        status = analysis_status(r, a, "flutter", rc);
     }
-    if (ran && rc == FV_OK && status == 0 && a->gust && !outcome) {
-        rc = res.converged ? run_gust(a, s, c, &m, link, &err)
-                           : fv_fail(&err, FV_ERR_CONVERGENCE, "gust: the static equilibrium did not converge");
-        sig = rc ? fvcosim_signal() : 0;
-        if (sig) {
-            status = 128 + sig;
-            fprintf(ctx.say, "\n%s: interrupted by %s during the gust analysis\n", s->program,
-                    fvcosim_signal_name(sig));
-        } else if (rc) {
-            fva_error(s->program, a->case_path, err.msg);
-            status = fva_exit_status_of(rc);
-        }
+    if (r->ran && rc == FV_OK && status == 0 && a->gust && !r->outcome) {
+        rc = r->res.converged ? run_gust(a, r->s, r->c, &r->m, r->link, &r->err)
+                              : fv_fail(&r->err, FV_ERR_CONVERGENCE, "gust: the static equilibrium did not converge");
+        status = analysis_status(r, a, "gust", rc);
     }
-    fvcosim_link_close_case(link);
-    link->mesh = NULL;
-    link->last = NULL;
-    fv_coupled_result_free(&res);
-    fv_iteration_log_free(&ctx.log);
-    fv_vtk_series_destroy(ctx.vtk);
-    if (st.destroy)
-        st.destroy(st.ctx);
-    fv_mesh_free(&m);
-    free(start_xyz);
+    return status;
+}
+
+static void one_run_free(one_run *r)
+{
+    fvcosim_link_close_case(r->link);
+    r->link->mesh = NULL;
+    r->link->last = NULL;
+    fv_coupled_result_free(&r->res);
+    fv_iteration_log_free(&r->ctx.log);
+    fv_vtk_series_destroy(r->ctx.vtk);
+    if (r->st.destroy)
+        r->st.destroy(r->st.ctx);
+    fv_mesh_free(&r->m);
+    free(r->start_xyz);
+}
+
+/* One coupled run of case c (text: its JSON, sent to the server) on the
+ * link's server, connecting first if the link has no client yet. outcome
+ * (may be NULL): filled when the run converged. Returns the exit status. */
+static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_link *link, const char *text, fv_case *c,
+                    fv_load_case_outcome *outcome)
+{
+    one_run run;
+    one_run *r = &run;
+    one_run_init(r, a, s, link, c, outcome);
+    int rc = prepare(r, a);
+    link_prepare(r, a, text);
+    if (!rc)
+        rc = equilibrium(r, a);
+    int status = run_status(r, a, rc);
+    status = deliver(r, a, rc, status);
+    status = analyses(r, a, rc, status);
+    one_run_free(r);
     return status;
 }
 
@@ -459,15 +545,9 @@ static int run_load_cases(const fvcosim_args *a, const fvcosim_structure *s, fvc
     int rc = out && texts ? FV_OK : fv_fail(&err, FV_ERR_NOMEM, "load cases");
     for (int k = 0; k < n && !rc; k++) {
         fv_case ck;
-        rc = fv_load_case_json(text, c, k, &texts[k], &err);
-        if (!rc)
-            rc = fv_case_parse_json(texts[k], &ck, &err);
+        rc = fv_load_case_case(text, c, k, &ck, &texts[k], &err);
         if (!rc) {
-            char warn[256], key[64];
-            snprintf(key, sizeof key, "load_cases[%d].mach", k);
-            if (fv_mach_warning(ck.flow.mach, key, warn, sizeof warn))
-                fprintf(stderr, "%s: warning: %s\n", s->program, warn);
-            fv_load_case_outcome_init(&out[k], c, k, ck.name);
+            fva_load_case_begin(s->program, c, k, &ck, &out[k]);
             fv_case_free(&ck);
         }
     }
@@ -497,8 +577,7 @@ static int run_load_cases(const fvcosim_args *a, const fvcosim_structure *s, fvc
     }
     for (int k = 0; k < n && !status; k++) {
         fv_case ck;
-        if (fv_case_parse_json(texts[k], &ck, &err) != FV_OK || fv_case_set_base_dir(&ck, a->case_path, &err) != FV_OK ||
-            fva_coupling_apply(&a->overrides, &ck, &err) != FV_OK) {
+        if (fva_load_case_coupled(text, c, k, a->case_path, &a->overrides, &ck, &err) != FV_OK) {
             fva_error(s->program, out[k].case_name, err.msg);
             status = 2;
             break;

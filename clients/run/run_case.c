@@ -16,7 +16,7 @@ struct fv_run_case {
     fv_solver *solver;  /* NULL until the first solve */
 };
 
-int fv_run_parse_case(const char *case_json, fv_case *c, fv_error *err)
+int fvr_parse_case(const char *case_json, fv_case *c, fv_error *err)
 {
     if (!case_json)
         return fv_fail(err, FV_ERR_INVALID, "case: NULL JSON text");
@@ -40,7 +40,7 @@ int fv_run_case_open(const char *case_json, fv_run_case **out, fv_error *err)
     fv_run_case *rc = calloc(1, sizeof *rc);
     if (!rc)
         return fv_fail(err, FV_ERR_NOMEM, "case");
-    int code = fv_run_parse_case(case_json, &rc->c, err);
+    int code = fvr_parse_case(case_json, &rc->c, err);
     if (code != FV_OK) {
         free(rc);
         return code;

@@ -8,7 +8,6 @@
 #include "cli_structure.h"
 #include "flexvlm/coupling.h"
 
-#include <string.h>
 
 int fv_run_coupled_json(const char *case_json, char **out_json, fv_error *err)
 {
@@ -16,18 +15,14 @@ int fv_run_coupled_json(const char *case_json, char **out_json, fv_error *err)
         return fv_fail(err, FV_ERR_INVALID, "fv_run_coupled_json: NULL out_json");
     *out_json = NULL;
     fv_case c;
-    int rc = fv_run_parse_case(case_json, &c, err);
+    int rc = fvr_parse_case(case_json, &c, err);
     if (rc != FV_OK)
         return rc;
-    fv_mesh m;
-    memset(&m, 0, sizeof m);
+    fv_mesh m = {0};
     fv_solver *solver = NULL;
-    fv_structure_solver st;
-    memset(&st, 0, sizeof st);
-    fv_iteration_log log;
-    memset(&log, 0, sizeof log);
-    fv_coupled_result res;
-    memset(&res, 0, sizeof res);
+    fv_structure_solver st = {0};
+    fv_iteration_log log = {0};
+    fv_coupled_result res = {0};
 
     rc = fv_mesh_build(&c, &m, err);
     if (rc == FV_OK)

@@ -15,7 +15,7 @@ int fv_run_flutter_json(const char *case_json, char **out_json, fv_error *err)
         return fv_fail(err, FV_ERR_INVALID, "fv_run_flutter_json: NULL out_json");
     *out_json = NULL;
     fv_case c;
-    int rc = fv_run_parse_case(case_json, &c, err);
+    int rc = fvr_parse_case(case_json, &c, err);
     if (rc != FV_OK)
         return rc;
     if (!c.has_flutter) {

@@ -5,6 +5,6 @@
 #include "flexvlm_run.h"
 
 /* fv_case_parse_json, then the one-flight-point rule (load_cases refused). */
-int fv_run_parse_case(const char *case_json, fv_case *c, fv_error *err);
+int fvr_parse_case(const char *case_json, fv_case *c, fv_error *err);
 
 #endif

@@ -3,7 +3,9 @@
  * number and alpha_deg and/or trim. An altitude is resolved here into the
  * ISA density and, unless the load case gives its Mach number, into
  * M = speed / ISA speed of sound, so the case holds the values solved with.
- * Range checks are fv_case_validate's (check_load_cases). */
+ * Range checks are fv_case_validate's (check_load_cases). A load case runs
+ * as the case it stands for (fv_load_case_case), the one derivation every
+ * program uses. */
 #include "case_json_parts.h"
 #include "flexvlm/load_cases.h"
 
@@ -72,4 +74,17 @@ int fv_case_json_load_cases(const cJSON *root, fv_case *c, fv_error *err)
         if ((rc = parse_load_case(o, c, k, &c->load_cases[k], err)))
             return rc;
     return FV_OK;
+}
+
+int fv_load_case_case(const char *case_text, const fv_case *c, int k, fv_case *ck, char **text, fv_error *err)
+{
+    char *t = NULL;
+    int rc = fv_load_case_json(case_text, c, k, &t, err);
+    if (!rc)
+        rc = fv_case_parse_json(t, ck, err);
+    if (rc || !text)
+        free(t);
+    else
+        *text = t;
+    return rc;
 }

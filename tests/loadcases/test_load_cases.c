@@ -155,6 +155,15 @@ static void derived(void)
         FVT_CHECK(ck.trim.kind == (k ? FV_TRIM_NONE : FV_TRIM_NZ));
         FVT_CHECK(ck.flow.alpha_deg == (k ? 1.5 : 0.0));
         FVT_CHECK(ck.weight == 1000.0);
+        /* fv_load_case_case: the same case, its text the same JSON */
+        fv_case cc;
+        char *dt = NULL;
+        FVT_CHECK(fv_load_case_case(t, &c, k, &cc, &dt, &e) == FV_OK);
+        FVT_CHECK(dt && !strcmp(dt, d) && !strcmp(cc.name, ck.name));
+        FVT_CHECK(cc.flow.speed == ck.flow.speed && cc.flow.density == ck.flow.density &&
+                  cc.flow.mach == ck.flow.mach && cc.flow.alpha_deg == ck.flow.alpha_deg && cc.trim.kind == ck.trim.kind);
+        free(dt);
+        fv_case_free(&cc);
         free(d);
         fv_case_free(&ck);
     }

@@ -48,6 +48,11 @@ int fv_load_case_case_name(const fv_case *c, int k, char *out, size_t n, fv_erro
  * load case (numbers with 17 digits: read back bit for bit). Running it is
  * running the load case: every program derives its load cases this way. */
 int fv_load_case_json(const char *case_text, const fv_case *c, int k, char **out, fv_error *err);
+/* Load case k as the case it stands for: fv_load_case_json read back with
+ * fv_case_parse_json (ck: free with fv_case_free). text (may be NULL): that
+ * JSON kept for the caller (malloc'ed), e.g. to send it to a server. On
+ * failure ck and *text hold nothing. */
+int fv_load_case_case(const char *case_text, const fv_case *c, int k, fv_case *ck, char **text, fv_error *err);
 
 /* ---- Outcome and envelope -------------------------------------------------- */
 enum { FV_ENV_ROOT_SHEAR = 0, FV_ENV_ROOT_BENDING, FV_ENV_ROOT_TORQUE, FV_ENV_TIP_DEFLECTION, FV_ENV_N };
