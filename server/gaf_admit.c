@@ -55,8 +55,8 @@ int fvs_admit_gaf(const flexvlm_GafRequest *req, int n_nodes, uint64_t case_hand
         if (i && !(req->k._buffer[i] > req->k._buffer[i - 1]))
             return fv_fail(err, FV_ERR_INVALID, "k[%u]: %g, the list must be strictly ascending", i, req->k._buffer[i]);
     }
-    if (!isfinite(req->mach) || req->mach < 0 || req->mach >= 1)
-        return fv_fail(err, FV_ERR_INVALID, "mach: %g, must be in [0, 1) (subsonic)", req->mach);
+    if ((rc = fv_check_mach(req->mach, "mach", err)))
+        return rc;
     if (*aero == FV_FLUTTER_AERO_STRIP && req->mach != 0)
         return fv_fail(err, FV_ERR_INVALID, "mach: %g, strip theory (Theodorsen) is incompressible: 0 only", req->mach);
     if (!isfinite(req->semichord) || !(req->semichord > 0))

@@ -5,6 +5,8 @@
 #include "server.h"
 #include "log.h"
 #include "flexvlm_results_map.h"
+#include "flexvlm_flow_map.h"
+#include "flexvlm_intree/validated.h"
 #include "loads_admit.h"
 #include "flexvlm/clock.h"
 
@@ -171,16 +173,15 @@ static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest 
     fv_mesh m;
     fv_case_init(&c);
     memset(&m, 0, sizeof m);
+    /* The wire boundary: parsing validates the case, once; below it holds. */
     int rc = fv_case_parse_json(req->case_json ? req->case_json : "", &c, err);
     if (!rc)
-        rc = fv_case_validate(&c, err);
-    if (!rc)
-        rc = fv_mesh_build(&c, &m, err);
+        rc = fv_mesh_build_validated(&c, &m, err);
     if (!rc && m.n_panels > s->cfg.max_panels)
         rc = fv_fail(err, FV_ERR_LIMIT, "case: %d panels exceed the server limit max_panels = %d",
                      m.n_panels, s->cfg.max_panels);
     if (!rc)
-        rc = fv_solver_create(&c, &m, &cs->solver, err);
+        rc = fv_solver_create_validated(&c, &m, &cs->solver, err);
     if (!rc) {
         /* Every case must fit the budget alone (others can be evicted for
          * it): a case that cannot is refused now, not thrashed at each solve. */
@@ -208,10 +209,7 @@ static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest 
         rep->s_ref = c.s_ref;
         rep->c_ref = c.c_ref;
         rep->b_ref = c.b_ref;
-        rep->speed = c.flow.speed;
-        rep->density = c.flow.density;
-        rep->alpha_deg = c.flow.alpha_deg;
-        rep->mach = c.flow.mach;
+        fvw_flow_to_open_reply(&c.flow, rep);
         if (!copy_doubles(&rep->nodes, m.xyz, 3 * (size_t)m.n_nodes) ||
             !alloc_longs(&rep->connectivity, 4 * (size_t)m.n_panels) ||
             !alloc_longs(&rep->root_nodes, (size_t)m.n_root)) {

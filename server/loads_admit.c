@@ -1,5 +1,6 @@
 /* See loads_admit.h. */
 #include "loads_admit.h"
+#include "flexvlm_flow_map.h"
 
 #include <math.h>
 
@@ -13,19 +14,7 @@ int fvs_admit_loads(const flexvlm_LoadsRequest *req, int n_nodes, uint64_t case_
     for (uint32_t i = 0; i < n; i++)
         if (!isfinite(req->nodes._buffer[i]))
             return fv_fail(err, FV_ERR_INVALID, "nodes[%u] (node %u, %c): not finite", i, i / 3, "xyz"[i % 3]);
-    *flow = *case_flow;
-    if (req->flow_override) {
-        if (!isfinite(req->alpha_deg) || fabs(req->alpha_deg) >= 90)
-            return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: must be finite, |alpha| < 90");
-        int rc = fv_check_dynamic_pressure(req->speed, req->density, "flow.speed", "flow.density", err);
-        if (!rc)
-            rc = fv_check_mach(req->mach, "flow.mach", err);
-        if (rc)
-            return rc;
-        flow->alpha_deg = req->alpha_deg;
-        flow->speed = req->speed;
-        flow->density = req->density;
-        flow->mach = req->mach;
-    }
-    return FV_OK;
+    fvw_flow_from_request(req, case_flow, flow);
+    /* The case's own flow passed with the case; an override is outside input. */
+    return req->flow_override ? fv_flow_check(flow, "flow", err) : FV_OK;
 }

@@ -1,8 +1,9 @@
 /* The server's admission of a LoadsRequest before it is solved: the node
  * array is empty or holds 3 values per node of the case, every value is
- * finite, a flow override has |alpha| < 90 deg, finite positive speed and
- * density and a Mach number in [0, 1) (flow.mach: the override carries the
- * whole flow, so an override without Mach is Mach 0, not the case's). Kept apart from the DDS handlers so the fuzzer
+ * finite, and the flow an override makes (the case's with the request's
+ * alpha, speed, density and Mach: idl/flexvlm_flow_map.c) passes
+ * fv_flow_check, the library's one flow rule (an override carries the whole
+ * flow, so an override without Mach is Mach 0, not the case's). Kept apart from the DDS handlers so the fuzzer
  * (tests/fuzz/fuzz_loads.c) links and exercises this very function. */
 #ifndef FVS_LOADS_ADMIT_H
 #define FVS_LOADS_ADMIT_H

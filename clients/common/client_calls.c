@@ -6,6 +6,7 @@
  * sequence numbers (late duplicates of earlier answers) are dropped. */
 #include "client_internal.h"
 #include "flexvlm_results_map.h"
+#include "flexvlm_flow_map.h"
 #include "flexvlm/clock.h"
 
 #include <math.h>
@@ -203,8 +204,20 @@ static int loads_call(fvc_client *c, const fvc_call *cl, fv_results *res, fvc_lo
     return rc;
 }
 
+const fv_flow *fvc_flow_as_lib(const fvc_flow *f, fv_flow *lib)
+{
+    if (!f)
+        return NULL;
+    memset(lib, 0, sizeof *lib);
+    lib->alpha_deg = f->alpha_deg;
+    lib->speed = f->speed;
+    lib->density = f->density;
+    lib->mach = f->mach;
+    return lib;
+}
+
 int fvc_fill_loads(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
-                   int n_values, const fvc_flow *flow, fv_error *err)
+                   int n_values, const fv_flow *flow, fv_error *err)
 {
     if (n_values < 0 || (n_values > 0 && !xyz))
         return fv_fail(err, FV_ERR_INVALID, "loads: n_values = %d with %s xyz", n_values, xyz ? "a" : "no");
@@ -234,17 +247,22 @@ int fvc_fill_loads(fvc_client *c, uint64_t handle, int increment, int iteration,
     req->case_handle = handle;
     req->increment = increment;
     req->iteration = iteration;
-    req->flow_override = flow != NULL;
-    req->alpha_deg = flow ? flow->alpha_deg : 0;
-    req->speed = flow ? flow->speed : 0;
-    req->density = flow ? flow->density : 0;
-    req->mach = flow ? flow->mach : 0;
+    fvw_flow_to_request(flow, req);
     return FV_OK;
 }
 
 int fvc_request_loads(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
                       int n_values, const fvc_flow *flow, const fvc_call *cl, fv_results *res,
                       fvc_loads_info *info, fv_error *err)
+{
+    fv_flow lib;
+    return fvc_request_loads_lib(c, handle, increment, iteration, xyz, n_values, fvc_flow_as_lib(flow, &lib), cl,
+                                 res, info, err);
+}
+
+int fvc_request_loads_lib(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
+                          int n_values, const fv_flow *flow, const fvc_call *cl, fv_results *res,
+                          fvc_loads_info *info, fv_error *err)
 {
     /* A synchronous call drops every reply that is not its own. */
     if (info)

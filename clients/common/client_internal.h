@@ -64,9 +64,17 @@ int fvc_choose_server(fvc_client *c, const char *wanted, int domain, double time
 int fvc_call_reply(fvc_client *c, dds_entity_t w, const void *request, uint64_t seq, dds_entity_t rd,
                    const dds_topic_descriptor_t *desc, void *reply, const fvc_call *call_in, const char *what,
                    int *attempts, double *t_last, fv_error *err);
-/* Fills c->last_loads with the next seq (client_calls.c). */
+/* Fills c->last_loads with the next seq (client_calls.c); flow NULL: the
+ * case's, else its alpha, speed, density and Mach (idl/flexvlm_flow_map.c). */
 int fvc_fill_loads(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
-                   int n_values, const fvc_flow *flow, fv_error *err);
+                   int n_values, const fv_flow *flow, fv_error *err);
+/* The public fvc_flow as the library's fv_flow (sideslip and cd0 0: the
+ * wire does not carry them); NULL for NULL, else lib. */
+const fv_flow *fvc_flow_as_lib(const fvc_flow *f, fv_flow *lib);
+/* fvc_request_loads with the library's flow (the fv_aero_fn adapter). */
+int fvc_request_loads_lib(fvc_client *c, uint64_t handle, int increment, int iteration, const double *xyz,
+                          int n_values, const fv_flow *flow, const fvc_call *call, fv_results *res,
+                          fvc_loads_info *info, fv_error *err);
 /* A loads reply into res and info (status, path, counters, timings). */
 int fvc_loads_unpack(const flexvlm_LoadsReply *rep, fv_results *res, fvc_loads_info *info, fv_error *err);
 

@@ -35,7 +35,8 @@ int fvc_send_loads(fvc_client *c, uint64_t handle, int increment, int iteration,
                        "loads: %d pipelined requests outstanding, the most one client keeps (FVC_MAX_PIPELINE, "
                        "the depth of the reply history): receive one first",
                        c->n_pending);
-    int rc = fvc_fill_loads(c, handle, increment, iteration, xyz, n_values, flow, err);
+    fv_flow lib;
+    int rc = fvc_fill_loads(c, handle, increment, iteration, xyz, n_values, fvc_flow_as_lib(flow, &lib), err);
     if (rc)
         return rc;
     dds_return_t w = dds_write(c->w_loads, c->last_loads);

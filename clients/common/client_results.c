@@ -10,14 +10,6 @@ int fvc_aero_eval(void *ctx, const double *xyz, const fv_flow *flow, int increme
                   fv_results *res, fv_error *err)
 {
     fvc_aero_ctx *a = ctx;
-    fvc_flow f, *fp = NULL;
-    if (flow) {
-        f.alpha_deg = flow->alpha_deg;
-        f.speed = flow->speed;
-        f.density = flow->density;
-        f.mach = flow->mach;
-        fp = &f;
-    }
-    return fvc_request_loads(a->client, a->handle, increment, iteration, xyz, xyz ? 3 * a->n_nodes : 0, fp,
-                             &a->call, res, &a->last, err);
+    return fvc_request_loads_lib(a->client, a->handle, increment, iteration, xyz, xyz ? 3 * a->n_nodes : 0, flow,
+                                 &a->call, res, &a->last, err);
 }

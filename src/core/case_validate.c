@@ -355,15 +355,9 @@ static int check_flow(const fv_case *c, fv_error *err)
     int rc;
     if ((rc = positive(c->s_ref, "reference.area", err)) || (rc = positive(c->c_ref, "reference.chord", err)) ||
         (rc = positive(c->b_ref, "reference.span", err)) ||
-        (rc = fv_check_dynamic_pressure(c->flow.speed, c->flow.density, "flow.speed", "flow.density", err)) ||
-        (rc = finite(c->flow.alpha_deg, "flow.alpha_deg", err)) ||
-        (rc = fv_check_sideslip(c->flow.beta_deg, "flow.beta_deg", err)) ||
-        (rc = fv_check_mach(c->flow.mach, "flow.mach", err)) || (rc = nonnegative(c->flow.cd0, "flow.cd0", err)) ||
-        (rc = nonnegative(c->weight, "weight", err)) || (rc = check_trim(&c->trim, c->weight, "trim", err)) ||
+        (rc = fv_flow_check(&c->flow, "flow", err)) || (rc = nonnegative(c->weight, "weight", err)) || (rc = check_trim(&c->trim, c->weight, "trim", err)) ||
         (rc = check_load_cases(c, err)))
         return rc;
-    if (!(fabs(c->flow.alpha_deg) < 90.0))
-        return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: must lie in (-90, 90) (got %g)", c->flow.alpha_deg);
     if ((unsigned)c->solver.loads > FV_LOADS_KJ)
         return fv_fail(err, FV_ERR_INVALID, "solver.loads: unknown method %d", (int)c->solver.loads);
     if ((unsigned)c->solver.span_spacing > FV_SPACING_COSINE)

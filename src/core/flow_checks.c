@@ -4,7 +4,9 @@
  * symmetric half-model cannot represent (the left semi-wing is the mirror
  * image of the right one with the same circulations, so the flow must be
  * symmetric too), and a speed and density whose dynamic pressure is not an
- * ordinary number. */
+ * ordinary number; fv_flow_check puts them together for a whole flow, so
+ * that a case file, a library caller and a server request are held to the
+ * same rules with the same messages. */
 #include "flexvlm/case.h"
 
 #include <math.h>
@@ -47,6 +49,27 @@ int fv_check_dynamic_pressure(double speed, double density, const char *speed_ke
                        "%s, %s: the dynamic pressure 0.5 density speed^2 = 0.5 * %g kg/m^3 * (%g m/s)^2 = %g Pa is "
                        "outside [%g, %g] Pa: the pressures and coefficients (loads / q) would not be ordinary numbers",
                        density_key, speed_key, density, speed, q, FV_Q_MIN, FV_Q_MAX);
+    return FV_OK;
+}
+
+int fv_flow_check(const fv_flow *f, const char *path, fv_error *err)
+{
+    char speed[96], density[96], key[96];
+    snprintf(speed, sizeof speed, "%s.speed", path);
+    snprintf(density, sizeof density, "%s.density", path);
+    int rc = fv_check_dynamic_pressure(f->speed, f->density, speed, density, err);
+    if (rc)
+        return rc;
+    if (!(isfinite(f->alpha_deg) && fabs(f->alpha_deg) < 90.0))
+        return fv_fail(err, FV_ERR_INVALID, "%s.alpha_deg: must lie in (-90, 90) (got %g)", path, f->alpha_deg);
+    snprintf(key, sizeof key, "%s.beta_deg", path);
+    if ((rc = fv_check_sideslip(f->beta_deg, key, err)))
+        return rc;
+    snprintf(key, sizeof key, "%s.mach", path);
+    if ((rc = fv_check_mach(f->mach, key, err)))
+        return rc;
+    if (!isfinite(f->cd0) || f->cd0 < 0.0)
+        return fv_fail(err, FV_ERR_INVALID, "%s.cd0: must be a finite number >= 0 (got %g)", path, f->cd0);
     return FV_OK;
 }
 

@@ -9,6 +9,7 @@
 #include "parallel.h"
 #include "results_plausible.h"
 #include "flexvlm/clock.h"
+#include "flexvlm_intree/validated.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -25,7 +26,9 @@ static void free_basis(fv_solver *s)
     s->have_solution = 0;
 }
 
-int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err)
+/* What both entry points check before the case: the arguments and the mesh
+ * against itself. */
+static int create_checks(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err)
 {
     if (!c || !m || !out)
         return fv_fail(err, FV_ERR_INVALID, "fv_solver_create: NULL argument");
@@ -33,11 +36,11 @@ int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_err
     if (m->nb < 1 || m->npc < 1 || m->n_nodes != (m->nb + 1) * (m->npc + 1) || !m->xyz)
         return fv_fail(err, FV_ERR_INVALID, "mesh: inconsistent sizes (nb %d, npc %d, n_nodes %d)",
                        m->nb, m->npc, m->n_nodes);
-    int rc0 = fv_case_validate(c, err);
-    if (rc0)
-        return rc0;
-    if (!(c->s_ref > 0.0) || !(c->c_ref > 0.0) || !(c->b_ref > 0.0))
-        return fv_fail(err, FV_ERR_INVALID, "reference: area, chord and span must be > 0");
+    return FV_OK;
+}
+
+static int create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err)
+{
     fv_solver *s = calloc(1, sizeof *s);
     if (!s)
         return fv_fail(err, FV_ERR_NOMEM, "solver handle");
@@ -60,6 +63,23 @@ int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_err
     }
     *out = s;
     return FV_OK;
+}
+
+/* An SDK user's case: validated here (fv_case_validate includes the
+ * reference lengths the coefficients divide by). */
+int fv_solver_create(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err)
+{
+    int rc = create_checks(c, m, out, err);
+    if (!rc)
+        rc = fv_case_validate(c, err);
+    return rc ? rc : create(c, m, out, err);
+}
+
+/* See flexvlm_intree/validated.h: c has passed fv_case_validate. */
+int fv_solver_create_validated(const fv_case *c, const fv_mesh *m, fv_solver **out, fv_error *err)
+{
+    int rc = create_checks(c, m, out, err);
+    return rc ? rc : create(c, m, out, err);
 }
 
 void fv_solver_destroy(fv_solver *s)
@@ -120,19 +140,11 @@ int fv_solver_solve(fv_solver *s, const double *xyz, const fv_flow *flow,
         return fv_fail(err, FV_ERR_INVALID,
                        "results: sized for %d panels, %d strips, %d nodes; mesh has %d, %d, %d",
                        res->n_panels, res->n_strips, res->n_nodes, s->m.n_panels, s->m.nb, s->m.n_nodes);
+    /* Every solve: a caller's flow is outside input. */
     const fv_flow *fl = flow ? flow : &s->c.flow;
-    int rcq = fv_check_dynamic_pressure(fl->speed, fl->density, "flow.speed", "flow.density", err);
-    if (rcq)
-        return rcq;
-    if (!isfinite(fl->alpha_deg) || !isfinite(fl->cd0))
-        return fv_fail(err, FV_ERR_INVALID, "flow: alpha_deg and cd0 must be finite");
-    int rcf = fv_check_sideslip(fl->beta_deg, "flow.beta_deg", err);
-    if (!rcf)
-        rcf = fv_check_mach(fl->mach, "flow.mach", err);
+    int rcf = fv_flow_check(fl, "flow", err);
     if (rcf)
         return rcf;
-    if (!(fabs(fl->alpha_deg) < 90.0))
-        return fv_fail(err, FV_ERR_INVALID, "flow.alpha_deg: %g is not in (-90, 90)", fl->alpha_deg);
     const double *nodes = xyz ? xyz : s->m.xyz;
     double t_start = fv_monotonic_seconds();
     s->st.t_geometry = s->st.t_assemble = s->st.t_factorise = 0.0;

@@ -6,6 +6,7 @@
  * junction chord. The symmetry-plane offset and the dummy root panels are
  * not nodes: the solver derives them from the case and the root node row. */
 #include "flexvlm/mesh.h"
+#include "flexvlm_intree/validated.h"
 #include "mesh_parts.h"
 
 #include <math.h>
@@ -78,11 +79,18 @@ static int mesh_alloc(fv_mesh *m, int nb, int npc, fv_error *err)
     return FV_OK;
 }
 
+/* A user's case (the SDK's entry point): validated first, so that the
+ * lattice below cannot fail but for memory. */
 int fv_mesh_build(const fv_case *c, fv_mesh *out, fv_error *err)
 {
     int rc = fv_case_validate(c, err);
-    if (rc)
-        return rc;
+    return rc ? rc : fv_mesh_build_validated(c, out, err);
+}
+
+/* See flexvlm_intree/validated.h: c has passed fv_case_validate. */
+int fv_mesh_build_validated(const fv_case *c, fv_mesh *out, fv_error *err)
+{
+    int rc;
     int npc = c->n_chord, nb = 0;
     for (int r = 0; r < c->n_regions; r++)
         nb += c->regions[r].n_span;

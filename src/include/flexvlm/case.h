@@ -254,6 +254,13 @@ int fv_check_sideslip(double beta_deg, const char *key, fv_error *err); /* must 
 #define FV_Q_MAX 1e9
 int fv_check_dynamic_pressure(double speed, double density, const char *speed_key, const char *density_key,
                               fv_error *err);
+/* The one check of a whole flow, used by every boundary a flow crosses
+ * (the case validation, fv_solver_solve, the server's loads admission):
+ * speed and density by their dynamic pressure, alpha finite in (-90, 90),
+ * no sideslip, a subsonic Mach number, cd0 finite and >= 0, in that order.
+ * path prefixes every key of the message ("flow" gives "flow.speed",
+ * "flow.mach", ...). */
+int fv_flow_check(const fv_flow *f, const char *path, fv_error *err);
 /* Above FV_MACH_VALIDITY_LIMIT: writes the warning the programs print
  * (key names the field) into buf and returns 1; else 0. */
 int fv_mach_warning(double mach, const char *key, char *buf, size_t n);
