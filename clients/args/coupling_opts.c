@@ -1,6 +1,10 @@
 /* See coupling_opts.h. The ranges are those the case validation enforces
  * (fv_case_validate), named after the option; a relative tolerance above 1
- * would accept any iterate and is refused as a typo. */
+ * would accept any iterate and is refused as a typo. The command line is a
+ * boundary of its own: after the overrides the whole case is validated
+ * again, since a command may have changed more than the coupling before
+ * applying them (cmd_coupled sets solver.resolve) and the coupling rules
+ * refer to each other (min_iterations <= max_iterations). */
 #include "coupling_opts.h"
 
 #include "flexvlm/coupling.h"

@@ -45,7 +45,7 @@ int fv_run_case_open(const char *case_json, fv_run_case **out, fv_error *err)
         free(rc);
         return code;
     }
-    code = fv_mesh_build(&rc->c, &rc->m, err);
+    code = fv_mesh_build_validated(&rc->c, &rc->m, err);
     if (code != FV_OK) {
         fv_case_free(&rc->c);
         free(rc);
@@ -134,7 +134,7 @@ int fv_run_solve(fv_run_case *rc, const double *xyz, int n_values, fv_results *r
     if (code != FV_OK)
         return code;
     fv_case *c = &rc->c;
-    if (!rc->solver && (code = fv_solver_create(c, &rc->m, &rc->solver, err)) != FV_OK)
+    if (!rc->solver && (code = fv_solver_create_validated(c, &rc->m, &rc->solver, err)) != FV_OK)
         return code;
     memset(res, 0, sizeof *res);
     if ((code = fv_solver_results_alloc(rc->solver, res, err)) != FV_OK)

@@ -29,9 +29,9 @@ int fv_run_coupled_json(const char *case_json, char **out_json, fv_error *err)
     fv_coupled_result res;
     memset(&res, 0, sizeof res);
 
-    rc = fv_mesh_build(&c, &m, err);
+    rc = fv_mesh_build_validated(&c, &m, err);
     if (rc == FV_OK)
-        rc = fv_solver_create(&c, &m, &solver, err);
+        rc = fv_solver_create_validated(&c, &m, &solver, err);
     if (rc == FV_OK)
         rc = fv_cli_make_structure(&c, &m, NULL, &st, err);
     if (rc == FV_OK) {

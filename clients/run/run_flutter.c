@@ -29,7 +29,7 @@ int fv_run_flutter_json(const char *case_json, char **out_json, fv_error *err)
     memset(&und, 0, sizeof und);
     int have_und = 0;
     fv_cli_flutter_opts fo = {.quiet = 1};
-    rc = fv_mesh_build(&c, &m, err);
+    rc = fv_mesh_build_validated(&c, &m, err);
     if (rc == FV_OK)
         rc = fv_cli_flutter_case_run(&c, &m, &fo, &main_run, &und, &have_und, err);
     if (rc == FV_OK)

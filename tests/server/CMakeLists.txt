@@ -19,6 +19,8 @@ endforeach()
 fv_add_test(test_server_replies test_server_replies.c LIBS fvs_test_driver fvrel_common LABELS server TIMEOUT 120)
 add_dependencies(test_server_replies flexvlm-server)
 fv_add_test(test_results_map test_results_map.c LIBS flexvlm_idl LABELS server TIMEOUT 30)
+# The one flow check, the one flow mapping and the _validated entries.
+fv_add_test(test_flow_map test_flow_map.c LIBS flexvlm_idl LABELS server TIMEOUT 30)
 fv_add_test(test_server_large test_server_large.c LIBS fvs_test_driver LABELS "server;slow" TIMEOUT 900)
 add_dependencies(test_server_large flexvlm-server fvs_test_client)
 
