@@ -24,9 +24,9 @@ int fv_run_coupled_json(const char *case_json, char **out_json, fv_error *err)
     fv_iteration_log log = {0};
     fv_coupled_result res = {0};
 
-    rc = fv_mesh_build(&c, &m, err);
+    rc = fv_mesh_build_validated(&c, &m, err);
     if (rc == FV_OK)
-        rc = fv_solver_create(&c, &m, &solver, err);
+        rc = fv_solver_create_validated(&c, &m, &solver, err);
     if (rc == FV_OK)
         rc = fv_cli_make_structure(&c, &m, NULL, &st, err);
     if (rc == FV_OK) {
