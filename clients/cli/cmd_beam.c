@@ -7,6 +7,7 @@
  * aerodynamic nodes come out as JSON. Exit status: 0 converged, 1 failed
  * (message on stderr; the JSON, if asked for, still holds the state reached),
  * 2 bad usage, case, loads file or output path (checked before the solve). */
+#include "flexvlm_intree/validated.h"
 #include "beam_loads.h"
 #include "commands.h"
 #include "fvargs.h"
@@ -297,7 +298,7 @@ int cli_cmd_beam(int argc, char **argv)
         fv_fail(&e, FV_ERR_INVALID, "%s: structure.model must be \"beam\"", o.case_path);
         goto fail;
     }
-    if (fv_mesh_build(&c, &m, &e) != FV_OK)
+    if (fv_mesh_build_validated(&c, &m, &e) != FV_OK)
         goto fail;
     have_mesh = 1;
     if (fv_beam_structure_create(&c, &m, NULL, &s, &e) != FV_OK)

@@ -7,6 +7,7 @@
  * with the partial results) and, with --out, the VTK series.
  * Exit status: 0 converged, 1 the run failed (message on stderr), 2 bad
  * usage, case or output path (checked before the run). */
+#include "flexvlm_intree/validated.h"
 #include "cli_structure.h"
 #include "commands.h"
 #include "coupling_opts.h"
@@ -115,9 +116,9 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
     run_ctx ctx = {.quiet = o->quiet, .semi_span = 0.5 * c->b_ref};
     fv_coupled_result res = {0};
 
-    int rc = fv_mesh_build(c, &m, &err);
+    int rc = fv_mesh_build_validated(c, &m, &err);
     if (rc == FV_OK)
-        rc = fv_solver_create(c, &m, &solver, &err);
+        rc = fv_solver_create_validated(c, &m, &solver, &err);
     int bad_structure = 0;
     if (rc == FV_OK) {
         rc = fv_cli_make_structure(c, &m, o->ccx, &st, &err);

@@ -4,6 +4,7 @@
  * writes the files of docs/FILES.md into DIR (default: the current folder).
  * Exit status: 0 solved, 1 the solve or a write failed, 2 bad usage, case,
  * node file or output path (checked before the solve). */
+#include "flexvlm_intree/validated.h"
 #include "commands.h"
 #include "fvargs.h"
 #include "report.h"
@@ -160,7 +161,7 @@ int cli_cmd_solve(int argc, char **argv)
         fprintf(stderr, "flexvlm solve: warning: %s\n", warn);
     if (check_outputs(&o, &c, &e))
         goto fail;
-    if (fv_mesh_build(&c, &m, &e) != FV_OK)
+    if (fv_mesh_build_validated(&c, &m, &e) != FV_OK)
         goto fail;
     have_mesh = 1;
     if (o.nodes_path) {
@@ -173,7 +174,7 @@ int cli_cmd_solve(int argc, char **argv)
             goto fail;
     }
     bad_input = 0;
-    if (fv_solver_create(&c, &m, &s, &e) != FV_OK)
+    if (fv_solver_create_validated(&c, &m, &s, &e) != FV_OK)
         goto fail;
     if (fv_solver_results_alloc(s, &r, &e) != FV_OK)
         goto fail;

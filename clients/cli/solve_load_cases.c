@@ -7,6 +7,7 @@
  * compressible lattice and gets a solver (a factorisation) of its own. The
  * groups run in the order of their first load case, every solver starting
  * fresh, so each load case gets the bits of a separate run. */
+#include "flexvlm_intree/validated.h"
 #include "solve.h"
 #include "load_case_expand.h"
 #include "load_case_report.h"
@@ -59,7 +60,7 @@ static int solve_group(const run_env *env, const fv_case *cases, int n, int g, c
     fv_results r;
     memset(&r, 0, sizeof r);
     int failed = 0;
-    int rc = fv_solver_create(&cases[g], env->m, &s, &e);
+    int rc = fv_solver_create_validated(&cases[g], env->m, &s, &e);
     if (!rc)
         rc = fv_solver_results_alloc(s, &r, &e);
     for (int k = g; k < n; k++) {
@@ -136,7 +137,7 @@ int cli_solve_load_cases(const cli_solve_options *o, const fv_case *c)
         rc = fv_output_plan_check(&plan, inputs, &e);
     fv_output_plan_free(&plan);
     if (!rc)
-        rc = fv_mesh_build(c, &m, &e);
+        rc = fv_mesh_build_validated(c, &m, &e);
     if (!rc && o->nodes_path) {
         xyz = malloc(3 * (size_t)m.n_nodes * sizeof *xyz);
         rc = xyz ? fv_read_nodes(o->nodes_path, m.n_nodes, xyz, &e) : fv_fail(&e, FV_ERR_NOMEM, "node coordinates");

@@ -4,6 +4,7 @@
  * survives the loss of its server. With --flutter the converged state goes
  * on to the flutter analysis of clients/flutter with the link's loads and
  * Q(k) in place of the in-process ones. */
+#include "flexvlm_intree/validated.h"
 #include "cosim.h"
 #include "cosim_flutter_monitor.h"
 #include "cosim_link.h"
@@ -345,7 +346,7 @@ static int prepare(one_run *r, const fvcosim_args *a)
         r->ctx.checkpoint.path = NULL;
     }
     if (!rc)
-        rc = fv_mesh_build(r->c, &r->m, &r->err);
+        rc = fv_mesh_build_validated(r->c, &r->m, &r->err);
     if (!rc) {
         rc = r->s->create(r->s->ctx, r->c, &r->m, &r->st, &r->err);
         /* a structure the case describes wrongly (a model file, set or unit) is bad input */
