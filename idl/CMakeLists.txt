@@ -6,7 +6,7 @@ idlc_generate(TARGET flexvlm_idl_gen FILES ${CMAKE_CURRENT_SOURCE_DIR}/flexvlm_t
               DEFAULT_EXTENSIBILITY final)
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/flexvlm_types.c)
 set_source_files_properties(${_gen} PROPERTIES GENERATED TRUE COMPILE_OPTIONS -w)
-add_library(flexvlm_idl STATIC ${_gen} flexvlm_wire.c flexvlm_results_map.c)
+add_library(flexvlm_idl STATIC ${_gen} flexvlm_wire.c flexvlm_results_map.c flexvlm_open_reply_map.c)
 add_dependencies(flexvlm_idl flexvlm_idl_gen_generate)
 target_include_directories(flexvlm_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexvlm_idl PUBLIC flexvlm CycloneDDS::ddsc)

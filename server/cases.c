@@ -1,38 +1,13 @@
 /* The case registry, per-case job FIFOs, the ready queue and the LRU
- * factorisation budget. Everything here runs with srv->lock held. Cases are
- * few (bounded by max_clients x max_cases_per_client), so a linked list is
- * the registry; a lookup is a short scan. */
+ * factorisation budget. Everything here runs with srv->lock held but
+ * fvs_settle_cache, which takes it. Cases are few (bounded by max_clients x
+ * max_cases_per_client), so a linked list is the registry; a lookup is a
+ * short scan. */
 #include "server.h"
 #include "log.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-void fvs_request_free(fvs_job_kind kind, void *request)
-{
-    if (!request)
-        return;
-    switch (kind) {
-    case FVS_JOB_OPEN: flexvlm_OpenCaseRequest_free(request, DDS_FREE_ALL); break;
-    case FVS_JOB_LOADS: flexvlm_LoadsRequest_free(request, DDS_FREE_ALL); break;
-    case FVS_JOB_CLOSE: flexvlm_CloseCaseRequest_free(request, DDS_FREE_ALL); break;
-    case FVS_JOB_GAF: flexvlm_GafRequest_free(request, DDS_FREE_ALL); break;
-    case FVS_JOB_KINDS: break;
-    }
-}
-
-void fvs_reply_free(fvs_job_kind kind, void *reply)
-{
-    if (!reply)
-        return;
-    switch (kind) {
-    case FVS_JOB_OPEN: flexvlm_OpenCaseReply_free(reply, DDS_FREE_ALL); break;
-    case FVS_JOB_LOADS: flexvlm_LoadsReply_free(reply, DDS_FREE_ALL); break;
-    case FVS_JOB_CLOSE: flexvlm_CloseCaseReply_free(reply, DDS_FREE_ALL); break;
-    case FVS_JOB_GAF: flexvlm_GafReply_free(reply, DDS_FREE_ALL); break;
-    case FVS_JOB_KINDS: break;
-    }
-}
 
 void fvs_job_free(fvs_job *j)
 {
@@ -192,4 +167,25 @@ void fvs_cache_enforce(fvs_server *s, fvs_client **graveyard)
         s->count.evictions++;
         fvs_case_done(s, victim, graveyard);
     }
+}
+
+void fvs_case_account(fvs_server *s, fvs_case *cs)
+{
+    if (cs->doomed || !cs->solver)
+        return;
+    size_t b = fvs_case_bytes(cs);
+    s->cache_bytes = s->cache_bytes - cs->bytes + b;
+    cs->bytes = b;
+    cs->last_used = ++s->lru_clock;
+    cs->released = 0;
+}
+
+void fvs_settle_cache(fvs_server *s, fvs_case *cs)
+{
+    fvs_client *graveyard = NULL;
+    pthread_mutex_lock(&s->lock);
+    fvs_case_account(s, cs);
+    fvs_cache_enforce(s, &graveyard);
+    pthread_mutex_unlock(&s->lock);
+    fvs_client_bury(s, graveyard);
 }

@@ -331,10 +331,9 @@ static fvs_client *admit(fvs_server *s, fvs_job_kind kind, const request_head *h
     }
     const fvs_cached_reply *hit = fvs_client_cache_find(c, h->seq);
     if (hit && hit->kind == kind) {
-        if (kind == FVS_JOB_LOADS)
-            ((flexvlm_LoadsReply *)hit->reply)->from_cache = true;
-        if (kind == FVS_JOB_GAF)
-            ((flexvlm_GafReply *)hit->reply)->from_cache = true;
+        size_t from_cache = fvs_kind_of(kind)->reply_from_cache;
+        if (from_cache)
+            *(bool *)((char *)hit->reply + from_cache) = true;
         dds_write(fvs_reply_writer(c, kind), hit->reply);
         s->count.cache_hits++;
         *cached = 1;
@@ -375,6 +374,7 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     request_head hh = *h;
     hh.t_taken = t_taken;
     h = &hh;
+    const fvs_kind *k = fvs_kind_of(kind);
     pthread_mutex_lock(&s->lock);
     s->count.requests++;
     fvs_client *c = admit(s, kind, h, &cached, &limited);
@@ -393,9 +393,8 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     } else if (h->payload_bytes > limit) {
         status = FV_ERR_LIMIT;
         snprintf(msg, sizeof msg, "%s: %zu bytes exceed the server limit max_message_kb = %g",
-                 kind == FVS_JOB_OPEN ? "case_json" : kind == FVS_JOB_GAF ? "nodes + shapes + k" : "nodes",
-                 h->payload_bytes, s->cfg.max_message_kb);
-    } else if (kind == FVS_JOB_OPEN) {
+                 k->payload, h->payload_bytes, s->cfg.max_message_kb);
+    } else if (k->opens_case) {
         if (c->n_cases >= s->cfg.max_cases_per_client) {
             status = FV_ERR_LIMIT;
             snprintf(msg, sizeof msg, "client %.8s already holds max_cases_per_client = %d cases", c->hex,
@@ -423,7 +422,7 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
         transient = 1;
         snprintf(msg, sizeof msg, "client %.8s has max_inflight = %d requests outstanding", c->hex,
                  s->cfg.max_inflight);
-        if (kind == FVS_JOB_OPEN && cs) {
+        if (k->opens_case && cs) {
             cs->doomed = 1;
             fvs_case_unlink(s, cs, NULL);  /* owner still referenced: no graveyard */
             fvs_case_free(cs);
@@ -453,19 +452,14 @@ static void on_request(fvs_server *s, fvs_job_kind kind, void *sample, const req
     pthread_mutex_unlock(&s->lock);
 }
 
+/* The kind's table row says where a request keeps its client id, seq, case
+ * handle and payload. */
 static void take_requests(fvs_server *s, fvs_job_kind kind)
 {
-    dds_entity_t rd = kind == FVS_JOB_OPEN ? s->r_open : kind == FVS_JOB_LOADS ? s->r_loads
-                      : kind == FVS_JOB_GAF ? s->r_gaf : s->r_close;
+    const fvs_kind *k = fvs_kind_of(kind);
+    dds_entity_t rd = fvs_request_reader(s, kind);
     for (;;) {
-        void *sample = NULL;
-        switch (kind) {
-        case FVS_JOB_OPEN: sample = flexvlm_OpenCaseRequest__alloc(); break;
-        case FVS_JOB_LOADS: sample = flexvlm_LoadsRequest__alloc(); break;
-        case FVS_JOB_CLOSE: sample = flexvlm_CloseCaseRequest__alloc(); break;
-        case FVS_JOB_GAF: sample = flexvlm_GafRequest__alloc(); break;
-        case FVS_JOB_KINDS: break;
-        }
+        char *sample = fvs_request_alloc(kind);
         if (!sample)
             return;
         void *buf[1] = { sample };
@@ -477,34 +471,9 @@ static void take_requests(fvs_server *s, fvs_job_kind kind)
                 return;
             continue;
         }
-        request_head h = { 0 };
-        switch (kind) {
-        case FVS_JOB_OPEN: {
-            flexvlm_OpenCaseRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, 0, r->case_json ? strlen(r->case_json) : 0, rd,
-                                info.publication_handle, 0 };
-            break;
-        }
-        case FVS_JOB_LOADS: {
-            flexvlm_LoadsRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, r->case_handle, (size_t)r->nodes._length * sizeof(double), rd,
-                                info.publication_handle, 0 };
-            break;
-        }
-        case FVS_JOB_CLOSE: {
-            flexvlm_CloseCaseRequest *r = sample;
-            h = (request_head){ r->client_id, r->seq, r->case_handle, 0, rd, info.publication_handle, 0 };
-            break;
-        }
-        case FVS_JOB_GAF: {
-            flexvlm_GafRequest *r = sample;
-            size_t n = (size_t)r->nodes._length + r->shapes._length + r->k._length;
-            h = (request_head){ r->client_id, r->seq, r->case_handle, n * sizeof(double), rd,
-                                info.publication_handle, 0 };
-            break;
-        }
-        case FVS_JOB_KINDS: break;
-        }
+        request_head h = { (const uint8_t *)(sample + k->request_client), *(const uint64_t *)(sample + k->request_seq),
+                           k->request_handle ? *(const uint64_t *)(sample + k->request_handle) : 0,
+                           k->payload_bytes ? k->payload_bytes(sample) : 0, rd, info.publication_handle, 0 };
         on_request(s, kind, sample, &h);
     }
 }
@@ -521,10 +490,8 @@ void fvs_dispatch(fvs_server *s, volatile sig_atomic_t *stop_flag)
             dds_take_guardcondition(s->gc_wake, &woken);
         take_hellos(s, 0);
         take_hellos(s, 1);
-        take_requests(s, FVS_JOB_OPEN);
-        take_requests(s, FVS_JOB_LOADS);
-        take_requests(s, FVS_JOB_CLOSE);
-        take_requests(s, FVS_JOB_GAF);
+        for (int kind = 0; kind < FVS_JOB_KINDS; kind++)
+            take_requests(s, (fvs_job_kind)kind);
         fvs_pool_take(s);
         fvs_origin_forget(s);
         if (s->duplicate_id)

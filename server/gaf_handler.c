@@ -129,11 +129,6 @@ static int compute(fvs_server *s, fvs_case *cs, const flexvlm_GafRequest *req, f
 void fvs_run_gaf(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
     const flexvlm_GafRequest *req = j->request;
-    if (!cs->solver) {  /* a guessed handle of a case still opening */
-        fvs_reply_error(s, j->client, FVS_JOB_GAF, j->seq, cs->handle, flexvlm_STATUS_UNKNOWN_CASE,
-                        "case_handle: case is not open");
-        return;
-    }
     flexvlm_GafReply *rep = flexvlm_GafReply__alloc();
     if (!rep)
         return;

@@ -5,6 +5,7 @@
 #include "server.h"
 #include "log.h"
 #include "flexvlm_results_map.h"
+#include "flexvlm_open_reply_map.h"
 #include "loads_admit.h"
 #include "flexvlm/clock.h"
 
@@ -12,55 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int copy_doubles(dds_sequence_double *seq, const double *src, size_t n)
-{
-    seq->_buffer = n ? dds_alloc(n * sizeof(double)) : NULL;
-    if (n && !seq->_buffer)
-        return 0;
-    if (n)
-        memcpy(seq->_buffer, src, n * sizeof(double));
-    seq->_length = seq->_maximum = (uint32_t)n;
-    seq->_release = true;
-    return 1;
-}
-
-static int alloc_longs(dds_sequence_long *seq, size_t n)
-{
-    seq->_buffer = n ? dds_alloc(n * sizeof(int32_t)) : NULL;
-    if (n && !seq->_buffer)
-        return 0;
-    seq->_length = seq->_maximum = (uint32_t)n;
-    seq->_release = true;
-    return 1;
-}
-
 static char *dup_string(const char *s)
 {
     return dds_string_dup(s ? s : "");
-}
-
-dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind)
-{
-    switch (kind) {
-    case FVS_JOB_OPEN: return c->w_open;
-    case FVS_JOB_LOADS: return c->w_loads;
-    case FVS_JOB_CLOSE: return c->w_close;
-    case FVS_JOB_GAF: return c->w_gaf;
-    case FVS_JOB_KINDS: break;
-    }
-    return 0;
-}
-
-const char *fvs_kind_name(fvs_job_kind kind)
-{
-    switch (kind) {
-    case FVS_JOB_OPEN: return "open";
-    case FVS_JOB_LOADS: return "loads";
-    case FVS_JOB_CLOSE: return "close";
-    case FVS_JOB_GAF: return "gaf";
-    case FVS_JOB_KINDS: break;
-    }
-    return "?";
 }
 
 void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply)
@@ -102,36 +57,17 @@ void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t s
 void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
                          uint64_t handle, int status, const char *msg, int cache)
 {
-    void *reply = NULL;
-    switch (kind) {
-    case FVS_JOB_OPEN: {
-        flexvlm_OpenCaseReply *r = flexvlm_OpenCaseReply__alloc();
-        if (r) { r->seq = seq; r->status = status; r->message = dup_string(msg); r->case_name = dup_string(""); }
-        reply = r;
-        break;
-    }
-    case FVS_JOB_LOADS: {
-        flexvlm_LoadsReply *r = flexvlm_LoadsReply__alloc();
-        if (r) { r->seq = seq; r->case_handle = handle; r->status = status; r->message = dup_string(msg); }
-        reply = r;
-        break;
-    }
-    case FVS_JOB_CLOSE: {
-        flexvlm_CloseCaseReply *r = flexvlm_CloseCaseReply__alloc();
-        if (r) { r->seq = seq; r->case_handle = handle; r->status = status; r->message = dup_string(msg); }
-        reply = r;
-        break;
-    }
-    case FVS_JOB_GAF: {
-        flexvlm_GafReply *r = flexvlm_GafReply__alloc();
-        if (r) { r->seq = seq; r->case_handle = handle; r->status = status; r->message = dup_string(msg); }
-        reply = r;
-        break;
-    }
-    case FVS_JOB_KINDS: break;
-    }
+    const fvs_kind *k = fvs_kind_of(kind);
+    char *reply = k ? dds_alloc(k->reply_size) : NULL;
     if (!reply)
         return;
+    *(uint64_t *)(reply + k->reply_seq) = seq;
+    if (k->reply_handle)
+        *(uint64_t *)(reply + k->reply_handle) = handle;
+    *(int32_t *)(reply + k->reply_status) = status;
+    *(char **)(reply + k->reply_message) = dup_string(msg);
+    if (k->reply_case_name)
+        *(char **)(reply + k->reply_case_name) = dup_string("");
     fvs_reply_send_opt(s, c, kind, seq, reply, cache);
 }
 
@@ -201,31 +137,7 @@ static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest 
         snprintf(cs->name, sizeof cs->name, "%s", c.name);
         cs->n_nodes = m.n_nodes;
         cs->n_panels = m.n_panels;
-        rep->case_handle = cs->handle;
-        rep->nb = m.nb;
-        rep->npc = m.npc;
-        rep->ea_row = m.ea_row;
-        rep->s_ref = c.s_ref;
-        rep->c_ref = c.c_ref;
-        rep->b_ref = c.b_ref;
-        rep->speed = c.flow.speed;
-        rep->density = c.flow.density;
-        rep->alpha_deg = c.flow.alpha_deg;
-        rep->mach = c.flow.mach;
-        if (!copy_doubles(&rep->nodes, m.xyz, 3 * (size_t)m.n_nodes) ||
-            !alloc_longs(&rep->connectivity, 4 * (size_t)m.n_panels) ||
-            !alloc_longs(&rep->root_nodes, (size_t)m.n_root)) {
-            rc = fv_fail(err, FV_ERR_NOMEM, "OpenCaseReply: out of memory");
-        } else {
-            for (int p = 0; p < m.n_panels; p++) {
-                int k[4]; /* LE_A, LE_B, TE_A, TE_B */
-                fv_mesh_panel_corners(&m, p, k);
-                int32_t *o = rep->connectivity._buffer + 4 * p;
-                o[0] = k[0]; o[1] = k[2]; o[2] = k[3]; o[3] = k[1];
-            }
-            for (int i = 0; i < m.n_root; i++)
-                rep->root_nodes._buffer[i] = m.root_nodes[i];
-        }
+        rc = fvw_open_reply_pack(&c, &m, cs->handle, rep, err);
     }
     rep->case_name = dup_string(rc ? "" : c.name);
     fv_mesh_free(&m);
@@ -233,7 +145,7 @@ static int open_case(fvs_server *s, fvs_case *cs, const flexvlm_OpenCaseRequest 
     return rc;
 }
 
-static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
+void fvs_run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
     const flexvlm_OpenCaseRequest *req = j->request;
     flexvlm_OpenCaseReply *rep = flexvlm_OpenCaseReply__alloc();
@@ -262,7 +174,7 @@ static void run_open(fvs_server *s, fvs_case *cs, fvs_job *j)
 
 /* ---- Loads --------------------------------------------------------------- */
 
-static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
+void fvs_run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
     const flexvlm_LoadsRequest *req = j->request;
     flexvlm_LoadsReply *rep = flexvlm_LoadsReply__alloc();
@@ -277,12 +189,6 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
     fv_error err;
     fv_error_clear(&err);
     fv_flow flow;
-    if (!cs->solver) {  /* a guessed handle of a case still opening */
-        flexvlm_LoadsReply_free(rep, DDS_FREE_ALL);
-        fvs_reply_error(s, j->client, FVS_JOB_LOADS, j->seq, cs->handle, flexvlm_STATUS_UNKNOWN_CASE,
-                        "case_handle: case is not open");
-        return;
-    }
     int rc = fvs_admit_loads(req, cs->n_nodes, cs->handle, &fv_solver_case(cs->solver)->flow, &flow, &err);
     if (!rc) {
         const double *xyz = req->nodes._length ? req->nodes._buffer : NULL;
@@ -327,7 +233,7 @@ static void run_loads(fvs_server *s, fvs_case *cs, fvs_job *j)
 
 /* ---- Close --------------------------------------------------------------- */
 
-static void run_close(fvs_server *s, fvs_case *cs, fvs_job *j)
+void fvs_run_close(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
     flexvlm_CloseCaseReply *rep = flexvlm_CloseCaseReply__alloc();
     if (!rep)
@@ -343,15 +249,4 @@ static void run_close(fvs_server *s, fvs_case *cs, fvs_job *j)
     fvs_log(FVS_LOG_INFO, "close client=%.8s seq=%llu case=%016llx status=0", j->client->hex,
             (unsigned long long)j->seq, (unsigned long long)cs->handle);
     fvs_reply_send(s, j->client, FVS_JOB_CLOSE, j->seq, rep);
-}
-
-void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j)
-{
-    switch (j->kind) {
-    case FVS_JOB_OPEN: run_open(s, cs, j); break;
-    case FVS_JOB_LOADS: run_loads(s, cs, j); break;
-    case FVS_JOB_CLOSE: run_close(s, cs, j); break;
-    case FVS_JOB_GAF: fvs_run_gaf(s, cs, j); break;
-    case FVS_JOB_KINDS: break;
-    }
 }

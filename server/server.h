@@ -178,6 +178,41 @@ typedef struct fvs_server {
 } fvs_server;
 
 
+/* kinds.c: one row per job kind, everything that differs between them.
+ * Offsets are in bytes into the structure named; an optional field's offset
+ * is 0 where the kind has none (no wire type has one at offset 0: the client
+ * id is there). */
+typedef struct {
+    const char *name;                          /* in logs: "open", "loads", "close", "gaf" */
+    const char *payload;                       /* what max_message_kb limits, named in its refusal */
+    int opens_case;                            /* makes a new case, else names one by case_handle */
+    int needs_solver;                          /* refused on a case still opening */
+    const dds_topic_descriptor_t *request_type, *reply_type;
+    size_t request_size, reply_size;
+    size_t request_client, request_seq;        /* in the request */
+    size_t request_handle;                     /* in the request; 0: none */
+    size_t (*payload_bytes)(const void *request);  /* NULL: none */
+    size_t reader;                             /* its request reader in fvs_server */
+    size_t writer;                             /* its reply writer in fvs_client */
+    size_t reply_seq, reply_status, reply_message;
+    size_t reply_handle;                       /* filled by an error reply; 0: not */
+    size_t reply_case_name;                    /* an error reply's empty case name; 0: none */
+    size_t reply_from_cache;                   /* set on a reply cache hit; 0: none */
+} fvs_kind;
+
+/* The row of kind, NULL for a value that is not one. */
+const fvs_kind *fvs_kind_of(fvs_job_kind kind);
+/* A zeroed request sample of the kind (dds_alloc), and the frees of a
+ * request and a reply sample (NULL is ignored). */
+void *fvs_request_alloc(fvs_job_kind kind);
+void fvs_request_free(fvs_job_kind kind, void *request);
+void fvs_reply_free(fvs_job_kind kind, void *reply);
+/* The reader of the kind's requests; the client's reply writer of the kind;
+ * the kind's name for logs. */
+dds_entity_t fvs_request_reader(const fvs_server *s, fvs_job_kind kind);
+dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind);
+const char *fvs_kind_name(fvs_job_kind kind);
+
 /* server_dds.c: entities shared by all clients. */
 int fvs_dds_open(fvs_server *s, fv_error *err);
 void fvs_dds_close(fvs_server *s);
@@ -217,16 +252,16 @@ void fvs_case_push(fvs_server *s, fvs_case *cs, fvs_job *j);
 void fvs_case_unlink(fvs_server *s, fvs_case *cs, fvs_client **graveyard);
 void fvs_case_free(fvs_case *cs);
 void fvs_job_free(fvs_job *j);
-void fvs_request_free(fvs_job_kind kind, void *request);
-void fvs_reply_free(fvs_job_kind kind, void *reply);
 /* A worker is done with cs: frees it if doomed, else reschedules it if it
  * has more jobs. */
 void fvs_case_done(fvs_server *s, fvs_case *cs, fvs_client **graveyard);
 /* Drops factorisations of idle cases, least recently used first, until the
  * budget holds. Lock held; releases it around fv_solver_release. */
 void fvs_cache_enforce(fvs_server *s, fvs_client **graveyard);
-/* A solving job, before it writes its reply: counts its case's memory and
- * enforces the budget (workers.c), so that whatever the client sends next
+/* The case's memory after a job, and its LRU stamp (lock held). */
+void fvs_case_account(fvs_server *s, fvs_case *cs);
+/* A solving job, before it writes its reply (lock NOT held): counts its
+ * case's memory and enforces the budget, so that whatever the client sends next
  * meets the evictions this job caused (enforcing only after the reply let
  * a quick next request on the idle case slip in before its eviction:
  * test_server_cache failed 1 run in 3). */
@@ -239,9 +274,13 @@ size_t fvs_case_bytes(const fvs_case *cs);
 int fvs_workers_start(fvs_server *s, fv_error *err);
 void fvs_workers_stop(fvs_server *s);
 
-/* handlers.c: run one job (lock NOT held, case busy). */
-void fvs_run_job(fvs_server *s, fvs_case *cs, fvs_job *j);
-/* gaf_handler.c: a GafRequest (lock NOT held, case busy). */
+/* handlers.c: the runners of OpenCase, Loads and CloseCase requests, and
+ * gaf_handler.c: of a GafRequest (lock NOT held, case busy; the worker
+ * picks one by the job's kind, and calls the loads and GAF runners only
+ * on a case whose solver exists). */
+void fvs_run_open(fvs_server *s, fvs_case *cs, fvs_job *j);
+void fvs_run_loads(fvs_server *s, fvs_case *cs, fvs_job *j);
+void fvs_run_close(fvs_server *s, fvs_case *cs, fvs_job *j);
 void fvs_run_gaf(fvs_server *s, fvs_case *cs, fvs_job *j);
 /* Writes an error reply for a request that never reaches a case. */
 void fvs_reply_error(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq,
@@ -253,9 +292,6 @@ void fvs_reply_error_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64
 /* Answers every job on s->dropped with an error naming why its case went
  * (lock NOT held): an accepted request always gets a reply. */
 void fvs_answer_dropped(fvs_server *s);
-/* The client's reply writer of a request kind; the kind's name for logs. */
-dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind);
-const char *fvs_kind_name(fvs_job_kind kind);
 /* Writes reply and stores it in the client's reply cache (takes ownership). */
 void fvs_reply_send(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply);
 void fvs_reply_send_opt(fvs_server *s, fvs_client *c, fvs_job_kind kind, uint64_t seq, void *reply, int cache);

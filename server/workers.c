@@ -9,16 +9,28 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The case's memory after a job, and its LRU stamp (under the lock). */
-static void account(fvs_server *s, fvs_case *cs)
+/* The runner of each job kind, the one column of a kind's row that is not
+ * in kinds.c: the runners reply through code that reads that table, so they
+ * are named here, above both. */
+static void (*const RUN[FVS_JOB_KINDS])(fvs_server *s, fvs_case *cs, fvs_job *j) = {
+    [FVS_JOB_OPEN] = fvs_run_open,
+    [FVS_JOB_LOADS] = fvs_run_loads,
+    [FVS_JOB_CLOSE] = fvs_run_close,
+    [FVS_JOB_GAF] = fvs_run_gaf,
+};
+
+/* One job by its kind (lock NOT held, case busy). */
+static void run_job(fvs_server *s, fvs_case *cs, fvs_job *j)
 {
-    if (cs->doomed || !cs->solver)
+    const fvs_kind *k = fvs_kind_of(j->kind);
+    if (!k || !RUN[j->kind])
         return;
-    size_t b = fvs_case_bytes(cs);
-    s->cache_bytes = s->cache_bytes - cs->bytes + b;
-    cs->bytes = b;
-    cs->last_used = ++s->lru_clock;
-    cs->released = 0;
+    if (k->needs_solver && !cs->solver) {  /* a guessed handle of a case still opening */
+        fvs_reply_error(s, j->client, j->kind, j->seq, cs->handle, flexvlm_STATUS_UNKNOWN_CASE,
+                        "case_handle: case is not open");
+        return;
+    }
+    RUN[j->kind](s, cs, j);
 }
 
 static void *worker_main(void *arg)
@@ -43,14 +55,14 @@ static void *worker_main(void *arg)
         s->busy_workers++;
         pthread_mutex_unlock(&s->lock);
 
-        fvs_run_job(s, cs, j);
+        run_job(s, cs, j);
 
         fvs_client *graveyard = NULL;
         pthread_mutex_lock(&s->lock);
         s->busy_workers--;
         fvs_client_inflight_remove(j->client, j->seq);
         fvs_client_unref(s, j->client, &graveyard);
-        account(s, cs);
+        fvs_case_account(s, cs);
         fvs_case_done(s, cs, &graveyard);
         fvs_cache_enforce(s, &graveyard);
         pthread_mutex_unlock(&s->lock);
@@ -62,16 +74,6 @@ static void *worker_main(void *arg)
     }
     pthread_mutex_unlock(&s->lock);
     return NULL;
-}
-
-void fvs_settle_cache(fvs_server *s, fvs_case *cs)
-{
-    fvs_client *graveyard = NULL;
-    pthread_mutex_lock(&s->lock);
-    account(s, cs);
-    fvs_cache_enforce(s, &graveyard);
-    pthread_mutex_unlock(&s->lock);
-    fvs_client_bury(s, graveyard);
 }
 
 int fvs_workers_start(fvs_server *s, fv_error *err)

@@ -2,6 +2,9 @@
 #include "bench_common.h"
 #include "flexvlm/clock.h"
 
+#include <complex.h>
+#include <lapacke.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -33,4 +36,26 @@ void fv_bench_wing(fv_case *c, fv_region *reg, int nb, int npc)
     c->b_ref = 16.0;
     c->flow.speed = 10.0;
     c->flow.density = 1.225;
+}
+
+int fv_bench_time_getrf(int n, int complex_values, double *seconds)
+{
+    size_t values = complex_values ? 2 : 1;
+    double *a = malloc(sizeof(double) * values * (size_t)n * (size_t)n);
+    lapack_int *ipiv = malloc(sizeof(lapack_int) * (size_t)n);
+    if (!a || !ipiv) {
+        free(a);
+        free(ipiv);
+        return 1;
+    }
+    fv_bench_random(a, values * (size_t)n * (size_t)n); /* complex: re, im pairs */
+    for (int k = 0; k < n; k++)
+        a[values * (k + (size_t)k * n)] += 2.0;  /* the real part */
+    double t0 = fv_monotonic_seconds();
+    lapack_int info = complex_values ? LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, (double complex *)a, n, ipiv)
+                                     : LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
+    *seconds = fv_monotonic_seconds() - t0;
+    free(a);
+    free(ipiv);
+    return info != 0;
 }

@@ -11,35 +11,12 @@
 #include "flexvlm/flexvlm.h"
 #include "flexvlm/clock.h"
 
-#include <complex.h>
-#include <lapacke.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #define BENCH_NK 12
-
-/* zgetrf alone on a random, diagonally weighted complex N x N matrix. */
-static int time_zgetrf(int n, double *seconds)
-{
-    double complex *a = malloc(sizeof *a * (size_t)n * (size_t)n);
-    lapack_int *ipiv = malloc(sizeof *ipiv * (size_t)n);
-    if (!a || !ipiv) {
-        free(a);
-        free(ipiv);
-        return 1;
-    }
-    fv_bench_random((double *)a, 2 * (size_t)n * (size_t)n); /* re, im pairs */
-    for (int k = 0; k < n; k++)
-        a[k + (size_t)k * n] += 2.0;
-    double t0 = fv_monotonic_seconds();
-    lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
-    *seconds = fv_monotonic_seconds() - t0;
-    free(a);
-    free(ipiv);
-    return info != 0;
-}
 
 /* plunge, pitch about mid-chord, first bending (y/s)^2, torsion (y/s) pitch */
 static void analytic_modes(const fv_mesh *m, fv_modes *md)
@@ -112,7 +89,7 @@ int fv_bench_dlm(int n_panels, int threads, const char *json)
     double t_z = 0.0;
     for (int l = 0; l < BENCH_NK && !rc; l++) {
         double t = 0.0;
-        rc = time_zgetrf(m.n_panels, &t);
+        rc = fv_bench_time_getrf(m.n_panels, 1, &t);
         t_z += t;
     }
     double t_rest = t_q - st.t_steady - st.t_kernel - st.t_factor;

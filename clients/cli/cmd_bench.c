@@ -27,7 +27,6 @@
 #include "flexvlm/flexvlm.h"
 #include "flexvlm/clock.h"
 
-#include <lapacke.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,27 +50,6 @@ static long max_rss_bytes(void)
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     return ru.ru_maxrss * 1024L;
-}
-
-/* dgetrf alone on a random, diagonally weighted N x N matrix. */
-static int time_dgetrf(int n, double *seconds)
-{
-    double *a = malloc(sizeof(double) * (size_t)n * (size_t)n);
-    int *ipiv = malloc(sizeof(int) * (size_t)n);
-    if (!a || !ipiv) {
-        free(a);
-        free(ipiv);
-        return 1;
-    }
-    fv_bench_random(a, (size_t)n * (size_t)n);
-    for (int k = 0; k < n; k++)
-        a[k + (size_t)k * n] += 2.0;
-    double t0 = fv_monotonic_seconds();
-    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, a, n, ipiv);
-    *seconds = fv_monotonic_seconds() - t0;
-    free(a);
-    free(ipiv);
-    return info != 0;
 }
 
 /* The benchmark wing at 3 deg with the solver options of the run. */
@@ -158,12 +136,12 @@ static int bench_one(int n_panels, int threads, bench_row *row)
     row->n_panels = nb * npc;
     row->nb = nb;
     row->npc = npc;
-    if (time_dgetrf(row->n_panels, &row->dgetrf)) {
+    if (fv_bench_time_getrf(row->n_panels, 0, &row->dgetrf)) {
         fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
         return 1;
     }
     double again;
-    if (time_dgetrf(row->n_panels, &again)) {
+    if (fv_bench_time_getrf(row->n_panels, 0, &again)) {
         fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
         return 1;
     }
@@ -279,6 +257,46 @@ static void write_json(FILE *f, const bench_row *rows, int n, int threads)
     fprintf(f, "  ]\n}\n");
 }
 
+/* The table's rows of one size on standard output. */
+static void print_row(const bench_row *b)
+{
+    printf("%7d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.5f %9.5f %8.3f %8.4f\n",
+           b->n_panels, b->geometry, b->assembly, b->factorisation, b->solve, b->loads, b->drag,
+           b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve, b->flow_resolve / b->total,
+           (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels), b->first_solve);
+    printf("%7s deformed: resolve_s %.4f (%.3f of total, %.3f of dgetrf, %s, %d GMRES steps, "
+           "residual %.1e, asm %.4f krylov %.4f loads %.4f), refactor_s %.4f, mem/N2 %.3f\n",
+           "", b->deformed_resolve, b->deformed_resolve / b->total, b->deformed_resolve / b->dgetrf,
+           b->krylov_path ? "krylov" : "refactorised", b->krylov_iterations, b->krylov_residual,
+           b->deformed_assembly, b->krylov_time, b->deformed_loads, b->deformed_refactor,
+           (double)b->deformed_peak_bytes / (8.0 * b->n_panels * (double)b->n_panels));
+    printf("%7s first solve, fresh buffers: refactor %.4f s, auto %.4f s (sgetrf %.4f s + %d GMRES steps); "
+           "auto full solve, buffers reallocated: %.4f s (%.3f of dgetrf)\n", "",
+           b->first_solve, b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine,
+           b->auto_full_solve, b->auto_full_solve / b->dgetrf);
+    printf("%7s memory: refactor %.1f MB, auto %.1f MB, process high-water %.1f MB\n", "",
+           b->peak_bytes / 1048576.0, b->deformed_peak_bytes / 1048576.0, b->max_rss / 1048576.0);
+}
+
+/* The table as JSON to json ("-": standard output); the exit status. */
+static int write_json_file(const char *json, const bench_row *rows, int n, int threads)
+{
+    fv_error err;
+    FILE *f = stdout;
+    int to_stdout = !strcmp(json, "-");
+    if ((!to_stdout && fv_output_open(json, &f, &err) != FV_OK)) {
+        fprintf(stderr, "flexvlm bench: %s\n", err.msg);
+        return 1;
+    }
+    write_json(f, rows, n, threads);
+    int bad = to_stdout ? fflush(stdout) != 0 || ferror(stdout) : fv_output_close(f, json, &err) != FV_OK;
+    if (bad) {
+        fprintf(stderr, "flexvlm bench: %s\n", to_stdout ? "standard output: write failed" : err.msg);
+        return 1;
+    }
+    return 0;
+}
+
 int cli_cmd_bench(int argc, char **argv)
 {
     int sizes[6] = {256, 512, 1024, 2048, 4096, 8192}, n_sizes = 6, panels = 0, dlm = 0, threads = 0, from = 0;
@@ -347,7 +365,6 @@ int cli_cmd_bench(int argc, char **argv)
             return 2;
         }
     }
-    fv_error err;
     bench_row rows[6];
     printf("%7s %8s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s %8s %8s\n", "panels", "geom_s", "asm_s",
            "fact_s", "solve_s", "loads_s", "drag_s", "total_s", "dgetrf_s", "tot/getrf",
@@ -355,38 +372,8 @@ int cli_cmd_bench(int argc, char **argv)
     for (int k = 0; k < n_sizes; k++) {
         if (bench_one(sizes[k], threads, &rows[k]))
             return 1;
-        const bench_row *b = &rows[k];
-        printf("%7d %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.5f %9.5f %8.3f %8.4f\n",
-               b->n_panels, b->geometry, b->assembly, b->factorisation, b->solve, b->loads, b->drag,
-               b->total, b->dgetrf, b->total / b->dgetrf, b->flow_resolve, b->flow_resolve / b->total,
-               (double)b->peak_bytes / (8.0 * b->n_panels * (double)b->n_panels), b->first_solve);
-        printf("%7s deformed: resolve_s %.4f (%.3f of total, %.3f of dgetrf, %s, %d GMRES steps, "
-               "residual %.1e, asm %.4f krylov %.4f loads %.4f), refactor_s %.4f, mem/N2 %.3f\n",
-               "", b->deformed_resolve, b->deformed_resolve / b->total, b->deformed_resolve / b->dgetrf,
-               b->krylov_path ? "krylov" : "refactorised", b->krylov_iterations, b->krylov_residual,
-               b->deformed_assembly, b->krylov_time, b->deformed_loads, b->deformed_refactor,
-               (double)b->deformed_peak_bytes / (8.0 * b->n_panels * (double)b->n_panels));
-        printf("%7s first solve, fresh buffers: refactor %.4f s, auto %.4f s (sgetrf %.4f s + %d GMRES steps); "
-               "auto full solve, buffers reallocated: %.4f s (%.3f of dgetrf)\n", "",
-               b->first_solve, b->auto_first_solve, b->auto_first_factorise, b->auto_first_refine,
-               b->auto_full_solve, b->auto_full_solve / b->dgetrf);
-        printf("%7s memory: refactor %.1f MB, auto %.1f MB, process high-water %.1f MB\n", "",
-               b->peak_bytes / 1048576.0, b->deformed_peak_bytes / 1048576.0, b->max_rss / 1048576.0);
+        print_row(&rows[k]);
         fflush(stdout);
     }
-    if (json) {
-        FILE *f = stdout;
-        int to_stdout = !strcmp(json, "-");
-        if ((!to_stdout && fv_output_open(json, &f, &err) != FV_OK)) {
-            fprintf(stderr, "flexvlm bench: %s\n", err.msg);
-            return 1;
-        }
-        write_json(f, rows, n_sizes, threads);
-        int bad = to_stdout ? fflush(stdout) != 0 || ferror(stdout) : fv_output_close(f, json, &err) != FV_OK;
-        if (bad) {
-            fprintf(stderr, "flexvlm bench: %s\n", to_stdout ? "standard output: write failed" : err.msg);
-            return 1;
-        }
-    }
-    return 0;
+    return json ? write_json_file(json, rows, n_sizes, threads) : 0;
 }

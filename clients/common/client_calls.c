@@ -6,6 +6,7 @@
  * sequence numbers (late duplicates of earlier answers) are dropped. */
 #include "client_internal.h"
 #include "flexvlm_results_map.h"
+#include "flexvlm_open_reply_map.h"
 #include "flexvlm/clock.h"
 
 #include <math.h>
@@ -106,19 +107,12 @@ int fvc_open_case(fvc_client *c, const char *case_json, const fvc_call *cl, fvc_
     } else {
         out->handle = rep.case_handle;
         snprintf(out->name, sizeof out->name, "%s", rep.case_name ? rep.case_name : "");
-        out->nb = rep.nb;
-        out->npc = rep.npc;
+#define UNPACK(field, value) out->field = rep.field;
+        FVW_OPEN_REPLY_SCALARS(UNPACK)
+#undef UNPACK
         out->n_nodes = (int)(rep.nodes._length / 3);
         out->n_panels = (int)(rep.connectivity._length / 4);
         out->n_root = (int)rep.root_nodes._length;
-        out->ea_row = rep.ea_row;
-        out->s_ref = rep.s_ref;
-        out->c_ref = rep.c_ref;
-        out->b_ref = rep.b_ref;
-        out->speed = rep.speed;
-        out->density = rep.density;
-        out->alpha_deg = rep.alpha_deg;
-        out->mach = rep.mach;
         out->nodes = malloc(sizeof(double) * (rep.nodes._length + 1));
         out->connectivity = malloc(sizeof(int) * (rep.connectivity._length + 1));
         out->root_nodes = malloc(sizeof(int) * (rep.root_nodes._length + 1));
