@@ -66,16 +66,16 @@ fvs_client *fvs_client_create(fvs_server *s, const uint8_t id[16], const char *n
     dds_qos_t *q = fvw_qos_reply();
     if (c->publisher > 0) {
         c->w_hello = dds_create_writer(c->publisher, s->t_hello_reply, q, NULL);
-        if (full) {
-            c->w_open = dds_create_writer(c->publisher, s->t_open_reply, q, NULL);
-            c->w_loads = dds_create_writer(c->publisher, s->t_loads_reply, q, NULL);
-            c->w_close = dds_create_writer(c->publisher, s->t_close_reply, q, NULL);
-            c->w_gaf = dds_create_writer(c->publisher, s->t_gaf_reply, q, NULL);
+        for (int kind = 0; full && kind < FVS_JOB_KINDS; kind++) {
+            const fvs_kind *k = fvs_kind_of((fvs_job_kind)kind);
+            *fvs_entity_at(c, k->writer) = dds_create_writer(c->publisher, *fvs_entity_at(s, k->reply_topic), q, NULL);
         }
     }
     dds_delete_qos(q);
-    if (c->publisher < 0 || c->w_hello < 0 || c->w_open < 0 || c->w_loads < 0 || c->w_close < 0 ||
-        c->w_gaf < 0) {
+    int failed = c->publisher < 0 || c->w_hello < 0;
+    for (int kind = 0; kind < FVS_JOB_KINDS; kind++)
+        failed |= fvs_reply_writer(c, (fvs_job_kind)kind) < 0;
+    if (failed) {
         fv_fail(err, FV_ERR_EXTERNAL, "dds: reply writers for client %s could not be created", c->hex);
         if (c->publisher > 0)
             dds_delete(c->publisher);

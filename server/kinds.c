@@ -35,36 +35,39 @@ static size_t gaf_payload(const void *request)
 /* What every request and reply type has: a client id, a seq, and (replies)
  * a status and a message. */
 #define WIRE(req, rep)                                                                                          \
-    .request_type = &flexvlm_##req##_desc, .request_size = sizeof(flexvlm_##req),                               \
+    .request_type = &flexvlm_##req##_desc, .request_size = sizeof(flexvlm_##req), .request_name = #req,         \
     .request_client = offsetof(flexvlm_##req, client_id), .request_seq = offsetof(flexvlm_##req, seq),          \
     .reply_type = &flexvlm_##rep##_desc, .reply_size = sizeof(flexvlm_##rep),                                   \
     .reply_seq = offsetof(flexvlm_##rep, seq), .reply_status = offsetof(flexvlm_##rep, status),                \
     .reply_message = offsetof(flexvlm_##rep, message)
 
+/* Its topics, reader and reply writer: t_x, t_x_reply, r_x, w_x. */
+#define ENTITIES(x)                                                                                             \
+    .request_topic = offsetof(fvs_server, t_##x), .reply_topic = offsetof(fvs_server, t_##x##_reply),         \
+    .reader = offsetof(fvs_server, r_##x), .writer = offsetof(fvs_client, w_##x)
+
 static const fvs_kind KINDS[FVS_JOB_KINDS] = {
-    [FVS_JOB_OPEN] = {WIRE(OpenCaseRequest, OpenCaseReply), .name = "open", .payload = "case_json",
-                      .opens_case = 1, .payload_bytes = open_payload,
-                      .reader = offsetof(fvs_server, r_open), .writer = offsetof(fvs_client, w_open),
+    [FVS_JOB_OPEN] = {WIRE(OpenCaseRequest, OpenCaseReply), ENTITIES(open), .name = "open",
+                      .payload = "case_json", .payload_bytes = open_payload, .opens_case = 1,
                       .reply_case_name = offsetof(flexvlm_OpenCaseReply, case_name)},
-    [FVS_JOB_LOADS] = {WIRE(LoadsRequest, LoadsReply), .name = "loads", .payload = "nodes",
+    [FVS_JOB_LOADS] = {WIRE(LoadsRequest, LoadsReply), ENTITIES(loads), .name = "loads",
+                       .payload = "nodes", .payload_bytes = loads_payload, .needs_solver = 1,
                        .request_handle = offsetof(flexvlm_LoadsRequest, case_handle),
-                       .payload_bytes = loads_payload, .needs_solver = 1,
-                       .reader = offsetof(fvs_server, r_loads), .writer = offsetof(fvs_client, w_loads),
                        .reply_handle = offsetof(flexvlm_LoadsReply, case_handle),
                        .reply_from_cache = offsetof(flexvlm_LoadsReply, from_cache)},
     /* A close carries no payload; "nodes" is what the size refusal would
      * name, as it always has. */
-    [FVS_JOB_CLOSE] = {WIRE(CloseCaseRequest, CloseCaseReply), .name = "close", .payload = "nodes",
+    [FVS_JOB_CLOSE] = {WIRE(CloseCaseRequest, CloseCaseReply), ENTITIES(close), .name = "close",
+                       .payload = "nodes",
                        .request_handle = offsetof(flexvlm_CloseCaseRequest, case_handle),
-                       .reader = offsetof(fvs_server, r_close), .writer = offsetof(fvs_client, w_close),
                        .reply_handle = offsetof(flexvlm_CloseCaseReply, case_handle)},
-    [FVS_JOB_GAF] = {WIRE(GafRequest, GafReply), .name = "gaf", .payload = "nodes + shapes + k",
+    [FVS_JOB_GAF] = {WIRE(GafRequest, GafReply), ENTITIES(gaf), .name = "gaf",
+                     .payload = "nodes + shapes + k", .payload_bytes = gaf_payload, .needs_solver = 1,
                      .request_handle = offsetof(flexvlm_GafRequest, case_handle),
-                     .payload_bytes = gaf_payload, .needs_solver = 1,
-                     .reader = offsetof(fvs_server, r_gaf), .writer = offsetof(fvs_client, w_gaf),
                      .reply_handle = offsetof(flexvlm_GafReply, case_handle),
                      .reply_from_cache = offsetof(flexvlm_GafReply, from_cache)},
 };
+#undef ENTITIES
 #undef WIRE
 
 const fvs_kind *fvs_kind_of(fvs_job_kind kind)
@@ -81,13 +84,13 @@ const char *fvs_kind_name(fvs_job_kind kind)
 dds_entity_t fvs_reply_writer(const fvs_client *c, fvs_job_kind kind)
 {
     const fvs_kind *k = fvs_kind_of(kind);
-    return k ? *(const dds_entity_t *)((const char *)c + k->writer) : 0;
+    return k ? *fvs_entity_at((void *)c, k->writer) : 0;
 }
 
 dds_entity_t fvs_request_reader(const fvs_server *s, fvs_job_kind kind)
 {
     const fvs_kind *k = fvs_kind_of(kind);
-    return k ? *(const dds_entity_t *)((const char *)s + k->reader) : 0;
+    return k ? *fvs_entity_at((void *)s, k->reader) : 0;
 }
 
 void *fvs_request_alloc(fvs_job_kind kind)

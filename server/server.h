@@ -192,6 +192,8 @@ typedef struct {
     size_t request_client, request_seq;        /* in the request */
     size_t request_handle;                     /* in the request; 0: none */
     size_t (*payload_bytes)(const void *request);  /* NULL: none */
+    const char *request_name;                  /* the request type, in DDS errors */
+    size_t request_topic, reply_topic;         /* its topics in fvs_server */
     size_t reader;                             /* its request reader in fvs_server */
     size_t writer;                             /* its reply writer in fvs_client */
     size_t reply_seq, reply_status, reply_message;
@@ -202,6 +204,11 @@ typedef struct {
 
 /* The row of kind, NULL for a value that is not one. */
 const fvs_kind *fvs_kind_of(fvs_job_kind kind);
+/* The entity a row's offset names in base (an fvs_server or fvs_client). */
+static inline dds_entity_t *fvs_entity_at(void *base, size_t offset)
+{
+    return (dds_entity_t *)((char *)base + offset);
+}
 /* A zeroed request sample of the kind (dds_alloc), and the frees of a
  * request and a reply sample (NULL is ignored). */
 void *fvs_request_alloc(fvs_job_kind kind);

@@ -5,6 +5,7 @@
 #include "log.h"
 #include "flexvlm/clock.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -69,10 +70,10 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
         dds_check(pub, "publisher (service partition)", err))
         return err->code;
     dds_qos_t *qreq = fvw_qos_request(), *qpres = fvw_qos_presence();
-    s->r_open = dds_create_reader(sub_mine, s->t_open, qreq, NULL);
-    s->r_loads = dds_create_reader(sub_mine, s->t_loads, qreq, NULL);
-    s->r_close = dds_create_reader(sub_mine, s->t_close, qreq, NULL);
-    s->r_gaf = dds_create_reader(sub_mine, s->t_gaf, qreq, NULL);
+    for (int kind = 0; kind < FVS_JOB_KINDS; kind++) {
+        const fvs_kind *k = fvs_kind_of((fvs_job_kind)kind);
+        *fvs_entity_at(s, k->reader) = dds_create_reader(sub_mine, *fvs_entity_at(s, k->request_topic), qreq, NULL);
+    }
     s->r_hello = dds_create_reader(sub_mine, s->t_hello, qpres, NULL);
     s->r_hello_legacy = dds_create_reader(sub, s->t_hello, qpres, NULL);
     s->r_status = dds_create_reader(sub, s->t_status, qpres, NULL);
@@ -84,8 +85,13 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     s->w_peers = dds_create_writer(pub, s->t_peers, qpres, NULL);
     dds_delete_qos(qreq);
     dds_delete_qos(qpres);
-    if (dds_check(s->r_open, "reader OpenCaseRequest", err) || dds_check(s->r_loads, "reader LoadsRequest", err) ||
-        dds_check(s->r_close, "reader CloseCaseRequest", err) || dds_check(s->r_gaf, "reader GafRequest", err) || dds_check(s->r_hello, "reader ClientHello", err) ||
+    for (int kind = 0; kind < FVS_JOB_KINDS; kind++) {
+        char what[64];
+        snprintf(what, sizeof what, "reader %s", fvs_kind_of((fvs_job_kind)kind)->request_name);
+        if (dds_check(fvs_request_reader(s, (fvs_job_kind)kind), what, err))
+            return err->code;
+    }
+    if (dds_check(s->r_hello, "reader ClientHello", err) ||
         dds_check(s->r_hello_legacy, "reader ClientHello (service partition)", err) ||
         dds_check(s->r_status, "reader ServerStatus", err) || dds_check(s->w_status, "writer ServerStatus", err) ||
         dds_check(s->w_peers, "writer ServerPeers", err))
@@ -98,8 +104,14 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     s->gc_wake = dds_create_guardcondition(p);
     if (dds_check(s->waitset, "waitset", err) || dds_check(s->gc_wake, "guard condition", err))
         return err->code;
-    dds_entity_t readers[] = { s->r_hello, s->r_open, s->r_loads, s->r_close, s->r_gaf, s->r_hello_legacy, s->r_status };
-    for (size_t i = 0; i < sizeof readers / sizeof readers[0]; i++) {
+    dds_entity_t readers[FVS_JOB_KINDS + 3];
+    size_t n_readers = 0;
+    readers[n_readers++] = s->r_hello;
+    for (int kind = 0; kind < FVS_JOB_KINDS; kind++)
+        readers[n_readers++] = fvs_request_reader(s, (fvs_job_kind)kind);
+    readers[n_readers++] = s->r_hello_legacy;
+    readers[n_readers++] = s->r_status;
+    for (size_t i = 0; i < n_readers; i++) {
         dds_entity_t rc_ = dds_create_readcondition(readers[i], DDS_ANY_STATE);
         if (dds_check(rc_, "read condition", err))
             return err->code;
