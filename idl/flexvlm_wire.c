@@ -124,33 +124,29 @@ void fvw_server_partition(const char *server_id, char buf[FVW_PARTITION_LEN])
     snprintf(buf, FVW_PARTITION_LEN, "%s.server.%s", svc ? svc : "flexvlm", server_id);
 }
 
-/* A publisher's or subscriber's QoS: its one partition, or NULL (the
- * default partition) for none. */
-static dds_qos_t *partition_qos(const char *partition)
+/* A publisher (subscriber = 0) or a subscriber in one partition, or in the
+ * default partition for none: the two differ in the one create call. */
+static dds_entity_t in_partition(dds_entity_t participant, const char *partition, int subscriber)
 {
-    if (!partition)
-        return NULL;
-    dds_qos_t *q = dds_create_qos();
-    dds_qset_partition1(q, partition);
-    return q;
+    dds_qos_t *q = NULL;
+    if (partition) {
+        q = dds_create_qos();
+        dds_qset_partition1(q, partition);
+    }
+    dds_entity_t e = subscriber ? dds_create_subscriber(participant, q, NULL) : dds_create_publisher(participant, q, NULL);
+    if (q)
+        dds_delete_qos(q);
+    return e;
 }
 
 dds_entity_t fvw_publisher(dds_entity_t participant, const char *partition)
 {
-    dds_qos_t *q = partition_qos(partition);
-    dds_entity_t p = dds_create_publisher(participant, q, NULL);
-    if (q)
-        dds_delete_qos(q);
-    return p;
+    return in_partition(participant, partition, 0);
 }
 
 dds_entity_t fvw_subscriber(dds_entity_t participant, const char *partition)
 {
-    dds_qos_t *q = partition_qos(partition);
-    dds_entity_t s = dds_create_subscriber(participant, q, NULL);
-    if (q)
-        dds_delete_qos(q);
-    return s;
+    return in_partition(participant, partition, 1);
 }
 
 int fvw_domain_id(int requested, const char *requested_name, dds_domainid_t *out, fv_error *err)
