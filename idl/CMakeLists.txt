@@ -1,6 +1,8 @@
 # idlc-generated wire types (see idl/flexvlm_types.idl) plus the topic QoS
-# (flexvlm_wire.c), compiled once into a static library so that the server,
-# the client library and the tests share one copy of the topic descriptors.
+# (flexvlm_wire.c) and the mappings between library structures and replies
+# (flexvlm_results_map.c: LoadsReply, flexvlm_open_reply_map.c: OpenCaseReply),
+# compiled once into a static library so that the server, the client library
+# and the tests share one copy of the topic descriptors and of each mapping.
 # Generated code's warnings are not ours to fix, hence -w on that file only.
 idlc_generate(TARGET flexvlm_idl_gen FILES ${CMAKE_CURRENT_SOURCE_DIR}/flexvlm_types.idl
               DEFAULT_EXTENSIBILITY final)
