@@ -3,8 +3,9 @@
  * request, which reader takes it and which writer answers it, the fields an
  * error reply fills and its name in logs. The dispatcher, the reply writers
  * and the frees read the table instead of switching on the kind, so a new
- * kind is one row here (plus its reader, its writer, and its runner in
- * workers.c); the offsets follow idl/flexvlm_results_map.c. The runners are
+ * kind is one row here, plus the entity fields the row names (server.h),
+ * its two topics (server_dds.c) and its runner (workers.c); the offsets
+ * follow idl/flexvlm_results_map.c. The runners are
  * not in the table: they reply through code that reads it (handlers.c,
  * clients.c, cases.c), so a table naming them would tie every server file
  * to every other; this file depends on the wire types alone. */
