@@ -5,10 +5,10 @@
  * and the frees read the table instead of switching on the kind, so a new
  * kind is one row here, plus the entity fields the row names (server.h),
  * its two topics (server_dds.c) and its runner (workers.c); the offsets
- * follow idl/flexvlm_results_map.c. The runners are
- * not in the table: they reply through code that reads it (handlers.c,
- * clients.c, cases.c), so a table naming them would tie every server file
- * to every other; this file depends on the wire types alone. */
+ * follow idl/flexvlm_results_map.c. The runners are not in the table: they
+ * reply through code that reads it (handlers.c, clients.c, cases.c), so a
+ * table naming them would tie every server file to every other; this file
+ * depends on the wire types alone. */
 #include "server.h"
 
 #include <stddef.h>
