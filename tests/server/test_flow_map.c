@@ -1,7 +1,7 @@
 /* The one flow rule and the one flow mapping: fv_flow_check names each
  * field under the caller's path and judges the fields in its documented
  * order; idl/flexvlm_flow_map.c carries alpha, speed, density and Mach
- * between fv_flow and the LoadsRequest / OpenCaseReply bit for bit (checked
+ * between fv_flow and the LoadsRequest bit for bit (checked
  * against field names written here, not the map's table) and leaves
  * sideslip and cd0 the case's; the in-tree _validated entries build the
  * mesh and solver the public ones build from a validated case, to the bit. */
@@ -78,10 +78,6 @@ static void check_map(void)
     FVT_CHECK(!req.flow_override && req.alpha_deg == 0 && req.speed == 0 && req.density == 0 && req.mach == 0);
     fvw_flow_from_request(&req, &case_flow, &got);
     FVT_CHECK(!memcmp(&got, &case_flow, sizeof got));
-    flexvlm_OpenCaseReply rep;
-    memset(&rep, 0, sizeof rep);
-    fvw_flow_to_open_reply(&case_flow, &rep);
-    FVT_CHECK(rep.speed == 1 && rep.density == 2 && rep.alpha_deg == 3 && rep.mach == 0.5);
 }
 
 static void check_validated_entries(void)
