@@ -17,6 +17,14 @@ static int make_ccx(void *ctx, const fv_case *c, const fv_mesh *m, fv_structure_
     return fvccx_structure_create(c, m, ctx, out, err);
 }
 
+/* The modes --flutter and --gust take of the shell: prestressed about the state, or linear. */
+static int ccx_modes(void *ctx, const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err)
+{
+    (void)ctx;
+    return c->flutter.prestress ? fvccx_structure_modes(st, NULL, n_modes, out, NULL, err)
+                                : fvccx_structure_modes_linear(st, n_modes, out, NULL, err);
+}
+
 static void ccx_summary(void *ctx, const fv_structure_solver *st, FILE *say)
 {
     (void)ctx;
@@ -58,7 +66,7 @@ static int run(int argc, char **argv)
         return FVA_EXIT_USAGE;
     }
     fvcosim_structure s = {.program = "flexvlm-ccx", .model = FV_STRUCT_CALCULIX, .model_name = "calculix",
-                           .ctx = &co, .create = make_ccx, .summary = ccx_summary};
+                           .ctx = &co, .create = make_ccx, .modes = ccx_modes, .summary = ccx_summary};
     return fvcosim_run(&a, &s);
 }
 

@@ -14,8 +14,9 @@
  * on a machine shared with other work. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include "commands.h"
-#include "flutter_analysis.h"
+#include "flexvlm/flutter_analysis.h"
 #include "flexvlm/flexvlm.h"
+#include "cli_structure.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -40,7 +41,7 @@ typedef struct {
     const char *label;
     double seconds, cpu, speed, omega;
     int has_flutter;
-    fv_cli_matched_stats ms;
+    fv_flutter_matched_stats ms;
 } bench_run;
 
 static double cpu_now(void)
@@ -52,10 +53,11 @@ static double cpu_now(void)
 
 static int run_one(const fv_case *c, const fv_mesh *m, int matched, int exact, bench_run *r, fv_error *err)
 {
-    fv_cli_flutter out;
-    fv_cli_flutter_opts o = {.quiet = 1, .matched_exact = exact};
+    fv_flutter_analysis out;
+    fv_flutter_analysis_opts o = {.quiet = 1, .matched_exact = exact, .make_structure = fvrun_structure_make_seam,
+                                  .structure_modes = fvrun_structure_modes_seam};
     double c0 = cpu_now();
-    int rc = fv_cli_flutter_run(c, m, !matched, matched, &o, &out, err);
+    int rc = fv_flutter_analysis_run(c, m, !matched, matched, &o, &out, err);
     r->cpu = cpu_now() - c0;
     if (rc)
         return rc;
@@ -64,7 +66,7 @@ static int run_one(const fv_case *c, const fv_mesh *m, int matched, int exact, b
     r->speed = out.res.flutter_speed;
     r->omega = out.res.flutter_omega;
     r->ms = out.matched_stats;
-    fv_cli_flutter_free(&out);
+    fv_flutter_analysis_free(&out);
     return FV_OK;
 }
 

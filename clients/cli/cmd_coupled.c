@@ -7,6 +7,7 @@
  * with the partial results) and, with --out, the VTK series.
  * Exit status: 0 converged, 1 the run failed (message on stderr), 2 bad
  * usage, case or output path (checked before the run). */
+#include "case_start.h"
 #include "cli_structure.h"
 #include "commands.h"
 #include "coupling_opts.h"
@@ -125,7 +126,7 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
         rc = fv_solver_create(c, &m, &solver, &err);
     int bad_structure = 0;
     if (rc == FV_OK) {
-        rc = fv_cli_make_structure(c, &m, o->ccx, &st, &err);
+        rc = fvrun_make_structure(c, &m, o->ccx, &st, &err);
         /* a structure the case describes wrongly (a model file, set or unit) is bad input: 2 */
         bad_structure = rc && fva_exit_status_of(rc) == FVA_EXIT_USAGE;
     }
@@ -277,15 +278,12 @@ static int run_load_cases(const options *o, const fv_case *c)
 int fv_cmd_coupled(int argc, char **argv)
 {
     options o;
-    fva_result pr = parse_args(argc, argv, &o);
-    if (pr != FVA_PARSED)
-        return fva_exit_status(pr);
     fv_case c;
+    fva_result pr = parse_args(argc, argv, &o);
+    int status = fva_case_start(pr, "flexvlm coupled", o.case_path, &c);
+    if (status >= 0)
+        return status;
     fv_error err;
-    if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm coupled: %s\n", err.msg);
-        return 2;
-    }
     char warn[256];
     if (fv_mach_warning(c.flow.mach, "flow.mach", warn, sizeof warn))
         fprintf(stderr, "flexvlm coupled: warning: %s\n", warn);
@@ -304,7 +302,6 @@ int fv_cmd_coupled(int argc, char **argv)
     if (o.resolve >= 0)
         c.solver.resolve = (fv_resolve_mode)o.resolve;
     const char *inputs[] = {o.case_path, NULL};
-    int status;
     fv_output_plan plan;
     fv_output_plan_init(&plan);
     int rc = fva_coupling_apply(&o.overrides, &c, &err);

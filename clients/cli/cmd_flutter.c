@@ -6,8 +6,11 @@
  * the summary on stdout; files only after the analyses succeeded.
  * Exit status: 0 done (flutter found or not), 1 failed, 2 bad input. */
 #include "commands.h"
-#include "flutter_analysis.h"
+#include "flexvlm/flutter_analysis.h"
 #include "flutter_deliver.h"
+#include "flutter_say.h"
+#include "cli_structure.h"
+#include "case_start.h"
 #include "fvargs.h"
 #include "report.h"
 
@@ -51,25 +54,27 @@ static int fail(const options *o, const fv_error *err)
     return fva_exit_status_of(err->code);
 }
 
-static int run(const options *o, const fv_case *c, fv_cli_flutter_outputs *w)
+static int run(const options *o, const fv_case *c, fvfl_flutter_outputs *w)
 {
     fv_error err;
     fv_error_clear(&err);
     fv_mesh m;
     memset(&m, 0, sizeof m);
-    fv_cli_flutter main_run, und;
+    fv_flutter_analysis main_run, und;
     memset(&main_run, 0, sizeof main_run);
     memset(&und, 0, sizeof und);
     int have_und = 0;
-    fv_cli_flutter_opts fo = {.ccx = o->ccx, .quiet = o->quiet, .nastran = o->nastran != NULL};
+    fv_flutter_analysis_opts fo = {.quiet = o->quiet, .say = fvfl_say_stderr, .nastran = o->nastran != NULL,
+                                   .make_structure = fvrun_structure_make_seam,
+                                   .structure_modes = fvrun_structure_modes_seam, .structure_ctx = (void *)o->ccx};
     int rc = fv_mesh_build(c, &m, &err);
     if (rc == FV_OK)
-        rc = fv_cli_flutter_case_run(c, &m, &fo, &main_run, &und, &have_und, &err);
+        rc = fv_flutter_analysis_case_run(c, &m, &fo, &main_run, &und, &have_und, &err);
     if (rc == FV_OK)
-        rc = fv_cli_flutter_deliver(w, c, &m, &main_run, have_und ? &und : NULL, &err);
+        rc = fvfl_flutter_deliver(w, c, &m, &main_run, have_und ? &und : NULL, &err);
     int status = rc == FV_OK ? 0 : fail(o, &err);
-    fv_cli_flutter_free(&main_run);
-    fv_cli_flutter_free(&und);
+    fv_flutter_analysis_free(&main_run);
+    fv_flutter_analysis_free(&und);
     fv_mesh_free(&m);
     return status;
 }
@@ -77,26 +82,22 @@ static int run(const options *o, const fv_case *c, fv_cli_flutter_outputs *w)
 int fv_cmd_flutter(int argc, char **argv)
 {
     options o;
-    fva_result pr = parse_args(argc, argv, &o);
-    if (pr != FVA_PARSED)
-        return fva_exit_status(pr);
     fv_case c;
+    fva_result pr = parse_args(argc, argv, &o);
+    int status = fva_case_start(pr, "flexvlm flutter", o.case_path, &c);
+    if (status >= 0)
+        return status;
     fv_error err;
-    if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm flutter: %s\n", err.msg);
-        return 2;
-    }
     /* outputs checked before the work: no analysis whose results cannot be
      * written, nor a JSON over the case */
     char json_buf[4096];
-    fv_cli_flutter_outputs w = {.json_path = o.json_path, .out_dir = o.out_dir, .gnuplot = o.gnuplot,
+    fvfl_flutter_outputs w = {.json_path = o.json_path, .out_dir = o.out_dir, .gnuplot = o.gnuplot,
                                 .nastran = o.nastran, .quiet = o.quiet};
     const char *inputs[] = {o.case_path, NULL};
-    int status;
     if (!c.has_flutter) {
         fva_error("flexvlm flutter", o.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
         status = 2;
-    } else if (fv_cli_flutter_check_outputs(&w, &c, inputs, json_buf, sizeof json_buf, &err) != FV_OK) {
+    } else if (fvfl_flutter_check_outputs(&w, &c, inputs, json_buf, sizeof json_buf, &err) != FV_OK) {
         fva_error("flexvlm flutter", o.case_path, err.msg);
         status = 2;
     } else {

@@ -5,10 +5,12 @@
  * summation over the 1 g state. Progress on stderr, the summary on stdout,
  * files only after the analyses succeeded. Exit 0 done, 1 failed, 2 bad input. */
 #include "commands.h"
+#include "case_start.h"
 #include "fvargs.h"
 #include "fvplot.h"
-#include "gust_analysis.h"
+#include "flexvlm/gust_analysis.h"
 #include "gust_write.h"
+#include "flutter_say.h"
 #include "report.h"
 
 #include <cjson/cJSON.h>
@@ -62,27 +64,27 @@ static int run(const options *o, const fv_case *c, const char *json_path)
     fv_error_clear(&err);
     fv_mesh m;
     memset(&m, 0, sizeof m);
-    fv_cli_gust main_run, und;
+    fv_gust_analysis main_run, und;
     memset(&main_run, 0, sizeof main_run);
     memset(&und, 0, sizeof und);
     int have_und = 0, json_stdout = json_path && !strcmp(json_path, "-");
     FILE *say = json_stdout ? stderr : stdout;
-    fv_cli_gust_opts go = {.ccx = NULL, .quiet = o->quiet, .label = c->gust.deformed ? "deformed " : ""};
+    fv_gust_analysis_opts go = {.quiet = o->quiet, .say = fvfl_say_stderr, .label = c->gust.deformed ? "deformed " : ""};
     int rc = fv_mesh_build(c, &m, &err);
     if (rc == FV_OK)
-        rc = fv_cli_gust_run(c, &m, c->gust.deformed, &go, &main_run, &err);
+        rc = fv_gust_analysis_run(c, &m, c->gust.deformed, &go, &main_run, &err);
     if (rc == FV_OK && c->gust.compare && c->gust.deformed) {
         go.label = "undeformed ";
-        rc = fv_cli_gust_run(c, &m, 0, &go, &und, &err);
+        rc = fv_gust_analysis_run(c, &m, 0, &go, &und, &err);
         have_und = rc == FV_OK;
     }
-    fv_cli_gust_outputs w = {.out_dir = o->out_dir, .json_path = json_path, .gnuplot = o->gnuplot,
+    fvfl_gust_outputs w = {.out_dir = o->out_dir, .json_path = json_path, .gnuplot = o->gnuplot,
                              .quiet = o->quiet, .program = "flexvlm gust"};
     if (rc == FV_OK)
-        rc = fv_cli_gust_deliver(&w, say, c, &main_run, have_und ? &und : NULL, &err);
+        rc = fvfl_gust_deliver(&w, say, c, &main_run, have_und ? &und : NULL, &err);
     int status = rc == FV_OK ? 0 : fail(o, &err);
-    fv_cli_gust_free(&main_run);
-    fv_cli_gust_free(&und);
+    fv_gust_analysis_free(&main_run);
+    fv_gust_analysis_free(&und);
     fv_mesh_free(&m);
     return status;
 }
@@ -94,7 +96,7 @@ static int check_outputs(const options *o, const fv_case *c, const char *json_pa
 {
     fv_output_plan p;
     fv_output_plan_init(&p);
-    int rc = o->out_dir ? fv_cli_gust_plan_outputs(&p, o->out_dir, c, err) : FV_OK;
+    int rc = o->out_dir ? fvfl_gust_plan_outputs(&p, o->out_dir, c, err) : FV_OK;
     if (!rc)
         rc = fv_output_plan_add(&p, o->json_path ? "--json" : "--out", json_path, err);
     if (!rc)
@@ -106,15 +108,12 @@ static int check_outputs(const options *o, const fv_case *c, const char *json_pa
 int fv_cmd_gust(int argc, char **argv)
 {
     options o;
-    fva_result pr = parse_args(argc, argv, &o);
-    if (pr != FVA_PARSED)
-        return fva_exit_status(pr);
     fv_case c;
+    fva_result pr = parse_args(argc, argv, &o);
+    int status = fva_case_start(pr, "flexvlm gust", o.case_path, &c);
+    if (status >= 0)
+        return status;
     fv_error err;
-    if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm gust: %s\n", err.msg);
-        return 2;
-    }
     char json_buf[4096];
     const char *json_path = o.json_path;
     if (!json_path && o.out_dir) {
@@ -122,7 +121,6 @@ int fv_cmd_gust(int argc, char **argv)
         json_path = json_buf;
     }
     const char *inputs[] = {o.case_path, NULL};
-    int status;
     if (!c.has_gust) {
         fva_error("flexvlm gust", o.case_path, "gust: the case has no gust object (docs/GUST.md)");
         status = 2;

@@ -10,6 +10,7 @@
 
 #include "flexvlm/flexvlm.h"
 #include "flexvlm/coupling.h"
+#include "flexvlm/analysis_structure.h"
 #include "coupling_opts.h"
 
 #include <stdio.h>
@@ -38,6 +39,8 @@ typedef struct {
     const char *model_name;     /* "beam", "calculix" */
     void *ctx;
     int (*create)(void *ctx, const fv_case *c, const fv_mesh *m, fv_structure_solver *out, fv_error *err);
+    /* Its normal modes for --flutter / --gust (NULL = the beam's, fv_analysis_beam_modes). */
+    fv_structure_modes_fn modes;
     /* Extra summary lines after the run, to say (may be NULL). */
     void (*summary)(void *ctx, const fv_structure_solver *st, FILE *say);
 } fvcosim_structure;

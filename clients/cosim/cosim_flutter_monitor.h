@@ -13,7 +13,7 @@
 typedef struct {
     fvcosim_link *link;
     const char *program;        /* prefix of the warning */
-    /* Labels of the analyses in the order fv_cli_flutter_case_run runs
+    /* Labels of the analyses in the order fv_flutter_analysis_case_run runs
      * them: the case's own (matched, deformed or undeformed), then the
      * undeformed one of a compare. */
     const char *runs[2];
@@ -27,7 +27,7 @@ void fvcosim_flutter_monitor_init(fvcosim_flutter_monitor *fm, fvcosim_link *lin
                                   const char *program);
 /* The same for --gust: runs "gust-deformed" / "gust-undeformed" (and
  * "gust-undeformed" of a compare), one message per step of the analysis
- * (fv_cli_gust_opts.progress), then fvcosim_gust_monitor_done. */
+ * (fv_gust_analysis_opts.progress), then fvcosim_gust_monitor_done. */
 void fvcosim_gust_monitor_init(fvcosim_flutter_monitor *fm, fvcosim_link *link, const fv_case *c,
                                const char *program);
 /* The final message of run k (0 the case's, 1 the compare's) of n_steps steps. */

@@ -8,6 +8,7 @@
 #include "cosim_flutter_monitor.h"
 #include "cosim_link.h"
 #include "flutter_deliver.h"
+#include "flutter_say.h"
 #include "gust_write.h"
 #include "load_case_report.h"
 #include "report.h"
@@ -110,7 +111,7 @@ static FILE *say_stream(const fvcosim_args *a)
  * folder made and writable, every file of the run writable, none of them
  * the case nor another of them (fv_output_plan_check); fw (may be NULL):
  * the flutter outputs of --flutter. */
-static int check_outputs(const fvcosim_args *a, const fv_case *c, fv_cli_flutter_outputs *fw, char *fl_buf,
+static int check_outputs(const fvcosim_args *a, const fv_case *c, fvfl_flutter_outputs *fw, char *fl_buf,
                          char *json_buf, char *cp_buf, size_t n, const char **json_path, fv_checkpoint *cp,
                          fv_error *err)
 {
@@ -136,11 +137,11 @@ static int check_outputs(const fvcosim_args *a, const fv_case *c, fv_cli_flutter
     if (!rc)
         rc = fv_output_plan_add(&p, a->checkpoint ? "--checkpoint" : "--out", cp->path, err);
     if (!rc && fw)
-        rc = fv_cli_flutter_plan_outputs(fw, c, &p, fl_buf, n, err);
+        rc = fvfl_flutter_plan_outputs(fw, c, &p, fl_buf, n, err);
     char gust_json[4200];
     if (!rc && a->gust && a->out_dir) { /* --gust's files: those of `flexvlm gust --out DIR` and its JSON */
         snprintf(gust_json, sizeof gust_json, "%s/%s_gust.json", a->out_dir, c->name);
-        rc = fv_cli_gust_plan_outputs(&p, a->out_dir, c, err);
+        rc = fvfl_gust_plan_outputs(&p, a->out_dir, c, err);
         if (!rc)
             rc = fv_output_plan_add(&p, "--out", gust_json, err);
     }
@@ -182,11 +183,11 @@ static void print_interrupted(const fvcosim_args *a, const fvcosim_structure *s,
  * the monitor topic as it runs (cosim_flutter_monitor.h). */
 static int run_flutter(const fvcosim_args *a, const fvcosim_structure *s, const fv_case *c, const fv_mesh *m,
                        fv_structure_solver *st, const fv_coupled_result *res, fvcosim_link *link,
-                       const fv_cli_flutter_outputs *w, fv_error *err)
+                       const fvfl_flutter_outputs *w, fv_error *err)
 {
-    fv_cli_flutter_equilibrium eq = {.st = st, .xyz = res->xyz, .CL = res->CL};
+    fv_flutter_equilibrium eq = {.st = st, .xyz = res->xyz, .CL = res->CL};
     memcpy(eq.tip, res->tip_displacement, sizeof eq.tip);
-    fv_cli_flutter_opts fo = {.quiet = a->quiet, .aero_fn = fvcosim_link_aero, .aero_ctx = link,
+    fv_flutter_analysis_opts fo = {.quiet = a->quiet, .say = fvfl_say_stderr, .structure_modes = s->modes, .aero_fn = fvcosim_link_aero, .aero_ctx = link,
                               .gaf_fn = fvcosim_link_gaf, .gaf_ctx = link, .make_structure = s->create,
                               .structure_ctx = s->ctx, .equilibrium = a->resume ? NULL : &eq};
     fvcosim_flutter_monitor fm;
@@ -201,15 +202,15 @@ static int run_flutter(const fvcosim_args *a, const fvcosim_structure *s, const 
     if (!a->quiet)
         fprintf(say_stream(a), "\nflutter (%s, Q(k) from server %s)\n",
                 c->flutter.aero == FV_FLUTTER_AERO_DLM ? "dlm" : "strip", fvc_server_id(link->client));
-    fv_cli_flutter main_run, und;
+    fv_flutter_analysis main_run, und;
     int have_und = 0;
-    int rc = fv_cli_flutter_case_run(c, m, &fo, &main_run, &und, &have_und, err);
+    int rc = fv_flutter_analysis_case_run(c, m, &fo, &main_run, &und, &have_und, err);
     if (rc == FV_OK)
         fvcosim_flutter_monitor_results(&fm, &main_run.res, have_und ? &und.res : NULL);
     if (rc == FV_OK)
-        rc = fv_cli_flutter_deliver(w, c, m, &main_run, have_und ? &und : NULL, err);
-    fv_cli_flutter_free(&main_run);
-    fv_cli_flutter_free(&und);
+        rc = fvfl_flutter_deliver(w, c, m, &main_run, have_und ? &und : NULL, err);
+    fv_flutter_analysis_free(&main_run);
+    fv_flutter_analysis_free(&und);
     return rc;
 }
 
@@ -224,7 +225,7 @@ static int run_gust(const fvcosim_args *a, const fvcosim_structure *s, const fv_
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/%s_gust.json", a->out_dir, c->name);
-    fv_cli_gust_opts go = {.quiet = a->quiet, .label = c->gust.deformed ? "deformed " : "",
+    fv_gust_analysis_opts go = {.quiet = a->quiet, .say = fvfl_say_stderr, .structure_modes = s->modes, .label = c->gust.deformed ? "deformed " : "",
                            .aero_fn = fvcosim_link_aero, .aero_ctx = link, .table_fn = fvcosim_link_gust,
                            .table_ctx = link, .make_structure = s->create, .structure_ctx = s->ctx,
                            .progress = fvcosim_flutter_monitor_progress};
@@ -241,27 +242,27 @@ static int run_gust(const fvcosim_args *a, const fvcosim_structure *s, const fv_
         return rc;
     if (!a->quiet)
         fprintf(say_stream(a), "\ngust (%s, table from server %s)\n", link->gaf_aero, fvc_server_id(link->client));
-    fv_cli_gust g, und;
+    fv_gust_analysis g, und;
     memset(&g, 0, sizeof g);
     memset(&und, 0, sizeof und);
     int have_und = 0;
-    rc = fv_cli_gust_run(c, m, c->gust.deformed, &go, &g, err);
+    rc = fv_gust_analysis_run(c, m, c->gust.deformed, &go, &g, err);
     if (rc == FV_OK)
-        fvcosim_gust_monitor_done(&fm, 0, fv_cli_gust_n_steps(c), g.n_modes);
+        fvcosim_gust_monitor_done(&fm, 0, fv_gust_analysis_n_steps(c), g.n_modes);
     if (rc == FV_OK && c->gust.compare && c->gust.deformed) {
         go.label = "undeformed ";
-        rc = fv_cli_gust_run(c, m, 0, &go, &und, err);
+        rc = fv_gust_analysis_run(c, m, 0, &go, &und, err);
         have_und = rc == FV_OK;
         if (have_und)
-            fvcosim_gust_monitor_done(&fm, 1, fv_cli_gust_n_steps(c), und.n_modes);
+            fvcosim_gust_monitor_done(&fm, 1, fv_gust_analysis_n_steps(c), und.n_modes);
     }
-    fv_cli_gust_outputs w = {.out_dir = a->out_dir, .json_path = path, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
+    fvfl_gust_outputs w = {.out_dir = a->out_dir, .json_path = path, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
                              .quiet = a->quiet, .program = s->program};
     if (rc == FV_OK)
-        rc = fv_cli_gust_deliver(&w, say_stream(a), c, &g, have_und ? &und : NULL, err);
+        rc = fvfl_gust_deliver(&w, say_stream(a), c, &g, have_und ? &und : NULL, err);
     link->gaf_aero = link->gaf.aero = gaf_aero;
-    fv_cli_gust_free(&g);
-    fv_cli_gust_free(&und);
+    fv_gust_analysis_free(&g);
+    fv_gust_analysis_free(&und);
     return rc;
 }
 
@@ -286,7 +287,7 @@ static int run_case(const fvcosim_args *a, const fvcosim_structure *s, fvcosim_l
     ctx.link = link;
     ctx.program = s->program;
     char json_buf[4096], cp_buf[4096], fl_json_buf[4096];
-    fv_cli_flutter_outputs fw = {.out_dir = a->out_dir, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
+    fvfl_flutter_outputs fw = {.out_dir = a->out_dir, .gnuplot = a->gnuplot ? a->gnuplot : "gnuplot",
                                  .quiet = a->quiet, .stdout_taken = say_stream(a) != stdout};
     double *start_xyz = NULL;
     int start_increment = 0;

@@ -1,13 +1,8 @@
-# flexvlm_flutter: the flutter analysis every program runs the same way
-# (`flexvlm flutter` in process, flexvlm-beam / flexvlm-ccx --flutter as
-# clients of flexvlm-server): structure, analyses, writers. CalculiX
-# structures when the flexvlm_ccx library is part of the build (clients/ccx
-# is configured before this folder).
-add_library(flexvlm_flutter STATIC cli_structure.c flutter_analysis.c flutter_write.c flutter_deliver.c
-  gust_analysis.c gust_write.c)
+# flexvlm_flutter: what every program does with a flutter or gust analysis
+# of the library (flexvlm/flutter_analysis.h, flexvlm/gust_analysis.h) once
+# it has run (`flexvlm flutter` / `flexvlm gust` in process, flexvlm-beam /
+# flexvlm-ccx --flutter / --gust as clients of flexvlm-server): the writers,
+# the plots and the progress lines. The choice of structure is the caller's.
+add_library(flexvlm_flutter STATIC flutter_write.c flutter_deliver.c gust_write.c flutter_say.c)
 target_include_directories(flexvlm_flutter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexvlm_flutter PUBLIC flexvlm flexvlm_plot m)
-if(TARGET flexvlm_ccx)
-  target_link_libraries(flexvlm_flutter PUBLIC flexvlm_ccx)
-  target_compile_definitions(flexvlm_flutter PRIVATE FLEXVLM_HAVE_CCX=1)
-endif()

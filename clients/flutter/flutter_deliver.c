@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The files fv_cli_flutter_write_files (and fv_cli_flutter_write_compare)
+/* The files fvfl_flutter_write_files (and fvfl_flutter_write_compare)
  * write for name into dir. */
 static int plan_files(fv_output_plan *p, const char *dir, const char *name, fv_error *err)
 {
@@ -24,7 +24,7 @@ static int plan_files(fv_output_plan *p, const char *dir, const char *name, fv_e
     return rc;
 }
 
-int fv_cli_flutter_plan_outputs(fv_cli_flutter_outputs *w, const fv_case *c, fv_output_plan *p, char *json_buf,
+int fvfl_flutter_plan_outputs(fvfl_flutter_outputs *w, const fv_case *c, fv_output_plan *p, char *json_buf,
                                 size_t n, fv_error *err)
 {
     int derived = !w->json_path && w->out_dir;
@@ -49,20 +49,20 @@ int fv_cli_flutter_plan_outputs(fv_cli_flutter_outputs *w, const fv_case *c, fv_
     return rc;
 }
 
-int fv_cli_flutter_check_outputs(fv_cli_flutter_outputs *w, const fv_case *c, const char *const *inputs,
+int fvfl_flutter_check_outputs(fvfl_flutter_outputs *w, const fv_case *c, const char *const *inputs,
                                  char *json_buf, size_t n, fv_error *err)
 {
     fv_output_plan p;
     fv_output_plan_init(&p);
-    int rc = fv_cli_flutter_plan_outputs(w, c, &p, json_buf, n, err);
+    int rc = fvfl_flutter_plan_outputs(w, c, &p, json_buf, n, err);
     if (!rc)
         rc = fv_output_plan_check(&p, inputs, err);
     fv_output_plan_free(&p);
     return rc;
 }
 
-int fv_cli_flutter_deliver(const fv_cli_flutter_outputs *w, const fv_case *c, const fv_mesh *m,
-                           const fv_cli_flutter *main_run, const fv_cli_flutter *und, fv_error *err)
+int fvfl_flutter_deliver(const fvfl_flutter_outputs *w, const fv_case *c, const fv_mesh *m,
+                           const fv_flutter_analysis *main_run, const fv_flutter_analysis *und, fv_error *err)
 {
     int deformed = main_run->deformed;
     /* standard output carries the JSON alone with --json - */
@@ -70,13 +70,13 @@ int fv_cli_flutter_deliver(const fv_cli_flutter_outputs *w, const fv_case *c, co
     FILE *say = json_stdout ? stderr : stdout;
     int quiet = w->quiet || json_stdout;
     char line[512];
-    fv_cli_flutter_summary(main_run, line, sizeof line);
+    fvfl_flutter_summary(main_run, line, sizeof line);
     fprintf(say, "%s%s\n", deformed ? (main_run->matched ? "matched: " : "deformed: ") : "", line);
     if (main_run->has_static)
         fprintf(say, "  static state at %.4g m/s: CL %.6f, tip displacement [%+.5f %+.5f %+.5f] m\n",
                 main_run->static_speed, main_run->CL, main_run->tip[0], main_run->tip[1], main_run->tip[2]);
     if (und) {
-        fv_cli_flutter_summary(und, line, sizeof line);
+        fvfl_flutter_summary(und, line, sizeof line);
         fprintf(say, "undeformed: %s\n", line);
         if (und->res.has_flutter && main_run->res.has_flutter)
             fprintf(say, "  flutter speed change %+.2f %%\n",
@@ -84,18 +84,18 @@ int fv_cli_flutter_deliver(const fv_cli_flutter_outputs *w, const fv_case *c, co
     }
     int rc;
     if (w->out_dir) {
-        if ((rc = fv_cli_flutter_write_files(w->out_dir, c->name, c, m, main_run, w->gnuplot, err)))
+        if ((rc = fvfl_flutter_write_files(w->out_dir, c->name, c, m, main_run, w->gnuplot, err)))
             return rc;
         if (und) {
             char name[200];
             snprintf(name, sizeof name, "%s_undeformed", c->name);
-            if ((rc = fv_cli_flutter_write_files(w->out_dir, name, c, m, und, w->gnuplot, err)) ||
-                (rc = fv_cli_flutter_write_compare(w->out_dir, c->name, c, main_run, und, w->gnuplot, err)))
+            if ((rc = fvfl_flutter_write_files(w->out_dir, name, c, m, und, w->gnuplot, err)) ||
+                (rc = fvfl_flutter_write_compare(w->out_dir, c->name, c, main_run, und, w->gnuplot, err)))
                 return rc;
         }
     }
     if (w->json_path) {
-        if ((rc = fv_cli_flutter_write_json(w->json_path, c, main_run, und, err)))
+        if ((rc = fvfl_flutter_write_json(w->json_path, c, main_run, und, err)))
             return rc;
         if (!quiet)
             fprintf(say, "  wrote %s\n", w->json_path);

@@ -15,7 +15,7 @@
 #define PI 3.14159265358979323846
 #define FRAMES 24
 
-void fv_cli_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n)
+void fvfl_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n)
 {
     buf[0] = '\0';
     size_t len = 0;
@@ -26,7 +26,7 @@ void fv_cli_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n)
         snprintf(buf, n, "%d", r->flutter_branch + 1);
 }
 
-void fv_cli_flutter_criterion(const fv_flutter_result *r, char *buf, size_t n)
+void fvfl_flutter_criterion(const fv_flutter_result *r, char *buf, size_t n)
 {
     if (r->criterion > 0.0)
         snprintf(buf, n, "g crossing %g", r->criterion);
@@ -58,13 +58,13 @@ static double flutter_hump_offset(const fv_flutter_result *r)
     return 0.0;
 }
 
-void fv_cli_flutter_summary(const fv_cli_flutter *f, char *buf, size_t n)
+void fvfl_flutter_summary(const fv_flutter_analysis *f, char *buf, size_t n)
 {
     const fv_flutter_result *r = &f->res;
     size_t len = 0;
     if (r->has_flutter) {
         char lab[64];
-        fv_cli_flutter_mode_label(r, lab, sizeof lab);
+        fvfl_flutter_mode_label(r, lab, sizeof lab);
         len = (size_t)snprintf(buf, n, "flutter %.1f m/s, %.1f rad/s (%.2f Hz), mode %s", r->flutter_speed,
                                r->flutter_omega, r->flutter_omega / (2 * PI), lab);
     } else {
@@ -74,7 +74,7 @@ void fv_cli_flutter_summary(const fv_cli_flutter *f, char *buf, size_t n)
         len += (size_t)snprintf(buf + len, n - len, r->has_divergence ? "; divergence %.1f m/s" : "; no divergence",
                                 r->divergence_speed);
     char crit[192];
-    fv_cli_flutter_criterion(r, crit, sizeof crit);
+    fvfl_flutter_criterion(r, crit, sizeof crit);
     if (len < n)
         len += (size_t)snprintf(buf + len, n - len, "; criterion %s", crit);
     double off = r->criterion > 0.0 ? 0.0 : flutter_hump_offset(r);
@@ -110,12 +110,12 @@ static void add_nullable(cJSON *o, const char *key, int has, double v)
         cJSON_AddNullToObject(o, key);
 }
 
-static cJSON *analysis_json(const fv_cli_flutter *f)
+static cJSON *analysis_json(const fv_flutter_analysis *f)
 {
     const fv_flutter_result *r = &f->res;
     cJSON *o = cJSON_CreateObject();
     char lab[64];
-    fv_cli_flutter_mode_label(r, lab, sizeof lab);
+    fvfl_flutter_mode_label(r, lab, sizeof lab);
     add_nullable(o, "flutter_speed", r->has_flutter, r->flutter_speed);
     add_nullable(o, "flutter_frequency", r->has_flutter, r->flutter_omega);
     add_nullable(o, "flutter_frequency_hz", r->has_flutter, r->flutter_omega / (2 * PI));
@@ -165,7 +165,7 @@ static cJSON *analysis_json(const fv_cli_flutter *f)
         cJSON_AddItemToArray(cr, e);
     }
     char crit[192];
-    fv_cli_flutter_criterion(r, crit, sizeof crit);
+    fvfl_flutter_criterion(r, crit, sizeof crit);
     cJSON_AddStringToObject(o, "criterion", crit);
     cJSON_AddNumberToObject(o, "criterion_damping", r->criterion);
     /* humps whose damping turned positive but peaked below the criterion */
@@ -212,7 +212,7 @@ static cJSON *analysis_json(const fv_cli_flutter *f)
     return o;
 }
 
-int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und, char **out,
+int fvfl_flutter_json(const fv_case *c, const fv_flutter_analysis *f, const fv_flutter_analysis *und, char **out,
                         fv_error *err)
 {
     *out = NULL;
@@ -233,11 +233,11 @@ int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_
     cJSON_AddNumberToObject(o, "weak_hump_limit", c->flutter.weak_hump_limit);
     cJSON_AddItemToObject(o, "reduced_frequencies", array_of(f->gaf.k, f->gaf.n_k, 1));
     char line[512];
-    fv_cli_flutter_summary(f, line, sizeof line);
+    fvfl_flutter_summary(f, line, sizeof line);
     cJSON_AddStringToObject(o, "summary", line);
     if (und) {
         cJSON *u = analysis_json(und);
-        fv_cli_flutter_summary(und, line, sizeof line);
+        fvfl_flutter_summary(und, line, sizeof line);
         cJSON_AddStringToObject(u, "summary", line);
         cJSON_AddItemToObject(o, "undeformed", u);
     }
@@ -246,11 +246,11 @@ int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_
     return *out ? FV_OK : fv_fail(err, FV_ERR_NOMEM, "flutter JSON");
 }
 
-int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und,
+int fvfl_flutter_write_json(const char *path, const fv_case *c, const fv_flutter_analysis *f, const fv_flutter_analysis *und,
                               fv_error *err)
 {
     char *text;
-    int rc = fv_cli_flutter_json(c, f, und, &text, err);
+    int rc = fvfl_flutter_json(c, f, und, &text, err);
     if (rc == FV_OK)
         rc = fv_output_text(path, text, err);
     free(text);
@@ -379,7 +379,7 @@ static void damping_band(const fv_flutter_result *const *rs, int nr, double *lo,
 /* The frequency a branch is named by: its structural mode's (wind-off); in
  * a matched sweep the structure changes with speed and the mode is the one
  * the branch starts from at the first speed, so its frequency there. */
-static double wind_off_hz(const fv_cli_flutter *f, int b)
+static double wind_off_hz(const fv_flutter_analysis *f, int b)
 {
     if (f->matched)
         return f->res.omega[(size_t)b * f->res.n_speeds] / (2 * PI);
@@ -389,7 +389,7 @@ static double wind_off_hz(const fv_cli_flutter *f, int b)
 /* Frequency band [Hz]: from 0 to the larger of 2.5 x the flutter frequency
  * and 1.15 x the wind-off frequency of the mode above those taking part in
  * it (all branches without flutter), at most the highest branch. */
-static void frequency_band(const fv_cli_flutter *const *fs, int nr, double *lo, double *hi)
+static void frequency_band(const fv_flutter_analysis *const *fs, int nr, double *lo, double *hi)
 {
     double fmax_all = 0.0, top = 0.0;
     int any = 0;
@@ -421,7 +421,7 @@ static void marks(FILE *f, const fv_flutter_result *r, int panel, double x1, con
 {
     int id = 10 + 10 * a;
     char lab[64];
-    fv_cli_flutter_mode_label(r, lab, sizeof lab);
+    fvfl_flutter_mode_label(r, lab, sizeof lab);
     if (r->has_flutter) {
         fprintf(f, "set arrow %d from %.9g, graph 0 to %.9g, graph 1 nohead dashtype %s lw 1.5 lc rgb '#d62728'\n", id,
                 r->flutter_speed, r->flutter_speed, dt);
@@ -474,7 +474,7 @@ static void datablock(FILE *f, int a, const fv_flutter_result *r)
  * analyses: 1, or 2 (fs[0] solid, fs[1] dashed, both in the mode colours; the
  * key gives both wind-off frequencies), tags naming them in labels. */
 static int write_vgf(const char *dir, const char *stem, const char *title, const fv_case *c,
-                     const fv_cli_flutter *const *fs, const char *const *tags, int nr, const char *gnuplot,
+                     const fv_flutter_analysis *const *fs, const char *const *tags, int nr, const char *gnuplot,
                      fv_error *err)
 {
     char path[1100];
@@ -586,31 +586,31 @@ static int write_vgf(const char *dir, const char *stem, const char *title, const
     return render(gnuplot, path, err);
 }
 
-static void figure_title(const fv_case *c, const fv_cli_flutter *f, const char *what, char *buf, size_t n)
+static void figure_title(const fv_case *c, const fv_flutter_analysis *f, const char *what, char *buf, size_t n)
 {
     char name[160], crit[192];
     fvplot_title(c->name, name, sizeof name);
-    fv_cli_flutter_criterion(&f->res, crit, sizeof crit);
+    fvfl_flutter_criterion(&f->res, crit, sizeof crit);
     /* a title longer than the figure's width is cut, not refused */
     if (snprintf(buf, n, "%s: %s\\n%s, %s; criterion %s", name, what, c->flutter.method == 1 ? "g-method" : "p-k",
                  c->flutter.aero == FV_FLUTTER_AERO_DLM ? "doublet lattice" : "strip theory", crit) >= (int)n)
         buf[n - 1] = '\0';
 }
 
-int fv_cli_flutter_write_figure(const char *dir, const char *name, const fv_case *c, const fv_cli_flutter *f,
+int fvfl_flutter_write_figure(const char *dir, const char *name, const fv_case *c, const fv_flutter_analysis *f,
                                 const char *gnuplot, fv_error *err)
 {
     char stem[300], title[400];
     snprintf(stem, sizeof stem, "%s_vgf", name);
     figure_title(c, f, f->matched ? "matched V-g / V-f" : f->deformed ? "deformed V-g / V-f" : "V-g / V-f", title,
                  sizeof title);
-    const fv_cli_flutter *fs[1] = { f };
+    const fv_flutter_analysis *fs[1] = { f };
     const char *tags[1] = { "" };
     return write_vgf(dir, stem, title, c, fs, tags, 1, gnuplot, err);
 }
 
-int fv_cli_flutter_write_compare(const char *dir, const char *name, const fv_case *c, const fv_cli_flutter *f,
-                                 const fv_cli_flutter *und, const char *gnuplot, fv_error *err)
+int fvfl_flutter_write_compare(const char *dir, const char *name, const fv_case *c, const fv_flutter_analysis *f,
+                                 const fv_flutter_analysis *und, const char *gnuplot, fv_error *err)
 {
     char stem[300], title[400], what[160];
     snprintf(stem, sizeof stem, "%s_compare", name);
@@ -622,7 +622,7 @@ int fv_cli_flutter_write_compare(const char *dir, const char *name, const fv_cas
     else
         snprintf(what, sizeof what, "%s (solid) vs undeformed (dashed)", state);
     figure_title(c, f, what, title, sizeof title);
-    const fv_cli_flutter *fs[2] = { f, und };
+    const fv_flutter_analysis *fs[2] = { f, und };
     const char *tags[2] = { "", "undeformed: " };
     char tag0[32];
     snprintf(tag0, sizeof tag0, "%s: ", state);
@@ -666,8 +666,8 @@ static int write_series(const char *dir, const char *base, const fv_mesh *m, con
     return rc;
 }
 
-int fv_cli_flutter_write_files(const char *dir, const char *name, const fv_case *c, const fv_mesh *m,
-                               const fv_cli_flutter *f, const char *gnuplot, fv_error *err)
+int fvfl_flutter_write_files(const char *dir, const char *name, const fv_case *c, const fv_mesh *m,
+                               const fv_flutter_analysis *f, const char *gnuplot, fv_error *err)
 {
     char path[1100], base[300];
     int rc;
@@ -705,7 +705,7 @@ int fv_cli_flutter_write_files(const char *dir, const char *name, const fv_case 
             return rc;
     }
     if ((rc = write_plot(dir, name, &f->res, 0, gnuplot, err)) || (rc = write_plot(dir, name, &f->res, 1, gnuplot, err)) ||
-        (rc = fv_cli_flutter_write_figure(dir, name, c, f, gnuplot, err)))
+        (rc = fvfl_flutter_write_figure(dir, name, c, f, gnuplot, err)))
         return rc;
     return FV_OK;
 }

@@ -13,14 +13,14 @@ static int signs(const fv_case *c) { return c->gust.both_signs ? 2 : 1; }
 static const char *const QLABEL[FV_GQ_N] = {"root shear [N]", "root bending [N m]", "root torque [N m]",
                                             "tip deflection [m]"};
 
-void fv_cli_gust_envelope_of(const fv_case *c, const fv_cli_gust *g, fv_cli_gust_envelope *e)
+void fvfl_gust_envelope_of(const fv_case *c, const fv_gust_analysis *g, fvfl_gust_envelope *e)
 {
     for (int q = 0; q < FV_GQ_N; q++) {
         e->max[q] = e->min[q] = g->stat[q];
         e->H_max[q] = e->H_min[q] = NAN;
         for (int h = 0; h < g->n_gusts; h++)
             for (int s = 0; s < signs(c); s++) {
-                const fv_cli_gust_one *o = &g->gust[h];
+                const fv_gust_analysis_one *o = &g->gust[h];
                 double hi = g->stat[q] + (s ? -o->min[q] : o->max[q]), lo = g->stat[q] + (s ? -o->max[q] : o->min[q]);
                 if (hi > e->max[q] || isnan(e->H_max[q])) {
                     e->max[q] = fmax(hi, e->max[q]);
@@ -50,7 +50,7 @@ static cJSON *quantities(const double *v)
     return o;
 }
 
-static cJSON *analysis_json(const fv_case *c, const fv_cli_gust *g)
+static cJSON *analysis_json(const fv_case *c, const fv_gust_analysis *g)
 {
     cJSON *r = cJSON_CreateObject();
     cJSON_AddBoolToObject(r, "deformed", g->deformed);
@@ -76,7 +76,7 @@ static cJSON *analysis_json(const fv_case *c, const fv_cli_gust *g)
         cJSON *d = cJSON_AddArrayToObject(r, "discrete");
         for (int h = 0; h < g->n_gusts; h++)
             for (int s = 0; s < signs(c); s++) {
-                const fv_cli_gust_one *o = &g->gust[h];
+                const fv_gust_analysis_one *o = &g->gust[h];
                 cJSON *e = cJSON_CreateObject();
                 add_num(e, "H", o->H);
                 add_num(e, "U_ds", o->U_ds);
@@ -89,8 +89,8 @@ static cJSON *analysis_json(const fv_case *c, const fv_cli_gust *g)
                 }
                 cJSON_AddItemToArray(d, e);
             }
-        fv_cli_gust_envelope en;
-        fv_cli_gust_envelope_of(c, g, &en);
+        fvfl_gust_envelope en;
+        fvfl_gust_envelope_of(c, g, &en);
         cJSON *ej = cJSON_AddObjectToObject(r, "envelope");
         for (int q = 0; q < FV_GQ_N; q++) {
             cJSON *v = cJSON_AddObjectToObject(ej, fv_gust_quantity_key[q]);
@@ -122,7 +122,7 @@ static cJSON *analysis_json(const fv_case *c, const fv_cli_gust *g)
     return r;
 }
 
-int fv_cli_gust_write_json(const char *path, const fv_case *c, const fv_cli_gust *g, const fv_cli_gust *und, fv_error *err)
+int fvfl_gust_write_json(const char *path, const fv_case *c, const fv_gust_analysis *g, const fv_gust_analysis *und, fv_error *err)
 {
     cJSON *root = analysis_json(c, g);
     cJSON_AddStringToObject(root, "case", c->name);
@@ -154,7 +154,7 @@ int fv_cli_gust_write_json(const char *path, const fv_case *c, const fv_cli_gust
 
 /* ---- files -------------------------------------------------------------------- */
 
-static int write_csvs(const char *dir, const char *name, const fv_case *c, const fv_cli_gust *g, fv_error *err)
+static int write_csvs(const char *dir, const char *name, const fv_case *c, const fv_gust_analysis *g, fv_error *err)
 {
     char path[1200];
     FILE *f;
@@ -170,7 +170,7 @@ static int write_csvs(const char *dir, const char *name, const fv_case *c, const
     fputc('\n', f);
     for (int h = 0; h < g->n_gusts; h++)
         for (int s = 0; s < signs(c); s++) {
-            const fv_cli_gust_one *o = &g->gust[h];
+            const fv_gust_analysis_one *o = &g->gust[h];
             double sg = s ? -1.0 : 1.0;
             for (int t = 0; t < g->n_write; t++) {
                 fprintf(f, "%d,%.6g,%d,%.9g,%.9g", h, o->H, (int)sg, t * g->dt, sg * o->w[t]);
@@ -191,7 +191,7 @@ static int write_csvs(const char *dir, const char *name, const fv_case *c, const
         fprintf(f, ",%s_max,%s_min", fv_gust_quantity_key[q], fv_gust_quantity_key[q]);
     fputc('\n', f);
     for (int h = 0; h < g->n_gusts; h++) {
-        const fv_cli_gust_one *o = &g->gust[h];
+        const fv_gust_analysis_one *o = &g->gust[h];
         fprintf(f, "%.9g,%.9g", o->H, o->U_ds);
         for (int q = 0; q < FV_GQ_N; q++) {
             double hi = c->gust.both_signs ? fmax(o->max[q], -o->min[q]) : o->max[q];
@@ -238,11 +238,11 @@ static int render(const char *gnuplot, const char *path, fv_error *err)
  * four incremental quantities of the positive gust, $C<h>: total root torque
  * and bending of both signs), at most about 400 points a gust: the CSV holds
  * every sample. */
-static void datablocks(FILE *f, const fv_case *c, const fv_cli_gust *g)
+static void datablocks(FILE *f, const fv_case *c, const fv_gust_analysis *g)
 {
     int stride = g->n_write > 400 ? g->n_write / 400 : 1;
     for (int h = 0; h < g->n_gusts; h++) {
-        const fv_cli_gust_one *o = &g->gust[h];
+        const fv_gust_analysis_one *o = &g->gust[h];
         fprintf(f, "$G%d << EOD\n", h);
         for (int t = 0; t < g->n_write; t += stride) {
             fprintf(f, "%.6g", t * g->dt);
@@ -278,7 +278,7 @@ static void gust_colour(int h, int n, char out[8])
 }
 
 /* time histories (positive gusts), envelope against H, root bending against torque */
-static int write_plots(const char *dir, const char *name, const fv_case *c, const fv_cli_gust *g, const char *gnuplot,
+static int write_plots(const char *dir, const char *name, const fv_case *c, const fv_gust_analysis *g, const char *gnuplot,
                        fv_error *err)
 {
     char stem[300], path[1200], title[200];
@@ -341,15 +341,15 @@ static int write_plots(const char *dir, const char *name, const fv_case *c, cons
     return FV_OK;
 }
 
-static void summary(FILE *f, const char *label, const fv_case *c, const fv_cli_gust *g)
+static void summary(FILE *f, const char *label, const fv_case *c, const fv_gust_analysis *g)
 {
     fprintf(f, "%s%s, %d modes (%.3g-%.3g Hz), %d panels, %s: %.2f s\n", label,
             g->deformed ? "about the static equilibrium" : "undeformed", g->n_modes, g->freq_hz[0],
             g->freq_hz[g->n_modes - 1], g->n_panels, c->gust.aero == FV_FLUTTER_AERO_DLM ? "doublet lattice" : "strip theory",
             g->seconds);
     if (c->gust.has_discrete) {
-        fv_cli_gust_envelope e;
-        fv_cli_gust_envelope_of(c, g, &e);
+        fvfl_gust_envelope e;
+        fvfl_gust_envelope_of(c, g, &e);
         for (int q = 0; q < FV_GQ_N; q++)
             fprintf(f, "  %-19s 1 g %+.5g, envelope %+.5g (H %.4g m) .. %+.5g (H %.4g m)\n", QLABEL[q], g->stat[q],
                     e.max[q], e.H_max[q], e.min[q], e.H_min[q]);
@@ -360,7 +360,7 @@ static void summary(FILE *f, const char *label, const fv_case *c, const fv_cli_g
                     g->N0[q], c->gust.U_sigma * g->A_bar[q]);
 }
 
-int fv_cli_gust_plan_outputs(fv_output_plan *p, const char *out_dir, const fv_case *c, fv_error *err)
+int fvfl_gust_plan_outputs(fv_output_plan *p, const char *out_dir, const fv_case *c, fv_error *err)
 {
     static const char *const files[] = {"_gust_time.csv", "_gust_envelope.csv", "_gust_stations.csv",
                                         "_gust_time.gp", "_gust_time.png", "_gust_time.svg", "_gust_envelope.gp",
@@ -375,8 +375,8 @@ int fv_cli_gust_plan_outputs(fv_output_plan *p, const char *out_dir, const fv_ca
     return rc;
 }
 
-int fv_cli_gust_deliver(const fv_cli_gust_outputs *w, FILE *say, const fv_case *c, const fv_cli_gust *g,
-                        const fv_cli_gust *und, fv_error *err)
+int fvfl_gust_deliver(const fvfl_gust_outputs *w, FILE *say, const fv_case *c, const fv_gust_analysis *g,
+                        const fv_gust_analysis *und, fv_error *err)
 {
     int rc = FV_OK, json_stdout = w->json_path && !strcmp(w->json_path, "-");
     if (rc == FV_OK) {
@@ -384,9 +384,9 @@ int fv_cli_gust_deliver(const fv_cli_gust_outputs *w, FILE *say, const fv_case *
         if (und) {
             summary(say, "", c, und);
             if (c->gust.has_discrete) {
-                fv_cli_gust_envelope a, b;
-                fv_cli_gust_envelope_of(c, g, &a);
-                fv_cli_gust_envelope_of(c, und, &b);
+                fvfl_gust_envelope a, b;
+                fvfl_gust_envelope_of(c, g, &a);
+                fvfl_gust_envelope_of(c, und, &b);
                 fprintf(say, "  peak root bending deformed vs undeformed %+.2f %%\n", 100.0 * (a.max[1] / b.max[1] - 1.0));
             }
         }
@@ -408,7 +408,7 @@ int fv_cli_gust_deliver(const fv_cli_gust_outputs *w, FILE *say, const fv_case *
                     w->out_dir, c->name);
     }
     if (rc == FV_OK && w->json_path) {
-        rc = fv_cli_gust_write_json(w->json_path, c, g, und, err);
+        rc = fvfl_gust_write_json(w->json_path, c, g, und, err);
         if (rc == FV_OK && !w->quiet && !json_stdout)
             fprintf(say, "  wrote %s\n", w->json_path);
     }

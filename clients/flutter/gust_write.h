@@ -4,7 +4,7 @@
 #ifndef FLEXVLM_CLI_GUST_WRITE_H
 #define FLEXVLM_CLI_GUST_WRITE_H
 
-#include "gust_analysis.h"
+#include "flexvlm/gust_analysis.h"
 
 #include <stdio.h>
 
@@ -12,12 +12,12 @@
  * and the gradient giving it. */
 typedef struct {
     double max[FV_GQ_N], min[FV_GQ_N], H_max[FV_GQ_N], H_min[FV_GQ_N];
-} fv_cli_gust_envelope;
+} fvfl_gust_envelope;
 
-void fv_cli_gust_envelope_of(const fv_case *c, const fv_cli_gust *g, fv_cli_gust_envelope *e);
+void fvfl_gust_envelope_of(const fv_case *c, const fv_gust_analysis *g, fvfl_gust_envelope *e);
 /* The --json document (und: the undeformed analysis of compare, may be
  * NULL) to path, "-" = standard output; never half-written. */
-int fv_cli_gust_write_json(const char *path, const fv_case *c, const fv_cli_gust *g, const fv_cli_gust *und,
+int fvfl_gust_write_json(const char *path, const fv_case *c, const fv_gust_analysis *g, const fv_gust_analysis *und,
                            fv_error *err);
 
 /* What `flexvlm gust` and flexvlm-beam --gust write. */
@@ -27,15 +27,15 @@ typedef struct {
     const char *gnuplot;        /* gnuplot program for the plots */
     int quiet;                  /* no "wrote ..." lines */
     const char *program;        /* prefix of warnings */
-} fv_cli_gust_outputs;
+} fvfl_gust_outputs;
 
 /* --out's files (DIR/<case>_gust_{time,envelope,stations}.csv and the
  * _gust_{time,envelope,correlated} plots, the undeformed set as
  * <case>_undeformed_gust_*) and the folder added to a run's outputs. */
-int fv_cli_gust_plan_outputs(fv_output_plan *p, const char *out_dir, const fv_case *c, fv_error *err);
+int fvfl_gust_plan_outputs(fv_output_plan *p, const char *out_dir, const fv_case *c, fv_error *err);
 /* After the analyses: the summary lines to say, the files of --out (a plot
  * that cannot be made is a warning), then the JSON. und may be NULL. */
-int fv_cli_gust_deliver(const fv_cli_gust_outputs *w, FILE *say, const fv_case *c, const fv_cli_gust *g,
-                        const fv_cli_gust *und, fv_error *err);
+int fvfl_gust_deliver(const fvfl_gust_outputs *w, FILE *say, const fv_case *c, const fv_gust_analysis *g,
+                        const fv_gust_analysis *und, fv_error *err);
 
 #endif

@@ -36,7 +36,7 @@ typedef struct {
 
 int fvf_work_alloc(fvf_work *w, int n, fv_error *err);
 void fvf_work_free(fvf_work *w);
-/* Arguments every solver entry point checks. */
+/* Arguments every solver entry point checks (flutter_check.c). */
 int fvf_check(const fv_modes *md, const fv_gaf *gaf, const fv_flutter_options *o, fv_error *err);
 /* The converged root of branch b at speed V, k iterated from omega0 (the
  * frequency of the start); at every k the roots are assigned to all branches

@@ -16,32 +16,6 @@
 /* |g| below this is zero damping (round-off of an undamped branch) */
 #define FVF_G_ZERO 1e-9
 
-int fvf_check(const fv_modes *md, const fv_gaf *gaf, const fv_flutter_options *o, fv_error *err)
-{
-    if (!md || !gaf || !o)
-        return fv_fail(err, FV_ERR_INVALID, "flutter: NULL argument");
-    if (gaf->n_modes != md->n_modes)
-        return fv_fail(err, FV_ERR_INVALID, "flutter: Q(k) for %d modes, %d modes given", gaf->n_modes, md->n_modes);
-    if (gaf->n_k < 1)
-        return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies: empty list");
-    for (int l = 1; l < gaf->n_k; l++)
-        if (!(gaf->k[l] > gaf->k[l - 1]))
-            return fv_fail(err, FV_ERR_INVALID, "flutter.reduced_frequencies[%d]: must be strictly ascending", l);
-    if (!(gaf->b_ref > 0.0))
-        return fv_fail(err, FV_ERR_INVALID, "flutter: reference semichord must be > 0 (got %g)", gaf->b_ref);
-    if (!(o->density > 0.0) || !isfinite(o->density))
-        return fv_fail(err, FV_ERR_INVALID, "flutter.density: must be > 0 (got %g)", o->density);
-    if (!(o->structural_damping >= 0.0) || !isfinite(o->structural_damping))
-        return fv_fail(err, FV_ERR_INVALID, "flutter.structural_damping: must be >= 0 (got %g)", o->structural_damping);
-    for (int i = 0; i < md->n_modes; i++) {
-        if (!(md->gen_mass[i] > 0.0) || !isfinite(md->gen_mass[i]))
-            return fv_fail(err, FV_ERR_INVALID, "modes[%d].generalized_mass: must be > 0 (got %g)", i, md->gen_mass[i]);
-        if (!(md->omega[i] > 0.0) || !isfinite(md->omega[i]))
-            return fv_fail(err, FV_ERR_INVALID, "modes[%d].frequency: must be > 0 (got %g rad/s)", i, md->omega[i]);
-    }
-    return FV_OK;
-}
-
 void fv_flutter_result_free(fv_flutter_result *r)
 {
     if (!r)
@@ -426,12 +400,10 @@ static int weak_humps(fv_flutter_result *r, double limit, int must_close, fv_err
     return FV_OK;
 }
 
-int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flutter_options *o,
-                     fv_flutter_result *out, fv_error *err)
+/* The sweep's speed options checked, and how many speeds it has: v_min,
+ * v_min + step, ... and v_max last. */
+static int sweep_speeds(const fv_flutter_options *o, int *ns, fv_error *err)
 {
-    memset(out, 0, sizeof *out);
-    if (!system || !o || !out)
-        return fv_fail(err, FV_ERR_INVALID, "flutter: NULL argument");
     if (!(o->v_min > 0.0) || !isfinite(o->v_min))
         return fv_fail(err, FV_ERR_INVALID, "flutter.speeds.min: must be > 0 (got %g)", o->v_min);
     if (!(o->v_max > o->v_min) || !isfinite(o->v_max))
@@ -445,12 +417,114 @@ int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flu
     double span = (o->v_max - o->v_min) / o->v_step;
     if (span > 1e5)
         return fv_fail(err, FV_ERR_LIMIT, "flutter.speeds.step: more than 100000 speeds");
-    int ns = (int)floor(span + 1e-9) + 1;
-    if (o->v_min + (ns - 1) * o->v_step < o->v_max * (1.0 - 1e-12))
-        ns++;
+    *ns = (int)floor(span + 1e-9) + 1;
+    if (o->v_min + (*ns - 1) * o->v_step < o->v_max * (1.0 - 1e-12))
+        (*ns)++;
+    return FV_OK;
+}
+
+/* Sweep point is (speed V) to the caller's progress callback. */
+static void report_progress(const fv_flutter_options *o, const fv_flutter_result *out, int is, int ns, double V, int n)
+{
+    double *g = malloc((size_t)n * sizeof *g), *w = malloc((size_t)n * sizeof *w);
+    if (g && w) {
+        for (int b = 0; b < n; b++) {
+            g[b] = out->damping[(size_t)b * ns + is];
+            w[b] = out->omega[(size_t)b * ns + is];
+        }
+        o->progress(o->progress_ctx, is, ns, V, g, w, n);
+    }
+    free(g);
+    free(w);
+}
+
+/* The damping crossings of every branch between sweep points is - 1 and is
+ * (speed V): refined and recorded, the flutter point kept (the lowest
+ * onset; its onsets in on when weak humps are sorted out later); then the
+ * system asked at V again (*md, *gaf) when it may have moved. */
+static int crossings(sweep *s, onsets *on, int is, int ns, double V, double level, double weak_limit,
+                     const double *prev_omega, double complex *fvec, const fv_modes **md, const fv_gaf **gaf,
+                     fv_flutter_result *out, fv_error *err)
+{
+    int rc = FV_OK;
+    int moved = 0;
+    for (int b = 0; b < s->n; b++) {
+        double ga = out->damping[(size_t)b * ns + is - 1], gb = out->damping[(size_t)b * ns + is];
+        double wa = out->omega[(size_t)b * ns + is - 1], wb = out->omega[(size_t)b * ns + is];
+        /* a zero-frequency root turning unstable is divergence, not flutter */
+        if (wa * (*gaf)->b_ref / V < 1e-6 || wb * (*gaf)->b_ref / V < 1e-6)
+            continue;
+        /* a branch the aerodynamics do not touch (an in-plane mode under
+         * strip theory) has damping 0 up to round-off: not a crossing */
+        int up = ga <= 0.0 && gb > FVF_G_ZERO, down = ga > FVF_G_ZERO && gb <= 0.0;
+        fv_flutter_crossing c;
+        if (up || down) {
+            moved = 1;
+            if ((rc = refine(s, b, 0.0, out->speed[is - 1], ga, V, gb, prev_omega[b], &c, fvec, err)) ||
+                (rc = add_crossing(out, &c, err)))
+                return rc;
+        }
+        /* the flutter point: g rising through the criterion (with
+         * level 0 the onset just refined) */
+        if (level > 0.0 && ga <= level && gb > level) {
+            moved = 1;
+            if ((rc = refine(s, b, level, out->speed[is - 1], ga, V, gb, prev_omega[b], &c, fvec, err)))
+                return rc;
+        } else if (!(level == 0.0 && up)) {
+            continue;
+        }
+        if (weak_limit > 0.0 && (rc = onsets_add(on, &c, fvec, err)))
+            return rc;
+        if (!out->has_flutter || c.speed < out->flutter_speed) {
+            if ((rc = set_flutter(s->system, s->ctx, s->o, out, &c, fvec, err)))
+                return rc;
+        }
+    }
+    /* the system provider may have moved (refinement): back to V (once
+     * a crossing was found, at every later speed too, as a matched
+     * provider's warm starts have always seen it) */
+    if ((moved || out->n_crossings) && (rc = s->system(s->ctx, V, md, gaf, err)))
+        return rc;
+    return FV_OK;
+}
+
+/* With weak humps sorted out: the flutter point moved to the lowest onset
+ * that does not open one, or none. */
+static int flutter_past_weak_humps(sweep *s, const onsets *on, fv_flutter_result *out, fv_error *err)
+{
+    /* the lowest onset that does not open a weak hump; only a change of
+     * the flutter point asks the system again, so results without weak
+     * humps keep their bits */
+    int pick = -1;
+    for (int i = 0; i < on->n && pick < 0; i++) {
+        int weak = 0;
+        for (int h = 0; h < out->n_weak_humps; h++)
+            weak |= out->weak_humps[h].branch == on->c[i].branch && out->weak_humps[h].onset == on->c[i].speed;
+        if (!weak)
+            pick = i;
+    }
+    if (pick < 0) {
+        out->has_flutter = 0;
+        out->flutter_speed = out->flutter_omega = out->flutter_k = out->flutter_q = 0.0;
+        out->flutter_branch = 0;
+    }
+    else if (on->c[pick].speed != out->flutter_speed || on->c[pick].branch != out->flutter_branch)
+        return set_flutter(s->system, s->ctx, s->o, out, &on->c[pick], on->vec + (size_t)pick * s->n, err);
+    return FV_OK;
+}
+
+int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flutter_options *o,
+                     fv_flutter_result *out, fv_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (!system || !o || !out)
+        return fv_fail(err, FV_ERR_INVALID, "flutter: NULL argument");
+    int ns = 0, rc = sweep_speeds(o, &ns, err);
+    if (rc)
+        return rc;
     const fv_modes *md;
     const fv_gaf *gaf;
-    int rc = system(system_ctx, o->v_min, &md, &gaf, err);
+    rc = system(system_ctx, o->v_min, &md, &gaf, err);
     if (rc || (rc = fvf_check(md, gaf, o, err)))
         return rc;
     int n = md->n_modes;
@@ -513,59 +587,11 @@ int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flu
             out->k[(size_t)b * ns + is] = w * gaf->b_ref / V;
             out->unconverged_roots += !conv[b];
         }
-        if (o->progress) {
-            double *g = malloc((size_t)n * sizeof *g), *w = malloc((size_t)n * sizeof *w);
-            if (g && w) {
-                for (int b = 0; b < n; b++) {
-                    g[b] = out->damping[(size_t)b * ns + is];
-                    w[b] = out->omega[(size_t)b * ns + is];
-                }
-                o->progress(o->progress_ctx, is, ns, V, g, w, n);
-            }
-            free(g);
-            free(w);
-        }
+        if (o->progress)
+            report_progress(o, out, is, ns, V, n);
         /* crossings between the previous sweep point and this one */
-        if (is > 0) {
-            int moved = 0;
-            for (int b = 0; b < n; b++) {
-                double ga = out->damping[(size_t)b * ns + is - 1], gb = out->damping[(size_t)b * ns + is];
-                double wa = out->omega[(size_t)b * ns + is - 1], wb = out->omega[(size_t)b * ns + is];
-                /* a zero-frequency root turning unstable is divergence, not flutter */
-                if (wa * gaf->b_ref / V < 1e-6 || wb * gaf->b_ref / V < 1e-6)
-                    continue;
-                /* a branch the aerodynamics do not touch (an in-plane mode under
-                 * strip theory) has damping 0 up to round-off: not a crossing */
-                int up = ga <= 0.0 && gb > FVF_G_ZERO, down = ga > FVF_G_ZERO && gb <= 0.0;
-                fv_flutter_crossing c;
-                if (up || down) {
-                    moved = 1;
-                    if ((rc = refine(&s, b, 0.0, out->speed[is - 1], ga, V, gb, prev_omega[b], &c, fvec, err)) ||
-                        (rc = add_crossing(out, &c, err)))
-                        goto done;
-                }
-                /* the flutter point: g rising through the criterion (with
-                 * level 0 the onset just refined) */
-                if (level > 0.0 && ga <= level && gb > level) {
-                    moved = 1;
-                    if ((rc = refine(&s, b, level, out->speed[is - 1], ga, V, gb, prev_omega[b], &c, fvec, err)))
-                        goto done;
-                } else if (!(level == 0.0 && up)) {
-                    continue;
-                }
-                if (weak_limit > 0.0 && (rc = onsets_add(&on, &c, fvec, err)))
-                    goto done;
-                if (!out->has_flutter || c.speed < out->flutter_speed) {
-                    if ((rc = set_flutter(system, system_ctx, o, out, &c, fvec, err)))
-                        goto done;
-                }
-            }
-            /* the system provider may have moved (refinement): back to V (once
-             * a crossing was found, at every later speed too, as a matched
-             * provider's warm starts have always seen it) */
-            if ((moved || out->n_crossings) && (rc = system(system_ctx, V, &md, &gaf, err)))
-                goto done;
-        }
+        if (is > 0 && (rc = crossings(&s, &on, is, ns, V, level, weak_limit, prev_omega, fvec, &md, &gaf, out, err)))
+            goto done;
         for (int b = 0; b < n; b++)
             prev_omega[b] = out->omega[(size_t)b * ns + is];
         if ((rc = promote_basis(&s, err)))
@@ -576,26 +602,8 @@ int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flu
     }
     if ((rc = weak_humps(out, level > 0.0 ? level : weak_limit, level == 0.0, err)))
         goto done;
-    if (weak_limit > 0.0 && out->has_flutter) {
-        /* the lowest onset that does not open a weak hump; only a change of
-         * the flutter point asks the system again, so results without weak
-         * humps keep their bits */
-        int pick = -1;
-        for (int i = 0; i < on.n && pick < 0; i++) {
-            int weak = 0;
-            for (int h = 0; h < out->n_weak_humps; h++)
-                weak |= out->weak_humps[h].branch == on.c[i].branch && out->weak_humps[h].onset == on.c[i].speed;
-            if (!weak)
-                pick = i;
-        }
-        if (pick < 0) {
-            out->has_flutter = 0;
-            out->flutter_speed = out->flutter_omega = out->flutter_k = out->flutter_q = 0.0;
-            out->flutter_branch = 0;
-        }
-        else if (on.c[pick].speed != out->flutter_speed || on.c[pick].branch != out->flutter_branch)
-            rc = set_flutter(system, system_ctx, o, out, &on.c[pick], on.vec + (size_t)pick * n, err);
-    }
+    if (weak_limit > 0.0 && out->has_flutter)
+        rc = flutter_past_weak_humps(&s, &on, out, err);
 done:
     free(on.c);
     free(on.vec);

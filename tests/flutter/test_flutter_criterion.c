@@ -91,11 +91,11 @@ static void options(fv_flutter_options *o, int meth)
 
 static void summary_says(const fv_flutter_result *r, const char *want)
 {
-    fv_cli_flutter f;
+    fv_flutter_analysis f;
     memset(&f, 0, sizeof f);
     f.res = *r;
     char line[512];
-    fv_cli_flutter_summary(&f, line, sizeof line);
+    fvfl_flutter_summary(&f, line, sizeof line);
     printf("  summary: %s\n", line);
     FVT_CHECK(strstr(line, want) != NULL);
 }

@@ -10,7 +10,7 @@
  * a few m/s as the wing curls (interpolation in speed refused there by the
  * anchors' extrapolation check): the same flutter speed to 1e-4. */
 #include "fvtest.h"
-#include "flutter_analysis.h"
+#include "flexvlm/flutter_analysis.h"
 #include "flexvlm/flexvlm.h"
 
 #include <math.h>
@@ -49,12 +49,12 @@ static const char ae249_text[] =
     " \"flutter\": {\"aero\": \"dlm\", \"modes\": 6, \"speeds\": {\"min\": 26, \"max\": 42, \"step\": 2},"
     " \"matched\": true}}";
 
-static int run(const fv_case *c, const fv_mesh *m, int exact, int nastran, fv_cli_flutter *out)
+static int run(const fv_case *c, const fv_mesh *m, int exact, int nastran, fv_flutter_analysis *out)
 {
-    fv_cli_flutter_opts o = {.quiet = 1, .matched_exact = exact, .nastran = nastran};
+    fv_flutter_analysis_opts o = {.quiet = 1, .matched_exact = exact, .nastran = nastran};
     fv_error err;
     fv_error_clear(&err);
-    int rc = fv_cli_flutter_run(c, m, 0, 1, &o, out, &err);
+    int rc = fv_flutter_analysis_run(c, m, 0, 1, &o, out, &err);
     if (rc)
         fprintf(stderr, "matched (%s): %s\n", exact ? "exact" : "accelerated", err.msg);
     return rc;
@@ -63,7 +63,7 @@ static int run(const fv_case *c, const fv_mesh *m, int exact, int nastran, fv_cl
 /* Both sweeps of the case text; the checks common to both cases, the
  * largest differences over the sweep in *dg (damping) and *dw (relative
  * frequency). */
-static int compare(const char *text, fv_cli_flutter *ex, fv_cli_flutter *acc, double *dg, double *dw)
+static int compare(const char *text, fv_flutter_analysis *ex, fv_flutter_analysis *acc, double *dg, double *dw)
 {
     fv_case c;
     fv_mesh m;
@@ -90,7 +90,7 @@ static int compare(const char *text, fv_cli_flutter *ex, fv_cli_flutter *acc, do
     if (rc_ex || rc_acc)
         return 0;
     const fv_flutter_result *a = &acc->res, *e = &ex->res;
-    const fv_cli_matched_stats *sa = &acc->matched_stats, *se = &ex->matched_stats;
+    const fv_flutter_matched_stats *sa = &acc->matched_stats, *se = &ex->matched_stats;
     printf("%s straightforward: flutter %.9f m/s %.9f rad/s, divergence %.6f m/s; %d speeds, %ld k evaluated\n",
            name, e->flutter_speed, e->flutter_omega, e->divergence_speed, se->speeds, se->k_evaluated);
     printf("%s accelerated:     flutter %.9f m/s %.9f rad/s, divergence %.6f m/s; %d speeds (%d whole tables,"
@@ -124,25 +124,25 @@ static int compare(const char *text, fv_cli_flutter *ex, fv_cli_flutter *acc, do
 
 int main(void)
 {
-    fv_cli_flutter ex, acc;
+    fv_flutter_analysis ex, acc;
     double dg, dw;
     if (compare(goland_text, &ex, &acc, &dg, &dw)) {
-        const fv_cli_matched_stats *sa = &acc.matched_stats, *se = &ex.matched_stats;
+        const fv_flutter_matched_stats *sa = &acc.matched_stats, *se = &ex.matched_stats;
         FVT_CHECK(dg <= 1e-4 && dw <= 1e-5);
         /* what made it cheaper: one whole table, the anchors' subsets, the rest interpolated */
         FVT_CHECK(sa->subset_tables >= 5 && sa->interpolated >= 5);
         FVT_CHECK(4 * sa->k_evaluated < se->k_evaluated);
     }
-    fv_cli_flutter_free(&ex);
-    fv_cli_flutter_free(&acc);
+    fv_flutter_analysis_free(&ex);
+    fv_flutter_analysis_free(&acc);
     /* AE-249/B: the modes change too fast for interpolation in speed; the
      * largest branch differences are where modes veer (1.6e-4 in g) */
     if (compare(ae249_text, &ex, &acc, &dg, &dw)) {
         FVT_CHECK(dg <= 1e-3 && dw <= 1e-3);
         FVT_CHECK(acc.matched_stats.max_v_miss > 1e-2);
     }
-    fv_cli_flutter_free(&ex);
-    fv_cli_flutter_free(&acc);
+    fv_flutter_analysis_free(&ex);
+    fv_flutter_analysis_free(&acc);
 
     /* with the Nastran deck the structure is re-solved at the flutter point
      * for it (the last speed solved was another): same sweep, same bits */
@@ -154,7 +154,7 @@ int main(void)
     if (!rc)
         rc = fv_mesh_build(&c, &m, &err);
     FVT_CHECK(rc == FV_OK);
-    fv_cli_flutter nas;
+    fv_flutter_analysis nas;
     memset(&nas, 0, sizeof nas);
     memset(&acc, 0, sizeof acc);
     if (rc == FV_OK) {
@@ -164,7 +164,7 @@ int main(void)
         fv_mesh_free(&m);
         fv_case_free(&c);
     }
-    fv_cli_flutter_free(&nas);
-    fv_cli_flutter_free(&acc);
+    fv_flutter_analysis_free(&nas);
+    fv_flutter_analysis_free(&acc);
     return fvt_finish("test_matched_sweep");
 }

@@ -5,7 +5,7 @@
  * previous shape and the structure's last state), recomputes the modes,
  * orders and signs them by MAC against the first set so that the modal
  * basis stays one basis across speeds, and Q(k) on the new shape. Loads,
- * Q(k) and the structure come through the seams of fv_cli_flutter_opts, so
+ * Q(k) and the structure come through the seams of fv_flutter_analysis_opts, so
  * the same code runs in process and as a client of flexvlm-server.
  *
  * What a matched speed costs is Q(k): one doublet-lattice assembly and
@@ -29,10 +29,9 @@
  * crossing, and the analysis ends at the flutter point it has just
  * solved. docs/PERFORMANCE.md, "Matched-point flutter", has the figures. */
 #define _POSIX_C_SOURCE 200809L
-#include "flutter_analysis.h"
+#include "flexvlm/flutter_analysis.h"
 #include "flexvlm/nastran.h"
 
-#include "cli_structure.h"
 #include "flexvlm/clock.h"
 
 #include <math.h>
@@ -42,12 +41,12 @@
 #include <time.h>
 #include <unistd.h>
 
-double fv_cli_flutter_semichord(const fv_case *c)
+double fv_flutter_semichord(const fv_case *c)
 {
     return c->flutter.semichord > 0.0 ? c->flutter.semichord : 0.5 * c->c_ref;
 }
 
-void fv_cli_flutter_free(fv_cli_flutter *f)
+void fv_flutter_analysis_free(fv_flutter_analysis *f)
 {
     if (!f)
         return;
@@ -61,7 +60,7 @@ void fv_cli_flutter_free(fv_cli_flutter *f)
 
 /* The Q(k) producer the case names; a doublet lattice is made in *dlm
  * (the caller destroys it). */
-static int gaf_producer(const fv_case *c, const fv_cli_flutter_opts *o, fv_gaf_fn *fn, void **ctx,
+static int gaf_producer(const fv_case *c, const fv_flutter_analysis_opts *o, fv_gaf_fn *fn, void **ctx,
                         fv_strip_options *strip, fv_dlm **dlm, fv_error *err)
 {
     if (o->gaf_fn) {
@@ -134,7 +133,7 @@ typedef struct {
 typedef struct {
     fv_case cs;                 /* own copy: matched changes flow.speed */
     const fv_mesh *m;
-    const fv_cli_flutter_opts *o;
+    const fv_flutter_analysis_opts *o;
     fv_structure_solver st;
     int own_st;                 /* st built here (else the borrowed equilibrium's) */
     fv_aero_fn aero_fn;
@@ -164,7 +163,7 @@ typedef struct {
     long clock;
     fv_gaf full;                /* reference: the whole table at some speed, n_k = 0 until made */
     int n_sub, sub[FV_FLUTTER_MAX_K];
-    fv_cli_matched_stats ms;
+    fv_flutter_matched_stats ms;
 } state;
 
 static int static_solve(state *s, double speed, fv_error *err)
@@ -219,7 +218,8 @@ static int track_modes(const fv_modes *ref, fv_modes *md, fv_error *err)
 static int state_modes(state *s, fv_error *err)
 {
     fv_modes md;
-    int rc = fv_cli_structure_modes(&s->cs, &s->st, s->n_modes, &md, err);
+    int rc = s->o->structure_modes ? s->o->structure_modes(s->o->structure_ctx, &s->cs, &s->st, s->n_modes, &md, err)
+                                   : fv_analysis_beam_modes(NULL, &s->cs, &s->st, s->n_modes, &md, err);
     if (rc == FV_ERR_SINGULAR) {
         /* a singular mass matrix is the case's fault (missing masses): bad input */
         char msg[FV_ERROR_MSG_LEN];
@@ -751,6 +751,8 @@ typedef struct {
     int quiet;
     fv_flutter_progress_fn user;
     void *user_ctx;
+    fv_line_fn say;
+    void *say_ctx;
 } progress_ctx;
 
 static void progress(void *ctx, int index, int n_speeds, double speed, const double *damping, const double *omega,
@@ -759,14 +761,16 @@ static void progress(void *ctx, int index, int n_speeds, double speed, const dou
     const progress_ctx *p = ctx;
     if (p->user)
         p->user(p->user_ctx, index, n_speeds, speed, damping, omega, n_modes);
-    if (p->quiet)
+    if (p->quiet || !p->say)
         return;
     int worst = 0;
     for (int b = 1; b < n_modes; b++)
         if (damping[b] > damping[worst])
             worst = b;
-    fprintf(stderr, "%s[%3d/%d] V %8.3f m/s  max damping %+.4f (mode %d, %.3f Hz)  %.2f s\n", p->label, index + 1,
+    char line[256 + FV_ERROR_MSG_LEN];
+    snprintf(line, sizeof line, "%s[%3d/%d] V %8.3f m/s  max damping %+.4f (mode %d, %.3f Hz)  %.2f s", p->label, index + 1,
             n_speeds, speed, damping[worst], worst + 1, omega[worst] / (2.0 * 3.14159265358979323846), fv_monotonic_seconds() - p->t0);
+    p->say(p->say_ctx, line);
 }
 
 /* The Nastran SOL 145 deck of the wing as analysed here: the beam in its
@@ -806,68 +810,108 @@ static int nastran_deck(state *s, const fv_flutter_options *fo, const fv_flutter
     return rc;
 }
 
-int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int matched, const fv_cli_flutter_opts *o,
-                       fv_cli_flutter *out, fv_error *err)
+/* The state of an analysis before its first solve: the case copied, the
+ * nodes, the Q(k) producer, the structure (built, or the borrowed
+ * equilibrium's: *eq) and the loads of the static solves. FV_OK or an error;
+ * a failed copy of the case leaves nothing to close (*copied 0). */
+static int state_open(state *s, const fv_case *c, const fv_mesh *m, int deformed, int matched,
+                      const fv_flutter_analysis_opts *o, const fv_flutter_equilibrium **eq, int *copied, fv_error *err)
+{
+    memset(s, 0, sizeof *s);
+    s->m = m;
+    s->o = o;
+    s->b_ref = fv_flutter_semichord(c);
+    s->n_modes = c->flutter.modes;
+    s->n_k = c->flutter.n_k;
+    memcpy(s->k, c->flutter.k, sizeof s->k);
+    /* strip theory's Q(k) costs next to nothing: computed whole at every speed */
+    s->exact = o->matched_exact || c->flutter.aero == FV_FLUTTER_AERO_STRIP;
+    s->st_speed = -1.0;
+    *eq = NULL;
+    int rc = fv_case_copy(&s->cs, c, err);
+    *copied = rc == FV_OK;
+    if (rc)
+        return rc;
+    s->xyz = malloc(3 * (size_t)m->n_nodes * sizeof *s->xyz);
+    if (!s->xyz)
+        rc = fv_fail(err, FV_ERR_NOMEM, "flutter: nodes");
+    else
+        memcpy(s->xyz, m->xyz, 3 * (size_t)m->n_nodes * sizeof *s->xyz);
+    if (rc == FV_OK)
+        rc = gaf_producer(c, o, &s->gaf_fn, &s->gaf_ctx, &s->strip, &s->dlm, err);
+    *eq = deformed && !matched ? o->equilibrium : NULL;
+    if (rc == FV_OK && *eq) {
+        s->st = *(*eq)->st;
+        memcpy(s->xyz, (*eq)->xyz, 3 * (size_t)m->n_nodes * sizeof *s->xyz);
+        memcpy(s->tip, (*eq)->tip, sizeof s->tip);
+        s->CL = (*eq)->CL;
+    } else if (rc == FV_OK) {
+        rc = o->make_structure ? o->make_structure(o->structure_ctx, c, m, &s->st, err)
+                               : fv_analysis_beam_make(NULL, c, m, &s->st, err);
+        s->own_st = rc == FV_OK;
+    }
+    if (rc == FV_OK && c->structure.model == FV_STRUCT_BEAM) {
+        int nd = fv_beam_n_dof(fv_beam_structure_beam(&s->st));
+        if (s->n_modes > nd)
+            rc = fv_fail(err, FV_ERR_INVALID, "flutter.modes: %d modes asked, the beam has %d degrees of freedom",
+                         s->n_modes, nd);
+    }
+    s->aero_fn = o->aero_fn;
+    s->aero_ctx = o->aero_ctx;
+    if (rc == FV_OK && !s->aero_fn && ((deformed && !*eq) || matched)) {
+        rc = fv_solver_create(&s->cs, m, &s->solver, err);
+        s->aero_fn = fv_aero_solver_fn;
+        s->aero_ctx = s->solver;
+    }
+    return rc;
+}
+
+static void state_close(state *s)
+{
+    for (int i = 0; i < MATCHED_KEEP; i++)
+        point_free(&s->pts[i]);
+    fv_gaf_free(&s->full);
+    free(s->xyz);
+    fv_modes_free(&s->modes);
+    fv_modes_free(&s->ref);
+    fv_gaf_free(&s->gaf);
+    if (s->own_st && s->st.destroy)
+        s->st.destroy(s->st.ctx);
+    if (s->solver)
+        fv_solver_destroy(s->solver);
+    fv_dlm_destroy(s->dlm);
+    fv_case_free(&s->cs);
+}
+
+/* The sweep's options from the case's flutter object. */
+static void sweep_options(const fv_case *c, fv_flutter_options *fo)
+{
+    fv_flutter_options_default(fo);
+    fo->method = c->flutter.method == 1 ? FV_FLUTTER_G : FV_FLUTTER_PK;
+    fo->density = c->flutter.density > 0.0 ? c->flutter.density : c->flow.density;
+    fo->v_min = c->flutter.v_min;
+    fo->v_max = c->flutter.v_max;
+    fo->v_step = c->flutter.v_step;
+    fo->structural_damping = c->flutter.structural_damping;
+    fo->damping_threshold = c->flutter.damping_threshold;
+    fo->weak_hump_limit = c->flutter.weak_hump_limit;
+}
+
+int fv_flutter_analysis_run(const fv_case *c, const fv_mesh *m, int deformed, int matched, const fv_flutter_analysis_opts *o,
+                       fv_flutter_analysis *out, fv_error *err)
 {
     memset(out, 0, sizeof *out);
     double t0 = fv_monotonic_seconds();
     state s;
-    memset(&s, 0, sizeof s);
-    s.m = m;
-    s.o = o;
-    s.b_ref = fv_cli_flutter_semichord(c);
-    s.n_modes = c->flutter.modes;
-    s.n_k = c->flutter.n_k;
-    memcpy(s.k, c->flutter.k, sizeof s.k);
-    /* strip theory's Q(k) costs next to nothing: computed whole at every speed */
-    s.exact = o->matched_exact || c->flutter.aero == FV_FLUTTER_AERO_STRIP;
-    s.st_speed = -1.0;
-    int rc = fv_case_copy(&s.cs, c, err);
-    if (rc)
+    const fv_flutter_equilibrium *eq;
+    int copied;
+    int rc = state_open(&s, c, m, deformed, matched, o, &eq, &copied, err);
+    if (!copied)
         return rc;
-    s.xyz = malloc(3 * (size_t)m->n_nodes * sizeof *s.xyz);
-    if (!s.xyz)
-        rc = fv_fail(err, FV_ERR_NOMEM, "flutter: nodes");
-    else
-        memcpy(s.xyz, m->xyz, 3 * (size_t)m->n_nodes * sizeof *s.xyz);
-    if (rc == FV_OK)
-        rc = gaf_producer(c, o, &s.gaf_fn, &s.gaf_ctx, &s.strip, &s.dlm, err);
-    const fv_cli_flutter_equilibrium *eq = deformed && !matched ? o->equilibrium : NULL;
-    if (rc == FV_OK && eq) {
-        s.st = *eq->st;
-        memcpy(s.xyz, eq->xyz, 3 * (size_t)m->n_nodes * sizeof *s.xyz);
-        memcpy(s.tip, eq->tip, sizeof s.tip);
-        s.CL = eq->CL;
-    } else if (rc == FV_OK) {
-        rc = o->make_structure ? o->make_structure(o->structure_ctx, c, m, &s.st, err)
-                               : fv_cli_make_structure(c, m, o->ccx, &s.st, err);
-        s.own_st = rc == FV_OK;
-    }
-    if (rc == FV_OK && c->structure.model == FV_STRUCT_BEAM) {
-        int nd = fv_beam_n_dof(fv_beam_structure_beam(&s.st));
-        if (s.n_modes > nd)
-            rc = fv_fail(err, FV_ERR_INVALID, "flutter.modes: %d modes asked, the beam has %d degrees of freedom",
-                         s.n_modes, nd);
-    }
-    s.aero_fn = o->aero_fn;
-    s.aero_ctx = o->aero_ctx;
-    if (rc == FV_OK && !s.aero_fn && ((deformed && !eq) || matched)) {
-        rc = fv_solver_create(&s.cs, m, &s.solver, err);
-        s.aero_fn = fv_aero_solver_fn;
-        s.aero_ctx = s.solver;
-    }
 
     fv_flutter_options fo;
-    fv_flutter_options_default(&fo);
-    fo.method = c->flutter.method == 1 ? FV_FLUTTER_G : FV_FLUTTER_PK;
-    fo.density = c->flutter.density > 0.0 ? c->flutter.density : c->flow.density;
-    fo.v_min = c->flutter.v_min;
-    fo.v_max = c->flutter.v_max;
-    fo.v_step = c->flutter.v_step;
-    fo.structural_damping = c->flutter.structural_damping;
-    fo.damping_threshold = c->flutter.damping_threshold;
-    fo.weak_hump_limit = c->flutter.weak_hump_limit;
-    progress_ctx pc = { o->label ? o->label : "", t0, o->quiet, o->progress, o->progress_ctx };
+    sweep_options(c, &fo);
+    progress_ctx pc = { o->label ? o->label : "", t0, o->quiet, o->progress, o->progress_ctx, o->say, o->say_ctx };
     if (!o->quiet || o->progress) {
         fo.progress = progress;
         fo.progress_ctx = &pc;
@@ -908,41 +952,29 @@ int fv_cli_flutter_run(const fv_case *c, const fv_mesh *m, int deformed, int mat
     }
     out->seconds = fv_monotonic_seconds() - t0;
     out->matched_stats = s.ms;
-    for (int i = 0; i < MATCHED_KEEP; i++)
-        point_free(&s.pts[i]);
-    fv_gaf_free(&s.full);
-    free(s.xyz);
-    fv_modes_free(&s.modes);
-    fv_modes_free(&s.ref);
-    fv_gaf_free(&s.gaf);
-    if (s.own_st && s.st.destroy)
-        s.st.destroy(s.st.ctx);
-    if (s.solver)
-        fv_solver_destroy(s.solver);
-    fv_dlm_destroy(s.dlm);
-    fv_case_free(&s.cs);
+    state_close(&s);
     if (rc)
-        fv_cli_flutter_free(out);
+        fv_flutter_analysis_free(out);
     return rc;
 }
 
-int fv_cli_flutter_case_run(const fv_case *c, const fv_mesh *m, const fv_cli_flutter_opts *o, fv_cli_flutter *main_run,
-                            fv_cli_flutter *und, int *have_und, fv_error *err)
+int fv_flutter_analysis_case_run(const fv_case *c, const fv_mesh *m, const fv_flutter_analysis_opts *o, fv_flutter_analysis *main_run,
+                            fv_flutter_analysis *und, int *have_und, fv_error *err)
 {
     memset(main_run, 0, sizeof *main_run);
     memset(und, 0, sizeof *und);
     *have_und = 0;
     int deformed = c->flutter.deformed || c->flutter.matched;
-    fv_cli_flutter_opts fo = *o;
+    fv_flutter_analysis_opts fo = *o;
     fo.label = deformed ? "deformed " : "";
-    int rc = fv_cli_flutter_run(c, m, c->flutter.deformed, c->flutter.matched, &fo, main_run, err);
+    int rc = fv_flutter_analysis_run(c, m, c->flutter.deformed, c->flutter.matched, &fo, main_run, err);
     if (rc == FV_OK && c->flutter.compare && deformed) {
         fo.label = "undeformed ";
         fo.nastran = 0; /* the deck is of the analysed (deformed) wing */
-        rc = fv_cli_flutter_run(c, m, 0, 0, &fo, und, err);
+        rc = fv_flutter_analysis_run(c, m, 0, 0, &fo, und, err);
         *have_und = rc == FV_OK;
         if (rc)
-            fv_cli_flutter_free(main_run);
+            fv_flutter_analysis_free(main_run);
     }
     return rc;
 }

@@ -4,8 +4,7 @@
  * nodes, so that the generalized mass of every mode is the one the modal
  * equations use. */
 #define _POSIX_C_SOURCE 200809L
-#include "gust_analysis.h"
-#include "cli_structure.h"
+#include "flexvlm/gust_analysis.h"
 
 #include "flexvlm/coupling.h"
 #include "flexvlm/section_loads.h"
@@ -23,13 +22,13 @@
 
 const char *const fv_gust_quantity_key[FV_GQ_N] = {"root_shear", "root_bending", "root_torque", "tip_deflection"};
 
-double fv_cli_gust_u_ds(const fv_case *c, double H)
+double fv_gust_u_ds(const fv_case *c, double H)
 {
     double base = c->gust.U_ds > 0.0 ? c->gust.U_ds : c->gust.U_ref * c->gust.F_g;
     return fv_cs25_u_ds(base, 1.0, H);
 }
 
-void fv_cli_gust_free(fv_cli_gust *g)
+void fv_gust_analysis_free(fv_gust_analysis *g)
 {
     if (!g)
         return;
@@ -49,8 +48,8 @@ void fv_cli_gust_free(fv_cli_gust *g)
 /* The 1 g static state's stations (body axes, totals with the structure's
  * own loads when known) into g, and the lattice analysed into xyz:
  * deformed, the equilibrium of the case's flow; else the rigid wing. */
-static int static_state(const fv_case *c, const fv_mesh *m, int deformed, const fv_cli_gust_opts *o,
-                        fv_structure_solver *st, double *xyz, fv_cli_gust *g, fv_error *err)
+static int static_state(const fv_case *c, const fv_mesh *m, int deformed, const fv_gust_analysis_opts *o,
+                        fv_structure_solver *st, double *xyz, fv_gust_analysis *g, fv_error *err)
 {
     int nb = m->nb, has_total = 0;
     fv_section_station *aero = calloc((size_t)nb + 1, sizeof *aero), *total = calloc((size_t)nb + 1, sizeof *total);
@@ -120,7 +119,7 @@ static int static_state(const fv_case *c, const fv_mesh *m, int deformed, const 
  * eight per turn of the gust's phase across the lattice) unless the case
  * lists them. */
 static int gust_table(const fv_case *c, const fv_mesh *m, const double *xyz, const fv_modes *md, double b_ref,
-                      double V, int n, double dt, double H_min, const fv_cli_gust_opts *go, fv_gust_aero *ga,
+                      double V, int n, double dt, double H_min, const fv_gust_analysis_opts *go, fv_gust_aero *ga,
                       fv_error *err)
 {
     /* up to the time grid's Nyquist frequency, but no further than the
@@ -166,12 +165,12 @@ static int gust_table(const fv_case *c, const fv_mesh *m, const double *xyz, con
     return rc;
 }
 
-int fv_cli_gust_n_steps(const fv_case *c)
+int fv_gust_analysis_n_steps(const fv_case *c)
 {
     return 1 + (c->gust.has_discrete ? c->gust.n_gradients : 0) + (c->gust.has_continuous ? 1 : 0);
 }
 
-static void progress(const fv_cli_gust_opts *o, const fv_case *c, const fv_gust_model *gm, int step)
+static void progress(const fv_gust_analysis_opts *o, const fv_case *c, const fv_gust_model *gm, int step)
 {
     if (!o->progress)
         return;
@@ -181,21 +180,22 @@ static void progress(const fv_cli_gust_opts *o, const fv_case *c, const fv_gust_
         return; /* progress is for observers: never a failure of the analysis */
     for (int i = 0; i < n; i++)
         g[i] = gm->structural_damping;
-    o->progress(o->progress_ctx, step, fv_cli_gust_n_steps(c), gm->speed, g, gm->modes->omega, n);
+    o->progress(o->progress_ctx, step, fv_gust_analysis_n_steps(c), gm->speed, g, gm->modes->omega, n);
     free(g);
 }
 
-static void say(const fv_cli_gust_opts *o, int rc, const char *fmt, double a, double b)
+static void say(const fv_gust_analysis_opts *o, int rc, const char *fmt, double a, double b)
 {
-    if (!o->quiet && rc == FV_OK) {
-        fprintf(stderr, "%sgust: ", o->label ? o->label : "");
-        fprintf(stderr, fmt, a, b);
-        fputc('\n', stderr);
+    if (!o->quiet && rc == FV_OK && o->say) {
+        char body[256], line[512];
+        snprintf(body, sizeof body, fmt, a, b);
+        snprintf(line, sizeof line, "%sgust: %s", o->label ? o->label : "", body);
+        o->say(o->say_ctx, line);
     }
 }
 
 /* Discrete gusts: one transfer grid, one inverse FFT per gradient. */
-static int discrete(const fv_case *c, const fv_gust_model *gm, const fv_cli_gust_opts *po, fv_cli_gust *g,
+static int discrete(const fv_case *c, const fv_gust_model *gm, const fv_gust_analysis_opts *po, fv_gust_analysis *g,
                     fv_error *err)
 {
     int no = FV_GUST_N_OUT(g->nb), n = g->n;
@@ -207,9 +207,9 @@ static int discrete(const fv_case *c, const fv_gust_model *gm, const fv_cli_gust
         rc = fv_gust_transfer_grid(gm, n, g->dt, H, err);
     const int rows[FV_GQ_N] = {0, 1, 2, no - 1};
     for (int h = 0; !rc && h < c->gust.n_gradients; h++) {
-        fv_cli_gust_one *o = &g->gust[h];
+        fv_gust_analysis_one *o = &g->gust[h];
         o->H = c->gust.gradients[h];
-        o->U_ds = fv_cli_gust_u_ds(c, o->H);
+        o->U_ds = fv_gust_u_ds(c, o->H);
         o->U_tas = o->U_ds * sqrt(RHO0 / g->density);
         fv_gust_one_minus_cos(o->H, o->U_tas, g->speed, n, g->dt, w);
         if ((rc = fv_gust_time_response(no, n, H, w, y, err)))
@@ -252,7 +252,7 @@ static int discrete(const fv_case *c, const fv_gust_model *gm, const fv_cli_gust
     return rc;
 }
 
-static int continuous(const fv_case *c, const fv_gust_model *gm, fv_cli_gust *g, double w_lo, fv_error *err)
+static int continuous(const fv_case *c, const fv_gust_model *gm, fv_gust_analysis *g, double w_lo, fv_error *err)
 {
     int no = FV_GUST_N_OUT(g->nb);
     double w_max = fmin(PI / g->dt, gm->aero->k[gm->aero->n_k - 1] * gm->speed / gm->aero->b_ref);
@@ -272,7 +272,55 @@ static int continuous(const fv_case *c, const fv_gust_model *gm, fv_cli_gust *g,
     return rc;
 }
 
-int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_cli_gust_opts *o, fv_cli_gust *out,
+/* The structure (*have_st once built: the caller destroys it), the static
+ * state analysed (xyz) and the modes about it (md), each stable. */
+static int structure_state(const fv_case *c, const fv_mesh *m, int deformed, const fv_gust_analysis_opts *o,
+                           fv_structure_solver *st, int *have_st, double *xyz, fv_modes *md, fv_gust_analysis *out,
+                           fv_error *err)
+{
+    int rc;
+    if (!(rc = o->make_structure ? o->make_structure(o->structure_ctx, c, m, st, err)
+                                  : fv_analysis_beam_make(NULL, c, m, st, err)))
+        *have_st = 1;
+    if (!rc && c->gust.modes > fv_beam_n_dof(fv_beam_structure_beam(st)))
+        rc = fv_fail(err, FV_ERR_INVALID, "gust.modes: %d modes asked, the beam has %d degrees of freedom",
+                     c->gust.modes, fv_beam_n_dof(fv_beam_structure_beam(st)));
+    if (!rc)
+        rc = static_state(c, m, deformed, o, st, xyz, out, err);
+    if (!rc && (rc = o->structure_modes ? o->structure_modes(o->structure_ctx, c, st, c->gust.modes, md, err)
+                                        : fv_analysis_beam_modes(NULL, c, st, c->gust.modes, md, err)) ==
+                   FV_ERR_SINGULAR) {
+        /* a singular mass matrix is the case's (missing masses): bad input */
+        char msg[FV_ERROR_MSG_LEN];
+        snprintf(msg, sizeof msg, "%s", err->msg);
+        rc = fv_fail(err, FV_ERR_INVALID, "%s", msg);
+    }
+    for (int i = 0; !rc && i < md->n_modes; i++)
+        if (!(md->omega[i] > 0.0))
+            rc = fv_fail(err, FV_ERR_INVALID, "gust: mode %d is unstable (omega^2 <= 0) about this state", i + 1);
+    return rc;
+}
+
+/* The natural frequencies and the time grid of the responses (samples,
+ * step, those written), from the modes and the gradients asked. */
+static int time_grid(const fv_case *c, const fv_modes *md, fv_gust_analysis *out, double *hmin_used, fv_error *err)
+{
+    out->n_modes = md->n_modes;
+    for (int i = 0; i < md->n_modes; i++)
+        out->freq_hz[i] = md->omega[i] / (2.0 * PI);
+    double hmin = 9.0, hmax = 9.0; /* continuous alone: the regulation's shortest gust */
+    for (int h = 0; c->gust.has_discrete && h < c->gust.n_gradients; h++) {
+        hmin = h ? fmin(hmin, c->gust.gradients[h]) : c->gust.gradients[h];
+        hmax = h ? fmax(hmax, c->gust.gradients[h]) : c->gust.gradients[h];
+    }
+    int rc = fv_gust_grid(md, out->speed, out->b_ref, hmin, hmax, c->gust.f_max, c->gust.df, &out->n, &out->dt, err);
+    double keep = 2.0 * hmax / out->speed + 5.0 * 2.0 * PI / md->omega[0];
+    out->n_write = (int)fmin((double)out->n, ceil(keep / out->dt) + 1);
+    *hmin_used = hmin;
+    return rc;
+}
+
+int fv_gust_analysis_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_gust_analysis_opts *o, fv_gust_analysis *out,
                     fv_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -303,23 +351,8 @@ int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_c
     int n_items = 0, have_st = 0;
     double hmin_used = 9.0;
     int rc = !out->station_static || !out->station_y || !xyz ? fv_fail(err, FV_ERR_NOMEM, "gust") : FV_OK;
-    if (!rc && !(rc = o->make_structure ? o->make_structure(o->structure_ctx, c, m, &st, err)
-                                         : fv_cli_make_structure(c, m, o->ccx, &st, err)))
-        have_st = 1;
-    if (!rc && c->gust.modes > fv_beam_n_dof(fv_beam_structure_beam(&st)))
-        rc = fv_fail(err, FV_ERR_INVALID, "gust.modes: %d modes asked, the beam has %d degrees of freedom",
-                     c->gust.modes, fv_beam_n_dof(fv_beam_structure_beam(&st)));
     if (!rc)
-        rc = static_state(c, m, deformed, o, &st, xyz, out, err);
-    if (!rc && (rc = fv_cli_structure_modes(c, &st, c->gust.modes, &md, err)) == FV_ERR_SINGULAR) {
-        /* a singular mass matrix is the case's (missing masses): bad input */
-        char msg[FV_ERROR_MSG_LEN];
-        snprintf(msg, sizeof msg, "%s", err->msg);
-        rc = fv_fail(err, FV_ERR_INVALID, "%s", msg);
-    }
-    for (int i = 0; !rc && i < md.n_modes; i++)
-        if (!(md.omega[i] > 0.0))
-            rc = fv_fail(err, FV_ERR_INVALID, "gust: mode %d is unstable (omega^2 <= 0) about this state", i + 1);
+        rc = structure_state(c, m, deformed, o, &st, &have_st, xyz, &md, out, err);
     if (!rc)
         rc = fv_gust_beam_inertia_items(&st, m, c->flutter.prestress, md.n_modes, &items, &n_items, err);
     int nl = FV_GUST_N_LOADS(m->nb);
@@ -331,20 +364,8 @@ int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_c
     }
     if (!rc)
         rc = fv_gust_inertia_rows(m, xyz, fv_section_axis_fraction(c), &md, items, n_items, inertia, tip, err);
-    if (!rc) {
-        out->n_modes = md.n_modes;
-        for (int i = 0; i < md.n_modes; i++)
-            out->freq_hz[i] = md.omega[i] / (2.0 * PI);
-        double hmin = 9.0, hmax = 9.0; /* continuous alone: the regulation's shortest gust */
-        for (int h = 0; c->gust.has_discrete && h < c->gust.n_gradients; h++) {
-            hmin = h ? fmin(hmin, c->gust.gradients[h]) : c->gust.gradients[h];
-            hmax = h ? fmax(hmax, c->gust.gradients[h]) : c->gust.gradients[h];
-        }
-        rc = fv_gust_grid(&md, out->speed, out->b_ref, hmin, hmax, c->gust.f_max, c->gust.df, &out->n, &out->dt, err);
-        double keep = 2.0 * hmax / out->speed + 5.0 * 2.0 * PI / md.omega[0];
-        out->n_write = (int)fmin((double)out->n, ceil(keep / out->dt) + 1);
-        hmin_used = hmin;
-    }
+    if (!rc)
+        rc = time_grid(c, &md, out, &hmin_used, err);
     out->seconds_setup = fv_monotonic_seconds() - t0;
     say(o, rc, "structure, static state and %g modes: %.2f s", md.n_modes, out->seconds_setup);
     double t1 = fv_monotonic_seconds();
@@ -368,7 +389,7 @@ int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_c
     if (!rc && c->gust.has_continuous)
         rc = continuous(c, &gm, out, md.omega[0], err);
     if (!rc && c->gust.has_continuous)
-        progress(o, c, &gm, fv_cli_gust_n_steps(c) - 1);
+        progress(o, c, &gm, fv_gust_analysis_n_steps(c) - 1);
     out->seconds_continuous = fv_monotonic_seconds() - t1;
     if (c->gust.has_continuous)
         say(o, rc, "turbulence, step %.4g rad/s: %.2f s", out->d_omega, out->seconds_continuous);
@@ -382,6 +403,6 @@ int fv_cli_gust_run(const fv_case *c, const fv_mesh *m, int deformed, const fv_c
     free(tip);
     free(xyz);
     if (rc)
-        fv_cli_gust_free(out);
+        fv_gust_analysis_free(out);
     return rc;
 }
