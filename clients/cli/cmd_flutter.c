@@ -8,8 +8,10 @@
 #include "commands.h"
 #include "flexvlm/flutter_analysis.h"
 #include "flutter_deliver.h"
+#include "flutter_runs.h"
 #include "flutter_say.h"
 #include "cli_structure.h"
+#include "analysis_args.h"
 #include "case_start.h"
 #include "fvargs.h"
 #include "report.h"
@@ -18,39 +20,33 @@
 #include <string.h>
 
 typedef struct {
-    const char *case_path, *json_path, *out_dir, *ccx, *gnuplot, *nastran;
-    int quiet;
+    fva_analysis_args a;
+    const char *ccx, *nastran;
 } options;
 
 static fva_result parse_args(int argc, char **argv, options *o)
 {
     memset(o, 0, sizeof *o);
-    o->gnuplot = "gnuplot";
-    const fva_option opts[] = {
-        {.name = "--json", .kind = FVA_STRING, .target = &o->json_path, .metavar = "FILE",
-         .help = "results JSON (default DIR/<case>_flutter.json with --out; '-' = standard output)"},
-        {.name = "--out", .kind = FVA_STRING, .target = &o->out_dir, .metavar = "DIR",
-         .help = "V-g / V-f CSV and plots, mode-shape and flutter-mode ParaView series (created if missing)"},
-        {.name = "--gnuplot", .kind = FVA_STRING, .target = &o->gnuplot, .metavar = "PROGRAM",
-         .help = "gnuplot executable for the plots (default: gnuplot from PATH)"},
+    const fva_option own[] = {
         {.name = "--ccx", .kind = FVA_STRING, .target = &o->ccx, .metavar = "PROGRAM",
          .help = "ccx executable for structure.model \"calculix\" (default: ccx from PATH)"},
         {.name = "--nastran", .kind = FVA_STRING, .target = &o->nastran, .metavar = "FILE",
          .help = "also a Nastran SOL 145 (PK) input deck of the analysed wing (beam structures; docs/FILES.md)"},
-        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no progress lines"},
         {.kind = FVA_END},
     };
-    const fva_positional pos[] = {{"CASE.json", &o->case_path, 1}, {NULL, NULL, 0}};
-    const fva_spec spec = {.program = "flexvlm flutter", .synopsis = "CASE.json [options]",
-                           .about = "Flutter and divergence of the case's wing (its `flutter` object: "
-                                    "docs/FLUTTER.md), undeformed or about its static equilibrium.",
-                           .positional = pos, .groups = {opts}};
-    return fva_parse(&spec, argc, argv);
+    const fva_analysis_spec as = {
+        .program = "flexvlm flutter",
+        .about = "Flutter and divergence of the case's wing (its `flutter` object: "
+                 "docs/FLUTTER.md), undeformed or about its static equilibrium.",
+        .json_help = "results JSON (default DIR/<case>_flutter.json with --out; '-' = standard output)",
+        .out_help = "V-g / V-f CSV and plots, mode-shape and flutter-mode ParaView series (created if missing)",
+        .extra = own};
+    return fva_parse_analysis(&as, argc, argv, &o->a);
 }
 
 static int fail(const options *o, const fv_error *err)
 {
-    fva_error("flexvlm flutter", o->case_path, err->msg);
+    fva_error("flexvlm flutter", o->a.case_path, err->msg);
     return fva_exit_status_of(err->code);
 }
 
@@ -58,24 +54,15 @@ static int run(const options *o, const fv_case *c, fvfl_flutter_outputs *w)
 {
     fv_error err;
     fv_error_clear(&err);
-    fv_mesh m;
-    memset(&m, 0, sizeof m);
-    fv_flutter_analysis main_run, und;
-    memset(&main_run, 0, sizeof main_run);
-    memset(&und, 0, sizeof und);
-    int have_und = 0;
-    fv_flutter_analysis_opts fo = {.quiet = o->quiet, .say = fvfl_say_stderr, .nastran = o->nastran != NULL,
+    fvfl_flutter_runs r;
+    fv_flutter_analysis_opts fo = {.quiet = o->a.quiet, .say = fvfl_say_stderr, .nastran = o->nastran != NULL,
                                    .make_structure = fvrun_structure_make_seam,
                                    .structure_modes = fvrun_structure_modes_seam, .structure_ctx = (void *)o->ccx};
-    int rc = fv_mesh_build(c, &m, &err);
+    int rc = fvfl_flutter_runs_make(c, &fo, &r, &err);
     if (rc == FV_OK)
-        rc = fv_flutter_analysis_case_run(c, &m, &fo, &main_run, &und, &have_und, &err);
-    if (rc == FV_OK)
-        rc = fvfl_flutter_deliver(w, c, &m, &main_run, have_und ? &und : NULL, &err);
+        rc = fvfl_flutter_deliver(w, c, &r.m, &r.main_run, r.have_und ? &r.und : NULL, &err);
     int status = rc == FV_OK ? 0 : fail(o, &err);
-    fv_flutter_analysis_free(&main_run);
-    fv_flutter_analysis_free(&und);
-    fv_mesh_free(&m);
+    fvfl_flutter_runs_free(&r);
     return status;
 }
 
@@ -84,25 +71,25 @@ int fv_cmd_flutter(int argc, char **argv)
     options o;
     fv_case c;
     fva_result pr = parse_args(argc, argv, &o);
-    int status = fva_case_start(pr, "flexvlm flutter", o.case_path, &c);
+    int status = fva_case_start(pr, "flexvlm flutter", o.a.case_path, &c);
     if (status >= 0)
         return status;
     fv_error err;
     /* outputs checked before the work: no analysis whose results cannot be
      * written, nor a JSON over the case */
     char json_buf[4096];
-    fvfl_flutter_outputs w = {.json_path = o.json_path, .out_dir = o.out_dir, .gnuplot = o.gnuplot,
-                                .nastran = o.nastran, .quiet = o.quiet};
-    const char *inputs[] = {o.case_path, NULL};
+    fvfl_flutter_outputs w = {.json_path = o.a.json_path, .out_dir = o.a.out_dir, .gnuplot = o.a.gnuplot,
+                                .nastran = o.nastran, .quiet = o.a.quiet};
+    const char *inputs[] = {o.a.case_path, NULL};
     if (!c.has_flutter) {
-        fva_error("flexvlm flutter", o.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
+        fva_error("flexvlm flutter", o.a.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
         status = 2;
     } else if (fvfl_flutter_check_outputs(&w, &c, inputs, json_buf, sizeof json_buf, &err) != FV_OK) {
-        fva_error("flexvlm flutter", o.case_path, err.msg);
+        fva_error("flexvlm flutter", o.a.case_path, err.msg);
         status = 2;
     } else {
         if (w.json_path && !strcmp(w.json_path, "-"))
-            o.quiet = 1; /* standard output carries the JSON only */
+            o.a.quiet = 1; /* standard output carries the JSON only */
         status = run(&o, &c, &w);
     }
     fv_case_free(&c);

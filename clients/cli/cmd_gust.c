@@ -5,6 +5,7 @@
  * summation over the 1 g state. Progress on stderr, the summary on stdout,
  * files only after the analyses succeeded. Exit 0 done, 1 failed, 2 bad input. */
 #include "commands.h"
+#include "analysis_args.h"
 #include "case_start.h"
 #include "fvargs.h"
 #include "fvplot.h"
@@ -19,32 +20,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct {
-    const char *case_path, *json_path, *out_dir, *gnuplot;
-    int quiet;
-} options;
-
+typedef fva_analysis_args options;
 
 static fva_result parse_args(int argc, char **argv, options *o)
 {
-    memset(o, 0, sizeof *o);
-    o->gnuplot = "gnuplot";
-    const fva_option opts[] = {
-        {.name = "--json", .kind = FVA_STRING, .target = &o->json_path, .metavar = "FILE",
-         .help = "results JSON (default DIR/<case>_gust.json with --out; '-' = standard output)"},
-        {.name = "--out", .kind = FVA_STRING, .target = &o->out_dir, .metavar = "DIR",
-         .help = "time-history, envelope and station CSV and their plots (created if missing)"},
-        {.name = "--gnuplot", .kind = FVA_STRING, .target = &o->gnuplot, .metavar = "PROGRAM",
-         .help = "gnuplot executable for the plots (default: gnuplot from PATH)"},
-        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no progress lines"},
-        {.kind = FVA_END},
-    };
-    const fva_positional pos[] = {{"CASE.json", &o->case_path, 1}, {NULL, NULL, 0}};
-    const fva_spec spec = {.program = "flexvlm gust", .synopsis = "CASE.json [options]",
-                           .about = "Gust loads of the case's wing (its `gust` object: docs/GUST.md): 1-cos "
-                                    "gusts and von Karman turbulence about its static equilibrium.",
-                           .positional = pos, .groups = {opts}};
-    return fva_parse(&spec, argc, argv);
+    const fva_analysis_spec as = {
+        .program = "flexvlm gust",
+        .about = "Gust loads of the case's wing (its `gust` object: docs/GUST.md): 1-cos "
+                 "gusts and von Karman turbulence about its static equilibrium.",
+        .json_help = "results JSON (default DIR/<case>_gust.json with --out; '-' = standard output)",
+        .out_help = "time-history, envelope and station CSV and their plots (created if missing)"};
+    return fva_parse_analysis(&as, argc, argv, o);
 }
 
 /* ---- results ---------------------------------------------------------------- */

@@ -1,6 +1,6 @@
 # flexvlm_cosim: the shared run of every structural client program: the
 # service link (loads and Q(k) with failover), the coupled run and, with
-# --flutter, the flutter analyses of clients/flutter (their sweeps published
+# --flutter, the flutter analyses of the library (their sweeps published
 # for the monitor).
 add_library(flexvlm_cosim STATIC cosim_run.c cosim_link.c cosim_args.c cosim_signal.c
   cosim_flutter_monitor.c)

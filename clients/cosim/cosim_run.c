@@ -2,7 +2,7 @@
  * the service link (cosim_link.h), which remembers the last loads so each
  * published iteration carries its span loading for the monitor, and
  * survives the loss of its server. With --flutter the converged state goes
- * on to the flutter analysis of clients/flutter with the link's loads and
+ * on to the flutter analysis of the library with the link's loads and
  * Q(k) in place of the in-process ones. */
 #include "cosim.h"
 #include "cosim_flutter_monitor.h"

@@ -473,6 +473,78 @@ static void datablock(FILE *f, int a, const fv_flutter_result *r)
 /* The figure DIR/STEM.png|.svg (script DIR/STEM.gp, data inside it) of nr
  * analyses: 1, or 2 (fs[0] solid, fs[1] dashed, both in the mode colours; the
  * key gives both wind-off frequencies), tags naming them in labels. */
+/* The labels of a panel (0 damping, 1 frequency) beside the branches of
+ * r: its weak humps, the branches above the frequency range, the mode
+ * numbers at the right end where they are in view. */
+static void branch_labels(FILE *f, const fv_flutter_result *r, int panel, int n, double x0, double x1, double glo,
+                          double ghi, double flo, double fhi)
+{
+    /* weak humps: an open triangle at the peak, its g written */
+    for (int h = 0; panel == 0 && h < r->n_weak_humps; h++) {
+        const fv_flutter_hump *wh = &r->weak_humps[h];
+        /* written towards the middle of the panel, where it has room */
+        int left = wh->speed > 0.5 * (x0 + x1);
+        fprintf(f, "set label %d 'weak hump, mode %d: peak g %.2g' at %.9g, %.9g %s point pt 8 ps 1.5 offset %s,0.8 "
+                   "tc rgb '%s'\n",
+                60 + h, wh->branch + 1, wh->peak_damping, wh->speed, wh->peak_damping, left ? "right" : "left",
+                left ? "-0.8" : "0.8", COLOURS[wh->branch % N_COLOURS]);
+    }
+    if (panel == 1) {
+        int above = 0;
+        for (int b = 0; b < n; b++) {
+            int all = 1;
+            for (int s2 = 0; s2 < r->n_speeds; s2++)
+                all &= r->omega[(size_t)b * r->n_speeds + s2] / (2 * PI) > fhi;
+            above += all;
+        }
+        if (above)
+            fprintf(f, "set label 3 '%d branch%s above %.3g Hz not shown (flutter.plot_frequency_hz)' at graph 0.99, "
+                       "graph 0.96 right tc rgb '#555555'\n",
+                    above, above > 1 ? "es" : "", fhi);
+    }
+    /* mode numbers at the right end of each branch, where it is in view */
+    for (int b = 0; b < n; b++) {
+        int s = r->n_speeds - 1;
+        double y = panel == 0 ? r->damping[(size_t)b * r->n_speeds + s]
+                              : r->omega[(size_t)b * r->n_speeds + s] / (2 * PI);
+        if (y > (panel ? flo : glo) && y < (panel ? fhi : ghi) && (panel || oscillating(r, b, s)))
+            fprintf(f, "set label %d '%d' at %.9g, %.9g offset 0.5,0 tc rgb '%s'\n", 100 + b, b + 1, x1, y,
+                    COLOURS[b % N_COLOURS]);
+    }
+}
+
+/* The plot command of a panel: every branch of the nr runs (the first
+ * solid, the undeformed one dashed) and their flutter points. */
+static void plot_branches(FILE *f, const fv_flutter_analysis *const *fs, const fv_flutter_result *const *rs, int nr,
+                          int panel, int n)
+{
+    fprintf(f, "plot ");
+    for (int a = nr - 1; a >= 0; a--)
+        for (int b = 0; b < n; b++) {
+            int hot = rs[a]->has_flutter && rs[a]->flutter_branch == b;
+            char key[96];
+            if (a == 0 && nr > 1)
+                snprintf(key, sizeof key, "mode %d (%.3g / %.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
+                         wind_off_hz(fs[1], b), hot ? ", flutters" : "");
+            else if (a == 0)
+                snprintf(key, sizeof key, "mode %d (%.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
+                         hot ? ", flutters" : "");
+            else
+                snprintf(key, sizeof key, "%s", b == 0 ? "undeformed (dashed)" : "");
+            fprintf(f, "%s$R%d using 1:%d with linespoints lw %g pt 7 ps %g dashtype %s lc rgb '%s' title '%s'",
+                    a == nr - 1 && b == 0 ? "" : ", \\\n     ", a, 2 + b + (panel ? n : 0), hot ? 3.0 : 1.5,
+                    a ? 0.3 : 0.45, a ? "(8,6)" : "1", COLOURS[b % N_COLOURS], key);
+        }
+    /* the flutter points */
+    for (int a = 0; a < nr; a++)
+        if (rs[a]->has_flutter)
+            fprintf(f, ", \\\n     '+' using (%.9g):(%.9g) every ::0::0 with points pt %d ps 2.2 lw 2 lc rgb "
+                       "'#d62728' title '%s'",
+                    rs[a]->flutter_speed, panel ? rs[a]->flutter_omega / (2 * PI) : rs[a]->criterion,
+                    a ? 6 : 7, a ? "" : "flutter point");
+    fputc('\n', f);
+}
+
 static int write_vgf(const char *dir, const char *stem, const char *title, const fv_case *c,
                      const fv_flutter_analysis *const *fs, const char *const *tags, int nr, const char *gnuplot,
                      fv_error *err)
@@ -521,63 +593,8 @@ static int write_vgf(const char *dir, const char *stem, const char *title, const
                         rs[0]->criterion, rs[0]->criterion, rs[0]->criterion, rs[0]->criterion);
             for (int a = 0; a < nr; a++)
                 marks(f, rs[a], panel, x1, nr > 1 ? tags[a] : "", a ? "4" : "2", a);
-            /* weak humps: an open triangle at the peak, its g written */
-            for (int h = 0; panel == 0 && h < rs[0]->n_weak_humps; h++) {
-                const fv_flutter_hump *wh = &rs[0]->weak_humps[h];
-                /* written towards the middle of the panel, where it has room */
-                int left = wh->speed > 0.5 * (x0 + x1);
-                fprintf(f, "set label %d 'weak hump, mode %d: peak g %.2g' at %.9g, %.9g %s point pt 8 ps 1.5 offset %s,0.8 "
-                           "tc rgb '%s'\n",
-                        60 + h, wh->branch + 1, wh->peak_damping, wh->speed, wh->peak_damping, left ? "right" : "left",
-                        left ? "-0.8" : "0.8", COLOURS[wh->branch % N_COLOURS]);
-            }
-            if (panel == 1) {
-                int above = 0;
-                for (int b = 0; b < n; b++) {
-                    int all = 1;
-                    for (int s2 = 0; s2 < rs[0]->n_speeds; s2++)
-                        all &= rs[0]->omega[(size_t)b * rs[0]->n_speeds + s2] / (2 * PI) > fhi;
-                    above += all;
-                }
-                if (above)
-                    fprintf(f, "set label 3 '%d branch%s above %.3g Hz not shown (flutter.plot_frequency_hz)' at graph 0.99, "
-                               "graph 0.96 right tc rgb '#555555'\n",
-                            above, above > 1 ? "es" : "", fhi);
-            }
-            /* mode numbers at the right end of each branch, where it is in view */
-            for (int b = 0; b < n; b++) {
-                int s = rs[0]->n_speeds - 1;
-                double y = panel == 0 ? rs[0]->damping[(size_t)b * rs[0]->n_speeds + s]
-                                      : rs[0]->omega[(size_t)b * rs[0]->n_speeds + s] / (2 * PI);
-                if (y > (panel ? flo : glo) && y < (panel ? fhi : ghi) && (panel || oscillating(rs[0], b, s)))
-                    fprintf(f, "set label %d '%d' at %.9g, %.9g offset 0.5,0 tc rgb '%s'\n", 100 + b, b + 1, x1, y,
-                            COLOURS[b % N_COLOURS]);
-            }
-            fprintf(f, "plot ");
-            for (int a = nr - 1; a >= 0; a--)
-                for (int b = 0; b < n; b++) {
-                    int hot = rs[a]->has_flutter && rs[a]->flutter_branch == b;
-                    char key[96];
-                    if (a == 0 && nr > 1)
-                        snprintf(key, sizeof key, "mode %d (%.3g / %.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
-                                 wind_off_hz(fs[1], b), hot ? ", flutters" : "");
-                    else if (a == 0)
-                        snprintf(key, sizeof key, "mode %d (%.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
-                                 hot ? ", flutters" : "");
-                    else
-                        snprintf(key, sizeof key, "%s", b == 0 ? "undeformed (dashed)" : "");
-                    fprintf(f, "%s$R%d using 1:%d with linespoints lw %g pt 7 ps %g dashtype %s lc rgb '%s' title '%s'",
-                            a == nr - 1 && b == 0 ? "" : ", \\\n     ", a, 2 + b + (panel ? n : 0), hot ? 3.0 : 1.5,
-                            a ? 0.3 : 0.45, a ? "(8,6)" : "1", COLOURS[b % N_COLOURS], key);
-                }
-            /* the flutter points */
-            for (int a = 0; a < nr; a++)
-                if (rs[a]->has_flutter)
-                    fprintf(f, ", \\\n     '+' using (%.9g):(%.9g) every ::0::0 with points pt %d ps 2.2 lw 2 lc rgb "
-                               "'#d62728' title '%s'",
-                            rs[a]->flutter_speed, panel ? rs[a]->flutter_omega / (2 * PI) : rs[a]->criterion,
-                            a ? 6 : 7, a ? "" : "flutter point");
-            fputc('\n', f);
+            branch_labels(f, rs[0], panel, n, x0, x1, glo, ghi, flo, fhi);
+            plot_branches(f, fs, rs, nr, panel, n);
         }
         fprintf(f, "unset multiplot\n");
     }

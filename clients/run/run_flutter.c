@@ -5,6 +5,7 @@
 #include "run_internal.h"
 
 #include "flexvlm/flutter_analysis.h"
+#include "flutter_runs.h"
 #include "flutter_write.h"
 #include "cli_structure.h"
 
@@ -23,22 +24,13 @@ int fv_run_flutter_json(const char *case_json, char **out_json, fv_error *err)
         fv_case_free(&c);
         return fv_fail(err, FV_ERR_INVALID, "flutter: the case has no flutter object (docs/FLUTTER.md)");
     }
-    fv_mesh m;
-    memset(&m, 0, sizeof m);
-    fv_flutter_analysis main_run, und;
-    memset(&main_run, 0, sizeof main_run);
-    memset(&und, 0, sizeof und);
-    int have_und = 0;
+    fvfl_flutter_runs r;
     fv_flutter_analysis_opts fo = {.quiet = 1, .make_structure = fvrun_structure_make_seam,
                                    .structure_modes = fvrun_structure_modes_seam};
-    rc = fv_mesh_build(&c, &m, err);
+    rc = fvfl_flutter_runs_make(&c, &fo, &r, err);
     if (rc == FV_OK)
-        rc = fv_flutter_analysis_case_run(&c, &m, &fo, &main_run, &und, &have_und, err);
-    if (rc == FV_OK)
-        rc = fvfl_flutter_json(&c, &main_run, have_und ? &und : NULL, out_json, err);
-    fv_flutter_analysis_free(&main_run);
-    fv_flutter_analysis_free(&und);
-    fv_mesh_free(&m);
+        rc = fvfl_flutter_json(&c, &r.main_run, r.have_und ? &r.und : NULL, out_json, err);
+    fvfl_flutter_runs_free(&r);
     fv_case_free(&c);
     return rc;
 }
