@@ -54,8 +54,8 @@ static double cpu_now(void)
 static int run_one(const fv_case *c, const fv_mesh *m, int matched, int exact, bench_run *r, fv_error *err)
 {
     fv_flutter_analysis out;
-    fv_flutter_analysis_opts o = {.quiet = 1, .matched_exact = exact, .make_structure = fvrun_structure_make_seam,
-                                  .structure_modes = fvrun_structure_modes_seam};
+    fv_flutter_analysis_opts o = {.quiet = 1, .matched_exact = exact, .make_structure = fv_run_structure_make_seam,
+                                  .structure_modes = fv_run_structure_modes_seam};
     double c0 = cpu_now();
     int rc = fv_flutter_analysis_run(c, m, !matched, matched, &o, &out, err);
     r->cpu = cpu_now() - c0;

@@ -126,7 +126,7 @@ static int run(const options *o, fv_case *c, const char *json_path, fv_load_case
         rc = fv_solver_create(c, &m, &solver, &err);
     int bad_structure = 0;
     if (rc == FV_OK) {
-        rc = fvrun_make_structure(c, &m, o->ccx, &st, &err);
+        rc = fv_run_make_structure(c, &m, o->ccx, &st, &err);
         /* a structure the case describes wrongly (a model file, set or unit) is bad input: 2 */
         bad_structure = rc && fva_exit_status_of(rc) == FVA_EXIT_USAGE;
     }

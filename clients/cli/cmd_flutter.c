@@ -56,8 +56,8 @@ static int run(const options *o, const fv_case *c, fvfl_flutter_outputs *w)
     fv_error_clear(&err);
     fvfl_flutter_runs r;
     fv_flutter_analysis_opts fo = {.quiet = o->a.quiet, .say = fvfl_say_stderr, .nastran = o->nastran != NULL,
-                                   .make_structure = fvrun_structure_make_seam,
-                                   .structure_modes = fvrun_structure_modes_seam, .structure_ctx = (void *)o->ccx};
+                                   .make_structure = fv_run_structure_make_seam,
+                                   .structure_modes = fv_run_structure_modes_seam, .structure_ctx = (void *)o->ccx};
     int rc = fvfl_flutter_runs_make(c, &fo, &r, &err);
     if (rc == FV_OK)
         rc = fvfl_flutter_deliver(w, c, &r.m, &r.main_run, r.have_und ? &r.und : NULL, &err);

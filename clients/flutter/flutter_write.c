@@ -110,6 +110,31 @@ static void add_nullable(cJSON *o, const char *key, int has, double v)
         cJSON_AddNullToObject(o, key);
 }
 
+/* Every hump: an onset and the next offset of its branch, with the peak
+ * damping sampled between them. */
+static cJSON *humps_json(const fv_flutter_result *r)
+{
+    cJSON *hm = cJSON_CreateArray();
+    for (int i = 0; i < r->n_crossings; i++) {
+        const fv_flutter_crossing *c = &r->crossings[i];
+        if (!c->rising)
+            continue;
+        for (int j = 0; j < r->n_crossings; j++) {
+            const fv_flutter_crossing *d = &r->crossings[j];
+            if (d->branch == c->branch && !d->rising && d->speed > c->speed) {
+                cJSON *e = cJSON_CreateObject();
+                cJSON_AddNumberToObject(e, "mode", c->branch + 1);
+                cJSON_AddNumberToObject(e, "onset", c->speed);
+                cJSON_AddNumberToObject(e, "offset", d->speed);
+                cJSON_AddNumberToObject(e, "peak_damping", sampled_peak(r, c->branch, c->speed, d->speed));
+                cJSON_AddItemToArray(hm, e);
+                break;
+            }
+        }
+    }
+    return hm;
+}
+
 static cJSON *analysis_json(const fv_flutter_analysis *f)
 {
     const fv_flutter_result *r = &f->res;
@@ -182,24 +207,7 @@ static cJSON *analysis_json(const fv_flutter_analysis *f)
         add_nullable(e, "offset", h->offset > 0.0, h->offset);
         cJSON_AddItemToArray(wh, e);
     }
-    cJSON *hm = cJSON_AddArrayToObject(o, "humps");
-    for (int i = 0; i < r->n_crossings; i++) {
-        const fv_flutter_crossing *c = &r->crossings[i];
-        if (!c->rising)
-            continue;
-        for (int j = 0; j < r->n_crossings; j++) {
-            const fv_flutter_crossing *d = &r->crossings[j];
-            if (d->branch == c->branch && !d->rising && d->speed > c->speed) {
-                cJSON *e = cJSON_CreateObject();
-                cJSON_AddNumberToObject(e, "mode", c->branch + 1);
-                cJSON_AddNumberToObject(e, "onset", c->speed);
-                cJSON_AddNumberToObject(e, "offset", d->speed);
-                cJSON_AddNumberToObject(e, "peak_damping", sampled_peak(r, c->branch, c->speed, d->speed));
-                cJSON_AddItemToArray(hm, e);
-                break;
-            }
-        }
-    }
+    cJSON_AddItemToObject(o, "humps", humps_json(r));
     if (f->has_static) {
         cJSON *st = cJSON_AddObjectToObject(o, "static");
         cJSON_AddNumberToObject(st, "speed", f->static_speed);

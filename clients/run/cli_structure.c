@@ -7,7 +7,7 @@
 #include "fvccx.h"
 #endif
 
-int fvrun_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, fv_structure_solver *st, fv_error *err)
+int fv_run_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, fv_structure_solver *st, fv_error *err)
 {
     if (!c->has_structure || c->structure.model == FV_STRUCT_NONE)
         return fv_fail(err, FV_ERR_INVALID, "structure: the case has no structure section");
@@ -26,7 +26,7 @@ int fvrun_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, fv
 #endif
 }
 
-int fvrun_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err)
+int fv_run_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err)
 {
     if (c->structure.model == FV_STRUCT_BEAM)
         return fv_beam_structure_modes_kind(st, c->flutter.prestress ? FV_BEAM_K_TANGENT : FV_BEAM_K_DEFORMED_LINEAR,
@@ -42,14 +42,14 @@ int fvrun_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes
 #endif
 }
 
-int fvrun_structure_make_seam(void *ccx, const fv_case *c, const fv_mesh *m, fv_structure_solver *st, fv_error *err)
+int fv_run_structure_make_seam(void *ccx, const fv_case *c, const fv_mesh *m, fv_structure_solver *st, fv_error *err)
 {
-    return fvrun_make_structure(c, m, ccx, st, err);
+    return fv_run_make_structure(c, m, ccx, st, err);
 }
 
-int fvrun_structure_modes_seam(void *ccx, const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out,
-                               fv_error *err)
+int fv_run_structure_modes_seam(void *ccx, const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out,
+                                fv_error *err)
 {
     (void)ccx;
-    return fvrun_structure_modes(c, st, n_modes, out, err);
+    return fv_run_structure_modes(c, st, n_modes, out, err);
 }

@@ -9,14 +9,14 @@
 #include "flexvlm/flexvlm.h"
 
 /* ccx: the ccx program (NULL = from PATH). */
-int fvrun_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, fv_structure_solver *st, fv_error *err);
+int fv_run_make_structure(const fv_case *c, const fv_mesh *m, const char *ccx, fv_structure_solver *st, fv_error *err);
 /* n_modes normal modes about the state of the last solve (the undeformed
  * linear modes before any), on the aerodynamic nodes. */
-int fvrun_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err);
+int fv_run_structure_modes(const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out, fv_error *err);
 /* The two above as fv_structure_make_fn / fv_structure_modes_fn, ctx the
  * ccx program (a const char *, NULL = from PATH). */
-int fvrun_structure_make_seam(void *ccx, const fv_case *c, const fv_mesh *m, fv_structure_solver *st, fv_error *err);
-int fvrun_structure_modes_seam(void *ccx, const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out,
-                               fv_error *err);
+int fv_run_structure_make_seam(void *ccx, const fv_case *c, const fv_mesh *m, fv_structure_solver *st, fv_error *err);
+int fv_run_structure_modes_seam(void *ccx, const fv_case *c, fv_structure_solver *st, int n_modes, fv_modes *out,
+                                fv_error *err);
 
 #endif

@@ -1,6 +1,6 @@
 /* fv_run_coupled_json: `flexvlm coupled CASE --json -` for one flight point
  * (clients/cli/cmd_coupled.c, run()): mesh, solver, the case's structure
- * (fvrun_make_structure), fv_coupled_run with the iteration history, and
+ * (fv_run_make_structure), fv_coupled_run with the iteration history, and
  * the document of fv_coupled_write_json (fv_coupled_json), also after a
  * failed run. */
 #include "run_internal.h"
@@ -33,7 +33,7 @@ int fv_run_coupled_json(const char *case_json, char **out_json, fv_error *err)
     if (rc == FV_OK)
         rc = fv_solver_create(&c, &m, &solver, err);
     if (rc == FV_OK)
-        rc = fvrun_make_structure(&c, &m, NULL, &st, err);
+        rc = fv_run_make_structure(&c, &m, NULL, &st, err);
     if (rc == FV_OK) {
         fv_coupled_hooks hooks = {.on_iteration = fv_iteration_log_append, .iteration_ctx = &log};
         rc = fv_coupled_run(&c, &m, fv_aero_solver_fn, solver, &st, &hooks, &res, err);

@@ -25,8 +25,8 @@ int fv_run_flutter_json(const char *case_json, char **out_json, fv_error *err)
         return fv_fail(err, FV_ERR_INVALID, "flutter: the case has no flutter object (docs/FLUTTER.md)");
     }
     fvfl_flutter_runs r;
-    fv_flutter_analysis_opts fo = {.quiet = 1, .make_structure = fvrun_structure_make_seam,
-                                   .structure_modes = fvrun_structure_modes_seam};
+    fv_flutter_analysis_opts fo = {.quiet = 1, .make_structure = fv_run_structure_make_seam,
+                                   .structure_modes = fv_run_structure_modes_seam};
     rc = fvfl_flutter_runs_make(&c, &fo, &r, err);
     if (rc == FV_OK)
         rc = fvfl_flutter_json(&c, &r.main_run, r.have_und ? &r.und : NULL, out_json, err);

@@ -423,6 +423,32 @@ static int sweep_speeds(const fv_flutter_options *o, int *ns, fv_error *err)
     return FV_OK;
 }
 
+static void sweep_free(sweep *s)
+{
+    free(s->vec);
+    free(s->mapped);
+    free(s->gram);
+    free(s->cross);
+    free(s->rhs);
+    free(s->prev_shape);
+    free(s->cur_shape);
+    fvf_work_free(&s->w);
+}
+
+/* The roots of sweep point is (speed V) into the result's tables. */
+static void record_point(fv_flutter_result *out, int is, int ns, double V, double b_ref, const double complex *pcur,
+                         const int *conv, int n)
+{
+    for (int b = 0; b < n; b++) {
+        double g, w;
+        fvf_root_values(pcur[b], b_ref, V, &g, &w);
+        out->damping[(size_t)b * ns + is] = g;
+        out->omega[(size_t)b * ns + is] = w;
+        out->k[(size_t)b * ns + is] = w * b_ref / V;
+        out->unconverged_roots += !conv[b];
+    }
+}
+
 /* Sweep point is (speed V) to the caller's progress callback. */
 static void report_progress(const fv_flutter_options *o, const fv_flutter_result *out, int is, int ns, double V, int n)
 {
@@ -579,14 +605,7 @@ int fv_flutter_sweep(fv_flutter_system_fn system, void *system_ctx, const fv_flu
         out->repaired_roots += repaired;
         if ((rc = keep_basis(&s, md, 0, err)))
             goto done;
-        for (int b = 0; b < n; b++) {
-            double g, w;
-            fvf_root_values(pcur[b], gaf->b_ref, V, &g, &w);
-            out->damping[(size_t)b * ns + is] = g;
-            out->omega[(size_t)b * ns + is] = w;
-            out->k[(size_t)b * ns + is] = w * gaf->b_ref / V;
-            out->unconverged_roots += !conv[b];
-        }
+        record_point(out, is, ns, V, gaf->b_ref, pcur, conv, n);
         if (o->progress)
             report_progress(o, out, is, ns, V, n);
         /* crossings between the previous sweep point and this one */
@@ -612,15 +631,8 @@ done:
     free(pcur);
     free(prev_omega);
     free(conv);
-    free(s.vec);
     free(fvec);
-    free(s.mapped);
-    free(s.gram);
-    free(s.cross);
-    free(s.rhs);
-    free(s.prev_shape);
-    free(s.cur_shape);
-    fvf_work_free(&s.w);
+    sweep_free(&s);
     return rc;
 }
 

@@ -340,12 +340,9 @@ int fv_gust_analysis_run(const fv_case *c, const fv_mesh *m, int deformed, const
     out->station_static = calloc(3 * (size_t)(m->nb + 1), sizeof *out->station_static);
     out->station_y = calloc((size_t)m->nb + 1, sizeof *out->station_y);
     double *xyz = malloc(3 * (size_t)m->n_nodes * sizeof *xyz);
-    fv_structure_solver st;
-    memset(&st, 0, sizeof st);
-    fv_modes md;
-    memset(&md, 0, sizeof md);
-    fv_gust_aero ga;
-    memset(&ga, 0, sizeof ga);
+    fv_structure_solver st = {0};
+    fv_modes md = {0};
+    fv_gust_aero ga = {0};
     fv_section_item *items = NULL;
     double *inertia = NULL, *tip = NULL;
     int n_items = 0, have_st = 0;
