@@ -6,8 +6,13 @@
  * the summary on stdout; files only after the analyses succeeded.
  * Exit status: 0 done (flutter found or not), 1 failed, 2 bad input. */
 #include "commands.h"
-#include "flutter_analysis.h"
+#include "flexvlm/flutter_analysis.h"
 #include "flutter_deliver.h"
+#include "flutter_runs.h"
+#include "flutter_say.h"
+#include "cli_structure.h"
+#include "analysis_args.h"
+#include "case_start.h"
 #include "fvargs.h"
 #include "report.h"
 
@@ -15,93 +20,76 @@
 #include <string.h>
 
 typedef struct {
-    const char *case_path, *json_path, *out_dir, *ccx, *gnuplot, *nastran;
-    int quiet;
+    fva_analysis_args a;
+    const char *ccx, *nastran;
 } options;
 
 static fva_result parse_args(int argc, char **argv, options *o)
 {
     memset(o, 0, sizeof *o);
-    o->gnuplot = "gnuplot";
-    const fva_option opts[] = {
-        {.name = "--json", .kind = FVA_STRING, .target = &o->json_path, .metavar = "FILE",
-         .help = "results JSON (default DIR/<case>_flutter.json with --out; '-' = standard output)"},
-        {.name = "--out", .kind = FVA_STRING, .target = &o->out_dir, .metavar = "DIR",
-         .help = "V-g / V-f CSV and plots, mode-shape and flutter-mode ParaView series (created if missing)"},
-        {.name = "--gnuplot", .kind = FVA_STRING, .target = &o->gnuplot, .metavar = "PROGRAM",
-         .help = "gnuplot executable for the plots (default: gnuplot from PATH)"},
+    const fva_option own[] = {
         {.name = "--ccx", .kind = FVA_STRING, .target = &o->ccx, .metavar = "PROGRAM",
          .help = "ccx executable for structure.model \"calculix\" (default: ccx from PATH)"},
         {.name = "--nastran", .kind = FVA_STRING, .target = &o->nastran, .metavar = "FILE",
          .help = "also a Nastran SOL 145 (PK) input deck of the analysed wing (beam structures; docs/FILES.md)"},
-        {.name = "--quiet", .kind = FVA_FLAG, .target = &o->quiet, .help = "no progress lines"},
         {.kind = FVA_END},
     };
-    const fva_positional pos[] = {{"CASE.json", &o->case_path, 1}, {NULL, NULL, 0}};
-    const fva_spec spec = {.program = "flexvlm flutter", .synopsis = "CASE.json [options]",
-                           .about = "Flutter and divergence of the case's wing (its `flutter` object: "
-                                    "docs/FLUTTER.md), undeformed or about its static equilibrium.",
-                           .positional = pos, .groups = {opts}};
-    return fva_parse(&spec, argc, argv);
+    const fva_analysis_spec as = {
+        .program = "flexvlm flutter",
+        .about = "Flutter and divergence of the case's wing (its `flutter` object: "
+                 "docs/FLUTTER.md), undeformed or about its static equilibrium.",
+        .json_help = "results JSON (default DIR/<case>_flutter.json with --out; '-' = standard output)",
+        .out_help = "V-g / V-f CSV and plots, mode-shape and flutter-mode ParaView series (created if missing)",
+        .extra = own};
+    return fva_parse_analysis(&as, argc, argv, &o->a);
 }
 
 static int fail(const options *o, const fv_error *err)
 {
-    fva_error("flexvlm flutter", o->case_path, err->msg);
+    fva_error("flexvlm flutter", o->a.case_path, err->msg);
     return fva_exit_status_of(err->code);
 }
 
-static int run(const options *o, const fv_case *c, fv_cli_flutter_outputs *w)
+static int run(const options *o, const fv_case *c, fvfl_flutter_outputs *w)
 {
     fv_error err;
     fv_error_clear(&err);
-    fv_mesh m;
-    memset(&m, 0, sizeof m);
-    fv_cli_flutter main_run, und;
-    memset(&main_run, 0, sizeof main_run);
-    memset(&und, 0, sizeof und);
-    int have_und = 0;
-    fv_cli_flutter_opts fo = {.ccx = o->ccx, .quiet = o->quiet, .nastran = o->nastran != NULL};
-    int rc = fv_mesh_build(c, &m, &err);
+    fvfl_flutter_runs r;
+    fv_flutter_analysis_opts fo = {.quiet = o->a.quiet, .say = fvfl_say_stderr, .nastran = o->nastran != NULL,
+                                   .make_structure = fv_run_structure_make_seam,
+                                   .structure_modes = fv_run_structure_modes_seam, .structure_ctx = (void *)o->ccx};
+    int rc = fvfl_flutter_runs_make(c, &fo, &r, &err);
     if (rc == FV_OK)
-        rc = fv_cli_flutter_case_run(c, &m, &fo, &main_run, &und, &have_und, &err);
-    if (rc == FV_OK)
-        rc = fv_cli_flutter_deliver(w, c, &m, &main_run, have_und ? &und : NULL, &err);
+        rc = fvfl_flutter_deliver(w, c, &r.m, &r.main_run, r.have_und ? &r.und : NULL, &err);
     int status = rc == FV_OK ? 0 : fail(o, &err);
-    fv_cli_flutter_free(&main_run);
-    fv_cli_flutter_free(&und);
-    fv_mesh_free(&m);
+    fvfl_flutter_runs_free(&r);
     return status;
 }
 
 int cli_cmd_flutter(int argc, char **argv)
 {
     options o;
-    fva_result pr = parse_args(argc, argv, &o);
-    if (pr != FVA_PARSED)
-        return fva_exit_status(pr);
     fv_case c;
+    fva_result pr = parse_args(argc, argv, &o);
+    int status = fva_case_start(pr, "flexvlm flutter", o.a.case_path, &c);
+    if (status >= 0)
+        return status;
     fv_error err;
-    if (fv_case_load_file(o.case_path, &c, &err) != FV_OK) {
-        fprintf(stderr, "flexvlm flutter: %s\n", err.msg);
-        return 2;
-    }
     /* outputs checked before the work: no analysis whose results cannot be
      * written, nor a JSON over the case */
     char json_buf[4096];
-    fv_cli_flutter_outputs w = {.json_path = o.json_path, .out_dir = o.out_dir, .gnuplot = o.gnuplot,
-                                .nastran = o.nastran, .quiet = o.quiet};
-    const char *inputs[] = {o.case_path, NULL};
-    int status;
+    fvfl_flutter_outputs w = {.json_path = o.a.json_path, .out_dir = o.a.out_dir, .gnuplot = o.a.gnuplot,
+                                .nastran = o.nastran, .quiet = o.a.quiet};
+    const char *inputs[] = {o.a.case_path, NULL};
     if (!c.has_flutter) {
-        fva_error("flexvlm flutter", o.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
+        fva_error("flexvlm flutter", o.a.case_path, "flutter: the case has no flutter object (docs/FLUTTER.md)");
         status = 2;
-    } else if (fv_cli_flutter_check_outputs(&w, &c, inputs, json_buf, sizeof json_buf, &err) != FV_OK) {
-        fva_error("flexvlm flutter", o.case_path, err.msg);
+    } else if (fvfl_flutter_check_outputs(&w, &c, inputs, json_buf, sizeof json_buf, &err) != FV_OK) {
+        fva_error("flexvlm flutter", o.a.case_path, err.msg);
         status = 2;
     } else {
         if (w.json_path && !strcmp(w.json_path, "-"))
-            o.quiet = 1; /* standard output carries the JSON only */
+            o.a.quiet = 1; /* standard output carries the JSON only */
         status = run(&o, &c, &w);
     }
     fv_case_free(&c);

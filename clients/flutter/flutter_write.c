@@ -15,7 +15,7 @@
 #define PI 3.14159265358979323846
 #define FRAMES 24
 
-void fv_cli_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n)
+void fvfl_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n)
 {
     buf[0] = '\0';
     size_t len = 0;
@@ -26,7 +26,7 @@ void fv_cli_flutter_mode_label(const fv_flutter_result *r, char *buf, size_t n)
         snprintf(buf, n, "%d", r->flutter_branch + 1);
 }
 
-void fv_cli_flutter_criterion(const fv_flutter_result *r, char *buf, size_t n)
+void fvfl_flutter_criterion(const fv_flutter_result *r, char *buf, size_t n)
 {
     if (r->criterion > 0.0)
         snprintf(buf, n, "g crossing %g", r->criterion);
@@ -58,13 +58,13 @@ static double flutter_hump_offset(const fv_flutter_result *r)
     return 0.0;
 }
 
-void fv_cli_flutter_summary(const fv_cli_flutter *f, char *buf, size_t n)
+void fvfl_flutter_summary(const fv_flutter_analysis *f, char *buf, size_t n)
 {
     const fv_flutter_result *r = &f->res;
     size_t len = 0;
     if (r->has_flutter) {
         char lab[64];
-        fv_cli_flutter_mode_label(r, lab, sizeof lab);
+        fvfl_flutter_mode_label(r, lab, sizeof lab);
         len = (size_t)snprintf(buf, n, "flutter %.1f m/s, %.1f rad/s (%.2f Hz), mode %s", r->flutter_speed,
                                r->flutter_omega, r->flutter_omega / (2 * PI), lab);
     } else {
@@ -74,7 +74,7 @@ void fv_cli_flutter_summary(const fv_cli_flutter *f, char *buf, size_t n)
         len += (size_t)snprintf(buf + len, n - len, r->has_divergence ? "; divergence %.1f m/s" : "; no divergence",
                                 r->divergence_speed);
     char crit[192];
-    fv_cli_flutter_criterion(r, crit, sizeof crit);
+    fvfl_flutter_criterion(r, crit, sizeof crit);
     if (len < n)
         len += (size_t)snprintf(buf + len, n - len, "; criterion %s", crit);
     double off = r->criterion > 0.0 ? 0.0 : flutter_hump_offset(r);
@@ -110,12 +110,37 @@ static void add_nullable(cJSON *o, const char *key, int has, double v)
         cJSON_AddNullToObject(o, key);
 }
 
-static cJSON *analysis_json(const fv_cli_flutter *f)
+/* Every hump: an onset and the next offset of its branch, with the peak
+ * damping sampled between them. */
+static cJSON *humps_json(const fv_flutter_result *r)
+{
+    cJSON *hm = cJSON_CreateArray();
+    for (int i = 0; i < r->n_crossings; i++) {
+        const fv_flutter_crossing *c = &r->crossings[i];
+        if (!c->rising)
+            continue;
+        for (int j = 0; j < r->n_crossings; j++) {
+            const fv_flutter_crossing *d = &r->crossings[j];
+            if (d->branch == c->branch && !d->rising && d->speed > c->speed) {
+                cJSON *e = cJSON_CreateObject();
+                cJSON_AddNumberToObject(e, "mode", c->branch + 1);
+                cJSON_AddNumberToObject(e, "onset", c->speed);
+                cJSON_AddNumberToObject(e, "offset", d->speed);
+                cJSON_AddNumberToObject(e, "peak_damping", sampled_peak(r, c->branch, c->speed, d->speed));
+                cJSON_AddItemToArray(hm, e);
+                break;
+            }
+        }
+    }
+    return hm;
+}
+
+static cJSON *analysis_json(const fv_flutter_analysis *f)
 {
     const fv_flutter_result *r = &f->res;
     cJSON *o = cJSON_CreateObject();
     char lab[64];
-    fv_cli_flutter_mode_label(r, lab, sizeof lab);
+    fvfl_flutter_mode_label(r, lab, sizeof lab);
     add_nullable(o, "flutter_speed", r->has_flutter, r->flutter_speed);
     add_nullable(o, "flutter_frequency", r->has_flutter, r->flutter_omega);
     add_nullable(o, "flutter_frequency_hz", r->has_flutter, r->flutter_omega / (2 * PI));
@@ -165,7 +190,7 @@ static cJSON *analysis_json(const fv_cli_flutter *f)
         cJSON_AddItemToArray(cr, e);
     }
     char crit[192];
-    fv_cli_flutter_criterion(r, crit, sizeof crit);
+    fvfl_flutter_criterion(r, crit, sizeof crit);
     cJSON_AddStringToObject(o, "criterion", crit);
     cJSON_AddNumberToObject(o, "criterion_damping", r->criterion);
     /* humps whose damping turned positive but peaked below the criterion */
@@ -182,24 +207,7 @@ static cJSON *analysis_json(const fv_cli_flutter *f)
         add_nullable(e, "offset", h->offset > 0.0, h->offset);
         cJSON_AddItemToArray(wh, e);
     }
-    cJSON *hm = cJSON_AddArrayToObject(o, "humps");
-    for (int i = 0; i < r->n_crossings; i++) {
-        const fv_flutter_crossing *c = &r->crossings[i];
-        if (!c->rising)
-            continue;
-        for (int j = 0; j < r->n_crossings; j++) {
-            const fv_flutter_crossing *d = &r->crossings[j];
-            if (d->branch == c->branch && !d->rising && d->speed > c->speed) {
-                cJSON *e = cJSON_CreateObject();
-                cJSON_AddNumberToObject(e, "mode", c->branch + 1);
-                cJSON_AddNumberToObject(e, "onset", c->speed);
-                cJSON_AddNumberToObject(e, "offset", d->speed);
-                cJSON_AddNumberToObject(e, "peak_damping", sampled_peak(r, c->branch, c->speed, d->speed));
-                cJSON_AddItemToArray(hm, e);
-                break;
-            }
-        }
-    }
+    cJSON_AddItemToObject(o, "humps", humps_json(r));
     if (f->has_static) {
         cJSON *st = cJSON_AddObjectToObject(o, "static");
         cJSON_AddNumberToObject(st, "speed", f->static_speed);
@@ -212,7 +220,7 @@ static cJSON *analysis_json(const fv_cli_flutter *f)
     return o;
 }
 
-int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und, char **out,
+int fvfl_flutter_json(const fv_case *c, const fv_flutter_analysis *f, const fv_flutter_analysis *und, char **out,
                         fv_error *err)
 {
     *out = NULL;
@@ -233,11 +241,11 @@ int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_
     cJSON_AddNumberToObject(o, "weak_hump_limit", c->flutter.weak_hump_limit);
     cJSON_AddItemToObject(o, "reduced_frequencies", array_of(f->gaf.k, f->gaf.n_k, 1));
     char line[512];
-    fv_cli_flutter_summary(f, line, sizeof line);
+    fvfl_flutter_summary(f, line, sizeof line);
     cJSON_AddStringToObject(o, "summary", line);
     if (und) {
         cJSON *u = analysis_json(und);
-        fv_cli_flutter_summary(und, line, sizeof line);
+        fvfl_flutter_summary(und, line, sizeof line);
         cJSON_AddStringToObject(u, "summary", line);
         cJSON_AddItemToObject(o, "undeformed", u);
     }
@@ -246,11 +254,11 @@ int fv_cli_flutter_json(const fv_case *c, const fv_cli_flutter *f, const fv_cli_
     return *out ? FV_OK : fv_fail(err, FV_ERR_NOMEM, "flutter JSON");
 }
 
-int fv_cli_flutter_write_json(const char *path, const fv_case *c, const fv_cli_flutter *f, const fv_cli_flutter *und,
+int fvfl_flutter_write_json(const char *path, const fv_case *c, const fv_flutter_analysis *f, const fv_flutter_analysis *und,
                               fv_error *err)
 {
     char *text;
-    int rc = fv_cli_flutter_json(c, f, und, &text, err);
+    int rc = fvfl_flutter_json(c, f, und, &text, err);
     if (rc == FV_OK)
         rc = fv_output_text(path, text, err);
     free(text);
@@ -379,7 +387,7 @@ static void damping_band(const fv_flutter_result *const *rs, int nr, double *lo,
 /* The frequency a branch is named by: its structural mode's (wind-off); in
  * a matched sweep the structure changes with speed and the mode is the one
  * the branch starts from at the first speed, so its frequency there. */
-static double wind_off_hz(const fv_cli_flutter *f, int b)
+static double wind_off_hz(const fv_flutter_analysis *f, int b)
 {
     if (f->matched)
         return f->res.omega[(size_t)b * f->res.n_speeds] / (2 * PI);
@@ -389,7 +397,7 @@ static double wind_off_hz(const fv_cli_flutter *f, int b)
 /* Frequency band [Hz]: from 0 to the larger of 2.5 x the flutter frequency
  * and 1.15 x the wind-off frequency of the mode above those taking part in
  * it (all branches without flutter), at most the highest branch. */
-static void frequency_band(const fv_cli_flutter *const *fs, int nr, double *lo, double *hi)
+static void frequency_band(const fv_flutter_analysis *const *fs, int nr, double *lo, double *hi)
 {
     double fmax_all = 0.0, top = 0.0;
     int any = 0;
@@ -421,7 +429,7 @@ static void marks(FILE *f, const fv_flutter_result *r, int panel, double x1, con
 {
     int id = 10 + 10 * a;
     char lab[64];
-    fv_cli_flutter_mode_label(r, lab, sizeof lab);
+    fvfl_flutter_mode_label(r, lab, sizeof lab);
     if (r->has_flutter) {
         fprintf(f, "set arrow %d from %.9g, graph 0 to %.9g, graph 1 nohead dashtype %s lw 1.5 lc rgb '#d62728'\n", id,
                 r->flutter_speed, r->flutter_speed, dt);
@@ -473,8 +481,80 @@ static void datablock(FILE *f, int a, const fv_flutter_result *r)
 /* The figure DIR/STEM.png|.svg (script DIR/STEM.gp, data inside it) of nr
  * analyses: 1, or 2 (fs[0] solid, fs[1] dashed, both in the mode colours; the
  * key gives both wind-off frequencies), tags naming them in labels. */
+/* The labels of a panel (0 damping, 1 frequency) beside the branches of
+ * r: its weak humps, the branches above the frequency range, the mode
+ * numbers at the right end where they are in view. */
+static void branch_labels(FILE *f, const fv_flutter_result *r, int panel, int n, double x0, double x1, double glo,
+                          double ghi, double flo, double fhi)
+{
+    /* weak humps: an open triangle at the peak, its g written */
+    for (int h = 0; panel == 0 && h < r->n_weak_humps; h++) {
+        const fv_flutter_hump *wh = &r->weak_humps[h];
+        /* written towards the middle of the panel, where it has room */
+        int left = wh->speed > 0.5 * (x0 + x1);
+        fprintf(f, "set label %d 'weak hump, mode %d: peak g %.2g' at %.9g, %.9g %s point pt 8 ps 1.5 offset %s,0.8 "
+                   "tc rgb '%s'\n",
+                60 + h, wh->branch + 1, wh->peak_damping, wh->speed, wh->peak_damping, left ? "right" : "left",
+                left ? "-0.8" : "0.8", COLOURS[wh->branch % N_COLOURS]);
+    }
+    if (panel == 1) {
+        int above = 0;
+        for (int b = 0; b < n; b++) {
+            int all = 1;
+            for (int s2 = 0; s2 < r->n_speeds; s2++)
+                all &= r->omega[(size_t)b * r->n_speeds + s2] / (2 * PI) > fhi;
+            above += all;
+        }
+        if (above)
+            fprintf(f, "set label 3 '%d branch%s above %.3g Hz not shown (flutter.plot_frequency_hz)' at graph 0.99, "
+                       "graph 0.96 right tc rgb '#555555'\n",
+                    above, above > 1 ? "es" : "", fhi);
+    }
+    /* mode numbers at the right end of each branch, where it is in view */
+    for (int b = 0; b < n; b++) {
+        int s = r->n_speeds - 1;
+        double y = panel == 0 ? r->damping[(size_t)b * r->n_speeds + s]
+                              : r->omega[(size_t)b * r->n_speeds + s] / (2 * PI);
+        if (y > (panel ? flo : glo) && y < (panel ? fhi : ghi) && (panel || oscillating(r, b, s)))
+            fprintf(f, "set label %d '%d' at %.9g, %.9g offset 0.5,0 tc rgb '%s'\n", 100 + b, b + 1, x1, y,
+                    COLOURS[b % N_COLOURS]);
+    }
+}
+
+/* The plot command of a panel: every branch of the nr runs (the first
+ * solid, the undeformed one dashed) and their flutter points. */
+static void plot_branches(FILE *f, const fv_flutter_analysis *const *fs, const fv_flutter_result *const *rs, int nr,
+                          int panel, int n)
+{
+    fprintf(f, "plot ");
+    for (int a = nr - 1; a >= 0; a--)
+        for (int b = 0; b < n; b++) {
+            int hot = rs[a]->has_flutter && rs[a]->flutter_branch == b;
+            char key[96];
+            if (a == 0 && nr > 1)
+                snprintf(key, sizeof key, "mode %d (%.3g / %.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
+                         wind_off_hz(fs[1], b), hot ? ", flutters" : "");
+            else if (a == 0)
+                snprintf(key, sizeof key, "mode %d (%.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
+                         hot ? ", flutters" : "");
+            else
+                snprintf(key, sizeof key, "%s", b == 0 ? "undeformed (dashed)" : "");
+            fprintf(f, "%s$R%d using 1:%d with linespoints lw %g pt 7 ps %g dashtype %s lc rgb '%s' title '%s'",
+                    a == nr - 1 && b == 0 ? "" : ", \\\n     ", a, 2 + b + (panel ? n : 0), hot ? 3.0 : 1.5,
+                    a ? 0.3 : 0.45, a ? "(8,6)" : "1", COLOURS[b % N_COLOURS], key);
+        }
+    /* the flutter points */
+    for (int a = 0; a < nr; a++)
+        if (rs[a]->has_flutter)
+            fprintf(f, ", \\\n     '+' using (%.9g):(%.9g) every ::0::0 with points pt %d ps 2.2 lw 2 lc rgb "
+                       "'#d62728' title '%s'",
+                    rs[a]->flutter_speed, panel ? rs[a]->flutter_omega / (2 * PI) : rs[a]->criterion,
+                    a ? 6 : 7, a ? "" : "flutter point");
+    fputc('\n', f);
+}
+
 static int write_vgf(const char *dir, const char *stem, const char *title, const fv_case *c,
-                     const fv_cli_flutter *const *fs, const char *const *tags, int nr, const char *gnuplot,
+                     const fv_flutter_analysis *const *fs, const char *const *tags, int nr, const char *gnuplot,
                      fv_error *err)
 {
     char path[1100];
@@ -521,63 +601,8 @@ static int write_vgf(const char *dir, const char *stem, const char *title, const
                         rs[0]->criterion, rs[0]->criterion, rs[0]->criterion, rs[0]->criterion);
             for (int a = 0; a < nr; a++)
                 marks(f, rs[a], panel, x1, nr > 1 ? tags[a] : "", a ? "4" : "2", a);
-            /* weak humps: an open triangle at the peak, its g written */
-            for (int h = 0; panel == 0 && h < rs[0]->n_weak_humps; h++) {
-                const fv_flutter_hump *wh = &rs[0]->weak_humps[h];
-                /* written towards the middle of the panel, where it has room */
-                int left = wh->speed > 0.5 * (x0 + x1);
-                fprintf(f, "set label %d 'weak hump, mode %d: peak g %.2g' at %.9g, %.9g %s point pt 8 ps 1.5 offset %s,0.8 "
-                           "tc rgb '%s'\n",
-                        60 + h, wh->branch + 1, wh->peak_damping, wh->speed, wh->peak_damping, left ? "right" : "left",
-                        left ? "-0.8" : "0.8", COLOURS[wh->branch % N_COLOURS]);
-            }
-            if (panel == 1) {
-                int above = 0;
-                for (int b = 0; b < n; b++) {
-                    int all = 1;
-                    for (int s2 = 0; s2 < rs[0]->n_speeds; s2++)
-                        all &= rs[0]->omega[(size_t)b * rs[0]->n_speeds + s2] / (2 * PI) > fhi;
-                    above += all;
-                }
-                if (above)
-                    fprintf(f, "set label 3 '%d branch%s above %.3g Hz not shown (flutter.plot_frequency_hz)' at graph 0.99, "
-                               "graph 0.96 right tc rgb '#555555'\n",
-                            above, above > 1 ? "es" : "", fhi);
-            }
-            /* mode numbers at the right end of each branch, where it is in view */
-            for (int b = 0; b < n; b++) {
-                int s = rs[0]->n_speeds - 1;
-                double y = panel == 0 ? rs[0]->damping[(size_t)b * rs[0]->n_speeds + s]
-                                      : rs[0]->omega[(size_t)b * rs[0]->n_speeds + s] / (2 * PI);
-                if (y > (panel ? flo : glo) && y < (panel ? fhi : ghi) && (panel || oscillating(rs[0], b, s)))
-                    fprintf(f, "set label %d '%d' at %.9g, %.9g offset 0.5,0 tc rgb '%s'\n", 100 + b, b + 1, x1, y,
-                            COLOURS[b % N_COLOURS]);
-            }
-            fprintf(f, "plot ");
-            for (int a = nr - 1; a >= 0; a--)
-                for (int b = 0; b < n; b++) {
-                    int hot = rs[a]->has_flutter && rs[a]->flutter_branch == b;
-                    char key[96];
-                    if (a == 0 && nr > 1)
-                        snprintf(key, sizeof key, "mode %d (%.3g / %.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
-                                 wind_off_hz(fs[1], b), hot ? ", flutters" : "");
-                    else if (a == 0)
-                        snprintf(key, sizeof key, "mode %d (%.3g Hz)%s", b + 1, wind_off_hz(fs[0], b),
-                                 hot ? ", flutters" : "");
-                    else
-                        snprintf(key, sizeof key, "%s", b == 0 ? "undeformed (dashed)" : "");
-                    fprintf(f, "%s$R%d using 1:%d with linespoints lw %g pt 7 ps %g dashtype %s lc rgb '%s' title '%s'",
-                            a == nr - 1 && b == 0 ? "" : ", \\\n     ", a, 2 + b + (panel ? n : 0), hot ? 3.0 : 1.5,
-                            a ? 0.3 : 0.45, a ? "(8,6)" : "1", COLOURS[b % N_COLOURS], key);
-                }
-            /* the flutter points */
-            for (int a = 0; a < nr; a++)
-                if (rs[a]->has_flutter)
-                    fprintf(f, ", \\\n     '+' using (%.9g):(%.9g) every ::0::0 with points pt %d ps 2.2 lw 2 lc rgb "
-                               "'#d62728' title '%s'",
-                            rs[a]->flutter_speed, panel ? rs[a]->flutter_omega / (2 * PI) : rs[a]->criterion,
-                            a ? 6 : 7, a ? "" : "flutter point");
-            fputc('\n', f);
+            branch_labels(f, rs[0], panel, n, x0, x1, glo, ghi, flo, fhi);
+            plot_branches(f, fs, rs, nr, panel, n);
         }
         fprintf(f, "unset multiplot\n");
     }
@@ -586,31 +611,31 @@ static int write_vgf(const char *dir, const char *stem, const char *title, const
     return render(gnuplot, path, err);
 }
 
-static void figure_title(const fv_case *c, const fv_cli_flutter *f, const char *what, char *buf, size_t n)
+static void figure_title(const fv_case *c, const fv_flutter_analysis *f, const char *what, char *buf, size_t n)
 {
     char name[160], crit[192];
     fvplot_title(c->name, name, sizeof name);
-    fv_cli_flutter_criterion(&f->res, crit, sizeof crit);
+    fvfl_flutter_criterion(&f->res, crit, sizeof crit);
     /* a title longer than the figure's width is cut, not refused */
     if (snprintf(buf, n, "%s: %s\\n%s, %s; criterion %s", name, what, c->flutter.method == 1 ? "g-method" : "p-k",
                  c->flutter.aero == FV_FLUTTER_AERO_DLM ? "doublet lattice" : "strip theory", crit) >= (int)n)
         buf[n - 1] = '\0';
 }
 
-int fv_cli_flutter_write_figure(const char *dir, const char *name, const fv_case *c, const fv_cli_flutter *f,
+int fvfl_flutter_write_figure(const char *dir, const char *name, const fv_case *c, const fv_flutter_analysis *f,
                                 const char *gnuplot, fv_error *err)
 {
     char stem[300], title[400];
     snprintf(stem, sizeof stem, "%s_vgf", name);
     figure_title(c, f, f->matched ? "matched V-g / V-f" : f->deformed ? "deformed V-g / V-f" : "V-g / V-f", title,
                  sizeof title);
-    const fv_cli_flutter *fs[1] = { f };
+    const fv_flutter_analysis *fs[1] = { f };
     const char *tags[1] = { "" };
     return write_vgf(dir, stem, title, c, fs, tags, 1, gnuplot, err);
 }
 
-int fv_cli_flutter_write_compare(const char *dir, const char *name, const fv_case *c, const fv_cli_flutter *f,
-                                 const fv_cli_flutter *und, const char *gnuplot, fv_error *err)
+int fvfl_flutter_write_compare(const char *dir, const char *name, const fv_case *c, const fv_flutter_analysis *f,
+                                 const fv_flutter_analysis *und, const char *gnuplot, fv_error *err)
 {
     char stem[300], title[400], what[160];
     snprintf(stem, sizeof stem, "%s_compare", name);
@@ -622,7 +647,7 @@ int fv_cli_flutter_write_compare(const char *dir, const char *name, const fv_cas
     else
         snprintf(what, sizeof what, "%s (solid) vs undeformed (dashed)", state);
     figure_title(c, f, what, title, sizeof title);
-    const fv_cli_flutter *fs[2] = { f, und };
+    const fv_flutter_analysis *fs[2] = { f, und };
     const char *tags[2] = { "", "undeformed: " };
     char tag0[32];
     snprintf(tag0, sizeof tag0, "%s: ", state);
@@ -666,8 +691,8 @@ static int write_series(const char *dir, const char *base, const fv_mesh *m, con
     return rc;
 }
 
-int fv_cli_flutter_write_files(const char *dir, const char *name, const fv_case *c, const fv_mesh *m,
-                               const fv_cli_flutter *f, const char *gnuplot, fv_error *err)
+int fvfl_flutter_write_files(const char *dir, const char *name, const fv_case *c, const fv_mesh *m,
+                               const fv_flutter_analysis *f, const char *gnuplot, fv_error *err)
 {
     char path[1100], base[300];
     int rc;
@@ -705,7 +730,7 @@ int fv_cli_flutter_write_files(const char *dir, const char *name, const fv_case 
             return rc;
     }
     if ((rc = write_plot(dir, name, &f->res, 0, gnuplot, err)) || (rc = write_plot(dir, name, &f->res, 1, gnuplot, err)) ||
-        (rc = fv_cli_flutter_write_figure(dir, name, c, f, gnuplot, err)))
+        (rc = fvfl_flutter_write_figure(dir, name, c, f, gnuplot, err)))
         return rc;
     return FV_OK;
 }
