@@ -17,7 +17,8 @@ static int dds_check(dds_entity_t e, const char *what, fv_error *err)
     return FV_OK;
 }
 
-int fvs_dds_open(fvs_server *s, fv_error *err)
+/* The domain (with the configured DDS XML) and the participant. */
+static int open_participant(fvs_server *s, fv_error *err)
 {
     dds_domainid_t dom;
     if (fvw_domain_id(s->cfg.domain_id, "domain_id (--domain)", &dom, err))
@@ -33,6 +34,12 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     if (s->participant < 0)
         return fvw_participant_error(dom, s->participant, err);
     dds_get_domainid(s->participant, &s->domain_id);
+    return FV_OK;
+}
+
+/* Every topic of the protocol, each with its QoS. */
+static int create_topics(fvs_server *s, fv_error *err)
+{
     dds_entity_t p = s->participant;
     struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {
         { &s->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence() },
@@ -56,9 +63,14 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
         }
         dds_delete_qos(topics[i].q);
     }
-    if (rc)
-        return rc;
+    return rc;
+}
 
+/* Readers of the requests and hellos, status and peers endpoints, and the
+ * origin (host:pid) reader. */
+static int create_endpoints(fvs_server *s, fv_error *err)
+{
+    dds_entity_t p = s->participant;
     /* Hellos and requests addressed to this server (its own partition: the
      * pool's addressing); the service partition for what every member
      * shares (status, peers) and for the hellos of protocol-1 clients, which
@@ -99,7 +111,13 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     dds_get_instance_handle(s->w_status, &s->own_status_writer);
     if (fvs_origin_open(s, err))
         return err->code;
+    return FV_OK;
+}
 
+/* One waitset over every reader and the wake-up guard condition. */
+static int create_waitset(fvs_server *s, fv_error *err)
+{
+    dds_entity_t p = s->participant;
     s->waitset = dds_create_waitset(p);
     s->gc_wake = dds_create_guardcondition(p);
     if (dds_check(s->waitset, "waitset", err) || dds_check(s->gc_wake, "guard condition", err))
@@ -122,6 +140,16 @@ int fvs_dds_open(fvs_server *s, fv_error *err)
     dds_return_t r = dds_waitset_attach(s->waitset, s->gc_wake, 0);
     if (r < 0)
         return fv_fail(err, FV_ERR_EXTERNAL, "dds: waitset_attach: %s", dds_strretcode(r));
+    return FV_OK;
+}
+
+
+int fvs_dds_open(fvs_server *s, fv_error *err)
+{
+    int rc;
+    if ((rc = open_participant(s, err)) || (rc = create_topics(s, err)) || (rc = create_endpoints(s, err)) ||
+        (rc = create_waitset(s, err)))
+        return rc;
     return FV_OK;
 }
 

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <time.h>
 
-void fv_bench_random(double *v, size_t n)
+void cli_bench_random(double *v, size_t n)
 {
     unsigned long long x = 88172645463325252ULL;
     for (size_t k = 0; k < n; k++) {
@@ -19,7 +19,7 @@ void fv_bench_random(double *v, size_t n)
     }
 }
 
-void fv_bench_wing(fv_case *c, fv_region *reg, int nb, int npc)
+void cli_bench_wing(fv_case *c, fv_region *reg, int nb, int npc)
 {
     fv_case_init(c);
     memset(reg, 0, sizeof *reg);
@@ -38,7 +38,7 @@ void fv_bench_wing(fv_case *c, fv_region *reg, int nb, int npc)
     c->flow.density = 1.225;
 }
 
-int fv_bench_time_getrf(int n, int complex_values, double *seconds)
+int cli_bench_time_getrf(int n, int complex_values, double *seconds)
 {
     size_t values = complex_values ? 2 : 1;
     double *a = malloc(sizeof(double) * values * (size_t)n * (size_t)n);
@@ -48,7 +48,7 @@ int fv_bench_time_getrf(int n, int complex_values, double *seconds)
         free(ipiv);
         return 1;
     }
-    fv_bench_random(a, values * (size_t)n * (size_t)n); /* complex: re, im pairs */
+    cli_bench_random(a, values * (size_t)n * (size_t)n); /* complex: re, im pairs */
     for (int k = 0; k < n; k++)
         a[values * (k + (size_t)k * n)] += 2.0;  /* the real part */
     double t0 = fv_monotonic_seconds();

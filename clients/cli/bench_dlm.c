@@ -31,7 +31,7 @@ static void analytic_modes(const fv_mesh *m, fv_modes *md)
         md->omega[j] = md->gen_mass[j] = 1.0;
 }
 
-int fv_bench_dlm(int n_panels, int threads, const char *json)
+int cli_bench_dlm(int n_panels, int threads, const char *json)
 {
     const int npc = n_panels >= 64 ? 16 : 4, nb = n_panels / npc;
     if (threads < 1) {
@@ -45,7 +45,7 @@ int fv_bench_dlm(int n_panels, int threads, const char *json)
     }
     fv_case c;
     fv_region reg;
-    fv_bench_wing(&c, &reg, nb, npc);
+    cli_bench_wing(&c, &reg, nb, npc);
     fv_mesh m;
     fv_modes md;
     fv_gaf gaf;
@@ -89,7 +89,7 @@ int fv_bench_dlm(int n_panels, int threads, const char *json)
     double t_z = 0.0;
     for (int l = 0; l < BENCH_NK && !rc; l++) {
         double t = 0.0;
-        rc = fv_bench_time_getrf(m.n_panels, 1, &t);
+        rc = cli_bench_time_getrf(m.n_panels, 1, &t);
         t_z += t;
     }
     double t_rest = t_q - st.t_steady - st.t_kernel - st.t_factor;

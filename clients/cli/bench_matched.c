@@ -105,7 +105,7 @@ static void json_run(FILE *f, const char *key, const bench_run *r, const char *s
             r->ms.speeds, r->ms.full_tables, r->ms.subset_tables, r->ms.interpolated, r->ms.k_evaluated, sep);
 }
 
-int fv_bench_matched(const char *case_path, int exact, const char *json)
+int cli_bench_matched(const char *case_path, int exact, const char *json)
 {
     fv_case c;
     fv_mesh m;

@@ -55,7 +55,7 @@ static long max_rss_bytes(void)
 /* The benchmark wing at 3 deg with the solver options of the run. */
 static void bench_case(fv_case *c, fv_region *reg, int nb, int npc, fv_resolve_mode mode, int threads)
 {
-    fv_bench_wing(c, reg, nb, npc);
+    cli_bench_wing(c, reg, nb, npc);
     c->flow.alpha_deg = 3.0;
     c->solver.resolve = mode;
     c->solver.threads = threads;
@@ -136,12 +136,12 @@ static int bench_one(int n_panels, int threads, bench_row *row)
     row->n_panels = nb * npc;
     row->nb = nb;
     row->npc = npc;
-    if (fv_bench_time_getrf(row->n_panels, 0, &row->dgetrf)) {
+    if (cli_bench_time_getrf(row->n_panels, 0, &row->dgetrf)) {
         fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
         return 1;
     }
     double again;
-    if (fv_bench_time_getrf(row->n_panels, 0, &again)) {
+    if (cli_bench_time_getrf(row->n_panels, 0, &again)) {
         fprintf(stderr, "bench: dgetrf on %d x %d failed\n", row->n_panels, row->n_panels);
         return 1;
     }
@@ -343,9 +343,9 @@ int cli_cmd_bench(int argc, char **argv)
         return 2;
     }
     if (matched)
-        return fv_bench_matched(case_path, exact, json);
+        return cli_bench_matched(case_path, exact, json);
     if (dlm)
-        return fv_bench_dlm(panels ? panels : 2000, threads, json);
+        return cli_bench_dlm(panels ? panels : 2000, threads, json);
     if (panels && from) {
         fprintf(stderr, "flexvlm bench: --panels and --from exclude each other\n");
         return 2;

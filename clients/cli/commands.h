@@ -10,9 +10,9 @@ int cli_cmd_coupled(int argc, char **argv);  /* flexvlm coupled CASE.json [--jso
 int cli_cmd_flutter(int argc, char **argv);  /* flexvlm flutter CASE.json [--json F] [--out DIR] */
 int cli_cmd_gust(int argc, char **argv);     /* flexvlm gust CASE.json [--json F|-] [--out DIR] */
 /* flexvlm bench --dlm (bench_dlm.c): doublet-lattice Q(k) against zgetrf; threads < 1 = online cores */
-int fv_bench_dlm(int n_panels, int threads, const char *json);
+int cli_bench_dlm(int n_panels, int threads, const char *json);
 /* flexvlm bench --matched (bench_matched.c): matched-point flutter against the
  * deformed analysis; case_path NULL = the built-in Goland case */
-int fv_bench_matched(const char *case_path, int exact, const char *json);
+int cli_bench_matched(const char *case_path, int exact, const char *json);
 
 #endif
