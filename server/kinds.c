@@ -3,8 +3,9 @@
  * request, which reader takes it and which writer answers it, the fields an
  * error reply fills and its name in logs. The dispatcher, the reply writers
  * and the frees read the table instead of switching on the kind, so a new
- * kind is one row here, plus the entity fields the row names (server.h),
- * its two topics (server_dds.c) and its runner (workers.c); the offsets
+ * kind is one row here, plus the entity fields the row names (server.h)
+ * and its runner (workers.c); its topics are made from the row
+ * (server_dds.c); the offsets
  * follow idl/flexvlm_results_map.c. The runners are not in the table: they
  * reply through code that reads it (handlers.c, clients.c, cases.c), so a
  * table naming them would tie every server file to every other; this file
@@ -42,27 +43,29 @@ static size_t gaf_payload(const void *request)
     .reply_seq = offsetof(flexvlm_##rep, seq), .reply_status = offsetof(flexvlm_##rep, status),                \
     .reply_message = offsetof(flexvlm_##rep, message)
 
-/* Its topics, reader and reply writer: t_x, t_x_reply, r_x, w_x. */
-#define ENTITIES(x)                                                                                             \
+/* Its topics (names FVW_TOPIC_X, FVW_TOPIC_X_REPLY; entities t_x,
+ * t_x_reply), reader r_x and reply writer w_x. */
+#define ENTITIES(x, X)                                                                                          \
+    .request_topic_name = FVW_TOPIC_##X, .reply_topic_name = FVW_TOPIC_##X##_REPLY,                           \
     .request_topic = offsetof(fvs_server, t_##x), .reply_topic = offsetof(fvs_server, t_##x##_reply),         \
     .reader = offsetof(fvs_server, r_##x), .writer = offsetof(fvs_client, w_##x)
 
 static const fvs_kind KINDS[FVS_JOB_KINDS] = {
-    [FVS_JOB_OPEN] = {WIRE(OpenCaseRequest, OpenCaseReply), ENTITIES(open), .name = "open",
+    [FVS_JOB_OPEN] = {WIRE(OpenCaseRequest, OpenCaseReply), ENTITIES(open, OPEN), .name = "open",
                       .payload = "case_json", .payload_bytes = open_payload, .opens_case = 1,
                       .reply_case_name = offsetof(flexvlm_OpenCaseReply, case_name)},
-    [FVS_JOB_LOADS] = {WIRE(LoadsRequest, LoadsReply), ENTITIES(loads), .name = "loads",
+    [FVS_JOB_LOADS] = {WIRE(LoadsRequest, LoadsReply), ENTITIES(loads, LOADS), .name = "loads",
                        .payload = "nodes", .payload_bytes = loads_payload, .needs_solver = 1,
                        .request_handle = offsetof(flexvlm_LoadsRequest, case_handle),
                        .reply_handle = offsetof(flexvlm_LoadsReply, case_handle),
                        .reply_from_cache = offsetof(flexvlm_LoadsReply, from_cache)},
     /* A close carries no payload; "nodes" is what the size refusal would
      * name, as it always has. */
-    [FVS_JOB_CLOSE] = {WIRE(CloseCaseRequest, CloseCaseReply), ENTITIES(close), .name = "close",
+    [FVS_JOB_CLOSE] = {WIRE(CloseCaseRequest, CloseCaseReply), ENTITIES(close, CLOSE), .name = "close",
                        .payload = "nodes",
                        .request_handle = offsetof(flexvlm_CloseCaseRequest, case_handle),
                        .reply_handle = offsetof(flexvlm_CloseCaseReply, case_handle)},
-    [FVS_JOB_GAF] = {WIRE(GafRequest, GafReply), ENTITIES(gaf), .name = "gaf",
+    [FVS_JOB_GAF] = {WIRE(GafRequest, GafReply), ENTITIES(gaf, GAF), .name = "gaf",
                      .payload = "nodes + shapes + k", .payload_bytes = gaf_payload, .needs_solver = 1,
                      .request_handle = offsetof(flexvlm_GafRequest, case_handle),
                      .reply_handle = offsetof(flexvlm_GafReply, case_handle),

@@ -193,6 +193,7 @@ typedef struct {
     size_t request_handle;                     /* in the request; 0: none */
     size_t (*payload_bytes)(const void *request);  /* NULL: none */
     const char *request_name;                  /* the request type, in DDS errors */
+    const char *request_topic_name, *reply_topic_name;  /* FVW_TOPIC_* */
     size_t request_topic, reply_topic;         /* its topics in fvs_server */
     size_t reader;                             /* its request reader in fvs_server */
     size_t writer;                             /* its reply writer in fvs_client */

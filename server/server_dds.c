@@ -40,30 +40,32 @@ static int open_participant(fvs_server *s, fv_error *err)
 /* Every topic of the protocol, each with its QoS. */
 static int create_topics(fvs_server *s, fv_error *err)
 {
-    dds_entity_t p = s->participant;
-    struct { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *q; } topics[] = {
-        { &s->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence() },
-        { &s->t_hello_reply, &flexvlm_HelloReply_desc, FVW_TOPIC_HELLO_REPLY, fvw_qos_reply() },
-        { &s->t_open, &flexvlm_OpenCaseRequest_desc, FVW_TOPIC_OPEN, fvw_qos_request() },
-        { &s->t_open_reply, &flexvlm_OpenCaseReply_desc, FVW_TOPIC_OPEN_REPLY, fvw_qos_reply() },
-        { &s->t_loads, &flexvlm_LoadsRequest_desc, FVW_TOPIC_LOADS, fvw_qos_request() },
-        { &s->t_loads_reply, &flexvlm_LoadsReply_desc, FVW_TOPIC_LOADS_REPLY, fvw_qos_reply() },
-        { &s->t_close, &flexvlm_CloseCaseRequest_desc, FVW_TOPIC_CLOSE, fvw_qos_request() },
-        { &s->t_close_reply, &flexvlm_CloseCaseReply_desc, FVW_TOPIC_CLOSE_REPLY, fvw_qos_reply() },
-        { &s->t_gaf, &flexvlm_GafRequest_desc, FVW_TOPIC_GAF, fvw_qos_request() },
-        { &s->t_gaf_reply, &flexvlm_GafReply_desc, FVW_TOPIC_GAF_REPLY, fvw_qos_reply() },
-        { &s->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence() },
-        { &s->t_peers, &flexvlm_ServerPeers_desc, FVW_TOPIC_PEERS, fvw_qos_presence() },
+    struct topic { dds_entity_t *t; const dds_topic_descriptor_t *d; const char *name; dds_qos_t *(*qos)(void); };
+    /* the hellos, each job kind's request and reply (from its row of
+     * kinds.c, in kind order), then the presence topics */
+    struct topic topics[2 + 2 * FVS_JOB_KINDS + 2] = {
+        { &s->t_hello, &flexvlm_ClientHello_desc, FVW_TOPIC_HELLO, fvw_qos_presence },
+        { &s->t_hello_reply, &flexvlm_HelloReply_desc, FVW_TOPIC_HELLO_REPLY, fvw_qos_reply },
     };
-    int rc = FV_OK;
-    for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++) {
-        if (!rc) {
-            *topics[i].t = dds_create_topic(p, topics[i].d, topics[i].name, topics[i].q, NULL);
-            rc = dds_check(*topics[i].t, topics[i].name, err);
-        }
-        dds_delete_qos(topics[i].q);
+    size_t n = 2;
+    for (int kind = 0; kind < FVS_JOB_KINDS; kind++) {
+        const fvs_kind *k = fvs_kind_of((fvs_job_kind)kind);
+        topics[n++] = (struct topic){fvs_entity_at(s, k->request_topic), k->request_type, k->request_topic_name,
+                                     fvw_qos_request};
+        topics[n++] = (struct topic){fvs_entity_at(s, k->reply_topic), k->reply_type, k->reply_topic_name,
+                                     fvw_qos_reply};
     }
-    return rc;
+    topics[n++] = (struct topic){&s->t_status, &flexvlm_ServerStatus_desc, FVW_TOPIC_STATUS, fvw_qos_presence};
+    topics[n++] = (struct topic){&s->t_peers, &flexvlm_ServerPeers_desc, FVW_TOPIC_PEERS, fvw_qos_presence};
+    for (size_t i = 0; i < n; i++) {
+        dds_qos_t *q = topics[i].qos();
+        *topics[i].t = dds_create_topic(s->participant, topics[i].d, topics[i].name, q, NULL);
+        dds_delete_qos(q);
+        int rc = dds_check(*topics[i].t, topics[i].name, err);
+        if (rc)
+            return rc;
+    }
+    return FV_OK;
 }
 
 /* Readers of the requests and hellos, status and peers endpoints, and the

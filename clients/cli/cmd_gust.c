@@ -5,6 +5,7 @@
  * summation over the 1 g state. Progress on stderr, the summary on stdout,
  * files only after the analyses succeeded. Exit 0 done, 1 failed, 2 bad input. */
 #include "commands.h"
+#include "flexvlm_intree/validated.h"
 #include "analysis_args.h"
 #include "case_start.h"
 #include "fvargs.h"
@@ -56,7 +57,7 @@ static int run(const options *o, const fv_case *c, const char *json_path)
     int have_und = 0, json_stdout = json_path && !strcmp(json_path, "-");
     FILE *say = json_stdout ? stderr : stdout;
     fv_gust_analysis_opts go = {.quiet = o->quiet, .say = fvfl_say_stderr, .label = c->gust.deformed ? "deformed " : ""};
-    int rc = fv_mesh_build(c, &m, &err);
+    int rc = fv_mesh_build_validated(c, &m, &err);
     if (rc == FV_OK)
         rc = fv_gust_analysis_run(c, &m, c->gust.deformed, &go, &main_run, &err);
     if (rc == FV_OK && c->gust.compare && c->gust.deformed) {
