@@ -1,10 +1,9 @@
 /* The bottom of the client library: the helpers every other client_*.c
  * file uses (a DDS failure as an fv_error, a server error reply as an
- * fv_code, waiting for one sample, the call defaults, wire text made safe,
- * the results map). They call nothing else of the library, so the other
+ * fv_code, waiting for one sample, the call defaults, wire text made
+ * safe; LoadsReply -> fv_results is the results map of idl/ itself). They call nothing else of the library, so the other
  * files call down into this one and never back into each other in a circle. */
 #include "client_internal.h"
-#include "flexvlm_results_map.h"
 #include "flexvlm/clock.h"
 
 #include <stdio.h>
@@ -79,9 +78,4 @@ void fvc_copy_wire_text(char *dst, size_t n, const char *src)
     for (char *p = dst; *p; p++)
         if ((unsigned char)*p < 0x20 || *p == 0x7f)
             *p = '?';
-}
-
-int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err)
-{
-    return fvw_reply_to_results(r, res, err);
 }

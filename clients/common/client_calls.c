@@ -170,7 +170,7 @@ int fvc_loads_unpack(const flexvlm_LoadsReply *r, fv_results *res, fvc_loads_inf
     if (rep.status)
         rc = fvc_status_error(rep.status, rep.message, "loads", err);
     else
-        rc = fvc_reply_to_results(&rep, res, err);
+        rc = fvw_reply_to_results(&rep, res, err);
     if (rc == FV_OK) {  /* checked by the map */
         info->path = res->path;
         info->refactorised = res->refactorised;

@@ -51,8 +51,6 @@ int fvc_wait_sample(fvc_client *c, dds_entity_t rd, const dds_topic_descriptor_t
 /* A string of a received sample into dst (n bytes, cut if longer; NULL =
  * ""), control characters replaced by '?'. */
 void fvc_copy_wire_text(char *dst, size_t n, const char *src);
-/* Loads reply -> fv_results (allocating res when it is zeroed). */
-int fvc_reply_to_results(const flexvlm_LoadsReply *r, fv_results *res, fv_error *err);
 
 /* client_pool.c: picks the server (wanted = its id, NULL = the least loaded
  * live one of our protocol) from the ServerStatus samples; sets server_id
